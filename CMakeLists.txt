@@ -1,0 +1,82 @@
+cmake_minimum_required(VERSION 3.25)
+
+project(horopter
+  VERSION 0.1.0
+  DESCRIPTION "Conformal geometric algebra perception for humanoid robots"
+  LANGUAGES CXX)
+
+# Tests, benchmarks and examples are built by default only when Horopter is the
+# top-level project (not when it is pulled in with add_subdirectory/FetchContent).
+if(PROJECT_IS_TOP_LEVEL)
+  set(_horopter_top ON)
+else()
+  set(_horopter_top OFF)
+endif()
+option(HOROPTER_BUILD_TESTS "Build the GoogleTest suites" ${_horopter_top})
+option(HOROPTER_BUILD_BENCH "Build the Google Benchmark programs" ${_horopter_top})
+option(HOROPTER_BUILD_EXAMPLES "Build the example programs" ${_horopter_top})
+option(HOROPTER_WERROR "Treat compiler warnings as errors (CI turns this on)" OFF)
+option(HOROPTER_NATIVE_ARCH "Compile everything with -march=native" OFF)
+option(HOROPTER_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+include(HoropterModules)
+
+if(HOROPTER_NATIVE_ARCH)
+  # Applies to every target of this build. Code that links the compiled
+  # components must use the same -march (Eigen's alignment depends on it).
+  add_compile_options(-march=native)
+endif()
+if(HOROPTER_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
+endif()
+
+# The modules, in dependency order. Each one lives in src/<module>/ (its
+# CMakeLists.txt defines the target with horopter_add_module) and its headers
+# in include/horopter/<module>/. A module whose folder does not exist yet is
+# simply not built.
+set(HOROPTER_ALL_MODULES cga binocular stereo sim slam recognition foveation)
+set(HOROPTER_MODULES "")
+foreach(m IN LISTS HOROPTER_ALL_MODULES)
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/src/${m}/CMakeLists.txt")
+    add_subdirectory(src/${m})
+    list(APPEND HOROPTER_MODULES ${m})
+  endif()
+endforeach()
+message(STATUS "Horopter modules: ${HOROPTER_MODULES}")
+
+# horopter::horopter: everything that was built.
+add_library(horopter_all INTERFACE)
+set_target_properties(horopter_all PROPERTIES EXPORT_NAME horopter)
+foreach(m IN LISTS HOROPTER_MODULES)
+  target_link_libraries(horopter_all INTERFACE horopter::${m})
+endforeach()
+add_library(horopter::horopter ALIAS horopter_all)
+install(TARGETS horopter_all EXPORT horopter-all-targets)
+install(EXPORT horopter-all-targets NAMESPACE horopter::
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/horopter FILE horopter-all-targets.cmake)
+
+horopter_write_package_config()
+
+if(HOROPTER_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(HOROPTER_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+if(HOROPTER_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()

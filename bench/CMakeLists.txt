@@ -1,0 +1,12 @@
+# One Google Benchmark program per module: bench/bench_<module>.cpp.
+# Built by the default build, never run by the tests. Run one with
+#   ./build/bench/bench_cga --benchmark_format=json
+find_package(benchmark REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+foreach(m IN LISTS HOROPTER_MODULES)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench_${m}.cpp)
+    add_executable(bench_${m} bench_${m}.cpp)
+    target_link_libraries(bench_${m} PRIVATE horopter::${m} benchmark::benchmark Eigen3::Eigen)
+    horopter_target_warnings(bench_${m})
+  endif()
+endforeach()

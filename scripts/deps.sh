@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# The one list of Debian 12 packages Horopter needs to build, test and run.
+# Sourced by demo.sh and test.sh; run it alone to install them.
+# Installs only what is missing (needs root, as on the project's machines).
+set -euo pipefail
+
+HOROPTER_DEB_PACKAGES=(
+  cmake ninja-build g++ pkg-config            # toolchain (CMake >= 3.25)
+  libeigen3-dev                               # linear algebra (Eigen 3.4)
+  libopencv-dev opencv-data                   # image processing, I/O, cascades
+  libosmesa6-dev                              # off-screen OpenGL for the sim module
+  libcli11-dev nlohmann-json3-dev             # command lines, JSON
+  libgtest-dev libgmock-dev googletest        # unit tests
+  libbenchmark-dev                            # microbenchmarks
+)
+
+horopter_install_deps() {
+  local missing=()
+  for p in "${HOROPTER_DEB_PACKAGES[@]}"; do
+    if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "ok installed"; then
+      missing+=("$p")
+    fi
+  done
+  if ((${#missing[@]})); then
+    echo "horopter: installing missing Debian packages: ${missing[*]}"
+    local sudo=""
+    [ "$(id -u)" -eq 0 ] || sudo="sudo"
+    $sudo apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+  fi
+}
+
+if [[ "${BASH_SOURCE[0]}" == "${0}" ]]; then
+  horopter_install_deps
+fi

@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# Quick start 2: install what is missing, fetch the test data from Debian
+# packages, build into build/ and run the whole test suite.
+#   scripts/test.sh              the full suite in build/ (Release, -march=native)
+#   scripts/test.sh --sanitize   unit tests again under ASan + UBSan in build-asan/
+set -euo pipefail
+source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
+horopter_install_deps
+bash "$HOROPTER_ROOT/scripts/fetch-data.sh"
+
+if [ "${1:-}" = "--sanitize" ]; then
+  dir="$HOROPTER_ROOT/build-asan"
+  horopter_build "$dir" -DHOROPTER_SANITIZE=ON -DCMAKE_BUILD_TYPE=Debug \
+    -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g" -DHOROPTER_BUILD_BENCH=OFF -DHOROPTER_BUILD_EXAMPLES=OFF
+  export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1"
+  export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+  ctest --test-dir "$dir" --output-on-failure -LE package -j 2
+else
+  dir="$HOROPTER_ROOT/build"
+  horopter_build "$dir"
+  ctest --test-dir "$dir" --output-on-failure -j 2
+fi

@@ -1,0 +1,51 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Real data: tests/data holds the small files that are copied into the repo
+# (see tests/data/README.md); scripts/fetch-data.sh unpacks the rest from
+# Debian packages into HOROPTER_DATA_CACHE.
+set(HOROPTER_DATA_CACHE "${PROJECT_SOURCE_DIR}/.cache/data" CACHE PATH
+  "Folder where scripts/fetch-data.sh unpacks test data from Debian packages")
+
+# horopter_add_test(NAME <exe> MODULE <module> SOURCES ... [LIBS ...])
+# One GoogleTest executable; its tests are labelled with the module so that
+# `ctest -L <module>` runs them.
+function(horopter_add_test)
+  cmake_parse_arguments(HT "" "NAME;MODULE" "SOURCES;LIBS" ${ARGN})
+  add_executable(${HT_NAME} ${HT_SOURCES})
+  target_link_libraries(${HT_NAME} PRIVATE GTest::gtest GTest::gtest_main ${HT_LIBS})
+  target_include_directories(${HT_NAME} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  target_compile_definitions(${HT_NAME} PRIVATE
+    HOROPTER_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
+    HOROPTER_DATA_CACHE="${HOROPTER_DATA_CACHE}")
+  horopter_target_warnings(${HT_NAME})
+  gtest_discover_tests(${HT_NAME}
+    PROPERTIES LABELS ${HT_MODULE}
+    DISCOVERY_TIMEOUT 60)
+endfunction()
+
+foreach(m IN LISTS HOROPTER_MODULES)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${m}/CMakeLists.txt)
+    add_subdirectory(${m})
+  endif()
+endforeach()
+
+# Package test: install this build into a scratch prefix, then configure,
+# build and run a small consumer project that uses only
+# find_package(horopter CONFIG REQUIRED COMPONENTS cga).
+if(NOT HOROPTER_SANITIZE)
+  set(_prefix ${PROJECT_BINARY_DIR}/consumer-test/prefix)
+  set(_cbuild ${PROJECT_BINARY_DIR}/consumer-test/build)
+  add_test(NAME package.install
+    COMMAND ${CMAKE_COMMAND} --install ${PROJECT_BINARY_DIR} --prefix ${_prefix})
+  add_test(NAME package.consumer
+    COMMAND ${CMAKE_COMMAND} -E env CMAKE_PREFIX_PATH=${_prefix}
+      ${CMAKE_CTEST_COMMAND} --build-and-test
+        ${CMAKE_CURRENT_SOURCE_DIR}/consumer ${_cbuild}
+        --build-generator ${CMAKE_GENERATOR}
+        --build-options -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH=${_prefix}
+          -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}
+        --test-command ${_cbuild}/consumer)
+  set_tests_properties(package.install PROPERTIES LABELS package FIXTURES_SETUP horopter_installed)
+  set_tests_properties(package.consumer PROPERTIES LABELS package FIXTURES_REQUIRED horopter_installed)
+endif()
