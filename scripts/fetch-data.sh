@@ -10,6 +10,14 @@ mkdir -p "$CACHE"
 
 # package|path inside the package|name in the cache
 FILES=(
+  # --- stereo ---
+  # --- end stereo ---
+  # --- sim ---
+  # --- end sim ---
+  # --- slam ---
+  # --- end slam ---
+  # --- binocular ---
+  # --- end binocular ---
 )
 
 need=()
