@@ -1,0 +1,284 @@
+#pragma once
+/// @file
+/// Mv<T, Set>: a sparse multivector of G(4,1) whose blade set is a
+/// compile-time parameter.
+///
+/// Storage: only the coefficients of the blades in Set, in increasing mask
+/// order, in the **null basis** (e1, e2, e3, e0, e∞; see blade.hpp). Every
+/// product computes the result's blade set at compile time and emits only the
+/// structurally non-zero terms, fully unrolled (detail/tables.hpp).
+///
+/// Operators:
+///   a * b   geometric product          a ^ b   outer product
+///   a | b   left contraction a⌋b       ~a      reverse
+///   lc(a,b), rc(a,b) (right contraction a⌊b), scalar_product(a,b) = ⟨ab⟩₀
+///
+/// **Precedence trap.** In C++ `^` and `|` bind more weakly than `*`, `+`,
+/// `-` and even `==`: `a ^ b * c` is `a ^ (b * c)` and `a | b ^ c` is
+/// `a | (b ^ c)`... but `a + b ^ c` is `(a + b) ^ c`. Always parenthesise
+/// outer products and contractions: `(a ^ b) * c`, `(a | b) + c`.
+///
+/// Invariants: none beyond the blade set; the named entities (point.hpp, ...)
+/// state their own.
+
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <type_traits>
+#include <utility>
+
+#include "horopter/cga/blade.hpp"
+#include "horopter/cga/detail/tables.hpp"
+
+namespace horopter::cga {
+
+template <class T, BladeSet S>
+class Mv;
+
+namespace detail {
+template <class X>
+struct is_mv : std::false_type {};
+template <class T, BladeSet S>
+struct is_mv<Mv<T, S>> : std::true_type {};
+
+/// The Mv base of a type (entities derive from Mv).
+template <class T, BladeSet S>
+constexpr const Mv<T, S>& as_mv(const Mv<T, S>& m) { return m; }
+}  // namespace detail
+
+template <class T, BladeSet S>
+class Mv {
+ public:
+  using Scalar = T;
+  static constexpr BladeSet set = S;
+  static constexpr int size = detail::set_size(S);
+  static constexpr Basis basis = Basis::null;
+
+  constexpr Mv() = default;
+  constexpr explicit Mv(const std::array<T, size>& c) : c_(c) {}
+
+  /// Widening conversion from a multivector whose blades are all in S.
+  template <BladeSet S2>
+    requires((S2 & ~S) == 0 && S2 != S)
+  constexpr Mv(const Mv<T, S2>& o) {  // NOLINT(google-explicit-constructor)
+    for (int i = 0; i < Mv<T, S2>::size; ++i) c_[detail::set_index(S, detail::set_blade(S2, i))] = o.data()[i];
+  }
+
+  /// Keeps the blades of S2 that are in S and drops the others.
+  template <BladeSet S2>
+  [[nodiscard]] constexpr Mv<T, S2> project() const {
+    Mv<T, S2> r;
+    for (int i = 0; i < Mv<T, S2>::size; ++i) {
+      const unsigned b = detail::set_blade(S2, i);
+      if (detail::set_has(S, b)) r.data()[i] = c_[detail::set_index(S, b)];
+    }
+    return r;
+  }
+
+  /// Coefficient of null blade `blade` (0 when the blade is not stored).
+  [[nodiscard]] constexpr T get(unsigned blade) const {
+    return detail::set_has(S, blade) ? c_[detail::set_index(S, blade)] : T(0);
+  }
+  template <unsigned Blade>
+  [[nodiscard]] constexpr T get() const {
+    if constexpr (detail::set_has(S, Blade)) {
+      return c_[detail::set_index(S, Blade)];
+    } else {
+      return T(0);
+    }
+  }
+  template <unsigned Blade>
+    requires(detail::set_has(S, Blade))
+  constexpr T& ref() {
+    return c_[detail::set_index(S, Blade)];
+  }
+
+  [[nodiscard]] constexpr const std::array<T, size>& coeffs() const { return c_; }
+  [[nodiscard]] constexpr std::array<T, size>& coeffs() { return c_; }
+  [[nodiscard]] constexpr const T* data() const { return c_.data(); }
+  constexpr T* data() { return c_.data(); }
+  constexpr T operator[](int i) const { return c_[static_cast<std::size_t>(i)]; }
+  constexpr T& operator[](int i) { return c_[static_cast<std::size_t>(i)]; }
+
+  /// Convert the scalar type.
+  template <class U>
+  [[nodiscard]] constexpr Mv<U, S> cast() const {
+    Mv<U, S> r;
+    for (int i = 0; i < size; ++i) r[i] = static_cast<U>(c_[static_cast<std::size_t>(i)]);
+    return r;
+  }
+
+  constexpr Mv& operator+=(const Mv& o) {
+    for (int i = 0; i < size; ++i) c_[i] += o.c_[i];
+    return *this;
+  }
+  constexpr Mv& operator-=(const Mv& o) {
+    for (int i = 0; i < size; ++i) c_[i] -= o.c_[i];
+    return *this;
+  }
+  constexpr Mv& operator*=(T s) {
+    for (auto& x : c_) x *= s;
+    return *this;
+  }
+  constexpr Mv& operator/=(T s) { return *this *= (T(1) / s); }
+  constexpr Mv operator-() const {
+    Mv r = *this;
+    for (auto& x : r.c_) x = -x;
+    return r;
+  }
+
+ private:
+  std::array<T, size> c_{};
+};
+
+/// The scalar 1 and named unit blades (null basis), for building expressions.
+template <class T = double>
+constexpr Mv<T, blades::scalar> one() { return Mv<T, blades::scalar>({T(1)}); }
+template <unsigned Blade, class T = double>
+constexpr Mv<T, blades::bit(Blade)> blade(T c = T(1)) { return Mv<T, blades::bit(Blade)>({c}); }
+template <class T = double> constexpr auto e1() { return blade<blades::e1, T>(); }
+template <class T = double> constexpr auto e2() { return blade<blades::e2, T>(); }
+template <class T = double> constexpr auto e3() { return blade<blades::e3, T>(); }
+template <class T = double> constexpr auto e0() { return blade<blades::e0, T>(); }
+template <class T = double> constexpr auto einf() { return blade<blades::einf, T>(); }
+/// e+ = ½e∞ − e0 and e− = ½e∞ + e0, in the null basis.
+template <class T = double> constexpr Mv<T, blades::bit(8) | blades::bit(16)> eplus() {
+  return Mv<T, blades::bit(8) | blades::bit(16)>({T(-1), T(0.5)});
+}
+template <class T = double> constexpr Mv<T, blades::bit(8) | blades::bit(16)> eminus() {
+  return Mv<T, blades::bit(8) | blades::bit(16)>({T(1), T(0.5)});
+}
+/// Pseudoscalar I = e1e2e3e+e− = −e1∧e2∧e3∧e0∧e∞.
+template <class T = double> constexpr auto pseudoscalar() { return blade<31u, T>(T(-1)); }
+
+// ---------------------------------------------------------------------------
+// Linear operations
+
+template <class T, BladeSet A, BladeSet B>
+constexpr Mv<T, A | B> operator+(const Mv<T, A>& a, const Mv<T, B>& b) {
+  Mv<T, A | B> r(a);
+  for (int i = 0; i < Mv<T, B>::size; ++i) r[detail::set_index(A | B, detail::set_blade(B, i))] += b[i];
+  return r;
+}
+template <class T, BladeSet A, BladeSet B>
+constexpr Mv<T, A | B> operator-(const Mv<T, A>& a, const Mv<T, B>& b) {
+  Mv<T, A | B> r(a);
+  for (int i = 0; i < Mv<T, B>::size; ++i) r[detail::set_index(A | B, detail::set_blade(B, i))] -= b[i];
+  return r;
+}
+template <class T, BladeSet S>
+constexpr Mv<T, S> operator*(const Mv<T, S>& a, T s) {
+  Mv<T, S> r = a;
+  r *= s;
+  return r;
+}
+template <class T, BladeSet S>
+constexpr Mv<T, S> operator*(T s, const Mv<T, S>& a) { return a * s; }
+template <class T, BladeSet S>
+constexpr Mv<T, S> operator/(const Mv<T, S>& a, T s) { return a * (T(1) / s); }
+template <class T, BladeSet S>
+constexpr bool operator==(const Mv<T, S>& a, const Mv<T, S>& b) { return a.coeffs() == b.coeffs(); }
+
+// ---------------------------------------------------------------------------
+// Bilinear products
+
+namespace detail {
+template <Product P, class T, BladeSet A, BladeSet B>
+constexpr auto product(const Mv<T, A>& a, const Mv<T, B>& b) {
+  using Tab = ProductTable<P, Basis::null, A, B>;
+  Mv<T, Tab::result_set> r;
+  if constexpr (Tab::n_slots > 0) expand_product<Tab>(a.data(), b.data(), r.data());
+  return r;
+}
+}  // namespace detail
+
+/// Geometric product.
+template <class T, BladeSet A, BladeSet B>
+constexpr auto operator*(const Mv<T, A>& a, const Mv<T, B>& b) {
+  return detail::product<detail::Product::geometric>(a, b);
+}
+/// Outer product a∧b (parenthesise: see the file comment).
+template <class T, BladeSet A, BladeSet B>
+constexpr auto operator^(const Mv<T, A>& a, const Mv<T, B>& b) {
+  return detail::product<detail::Product::outer>(a, b);
+}
+/// Left contraction a⌋b (parenthesise: see the file comment).
+template <class T, BladeSet A, BladeSet B>
+constexpr auto operator|(const Mv<T, A>& a, const Mv<T, B>& b) {
+  return detail::product<detail::Product::left>(a, b);
+}
+template <class T, BladeSet A, BladeSet B>
+constexpr auto lc(const Mv<T, A>& a, const Mv<T, B>& b) {
+  return detail::product<detail::Product::left>(a, b);
+}
+/// Right contraction a⌊b.
+template <class T, BladeSet A, BladeSet B>
+constexpr auto rc(const Mv<T, A>& a, const Mv<T, B>& b) {
+  return detail::product<detail::Product::right>(a, b);
+}
+/// Scalar product ⟨ab⟩₀.
+template <class T, BladeSet A, BladeSet B>
+constexpr T scalar_product(const Mv<T, A>& a, const Mv<T, B>& b) {
+  return detail::product<detail::Product::scalar>(a, b).template get<0>();
+}
+
+// ---------------------------------------------------------------------------
+// Unary operations
+
+namespace detail {
+template <class T, BladeSet S, int (*Sign)(int)>
+constexpr Mv<T, S> grade_signs(const Mv<T, S>& a) {
+  Mv<T, S> r = a;
+  for (int i = 0; i < Mv<T, S>::size; ++i)
+    if (Sign(grade(set_blade(S, i))) < 0) r[i] = -r[i];
+  return r;
+}
+}  // namespace detail
+
+/// Reverse X̃ (grades 2 and 3 change sign).
+template <class T, BladeSet S>
+constexpr Mv<T, S> operator~(const Mv<T, S>& a) { return detail::grade_signs<T, S, detail::reverse_sign>(a); }
+template <class T, BladeSet S>
+constexpr Mv<T, S> reverse(const Mv<T, S>& a) { return ~a; }
+/// Grade involution X̂ (odd grades change sign).
+template <class T, BladeSet S>
+constexpr Mv<T, S> involute(const Mv<T, S>& a) { return detail::grade_signs<T, S, detail::involution_sign>(a); }
+/// Clifford conjugate (grades 1, 2 and 5 change sign).
+template <class T, BladeSet S>
+constexpr Mv<T, S> conjugate(const Mv<T, S>& a) { return detail::grade_signs<T, S, detail::conjugate_sign>(a); }
+
+/// Grade projection ⟨X⟩_G.
+template <int G, class T, BladeSet S>
+constexpr Mv<T, S & detail::grade_set(G)> grade(const Mv<T, S>& a) {
+  return a.template project<S & detail::grade_set(G)>();
+}
+
+/// dual(A) = A I⁻¹ (DESIGN.md); I⁻¹ = −I.
+template <class T, BladeSet S>
+constexpr auto dual(const Mv<T, S>& a) { return a * blade<31u, T>(T(1)); }
+/// undual(A) = A I.
+template <class T, BladeSet S>
+constexpr auto undual(const Mv<T, S>& a) { return a * pseudoscalar<T>(); }
+
+/// Squared norm ⟨X X̃⟩₀. Signed: negative for imaginary rounds and for
+/// vectors with a dominant e− part.
+template <class T, BladeSet S>
+constexpr T norm2(const Mv<T, S>& a) { return scalar_product(a, ~a); }
+/// norm(X) = √|⟨X X̃⟩₀|.
+template <class T, BladeSet S>
+T norm(const Mv<T, S>& a) { using std::abs, std::sqrt; return sqrt(abs(norm2(a))); }
+
+/// Versor (and blade) inverse X⁻¹ = X̃ / ⟨X X̃⟩₀. Valid when X X̃ is a scalar,
+/// i.e. for versors and blades; use Multivector<T>::inverse() otherwise.
+template <class T, BladeSet S>
+constexpr Mv<T, S> versor_inverse(const Mv<T, S>& a) { return ~a / norm2(a); }
+
+/// Largest absolute coefficient (for tolerances in tests and checks).
+template <class T, BladeSet S>
+T max_abs(const Mv<T, S>& a) {
+  T m = 0;
+  for (T x : a.coeffs()) m = std::fmax(m, std::fabs(x));
+  return m;
+}
+
+}  // namespace horopter::cga

@@ -1,0 +1,57 @@
+#pragma once
+/// @file
+/// Off-screen OpenGL renderer (Mesa OSMesa, llvmpipe) of a Scene through a
+/// PinholeCamera: renders the undistorted image with gl_projection, reads
+/// colour and depth, box-filters supersampled renders down, then applies the
+/// lens distortion with cv::remap (docs/sim.md, "Rendering").
+
+#include <memory>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <opencv2/core.hpp>
+
+#include "horopter/sim/camera.hpp"
+#include "horopter/sim/scene.hpp"
+
+namespace horopter::sim {
+
+struct RenderOptions {
+  int supersampling = 1;  ///< s: render at s x s the resolution and box-filter down (anti-aliasing); 1..4
+  double near = 0.05;     ///< clip planes in metres
+  double far = 200.0;
+  int anisotropy = 8;     ///< texture anisotropic filtering (1 = off)
+};
+
+/// One rendered view.
+struct View {
+  cv::Mat image;  ///< CV_8UC3, BGR (cv::imwrite order)
+  /// CV_32F camera z in metres (z-depth along the optical axis, not the ray
+  /// length); 0 where nothing is seen or where the pixel straddles a depth
+  /// discontinuity of more than 1% (see docs/sim.md).
+  cv::Mat depth;
+};
+
+class Renderer {
+ public:
+  /// Creates the OSMesa context and uploads the scene (textures with mipmaps,
+  /// one display list per texture batch). Throws horopter::Error when OSMesa
+  /// cannot create a context. One Renderer per thread (OSMesa contexts are
+  /// current per thread; render() makes this one current).
+  explicit Renderer(const Scene& scene, RenderOptions options = {});
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  /// Renders the scene seen by `camera` at pose world_T_cam (camera frame:
+  /// OpenCV convention). Deterministic: the same inputs give the same bytes.
+  [[nodiscard]] View render(const PinholeCamera& camera, const Eigen::Isometry3d& world_T_cam);
+
+  [[nodiscard]] const RenderOptions& options() const noexcept;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace horopter::sim

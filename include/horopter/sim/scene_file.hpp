@@ -1,0 +1,55 @@
+#pragma once
+/// @file
+/// The scene file: one JSON document with the scene, the head, the cameras,
+/// the trajectory, the sensor model and a seed (format in docs/sim.md).
+/// Everything that varies randomly (procedural textures, shaking, exposure
+/// jitter, sensor noise) derives from the seed, so a scene file plus a seed
+/// determines every output byte.
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "horopter/sim/head.hpp"
+#include "horopter/sim/renderer.hpp"
+#include "horopter/sim/scene.hpp"
+#include "horopter/sim/sensor.hpp"
+#include "horopter/sim/trajectory.hpp"
+
+namespace horopter::sim {
+
+struct SimulationSpec {
+  std::string source;  ///< file (or name) the spec was read from
+  std::uint64_t seed = 0;
+  Scene scene;
+  RenderOptions render;
+  SensorModel sensor;
+  HeadGeometry head;
+  std::vector<EyeCamera> cameras;
+  std::array<int, 2> stereo_pair{0, 1};  ///< indices into cameras: the pair written as calib.yml
+  Trajectory trajectory;
+  double fps = 20;
+  int frames = 1;
+  std::vector<std::string> warnings;  ///< e.g. a photo texture that was missing and replaced by its fallback
+};
+
+struct SceneFileOptions {
+  /// Replaces ${HOROPTER_DATA_CACHE} in paths; empty = the environment
+  /// variable HOROPTER_DATA_CACHE, else ".cache/data".
+  std::string data_cache;
+  std::optional<std::uint64_t> seed;  ///< overrides the file's "seed"
+};
+
+/// Reads a scene file. Throws horopter::IoError for an unreadable file or
+/// malformed JSON (the message names line and column) and
+/// horopter::InvalidArgument for a missing, unknown or ill-typed key (the
+/// message and value() name the key path, e.g. objects[3].size).
+[[nodiscard]] SimulationSpec load_scene_file(const std::string& path, const SceneFileOptions& options = {});
+
+/// The same from text; relative paths are resolved against base_dir.
+[[nodiscard]] SimulationSpec parse_scene(const std::string& text, const std::string& name,
+                                         const std::string& base_dir, const SceneFileOptions& options = {});
+
+}  // namespace horopter::sim

@@ -1,0 +1,60 @@
+#pragma once
+/// @file
+/// Writes a simulated sequence to a folder (layout in docs/sim.md):
+///   <camera>/000000.png ...        8-bit BGR images, one folder per camera
+///   depth_<camera>/000000.png      z-depth, 16-bit PNG in millimetres (0 = invalid), or
+///   depth_<camera>/000000.pfm      float32 metres (0 = invalid), with DepthFormat::Pfm
+///   calib.yml                      the stereo pair, OpenCV names M1 D1 M2 D2 R T E F image_width image_height
+///   calib_<l>_<r>.yml              every further left/right camera pair (k-th left with k-th right)
+///   groundtruth.txt                world_T_head, TUM format: t tx ty tz qx qy qz qw
+///   head_T_<camera>.txt            per-frame camera extrinsics, TUM format
+///   joints.csv                     frame,t,pan,tilt,vergence_left,vergence_right (radians)
+///   landmarks.csv                  frame,t,camera,name,x_min,y_min,x_max,y_max,visible_fraction
+///   info.json                      source, seed, frames, fps, cameras, warnings
+/// Every file is written to a temporary name in the same folder and renamed,
+/// so no partial file is ever left under its final name.
+
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "horopter/sim/simulator.hpp"
+
+namespace horopter::sim {
+
+enum class DepthFormat { None, Png16, Pfm };
+
+struct WriterOptions {
+  DepthFormat depth = DepthFormat::Png16;
+};
+
+/// Writes `bytes` to `path` through a temporary file + rename (throws horopter::IoError).
+void write_file_atomic(const std::string& path, const std::string& bytes);
+/// PNG / any cv::imencode format by the extension of path, atomically.
+void write_image_atomic(const std::string& path, const cv::Mat& image);
+/// Float PFM ("Pf", one channel, little-endian, rows bottom to top) of a CV_32F image.
+void write_pfm(const std::string& path, const cv::Mat& image);
+[[nodiscard]] cv::Mat read_pfm(const std::string& path);
+/// The calibration as cv::FileStorage YAML with cv::stereoCalibrate's names.
+void write_stereo_calibration(const std::string& path, const StereoCalibration& c);
+
+class SequenceWriter {
+ public:
+  /// Creates the folders and writes the calibration files right away.
+  SequenceWriter(std::string dir, const SimulationSpec& spec, WriterOptions options = {});
+  /// Writes the images and depth maps of one frame and records its ground truth.
+  void write(const Frame& frame);
+  /// Writes the text files (ground truth, joints, extrinsics, landmarks, info).
+  void finish();
+
+ private:
+  std::string dir_;
+  const SimulationSpec& spec_;
+  WriterOptions opt_;
+  std::string gt_, joints_, landmarks_;
+  std::vector<std::string> extr_;
+  long frames_ = 0;
+};
+
+}  // namespace horopter::sim

@@ -1,0 +1,187 @@
+#pragma once
+/// @file
+/// MonoSLAM-style EKF (Davison et al. 2007) for the stereo head, Sec. 4.1/4.4:
+/// state x = (head, y_1, y_2, ...) with full covariance P (Eq. 8), constant
+/// velocity prediction (Eq. 13), stereo point measurements with chi^2 gating,
+/// features initialised from a triangulated point with correct
+/// cross-covariances, features out of view kept (Sec. 4.4), features that fail
+/// repeatedly deleted, bounded map, and the motor orthogonalisation after each
+/// update for Variant::Motor (Eqs. 9-12).
+///
+/// Cost (n = state dimension, m = measurement rows, k = observed features):
+/// the covariance is stored as its lower triangle only;
+///  - predict: head block and head-feature cross blocks, O(n);
+///  - update: P H^T from the head block and the observed features' block
+///    columns, O(n m (head_dim + 3)); S (m x m) and its Cholesky factor are the
+///    only inverses; P <- P - (P H^T L^-T)(P H^T L^-T)^T is one symmetric
+///    rank-m update of the lower triangle, the only O(n^2) step.
+
+#include <horopter/error.hpp>
+#include <horopter/slam/feature_model.hpp>
+
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace horopter::slam {
+
+/// Grey-level patch stored with a feature at initialisation (row-major).
+struct Patch {
+  int size = 0;  ///< side length in pixels (0 = none)
+  std::vector<std::uint8_t> pixels;
+};
+
+/// One map feature. y holds feature_dim(type) parameters.
+struct Feature {
+  int id = -1;
+  FeatureType type = FeatureType::Xyz;
+  int offset = 0;  ///< first row of the feature in the covariance
+  Vec6 y = Vec6::Zero();
+  int failures = 0;       ///< consecutive frames predicted in view but not matched/accepted
+  int times_matched = 0;  ///< accepted measurements so far
+  long last_matched = -1;  ///< frame index of the last accepted measurement
+  Patch patch;
+};
+
+/// A matched measurement of feature `id` in the left and/or right image (pixels).
+struct StereoObservation {
+  int id = -1;
+  bool has_left = false, has_right = false;
+  Vec2 left = Vec2::Zero(), right = Vec2::Zero();
+};
+
+struct FilterOptions {
+  Variant variant = Variant::ErrorState;
+  double sigma_accel = 2.0;   ///< linear acceleration noise (m/s^2)
+  double sigma_alpha = 2.0;   ///< angular acceleration noise (rad/s^2)
+  double sigma_pixel = 1.0;   ///< measurement noise (pixels, each coordinate)
+  double gate_probability = 0.999;  ///< chi^2 gate per feature measurement
+  int max_features = 400;     ///< bounded map: add_feature refuses beyond this
+  int max_failures = 10;      ///< consecutive failures that delete a feature
+  int min_matched = 4;        ///< fewer accepted features -> "too few features"
+  /// Features whose triangulated depth exceeds this are initialised in
+  /// inverse depth (FeatureType::InverseDepth); +inf = always Xyz.
+  double inverse_depth_beyond = std::numeric_limits<double>::infinity();
+  double image_border = 0.0;  ///< pixels; predicted-in-view test margin
+};
+
+/// What one update did.
+struct UpdateReport {
+  int predicted_in_view = 0;  ///< features predicted inside at least one image
+  int observed = 0;           ///< observations given
+  int accepted = 0;           ///< passed the gate and used
+  int rejected = 0;           ///< failed the gate
+  int deleted = 0;            ///< features deleted for repeated failure
+  int rows = 0;               ///< measurement rows used
+  double nis = 0.0;           ///< nu^T S^-1 nu of the joint update
+  bool too_few_features = false;  ///< accepted < min_matched: caller should add features
+  std::vector<int> rejected_ids;
+};
+
+/// Wall-clock time of the stages of the last predict/update (microseconds).
+struct StageTimings {
+  double predict_us = 0, linearise_us = 0, gate_us = 0, update_us = 0, correct_us = 0, manage_us = 0;
+};
+
+/// Predicted measurement of one feature with its innovation covariance.
+struct MeasurementPrediction {
+  Eigen::Vector4d z;
+  Eigen::Matrix4d S;  ///< innovation covariance of (u_l, v_l, u_r, v_r)
+  bool in_view[2];    ///< predicted inside the left / right image
+};
+
+/// The complete estimate, for saving and resuming (io.hpp).
+struct FilterSnapshot {
+  Variant variant = Variant::ErrorState;
+  VecX head;               ///< nominal head parameters
+  std::vector<Feature> features;
+  MatX covariance;         ///< full symmetric n x n
+  long frame = 0;
+  int next_id = 0;
+};
+
+class StereoEkf {
+ public:
+  /// Starts at `initial` with the head covariance given in physical
+  /// coordinates (theta_head, t_world, v_world, w_head) as a 12x12 matrix.
+  StereoEkf(const StereoRig& rig, const FilterOptions& options, const HeadState& initial,
+            const Eigen::Matrix<double, 12, 12>& initial_covariance);
+  /// Resumes from a snapshot (e.g. a loaded map).
+  StereoEkf(const StereoRig& rig, const FilterOptions& options, const FilterSnapshot& snapshot);
+
+  /// Per-frame rig (eyes verging: head_T_left / head_T_right from the joints).
+  void set_rig(const StereoRig& rig);
+  [[nodiscard]] const StereoRig& rig() const { return rig_; }
+
+  /// Constant-velocity prediction over dt seconds (Eq. 13).
+  void predict(double dt);
+
+  /// Adds a feature from a head-frame point (e.g. stereo triangulation) with its
+  /// 3x3 covariance; returns its id, or nullopt when the map is full.
+  /// Throws InvalidArgument (nothing changed) for non-finite input, a
+  /// non-positive-definite covariance, or a point behind the head.
+  std::optional<int> add_feature(const Vec3& point_head, const Mat3& cov_head, Patch patch = {},
+                                 std::optional<FeatureType> type = std::nullopt);
+  /// Removes feature `id` (InvalidArgument if unknown).
+  void remove_feature(int id);
+
+  /// Prediction of feature `id` with innovation covariance; nullopt if behind both cameras.
+  [[nodiscard]] std::optional<MeasurementPrediction> predict_measurement(int id) const;
+  /// Ids of the features predicted inside at least one image.
+  [[nodiscard]] std::vector<int> features_in_view() const;
+
+  /// EKF update with the matched observations. Features predicted in view but
+  /// absent or gated out count a failure. Throws InvalidArgument (filter
+  /// unchanged) for an unknown or repeated id, a non-finite coordinate or an
+  /// observation with no camera.
+  UpdateReport update(const std::vector<StereoObservation>& observations);
+
+  // ---- state access ----
+  [[nodiscard]] Variant variant() const { return opt_.variant; }
+  [[nodiscard]] const FilterOptions& options() const { return opt_; }
+  [[nodiscard]] HeadState head() const { return params_to_head(opt_.variant, head_); }
+  [[nodiscard]] const VecX& head_parameters() const { return head_; }
+  [[nodiscard]] Pose world_T_head() const;
+  /// 6x6 covariance of e = (head-frame rotation error, world translation error).
+  [[nodiscard]] Eigen::Matrix<double, 6, 6> pose_covariance() const;
+  /// |M M~ - 1| of the motor variant's pose (0 for the others).
+  [[nodiscard]] double motor_constraint_error() const;
+  [[nodiscard]] int state_dim() const { return n_; }
+  [[nodiscard]] int feature_count() const { return static_cast<int>(features_.size()); }
+  [[nodiscard]] const std::vector<Feature>& features() const { return features_; }
+  [[nodiscard]] const Feature* find_feature(int id) const;
+  [[nodiscard]] Vec3 feature_position(int id) const;
+  /// World covariance of feature `id`'s Euclidean position.
+  [[nodiscard]] Mat3 feature_covariance(int id) const;
+  /// Full symmetric covariance (n x n copy).
+  [[nodiscard]] MatX covariance() const;
+  [[nodiscard]] const StageTimings& timings() const { return timings_; }
+  [[nodiscard]] long frame() const { return frame_; }
+  [[nodiscard]] FilterSnapshot snapshot() const;
+
+ private:
+  int index_of(int id) const;
+  MatX sym_block(int off, int size) const;
+  void reserve(int n);
+  void erase_feature_at(std::size_t k);
+  void validate_snapshot(const FilterSnapshot& s) const;
+
+  StereoRig rig_;
+  FilterOptions opt_;
+  VecX head_;
+  std::vector<Feature> features_;
+  MatX P_;  ///< capacity x capacity, lower triangle of the top-left n_ x n_ is valid
+  int n_ = 0;
+  int nh_ = 0;
+  long frame_ = 0;
+  int next_id_ = 0;
+  StageTimings timings_;
+};
+
+/// Quantile of the chi^2 distribution with `dof` degrees of freedom
+/// (bisection on the closed-form CDF for even dof <= 200, Wilson-Hilferty otherwise).
+double chi2_quantile(double p, int dof);
+
+}  // namespace horopter::slam

@@ -1,0 +1,97 @@
+#pragma once
+/// @file
+/// ZNCC matching along the epipolar line within a disparity interval
+/// [d_min, d_max] (paper Sec. 4.3), for rectified pairs and, through the
+/// fundamental matrix, for unrectified ones.
+///
+/// Disparity convention: d = x_left - x_right (x_right = x_left - d), as in
+/// Middlebury and cv::StereoSGBM.
+///
+/// ZNCC(L, R) = sum (L - mean L)(R - mean R) / sqrt(sum (L - mean L)^2 sum (R - mean R)^2).
+/// Rectified path: the left window is sampled once (bilinear at the point's
+/// sub-pixel position), zero-meaned and normalised to unit norm (Lhat), so
+/// that ZNCC = <Lhat, R> / sqrt(sum R^2 - (sum R)^2 / N) (because sum Lhat = 0).
+/// The right row strip covering the whole interval is sampled once at the
+/// same sub-pixel row; its window sums and sums of squares come from its
+/// summed-area (integral) table, and the dot products <Lhat, R_d> of all
+/// candidates are accumulated together, vectorised across candidates
+/// (one multiply-add per window pixel and candidate).
+/// F path: candidate windows are centred on the epipolar line F x_left at
+/// x_right = x_left - d and sampled bilinearly one by one, so their means and
+/// variances are computed from the samples (no integral-table shortcut).
+
+#include <cstddef>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+namespace horopter::stereo {
+
+/// Parameters of the matcher. Defaults suit 8-bit images.
+struct ZnccParams {
+  int half_window = 5;           ///< window is (2h+1) x (2h+1)
+  int d_min = 0;                 ///< smallest disparity searched (px)
+  int d_max = 63;                ///< largest disparity searched (px), inclusive
+  double min_score = 0.5;        ///< reject the best candidate below this ZNCC
+  /// Uniqueness as in cv::StereoSGBM on the cost c = 1 - ZNCC: the best
+  /// candidate is kept only if c_best * (1 + uniqueness) < c_other for every
+  /// candidate more than 1 px away. 0 disables.
+  double uniqueness = 0.1;
+  bool left_right_check = true;  ///< search back from the right match
+  int lr_tolerance = 1;          ///< px, |d_lr - d_rl| allowed
+  double min_texture = 2.0;      ///< reject a left window whose grey std is below (grey levels)
+  bool subpixel = true;          ///< parabola through the scores at d-1, d, d+1
+};
+
+/// One correspondence. index is the position of the left point in the input.
+struct Match {
+  std::size_t index = 0;
+  cv::Point2f left;
+  cv::Point2f right;
+  float disparity = 0.f;  ///< x_left - x_right (sub-pixel when refined)
+  float score = 0.f;      ///< ZNCC of the best integer candidate, in [-1, 1]
+};
+
+/// Why points got no match (counts).
+struct MatchStats {
+  std::size_t border = 0;        ///< left window or all candidates outside the image
+  std::size_t no_texture = 0;    ///< left window std below min_texture
+  std::size_t low_score = 0;     ///< best ZNCC below min_score
+  std::size_t at_bound = 0;      ///< best at d_min or d_max (true match may be outside)
+  std::size_t not_unique = 0;    ///< uniqueness test failed
+  std::size_t lr_failed = 0;     ///< left-right consistency failed
+  std::size_t bad_epipolar = 0;  ///< F path: epipolar line closer to vertical than horizontal
+  std::size_t matched = 0;
+};
+
+/// ZNCC matcher over one stereo pair. Holds float copies of the images.
+class ZnccMatcher {
+ public:
+  /// @throws horopter::InvalidArgument empty images, different sizes, bad parameters.
+  ZnccMatcher(const cv::Mat& left, const cv::Mat& right, const ZnccParams& params = {});
+
+  /// Rectified pair: the epipolar line of (x, y) is row y of the right image.
+  [[nodiscard]] std::vector<Match> match_rectified(const std::vector<cv::Point2f>& left_points,
+                                                   MatchStats* stats = nullptr) const;
+
+  /// Unrectified pair: search along F (x, y, 1)^T in the right image, with
+  /// candidates at x_right = x_left - d; F maps left points to right lines.
+  /// @throws horopter::InvalidArgument F not 3x3 or not finite.
+  [[nodiscard]] std::vector<Match> match_epipolar(const std::vector<cv::Point2f>& left_points,
+                                                  const cv::Matx33d& F,
+                                                  MatchStats* stats = nullptr) const;
+
+  [[nodiscard]] const ZnccParams& params() const { return params_; }
+
+ private:
+  cv::Mat left_, right_;  // CV_32F grey
+  ZnccParams params_;
+};
+
+/// Convenience: build a matcher and match a rectified pair.
+[[nodiscard]] std::vector<Match> match_rectified(const cv::Mat& left, const cv::Mat& right,
+                                                 const std::vector<cv::Point2f>& left_points,
+                                                 const ZnccParams& params = {},
+                                                 MatchStats* stats = nullptr);
+
+}  // namespace horopter::stereo
