@@ -1,0 +1,310 @@
+#include "horopter/stereo/calibration.hpp"
+
+#include <cmath>
+#include <system_error>
+
+#include <opencv2/calib3d.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "horopter/error.hpp"
+
+namespace horopter::stereo {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Shape {
+  const char* name;
+  int rows;
+  int cols;
+  bool optional;
+};
+
+constexpr Shape kShapes[] = {
+    {"M1", 3, 3, false}, {"M2", 3, 3, false}, {"R", 3, 3, false},  {"T", 3, 1, false},
+    {"E", 3, 3, false},  {"F", 3, 3, false},  {"R1", 3, 3, true},  {"R2", 3, 3, true},
+    {"P1", 3, 4, true},  {"P2", 3, 4, true},  {"Q", 4, 4, true},
+};
+
+cv::Mat* member(StereoCalibration& c, const std::string& n) {
+  if (n == "M1") return &c.M1;
+  if (n == "D1") return &c.D1;
+  if (n == "M2") return &c.M2;
+  if (n == "D2") return &c.D2;
+  if (n == "R") return &c.R;
+  if (n == "T") return &c.T;
+  if (n == "E") return &c.E;
+  if (n == "F") return &c.F;
+  if (n == "R1") return &c.R1;
+  if (n == "R2") return &c.R2;
+  if (n == "P1") return &c.P1;
+  if (n == "P2") return &c.P2;
+  if (n == "Q") return &c.Q;
+  return nullptr;
+}
+
+bool distortion_ok(const cv::Mat& d) {
+  if (d.empty() || (d.rows != 1 && d.cols != 1)) return false;
+  const auto n = d.total();
+  return n == 4 || n == 5 || n == 8 || n == 12 || n == 14;
+}
+
+bool finite(const cv::Mat& m) { return cv::checkRange(m); }
+
+std::string shape_text(const cv::Mat& m) {
+  return std::to_string(m.rows) + "x" + std::to_string(m.cols);
+}
+
+}  // namespace
+
+void validate(const StereoCalibration& calib) {
+  auto& c = const_cast<StereoCalibration&>(calib);
+  for (const auto& s : kShapes) {
+    const cv::Mat& m = *member(c, s.name);
+    if (m.empty()) {
+      if (s.optional) continue;
+      throw InvalidArgument("Stereo calibration lacks a required matrix.", {}, s.name);
+    }
+    if (m.rows != s.rows || m.cols != s.cols || m.type() != CV_64F)
+      throw InvalidArgument("Stereo calibration matrix has the wrong shape or type (want " +
+                                std::to_string(s.rows) + "x" + std::to_string(s.cols) + " CV_64F).",
+                            {}, std::string(s.name) + " " + shape_text(m));
+    if (!finite(m)) throw InvalidArgument("Stereo calibration matrix is not finite.", {}, s.name);
+  }
+  for (const char* n : {"D1", "D2"}) {
+    const cv::Mat& d = *member(c, n);
+    if (!distortion_ok(d) || d.type() != CV_64F || !finite(d))
+      throw InvalidArgument("Distortion vector must be 1xN or Nx1 CV_64F with N in {4,5,8,12,14}.",
+                            {}, std::string(n) + " " + shape_text(d));
+  }
+  const int n_rect = !c.R1.empty() + !c.R2.empty() + !c.P1.empty() + !c.P2.empty() + !c.Q.empty();
+  if (n_rect != 0 && n_rect != 5)
+    throw InvalidArgument("Rectification matrices R1 R2 P1 P2 Q must be given all or none.");
+  if (c.image_size && (c.image_size->width <= 0 || c.image_size->height <= 0))
+    throw InvalidArgument("Stereo calibration image size must be positive.", {},
+                          std::to_string(c.image_size->width) + "x" +
+                              std::to_string(c.image_size->height));
+}
+
+StereoCalibration read_calibration(const fs::path& file, std::vector<std::string>* notes) {
+  std::error_code ec;
+  if (!fs::is_regular_file(file, ec))
+    throw IoError("Stereo calibration file does not exist.", file.string());
+  cv::FileStorage fsr;
+  try {
+    if (!fsr.open(file.string(), cv::FileStorage::READ))
+      throw IoError("Stereo calibration file cannot be opened.", file.string());
+  } catch (const cv::Exception& e) {
+    throw IoError("Stereo calibration file cannot be parsed: " + std::string(e.what()),
+                  file.string());
+  }
+  StereoCalibration c;
+  try {
+    for (const char* n : {"M1", "D1", "M2", "D2", "R", "T", "E", "F", "R1", "R2", "P1", "P2", "Q"}) {
+      cv::FileNode node = fsr[n];
+      if (node.empty()) continue;
+      cv::Mat m;
+      node >> m;
+      if (m.empty())
+        throw IoError("Stereo calibration entry is not a matrix.", file.string(), n);
+      m.convertTo(*member(c, n), CV_64F);
+    }
+    cv::FileNode w = fsr["image_width"], h = fsr["image_height"];
+    if (!w.empty() && !h.empty()) {
+      if (!w.isInt() || !h.isInt())
+        throw IoError("image_width/image_height must be integers.", file.string());
+      c.image_size = cv::Size(static_cast<int>(w), static_cast<int>(h));
+    } else if (!w.empty() || !h.empty()) {
+      throw IoError("Stereo calibration has only one of image_width/image_height.",
+                    file.string());
+    } else if (notes) {
+      notes->push_back("The calibration file " + file.string() +
+                       " lacks image_width/image_height; the size is taken from the first image.");
+    }
+  } catch (const cv::Exception& e) {
+    throw IoError("Stereo calibration file cannot be parsed: " + std::string(e.what()),
+                  file.string());
+  }
+  for (const char* n : {"M1", "D1", "M2", "D2", "R", "T", "E", "F"})
+    if (member(c, n)->empty())
+      throw IoError("Stereo calibration file lacks a required matrix.", file.string(), n);
+  try {
+    validate(c);
+  } catch (const InvalidArgument& e) {
+    throw IoError(std::string("Stereo calibration file is malformed: ") + e.what(), file.string(),
+                  e.value());
+  }
+  return c;
+}
+
+void write_calibration(const fs::path& file, const StereoCalibration& calib) {
+  validate(calib);
+  if (!calib.image_size)
+    throw InvalidArgument("Cannot write a stereo calibration without its image size.",
+                          file.string());
+  std::string ext = file.extension().string();
+  for (auto& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  if (ext != ".xml" && ext != ".yml" && ext != ".yaml")
+    throw InvalidArgument("Stereo calibration file must end in .xml, .yml or .yaml.",
+                          file.string());
+  fs::path tmp = file;
+  std::string tmp_name = file.filename().string();
+  tmp_name.insert(tmp_name.begin(), '.');
+  tmp_name.append(".tmp");
+  tmp_name.append(ext);
+  tmp.replace_filename(tmp_name);
+  try {
+    cv::FileStorage out(tmp.string(), cv::FileStorage::WRITE);
+    if (!out.isOpened())
+      throw IoError("Stereo calibration file cannot be written.", file.string());
+    out << "image_width" << calib.image_size->width;
+    out << "image_height" << calib.image_size->height;
+    auto& c = const_cast<StereoCalibration&>(calib);
+    for (const char* n : {"M1", "D1", "M2", "D2", "R", "T", "E", "F", "R1", "R2", "P1", "P2", "Q"}) {
+      const cv::Mat& m = *member(c, n);
+      if (!m.empty()) out << n << m;
+    }
+    out.release();
+  } catch (const cv::Exception& e) {
+    std::error_code ec;
+    fs::remove(tmp, ec);
+    throw IoError("Stereo calibration file cannot be written: " + std::string(e.what()),
+                  file.string());
+  } catch (...) {
+    std::error_code ec;
+    fs::remove(tmp, ec);
+    throw;
+  }
+  std::error_code ec;
+  fs::rename(tmp, file, ec);
+  if (ec) {
+    fs::remove(tmp, ec);
+    throw IoError("Stereo calibration file cannot be renamed into place.", file.string());
+  }
+}
+
+cv::Size resolve_image_size(StereoCalibration& calib, cv::Size first_image) {
+  if (first_image.width <= 0 || first_image.height <= 0)
+    throw InvalidArgument("The first image is empty.");
+  if (calib.image_size && *calib.image_size != first_image)
+    throw InvalidArgument("The images do not have the size stated by the calibration.", {},
+                          std::to_string(first_image.width) + "x" +
+                              std::to_string(first_image.height) + " vs " +
+                              std::to_string(calib.image_size->width) + "x" +
+                              std::to_string(calib.image_size->height));
+  for (const cv::Mat* M : {&calib.M1, &calib.M2}) {
+    const double cx = M->at<double>(0, 2), cy = M->at<double>(1, 2);
+    if (!(cx > 0 && cx < first_image.width && cy > 0 && cy < first_image.height))
+      throw InvalidArgument("The calibration does not fit the images: principal point outside.",
+                            {}, std::to_string(cx) + "," + std::to_string(cy));
+  }
+  calib.image_size = first_image;
+  return first_image;
+}
+
+void check_pair(const StereoCalibration& calib, const cv::Mat& left, const cv::Mat& right) {
+  if (left.empty() || right.empty()) throw InvalidArgument("Stereo pair has an empty image.");
+  if (left.size() != right.size())
+    throw InvalidArgument("The two images of a stereo pair have different sizes.", {},
+                          std::to_string(left.cols) + "x" + std::to_string(left.rows) + " vs " +
+                              std::to_string(right.cols) + "x" + std::to_string(right.rows));
+  if (calib.image_size && left.size() != *calib.image_size)
+    throw InvalidArgument("The stereo pair does not have the calibration's image size.", {},
+                          std::to_string(left.cols) + "x" + std::to_string(left.rows));
+}
+
+cv::Mat read_grey(const fs::path& file) {
+  std::error_code ec;
+  if (!fs::is_regular_file(file, ec)) throw IoError("Image file does not exist.", file.string());
+  cv::Mat m = cv::imread(file.string(), cv::IMREAD_GRAYSCALE);
+  if (m.empty()) throw IoError("Image file cannot be decoded.", file.string());
+  return m;
+}
+
+std::optional<std::vector<cv::Point2f>> find_chessboard(const cv::Mat& grey, cv::Size board) {
+  std::vector<cv::Point2f> corners;
+  const bool found = cv::findChessboardCorners(
+      grey, board, corners, cv::CALIB_CB_ADAPTIVE_THRESH | cv::CALIB_CB_NORMALIZE_IMAGE);
+  if (!found || corners.size() != static_cast<std::size_t>(board.area())) return std::nullopt;
+  cv::cornerSubPix(grey, corners, cv::Size(11, 11), cv::Size(-1, -1),
+                   cv::TermCriteria(cv::TermCriteria::COUNT + cv::TermCriteria::EPS, 30, 0.01));
+  return corners;
+}
+
+ChessboardCalibration calibrate_chessboard(
+    const std::vector<std::pair<fs::path, fs::path>>& pairs, const ChessboardOptions& opt) {
+  if (opt.board.width < 2 || opt.board.height < 2 || !(opt.square_size > 0))
+    throw InvalidArgument("Chessboard must have at least 2x2 inner corners and a positive square.");
+  ChessboardCalibration out;
+  std::optional<cv::Size> size;
+  std::vector<std::vector<cv::Point2f>> pts_l, pts_r;
+  for (std::size_t i = 0; i < pairs.size(); ++i) {
+    const auto& [lf, rf] = pairs[i];
+    cv::Mat img[2];
+    bool ok = true;
+    for (int s = 0; s < 2 && ok; ++s) {
+      const fs::path& f = s == 0 ? lf : rf;
+      try {
+        img[s] = read_grey(f);
+      } catch (const IoError& e) {
+        out.failures.push_back({i, f, e.what()});
+        ok = false;
+      }
+    }
+    if (!ok) continue;
+    if (img[0].size() != img[1].size()) {
+      out.failures.push_back({i, rf, "The right image has another size than the left image."});
+      continue;
+    }
+    if (size && img[0].size() != *size) {
+      out.failures.push_back({i, lf, "The pair has another size than the first usable pair."});
+      continue;
+    }
+    std::optional<std::vector<cv::Point2f>> c[2];
+    for (int s = 0; s < 2 && ok; ++s) {
+      c[s] = find_chessboard(img[s], opt.board);
+      if (!c[s]) {
+        out.failures.push_back({i, s == 0 ? lf : rf,
+                                std::string("The chessboard was not found in the ") +
+                                    (s == 0 ? "left" : "right") + " image."});
+        ok = false;
+      }
+    }
+    if (!ok) continue;
+    size = img[0].size();
+    pts_l.push_back(std::move(*c[0]));
+    pts_r.push_back(std::move(*c[1]));
+    out.used.push_back(i);
+  }
+  if (out.used.size() < 3)
+    throw InvalidArgument("Fewer than 3 usable chessboard pairs for a stereo calibration.", {},
+                          std::to_string(out.used.size()));
+
+  std::vector<cv::Point3f> board;
+  for (int r = 0; r < opt.board.height; ++r)
+    for (int c = 0; c < opt.board.width; ++c)
+      board.emplace_back(static_cast<float>(c * opt.square_size),
+                         static_cast<float>(r * opt.square_size), 0.f);
+  std::vector<std::vector<cv::Point3f>> obj(out.used.size(), board);
+
+  StereoCalibration& k = out.calib;
+  std::vector<cv::Mat> rv, tv;
+  const auto crit = cv::TermCriteria(cv::TermCriteria::COUNT + cv::TermCriteria::EPS, 100, 1e-6);
+  out.rms_left = cv::calibrateCamera(obj, pts_l, *size, k.M1, k.D1, rv, tv, 0, crit);
+  out.rms_right = cv::calibrateCamera(obj, pts_r, *size, k.M2, k.D2, rv, tv, 0, crit);
+  out.rms = cv::stereoCalibrate(obj, pts_l, pts_r, k.M1, k.D1, k.M2, k.D2, *size, k.R, k.T, k.E,
+                                k.F, cv::CALIB_USE_INTRINSIC_GUESS, crit);
+  cv::stereoRectify(k.M1, k.D1, k.M2, k.D2, *size, k.R, k.T, k.R1, k.R2, k.P1, k.P2, k.Q,
+                    cv::CALIB_ZERO_DISPARITY, opt.rectify_alpha);
+  for (cv::Mat* m : {&k.M1, &k.D1, &k.M2, &k.D2, &k.R, &k.T, &k.E, &k.F, &k.R1, &k.R2, &k.P1,
+                     &k.P2, &k.Q})
+    m->convertTo(*m, CV_64F);
+  k.D1 = k.D1.reshape(1, 1);
+  k.D2 = k.D2.reshape(1, 1);
+  k.image_size = *size;
+  validate(k);
+  return out;
+}
+
+}  // namespace horopter::stereo

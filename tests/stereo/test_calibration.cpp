@@ -1,0 +1,227 @@
+// Calibration on the real OpenCV chessboard pairs, FileStorage round trip and
+// bad inputs (issue 4).
+#include <fstream>
+#include <iterator>
+
+#include <unistd.h>
+
+#include <opencv2/calib3d.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "horopter/error.hpp"
+#include "stereo_data.hpp"
+
+using namespace horopter::stereo;
+using namespace stereo_test;
+
+namespace {
+
+fs::path scratch(const std::string& name) {
+  fs::path d = fs::temp_directory_path() / ("horopter_stereo_" + std::to_string(::getpid()));
+  fs::create_directories(d);
+  return d / name;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+bool same(const cv::Mat& a, const cv::Mat& b) {
+  if (a.empty() || b.empty()) return a.empty() && b.empty();
+  return a.size() == b.size() && a.type() == b.type() && cv::norm(a, b, cv::NORM_INF) == 0.0;
+}
+
+void expect_identical(const StereoCalibration& a, const StereoCalibration& b) {
+  EXPECT_TRUE(same(a.M1, b.M1));
+  EXPECT_TRUE(same(a.D1, b.D1));
+  EXPECT_TRUE(same(a.M2, b.M2));
+  EXPECT_TRUE(same(a.D2, b.D2));
+  EXPECT_TRUE(same(a.R, b.R));
+  EXPECT_TRUE(same(a.T, b.T));
+  EXPECT_TRUE(same(a.E, b.E));
+  EXPECT_TRUE(same(a.F, b.F));
+  EXPECT_TRUE(same(a.R1, b.R1));
+  EXPECT_TRUE(same(a.R2, b.R2));
+  EXPECT_TRUE(same(a.P1, b.P1));
+  EXPECT_TRUE(same(a.P2, b.P2));
+  EXPECT_TRUE(same(a.Q, b.Q));
+  EXPECT_EQ(a.image_size, b.image_size);
+}
+
+std::size_t files_in(const fs::path& dir) {
+  return static_cast<std::size_t>(std::distance(fs::directory_iterator(dir), fs::directory_iterator()));
+}
+
+}  // namespace
+
+TEST(StereoCalibration, TenChessboardPairsConvergeBelowOnePixel) {
+  STEREO_REQUIRE(cache(pair_name("left", 1)));
+  const auto& c = training_calibration();
+  EXPECT_EQ(c.used.size(), 10u);
+  EXPECT_TRUE(c.failures.empty());
+  std::printf("[stereo] calibration on 10 pairs: stereo RMS %.4f px (mono L %.4f, R %.4f), |T| = %.5f m\n",
+              c.rms, c.rms_left, c.rms_right, cv::norm(c.calib.T));
+  EXPECT_GT(c.rms, 0.0);
+  EXPECT_LT(c.rms, 1.0);
+  ASSERT_TRUE(c.calib.image_size.has_value());
+  EXPECT_EQ(*c.calib.image_size, cv::Size(640, 480));
+  // Epipolar constraint of the calibration on the held-out raw corners: the
+  // F of the training pairs must also explain the pairs it never saw.
+  for (int i : held_out_ids()) {
+    const cv::Mat l = read_grey(cache(pair_name("left", i))), r = read_grey(cache(pair_name("right", i)));
+    auto cl = find_chessboard(l, {9, 6}), cr = find_chessboard(r, {9, 6});
+    ASSERT_TRUE(cl && cr) << "pair " << i;
+    std::vector<cv::Point2f> ul, ur;
+    cv::undistortPoints(*cl, ul, c.calib.M1, c.calib.D1, cv::noArray(), c.calib.M1);
+    cv::undistortPoints(*cr, ur, c.calib.M2, c.calib.D2, cv::noArray(), c.calib.M2);
+    const cv::Matx33d F(c.calib.F);
+    double worst = 0;
+    for (std::size_t k = 0; k < ul.size(); ++k) {
+      const cv::Vec3d line = F * cv::Vec3d(ul[k].x, ul[k].y, 1);
+      worst = std::max(worst, std::abs(line.dot(cv::Vec3d(ur[k].x, ur[k].y, 1))) / std::hypot(line[0], line[1]));
+    }
+    EXPECT_LT(worst, 2.0) << "held-out pair " << i << ": max distance to the epipolar line (px)";
+  }
+}
+
+TEST(StereoCalibration, YamlAndXmlRoundTripIdentical) {
+  STEREO_REQUIRE(cache(pair_name("left", 1)));
+  const StereoCalibration& c = training_calibration().calib;
+  for (const char* ext : {".yml", ".xml"}) {
+    const fs::path a = scratch(std::string("calib_a") + ext), b = scratch(std::string("calib_b") + ext);
+    write_calibration(a, c);
+    std::vector<std::string> notes;
+    const StereoCalibration back = read_calibration(a, &notes);
+    EXPECT_TRUE(notes.empty());
+    expect_identical(c, back);
+    write_calibration(b, back);
+    EXPECT_EQ(slurp(a), slurp(b)) << ext;
+    cv::FileStorage fsr(a.string(), cv::FileStorage::READ);
+    EXPECT_EQ(static_cast<int>(fsr["image_width"]), 640);
+    EXPECT_EQ(static_cast<int>(fsr["image_height"]), 480);
+  }
+}
+
+TEST(StereoCalibration, MissingSizeIsTakenFromTheFirstImage) {
+  STEREO_REQUIRE(cache(pair_name("left", 1)));
+  StereoCalibration c = training_calibration().calib;
+  const fs::path f = scratch("nosize.yml");
+  {
+    cv::FileStorage out(f.string(), cv::FileStorage::WRITE);
+    out << "M1" << c.M1 << "D1" << c.D1 << "M2" << c.M2 << "D2" << c.D2 << "R" << c.R << "T" << c.T
+        << "E" << c.E << "F" << c.F;
+  }
+  std::vector<std::string> notes;
+  StereoCalibration r = read_calibration(f, &notes);
+  ASSERT_EQ(notes.size(), 1u);
+  EXPECT_NE(notes[0].find("image_width"), std::string::npos);
+  EXPECT_FALSE(r.image_size.has_value());
+  EXPECT_FALSE(r.has_rectification());
+  const cv::Mat l = read_grey(cache(pair_name("left", 12)));
+  EXPECT_EQ(resolve_image_size(r, l.size()), cv::Size(640, 480));
+  EXPECT_EQ(*r.image_size, cv::Size(640, 480));
+  // A calibration that does not fit: the 640x480 camera against a 200x150 image.
+  StereoCalibration r2 = read_calibration(f);
+  EXPECT_THROW((void)resolve_image_size(r2, cv::Size(200, 150)), horopter::InvalidArgument);
+  EXPECT_FALSE(r2.image_size.has_value());
+  // With a stated size, another image size is refused.
+  EXPECT_THROW((void)resolve_image_size(c, cv::Size(320, 240)), horopter::InvalidArgument);
+}
+
+TEST(StereoCalibration, ReportsWhichPairsFailedAndWhy) {
+  STEREO_REQUIRE(cache(pair_name("left", 1)));
+  STEREO_REQUIRE(cache("aloe/aloeL.jpg"));
+  std::vector<std::pair<fs::path, fs::path>> pairs;
+  for (int i : {1, 2, 3}) pairs.emplace_back(cache(pair_name("left", i)), cache(pair_name("right", i)));
+  pairs.emplace_back(cache("chessboard/left10.jpg"), cache("chessboard/right10.jpg"));  // does not exist
+  pairs.emplace_back(cache("aloe/aloeL.jpg"), cache("aloe/aloeR.jpg"));                 // other size
+  pairs.emplace_back(cache(pair_name("left", 4)), cache("aloe/aloeR.jpg"));            // L/R sizes differ
+  // A 640x480 image without a board: the left chessboard image flipped to a flat grey.
+  const fs::path flat = scratch("flat.png");
+  cv::imwrite(flat.string(), cv::Mat(480, 640, CV_8U, cv::Scalar(128)));
+  pairs.emplace_back(flat, cache(pair_name("right", 5)));
+  const auto c = calibrate_chessboard(pairs, {{9, 6}, 0.025, 0.0});
+  EXPECT_EQ(c.used, (std::vector<std::size_t>{0, 1, 2}));
+  ASSERT_EQ(c.failures.size(), 4u);
+  EXPECT_EQ(c.failures[0].index, 3u);
+  EXPECT_NE(std::string(c.failures[0].reason).find("does not exist"), std::string::npos);
+  EXPECT_EQ(c.failures[1].index, 4u);
+  EXPECT_NE(c.failures[1].reason.find("another size than the first"), std::string::npos);
+  EXPECT_EQ(c.failures[2].index, 5u);
+  EXPECT_NE(c.failures[2].reason.find("right image has another size"), std::string::npos);
+  EXPECT_EQ(c.failures[3].index, 6u);
+  EXPECT_EQ(c.failures[3].file, flat);
+  EXPECT_NE(c.failures[3].reason.find("not found in the left"), std::string::npos);
+  for (const auto& f : c.failures) std::printf("[stereo] pair %zu left out: %s\n", f.index, f.reason.c_str());
+  // Too few usable pairs.
+  std::vector<std::pair<fs::path, fs::path>> two(pairs.begin(), pairs.begin() + 2);
+  EXPECT_THROW((void)calibrate_chessboard(two), horopter::InvalidArgument);
+}
+
+TEST(StereoCalibration, BadInputsThrowAndWriteNothing) {
+  STEREO_REQUIRE(cache(pair_name("left", 1)));
+  const StereoCalibration& good = training_calibration().calib;
+  EXPECT_THROW((void)read_calibration(scratch("does_not_exist.yml")), horopter::IoError);
+  EXPECT_THROW((void)read_grey(scratch("does_not_exist.png")), horopter::IoError);
+  // A calibration file with a missing matrix.
+  const fs::path f = scratch("no_m2.yml");
+  {
+    cv::FileStorage out(f.string(), cv::FileStorage::WRITE);
+    out << "image_width" << 640 << "image_height" << 480 << "M1" << good.M1 << "D1" << good.D1
+        << "D2" << good.D2 << "R" << good.R << "T" << good.T << "E" << good.E << "F" << good.F;
+  }
+  try {
+    (void)read_calibration(f);
+    ADD_FAILURE() << "no exception";
+  } catch (const horopter::IoError& e) {
+    EXPECT_EQ(e.value(), "M2");
+    EXPECT_EQ(e.file(), f.string());
+  }
+  // Not a FileStorage file.
+  const fs::path junk = scratch("junk.yml");
+  { std::ofstream(junk) << "this is : : not [ yaml"; }
+  EXPECT_THROW((void)read_calibration(junk), horopter::IoError);
+  // Writing an invalid calibration writes nothing (no target, no temp file).
+  const fs::path dir = scratch("w").parent_path() / "write_test";
+  fs::create_directories(dir);
+  const std::size_t before = files_in(dir);
+  StereoCalibration bad = good;
+  bad.M2 = cv::Mat();
+  EXPECT_THROW(write_calibration(dir / "bad.yml", bad), horopter::InvalidArgument);
+  bad = good;
+  bad.T = cv::Mat::zeros(4, 1, CV_64F);
+  EXPECT_THROW(write_calibration(dir / "bad.yml", bad), horopter::InvalidArgument);
+  bad = good;
+  bad.image_size.reset();
+  EXPECT_THROW(write_calibration(dir / "bad.yml", bad), horopter::InvalidArgument);
+  bad = good;
+  bad.Q = cv::Mat();  // rectification must be all or none
+  EXPECT_THROW(write_calibration(dir / "bad.yml", bad), horopter::InvalidArgument);
+  EXPECT_THROW(write_calibration(dir / "bad.txt", good), horopter::InvalidArgument);
+  EXPECT_THROW(write_calibration(dir / "no_such_dir" / "c.yml", good), horopter::IoError);
+  EXPECT_EQ(files_in(dir), before);
+  // An existing file is not damaged by a failed write.
+  write_calibration(dir / "keep.yml", good);
+  const std::string kept = slurp(dir / "keep.yml");
+  bad = good;
+  bad.F = cv::Mat::eye(2, 2, CV_64F);
+  EXPECT_THROW(write_calibration(dir / "keep.yml", bad), horopter::InvalidArgument);
+  EXPECT_EQ(slurp(dir / "keep.yml"), kept);
+  EXPECT_EQ(files_in(dir), before + 1);
+  // Images of different sizes.
+  const cv::Mat l = read_grey(cache(pair_name("left", 12)));
+  cv::Mat small;
+  cv::resize(l, small, cv::Size(320, 240));
+  EXPECT_THROW(check_pair(good, l, small), horopter::InvalidArgument);
+  EXPECT_THROW(check_pair(good, small, small), horopter::InvalidArgument);
+  EXPECT_NO_THROW(check_pair(good, l, l));
+  EXPECT_THROW(ZnccMatcher(l, small), horopter::InvalidArgument);
+  const Rectification rect = make_rectification(good);
+  EXPECT_THROW((void)rectify_pair(rect, l, small), horopter::InvalidArgument);
+  // Empty / outside region of interest.
+  EXPECT_THROW((void)canny_points(l, cv::Rect(10, 10, 0, 5)), horopter::InvalidArgument);
+  EXPECT_THROW((void)shi_tomasi_corners(l, cv::Rect(), {}), horopter::InvalidArgument);
+  EXPECT_THROW((void)canny_points(l, cv::Rect(600, 400, 100, 100)), horopter::InvalidArgument);
+}

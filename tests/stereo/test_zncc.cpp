@@ -1,0 +1,224 @@
+// ZNCC epipolar matching on the held-out real chessboard pairs 12, 13, 14
+// against findChessboardCorners + cornerSubPix in the right image (issue 4),
+// plus exact checks on synthetic shifts.
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include <opencv2/calib3d.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "horopter/error.hpp"
+#include "stereo_data.hpp"
+
+using namespace horopter::stereo;
+using namespace stereo_test;
+
+namespace {
+
+/// Board corners of the left and right image in the same order (the
+/// detector may number a board from either end).
+bool same_order(const std::vector<cv::Point2f>& l, std::vector<cv::Point2f>& r, double max_dy = 3.0) {
+  auto err = [&](bool rev) {
+    double e = 0;
+    for (std::size_t k = 0; k < l.size(); ++k) e += std::abs(l[k].y - r[rev ? r.size() - 1 - k : k].y);
+    return e / static_cast<double>(l.size());
+  };
+  if (err(true) < err(false)) std::reverse(r.begin(), r.end());
+  return err(false) < max_dy;
+}
+
+/// Disparity interval from the board's apparent size in the LEFT image only
+/// (the paper's depth prior "of one object's fixed point"): Z ~ f s / pitch,
+/// d0 = f B / Z; the interval is d0 +- 40% (narrower than the 2-square period
+/// at which a chessboard corner repeats itself).
+std::pair<int, int> interval_from_board(const std::vector<cv::Point2f>& l, const Rectification& rect) {
+  double pitch = 0;
+  int n = 0;
+  for (int r = 0; r < 6; ++r)
+    for (int c = 0; c + 1 < 9; ++c, ++n) pitch += cv::norm(l[static_cast<std::size_t>(r * 9 + c + 1)] - l[static_cast<std::size_t>(r * 9 + c)]);
+  pitch /= n;
+  const double f = rect.P1.at<double>(0, 0);
+  const double fB = -rect.P2.at<double>(0, 3);  // = f * baseline
+  const double Z = f * 0.025 / pitch;
+  const double d0 = fB / Z;
+  return {static_cast<int>(std::floor(d0 * 0.6)), static_cast<int>(std::ceil(d0 * 1.4))};
+}
+
+double plane_rms(const std::vector<Eigen::Vector3d>& p) { return fit_plane_least_squares(p).rms; }
+
+double mean_neighbour_distance(const std::vector<Eigen::Vector3d>& p) {
+  double s = 0;
+  int n = 0;
+  for (int r = 0; r < 6; ++r)
+    for (int c = 0; c < 9; ++c) {
+      const auto i = static_cast<std::size_t>(r * 9 + c);
+      if (c + 1 < 9) s += (p[i + 1] - p[i]).norm(), ++n;
+      if (r + 1 < 6) s += (p[i + 9] - p[i]).norm(), ++n;
+    }
+  return s / n;
+}
+
+}  // namespace
+
+TEST(ZnccMatcher, SyntheticShiftIsRecoveredExactly) {
+  // A real texture (the left chessboard image) shifted by 7 px: every
+  // textured point must match at disparity 7 with score ~1.
+  STEREO_REQUIRE(cache(pair_name("left", 1)));
+  const cv::Mat l = read_grey(cache(pair_name("left", 1)));
+  cv::Mat r = cv::Mat::zeros(l.size(), l.type());
+  l(cv::Rect(7, 0, l.cols - 7, l.rows)).copyTo(r(cv::Rect(0, 0, l.cols - 7, l.rows)));
+  const auto pts = shi_tomasi_corners(l, cv::Rect(100, 50, 440, 380), {200, 0.01, 8, 3});
+  ASSERT_GT(pts.size(), 50u);
+  ZnccParams p;
+  p.d_min = 0;
+  p.d_max = 20;
+  MatchStats st;
+  p.subpixel = false;
+  const auto m = ZnccMatcher(l, r, p).match_rectified(pts, &st);
+  EXPECT_GE(m.size(), pts.size() * 9 / 10);
+  for (const auto& x : m) {
+    EXPECT_EQ(x.disparity, 7.0f);
+    EXPECT_GT(x.score, 0.999f);
+    EXPECT_FLOAT_EQ(x.right.y, x.left.y);
+    EXPECT_FLOAT_EQ(x.right.x, x.left.x - 7.0f);
+  }
+  // With the parabola the peak moves by less than 0.2 px: ZNCC peaks of sharp
+  // corners are V-shaped rather than parabolic (a known bias of the fit).
+  p.subpixel = true;
+  const auto ms = ZnccMatcher(l, r, p).match_rectified(pts);
+  EXPECT_EQ(ms.size(), m.size());
+  for (const auto& x : ms) EXPECT_NEAR(x.disparity, 7.0, 0.2);
+  // A flat image has no texture: nothing is matched.
+  const cv::Mat flat(l.size(), CV_8U, cv::Scalar(90));
+  MatchStats st2;
+  EXPECT_TRUE(ZnccMatcher(flat, flat, p).match_rectified(pts, &st2).empty());
+  EXPECT_EQ(st2.no_texture, pts.size());
+}
+
+TEST(ZnccMatcher, SubPixelShiftOfASmoothImage) {
+  // A smooth random texture shifted by 4.3 px (cubic resampling): the
+  // sub-pixel refinement must land within 0.15 px.
+  cv::Mat noise(240, 320, CV_32F);
+  cv::RNG rng(7);
+  rng.fill(noise, cv::RNG::UNIFORM, 0, 255);
+  cv::GaussianBlur(noise, noise, cv::Size(0, 0), 2.0);
+  cv::normalize(noise, noise, 0, 255, cv::NORM_MINMAX);
+  cv::Mat shifted;
+  const cv::Mat A = (cv::Mat_<double>(2, 3) << 1, 0, -4.3, 0, 1, 0);
+  cv::warpAffine(noise, shifted, A, noise.size(), cv::INTER_CUBIC);
+  std::vector<cv::Point2f> pts;
+  for (int y = 30; y < 210; y += 15)
+    for (int x = 60; x < 300; x += 15) pts.emplace_back(static_cast<float>(x) + 0.25f, static_cast<float>(y) + 0.5f);
+  ZnccParams p;
+  p.d_min = 0;
+  p.d_max = 12;
+  const auto m = ZnccMatcher(noise, shifted, p).match_rectified(pts);
+  ASSERT_GE(m.size(), pts.size() * 9 / 10);
+  double worst = 0;
+  for (const auto& x : m) worst = std::max(worst, std::abs(x.disparity - 4.3));
+  std::printf("[stereo] synthetic 4.3 px shift: %zu/%zu matched, worst error %.3f px\n", m.size(), pts.size(), worst);
+  EXPECT_LT(worst, 0.15);
+}
+
+TEST(ZnccMatcher, HeldOutChessboardCornersMatchCornerSubPix) {
+  STEREO_REQUIRE(cache(pair_name("left", 12)));
+  const auto& cal = training_calibration();
+  const Rectification rect = make_rectification(cal.calib);
+  const Eigen::Matrix4d Q = [&] {
+    Eigen::Matrix4d q;
+    for (int r = 0; r < 4; ++r)
+      for (int c = 0; c < 4; ++c) q(r, c) = rect.Q.at<double>(r, c);
+    return q;
+  }();
+  int within = 0, total = 0;
+  for (int id : held_out_ids()) {
+    const auto [l, r] = rectify_pair(rect, read_grey(cache(pair_name("left", id))), read_grey(cache(pair_name("right", id))));
+    auto cl = find_chessboard(l, {9, 6});
+    auto cr = find_chessboard(r, {9, 6});
+    ASSERT_TRUE(cl && cr) << "pair " << id;
+    ASSERT_TRUE(same_order(*cl, *cr)) << "pair " << id;
+    const auto [dmin, dmax] = interval_from_board(*cl, rect);
+    ZnccParams p;
+    p.d_min = dmin;
+    p.d_max = dmax;
+    MatchStats st;
+    const auto m = ZnccMatcher(l, r, p).match_rectified(*cl, &st);
+    std::vector<Eigen::Vector3d> ours, ref;
+    double worst = 0;
+    int ok = 0;
+    for (const auto& x : m) {
+      const cv::Point2f& ref_r = (*cr)[x.index];
+      const double e = std::abs(x.right.x - ref_r.x);  // along the epipolar line (the row)
+      worst = std::max(worst, e);
+      ok += e <= 0.5;
+    }
+    within += ok;
+    total += 54;
+    // Boards triangulated from our matches and from cornerSubPix in both images.
+    bool all = m.size() == 54;
+    if (all) {
+      for (const auto& x : m) {
+        const cv::Point2f& ref_r = (*cr)[x.index];
+        ours.push_back(triangulate_disparity(Q, x.left.x, x.left.y, x.disparity, 0.3)->X);
+        ref.push_back(triangulate_disparity(Q, x.left.x, x.left.y, x.left.x - ref_r.x, 0.3)->X);
+      }
+      const double rms_o = plane_rms(ours), rms_r = plane_rms(ref);
+      const double nd_o = mean_neighbour_distance(ours), nd_r = mean_neighbour_distance(ref);
+      std::printf("[stereo] pair %d: d in [%d,%d], matched %zu/54, within 0.5 px %d, worst %.3f px; plane RMS ours %.3f mm ref %.3f mm (ratio %.3f); neighbour distance ours %.3f mm ref %.3f mm (%.2f%%)\n",
+                  id, dmin, dmax, m.size(), ok, worst, rms_o * 1e3, rms_r * 1e3, rms_o / rms_r, nd_o * 1e3, nd_r * 1e3,
+                  100 * (nd_o / nd_r - 1));
+      EXPECT_LE(rms_o, 1.2 * rms_r) << "pair " << id;
+      EXPECT_NEAR(nd_o / nd_r, 1.0, 0.02) << "pair " << id;
+    } else {
+      std::printf("[stereo] pair %d: matched %zu/54 (border %zu low %zu bound %zu unique %zu lr %zu)\n", id, m.size(),
+                  st.border, st.low_score, st.at_bound, st.not_unique, st.lr_failed);
+    }
+    EXPECT_TRUE(all) << "pair " << id << ": every corner must be matched to compare the boards";
+  }
+  std::printf("[stereo] held-out pairs 12,13,14: %d/%d corners within 0.5 px of cornerSubPix\n", within, total);
+  EXPECT_GE(within, 154);
+}
+
+TEST(ZnccMatcher, UnrectifiedThroughFundamentalMatrix) {
+  // Undistorted (not rectified) held-out pairs: search along F x_left.
+  STEREO_REQUIRE(cache(pair_name("left", 12)));
+  const auto& cal = training_calibration();
+  const cv::Matx33d F(cal.calib.F);
+  int within = 0, total = 0;
+  for (int id : held_out_ids()) {
+    const cv::Mat raw_l = read_grey(cache(pair_name("left", id))), raw_r = read_grey(cache(pair_name("right", id)));
+    cv::Mat l, r;
+    cv::undistort(raw_l, l, cal.calib.M1, cal.calib.D1, cal.calib.M1);
+    cv::undistort(raw_r, r, cal.calib.M2, cal.calib.D2, cal.calib.M2);
+    // Corners found in the raw images (the undistorted ones lose the board
+    // edge), mapped into the undistorted images.
+    auto cl = find_chessboard(raw_l, {9, 6});
+    auto cr = find_chessboard(raw_r, {9, 6});
+    ASSERT_TRUE(cl && cr) << "pair " << id;
+    cv::undistortPoints(std::vector<cv::Point2f>(*cl), *cl, cal.calib.M1, cal.calib.D1, cv::noArray(), cal.calib.M1);
+    cv::undistortPoints(std::vector<cv::Point2f>(*cr), *cr, cal.calib.M2, cal.calib.D2, cv::noArray(), cal.calib.M2);
+    ASSERT_TRUE(same_order(*cl, *cr, 40.0)) << "pair " << id;
+    double dsum = 0;  // interval from the left board only, as above (raw x difference)
+    const double f = cal.calib.M1.at<double>(0, 0);
+    double pitch = 0;
+    for (int c = 0; c + 1 < 9; ++c) pitch += cv::norm((*cl)[static_cast<std::size_t>(c + 1)] - (*cl)[static_cast<std::size_t>(c)]);
+    pitch /= 8;
+    dsum = f * cv::norm(cal.calib.T) / (f * 0.025 / pitch);
+    ZnccParams p;
+    p.d_min = static_cast<int>(std::floor(dsum * 0.6));
+    p.d_max = static_cast<int>(std::ceil(dsum * 1.4));
+    const auto m = ZnccMatcher(l, r, p).match_epipolar(*cl, F);
+    int ok = 0;
+    for (const auto& x : m) {
+      const double e = cv::norm(x.right - (*cr)[x.index]);
+      ok += e <= 0.5;
+      const cv::Vec3d line = F * cv::Vec3d(x.left.x, x.left.y, 1);
+      EXPECT_NEAR(line.dot(cv::Vec3d(x.right.x, x.right.y, 1)) / std::hypot(line[0], line[1]), 0.0, 1e-3);
+    }
+    std::printf("[stereo] F path pair %d: matched %zu/54, %d within 0.5 px\n", id, m.size(), ok);
+    within += ok;
+    total += 54;
+  }
+  EXPECT_GE(within, total * 9 / 10);
+}
