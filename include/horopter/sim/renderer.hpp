@@ -20,7 +20,7 @@ struct RenderOptions {
   int supersampling = 1;  ///< s: render at s x s the resolution and box-filter down (anti-aliasing); 1..4
   double near = 0.05;     ///< clip planes in metres
   double far = 200.0;
-  int anisotropy = 8;     ///< texture anisotropic filtering (1 = off)
+  int anisotropy = 1;     ///< texture anisotropic filtering (1 = off; 8 costs about 5x in llvmpipe)
 };
 
 /// One rendered view.

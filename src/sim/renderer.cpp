@@ -1,0 +1,328 @@
+#include "horopter/sim/renderer.hpp"
+
+#define GL_GLEXT_PROTOTYPES 1
+#include <GL/osmesa.h>
+#include <GL/gl.h>
+#include <GL/glext.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <optional>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include <opencv2/imgproc.hpp>
+
+#include "horopter/error.hpp"
+
+namespace horopter::sim {
+namespace {
+
+// Largest relative spread of inverse depth allowed inside one output pixel
+// (supersampling block or bilinear footprint) before it is marked invalid.
+constexpr float kMaxInvDepthSpread = 0.01f;
+
+struct CameraKey {
+  int w, h;
+  std::array<double, 9> k;
+  std::array<double, 5> d;
+  bool operator<(const CameraKey& o) const { return std::tie(w, h, k, d) < std::tie(o.w, o.h, o.k, o.d); }
+};
+
+CameraKey key_of(const PinholeCamera& c) {
+  CameraKey key{c.width, c.height, {}, c.dist};
+  for (int i = 0; i < 9; ++i) key.k[static_cast<std::size_t>(i)] = c.K(i / 3, i % 3);
+  return key;
+}
+
+// How a distorted camera is rendered: an undistorted camera (same focal
+// lengths, a size and principal point that cover the distorted field of view)
+// and, per output pixel, where it lies in that undistorted image.
+struct Undistortion {
+  PinholeCamera render;  // undistorted camera that is rendered
+  cv::Mat map_x, map_y;  // CV_32F, output pixel -> render pixel (-1e6 where undefined)
+};
+
+// Undistorted normalised coordinates of distorted ones by Newton's method on
+// the forward model (numeric 2x2 Jacobian); nullopt if it does not converge.
+std::optional<Eigen::Vector2d> undistort(const PinholeCamera& c, const Eigen::Vector2d& xd) {
+  Eigen::Vector2d x = xd;
+  for (int it = 0; it < 50; ++it) {
+    const Eigen::Vector2d r = c.distort_normalised(x) - xd;
+    if (r.norm() < 1e-13) return x;
+    const double h = 1e-7;
+    Eigen::Matrix2d J;
+    J.col(0) = (c.distort_normalised(x + Eigen::Vector2d(h, 0)) - c.distort_normalised(x - Eigen::Vector2d(h, 0))) / (2 * h);
+    J.col(1) = (c.distort_normalised(x + Eigen::Vector2d(0, h)) - c.distort_normalised(x - Eigen::Vector2d(0, h))) / (2 * h);
+    if (std::abs(J.determinant()) < 1e-9) return std::nullopt;
+    x -= J.inverse() * r;
+    if (!x.allFinite() || x.norm() > 10) return std::nullopt;
+  }
+  if ((c.distort_normalised(x) - xd).norm() < 1e-10) return x;
+  return std::nullopt;
+}
+
+Undistortion make_undistortion(const PinholeCamera& c) {
+  Undistortion u;
+  const Eigen::Matrix3d Kinv = c.K.inverse();
+  std::vector<Eigen::Vector2d> und(static_cast<std::size_t>(c.width) * static_cast<std::size_t>(c.height));
+  std::vector<char> ok(und.size(), 0);
+  double umin = 1e300, umax = -1e300, vmin = 1e300, vmax = -1e300;
+  for (int v = 0; v < c.height; ++v)
+    for (int x = 0; x < c.width; ++x) {
+      const Eigen::Vector3d n = Kinv * Eigen::Vector3d(x, v, 1);
+      const auto r = undistort(c, {n.x(), n.y()});
+      const std::size_t i = static_cast<std::size_t>(v) * static_cast<std::size_t>(c.width) + static_cast<std::size_t>(x);
+      if (!r) continue;
+      ok[i] = 1;
+      und[i] = {c.K(0, 0) * r->x() + c.K(0, 1) * r->y() + c.K(0, 2), c.K(1, 1) * r->y() + c.K(1, 2)};
+      umin = std::min(umin, und[i].x());
+      umax = std::max(umax, und[i].x());
+      vmin = std::min(vmin, und[i].y());
+      vmax = std::max(vmax, und[i].y());
+    }
+  // Cover [umin, umax] x [vmin, vmax] with a 2-pixel margin, at most 3x the size.
+  umin = std::max(umin, -1.0 * c.width);
+  vmin = std::max(vmin, -1.0 * c.height);
+  umax = std::min(umax, 2.0 * c.width);
+  vmax = std::min(vmax, 2.0 * c.height);
+  const double ox = std::floor(umin) - 2, oy = std::floor(vmin) - 2;
+  u.render = c;
+  u.render.dist = {0, 0, 0, 0, 0};
+  u.render.width = static_cast<int>(std::ceil(umax) - ox) + 3;
+  u.render.height = static_cast<int>(std::ceil(vmax) - oy) + 3;
+  u.render.K(0, 2) = c.K(0, 2) - ox;
+  u.render.K(1, 2) = c.K(1, 2) - oy;
+  u.map_x.create(c.height, c.width, CV_32F);
+  u.map_y.create(c.height, c.width, CV_32F);
+  for (int v = 0; v < c.height; ++v)
+    for (int x = 0; x < c.width; ++x) {
+      const std::size_t i = static_cast<std::size_t>(v) * static_cast<std::size_t>(c.width) + static_cast<std::size_t>(x);
+      const bool in = ok[i] && und[i].x() - ox >= 0 && und[i].x() - ox <= u.render.width - 1 &&
+                      und[i].y() - oy >= 0 && und[i].y() - oy <= u.render.height - 1;
+      u.map_x.at<float>(v, x) = in ? static_cast<float>(und[i].x() - ox) : -1e6f;
+      u.map_y.at<float>(v, x) = in ? static_cast<float>(und[i].y() - oy) : -1e6f;
+    }
+  return u;
+}
+
+// Box filter of an inverse-depth image by an integer factor; blocks whose
+// spread exceeds kMaxInvDepthSpread (or that contain background) become 0.
+cv::Mat downsample_inv_depth(const cv::Mat& inv, int s) {
+  cv::Mat out(inv.rows / s, inv.cols / s, CV_32F);
+  for (int y = 0; y < out.rows; ++y)
+    for (int x = 0; x < out.cols; ++x) {
+      float lo = 1e30f, hi = 0, sum = 0;
+      for (int j = 0; j < s; ++j) {
+        const float* p = inv.ptr<float>(y * s + j) + x * s;
+        for (int i = 0; i < s; ++i) {
+          lo = std::min(lo, p[i]);
+          hi = std::max(hi, p[i]);
+          sum += p[i];
+        }
+      }
+      out.at<float>(y, x) = (lo > 0 && hi - lo <= kMaxInvDepthSpread * lo) ? sum / static_cast<float>(s * s) : 0.f;
+    }
+  return out;
+}
+
+// Bilinear remap of inverse depth (exact for planes: 1/z is affine in the
+// undistorted pixel coordinates); footprints that straddle a discontinuity
+// or background become 0.
+cv::Mat remap_inv_depth(const cv::Mat& inv, const cv::Mat& mx, const cv::Mat& my) {
+  cv::Mat out(mx.rows, mx.cols, CV_32F);
+  for (int y = 0; y < mx.rows; ++y)
+    for (int x = 0; x < mx.cols; ++x) {
+      const float fx = mx.at<float>(y, x), fy = my.at<float>(y, x);
+      float r = 0;
+      if (fx >= 0 && fy >= 0) {
+        const int x0 = std::min(static_cast<int>(fx), inv.cols - 2), y0 = std::min(static_cast<int>(fy), inv.rows - 2);
+        const float tx = fx - static_cast<float>(x0), ty = fy - static_cast<float>(y0);
+        const float a = inv.at<float>(y0, x0), b = inv.at<float>(y0, x0 + 1), c = inv.at<float>(y0 + 1, x0),
+                    d = inv.at<float>(y0 + 1, x0 + 1);
+        const float lo = std::min({a, b, c, d}), hi = std::max({a, b, c, d});
+        if (lo > 0 && hi - lo <= kMaxInvDepthSpread * lo)
+          r = (a * (1 - tx) + b * tx) * (1 - ty) + (c * (1 - tx) + d * tx) * ty;
+      }
+      out.at<float>(y, x) = r;
+    }
+  return out;
+}
+
+}  // namespace
+
+struct Renderer::Impl {
+  RenderOptions opt;
+  Eigen::Vector3f background;
+  OSMesaContext ctx = nullptr;
+  std::vector<unsigned char> buffer;
+  int bw = 0, bh = 0;
+  std::vector<GLuint> textures;
+  std::vector<std::pair<int, GLuint>> lists;  // texture index, display list
+  std::map<CameraKey, Undistortion> undist;
+  std::vector<float> depth;
+
+  void make_current(int w, int h) {
+    if (w != bw || h != bh || buffer.empty()) {
+      buffer.assign(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 4, 0);
+      bw = w;
+      bh = h;
+    }
+    if (!OSMesaMakeCurrent(ctx, buffer.data(), GL_UNSIGNED_BYTE, w, h))
+      throw Error("renderer: OSMesaMakeCurrent failed", {}, std::to_string(w) + "x" + std::to_string(h));
+  }
+
+  // Renders an undistorted camera at its own size; returns RGB(A) and inverse depth.
+  void draw(const PinholeCamera& cam, const Eigen::Isometry3d& world_T_cam, cv::Mat& rgba, cv::Mat& inv) {
+    make_current(cam.width, cam.height);
+    glViewport(0, 0, cam.width, cam.height);
+    glClearColor(background.x(), background.y(), background.z(), 1.f);
+    glClearDepth(1.0);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDisable(GL_CULL_FACE);
+    glDisable(GL_LIGHTING);
+    glDisable(GL_DITHER);
+    glShadeModel(GL_SMOOTH);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    const Eigen::Matrix4d P = gl_projection(cam.K, cam.width, cam.height, opt.near, opt.far);
+    glMatrixMode(GL_PROJECTION);
+    glLoadMatrixd(P.data());  // Eigen is column-major, as OpenGL expects
+    const Eigen::Matrix4d V = world_T_cam.inverse(Eigen::Isometry).matrix();
+    glMatrixMode(GL_MODELVIEW);
+    glLoadMatrixd(V.data());
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+    for (const auto& [tex, list] : lists) {
+      if (tex >= 0) {
+        glEnable(GL_TEXTURE_2D);
+        glBindTexture(GL_TEXTURE_2D, textures[static_cast<std::size_t>(tex)]);
+      } else {
+        glDisable(GL_TEXTURE_2D);
+      }
+      glCallList(list);
+    }
+    glFinish();
+    rgba = cv::Mat(cam.height, cam.width, CV_8UC4, buffer.data());  // row v = image row v (see gl_projection)
+    depth.resize(static_cast<std::size_t>(cam.width) * static_cast<std::size_t>(cam.height));
+    glReadPixels(0, 0, cam.width, cam.height, GL_DEPTH_COMPONENT, GL_FLOAT, depth.data());
+    inv.create(cam.height, cam.width, CV_32F);
+    const double n = opt.near, f = opt.far;
+    for (int y = 0; y < cam.height; ++y) {
+      const float* d = depth.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(cam.width);
+      float* o = inv.ptr<float>(y);
+      for (int x = 0; x < cam.width; ++x)
+        o[x] = d[x] >= 1.f ? 0.f : static_cast<float>(1.0 / linearise_depth(d[x], n, f));
+    }
+  }
+};
+
+Renderer::Renderer(const Scene& scene, RenderOptions options) : impl_(std::make_unique<Impl>()) {
+  if (options.supersampling < 1 || options.supersampling > 4)
+    throw InvalidArgument("renderer: supersampling must be 1..4", {}, std::to_string(options.supersampling));
+  if (!(options.near > 0) || !(options.far > options.near))
+    throw InvalidArgument("renderer: need 0 < near < far");
+  impl_->opt = options;
+  impl_->background = scene.background;
+  impl_->ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
+  if (!impl_->ctx) throw Error("renderer: OSMesaCreateContextExt failed (is libOSMesa / llvmpipe usable?)");
+  impl_->make_current(16, 16);
+  // Textures with mipmaps (trilinear + anisotropic filtering), rows top-first:
+  // texture coordinate v = 0 is the image's top row.
+  const auto& tex = scene.textures();
+  impl_->textures.resize(tex.size());
+  if (!tex.empty()) glGenTextures(static_cast<GLsizei>(tex.size()), impl_->textures.data());
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  for (std::size_t i = 0; i < tex.size(); ++i) {
+    cv::Mat t = tex[i].isContinuous() ? tex[i] : tex[i].clone();
+    glBindTexture(GL_TEXTURE_2D, impl_->textures[i]);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, t.cols, t.rows, 0, GL_RGB, GL_UNSIGNED_BYTE, t.data);
+    glGenerateMipmap(GL_TEXTURE_2D);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
+    if (options.anisotropy > 1)
+      glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MAX_ANISOTROPY_EXT, static_cast<float>(options.anisotropy));
+  }
+  for (const auto& b : scene.batches()) {
+    if (b.vertices.empty()) continue;
+    const GLuint list = glGenLists(1);
+    glNewList(list, GL_COMPILE);
+    glBegin(GL_TRIANGLES);
+    for (const auto& v : b.vertices) {
+      glColor3f(v.r, v.g, v.b);
+      glTexCoord2f(v.u, v.v);
+      glVertex3f(v.x, v.y, v.z);
+    }
+    glEnd();
+    glEndList();
+    impl_->lists.emplace_back(b.texture, list);
+  }
+  if (glGetError() != GL_NO_ERROR) throw Error("renderer: OpenGL error while uploading the scene");
+}
+
+Renderer::~Renderer() {
+  if (impl_ && impl_->ctx) {
+    impl_->make_current(impl_->bw > 0 ? impl_->bw : 16, impl_->bh > 0 ? impl_->bh : 16);
+    for (const auto& l : impl_->lists) glDeleteLists(l.second, 1);
+    if (!impl_->textures.empty()) glDeleteTextures(static_cast<GLsizei>(impl_->textures.size()), impl_->textures.data());
+    OSMesaDestroyContext(impl_->ctx);
+  }
+}
+
+const RenderOptions& Renderer::options() const noexcept { return impl_->opt; }
+
+View Renderer::render(const PinholeCamera& camera, const Eigen::Isometry3d& world_T_cam) {
+  camera.validate();
+  const Undistortion* und = nullptr;
+  PinholeCamera target = camera;
+  if (camera.has_distortion()) {
+    const CameraKey key = key_of(camera);
+    auto it = impl_->undist.find(key);
+    if (it == impl_->undist.end()) it = impl_->undist.emplace(key, make_undistortion(camera)).first;
+    und = &it->second;
+    target = und->render;
+  }
+  // Supersampled camera: high-resolution pixel i has its centre at low-res
+  // coordinate (i + 1/2)/s - 1/2, so K_s = [s fx, s skew, s (cx + 1/2) - 1/2; ...].
+  const int s = impl_->opt.supersampling;
+  PinholeCamera hi = target;
+  hi.width = target.width * s;
+  hi.height = target.height * s;
+  hi.K(0, 0) *= s;
+  hi.K(0, 1) *= s;
+  hi.K(1, 1) *= s;
+  hi.K(0, 2) = s * (target.K(0, 2) + 0.5) - 0.5;
+  hi.K(1, 2) = s * (target.K(1, 2) + 0.5) - 0.5;
+  cv::Mat rgba, inv;
+  impl_->draw(hi, world_T_cam, rgba, inv);
+  cv::Mat bgr;
+  cv::cvtColor(rgba, bgr, cv::COLOR_RGBA2BGR);
+  if (s > 1) {
+    cv::Mat small;
+    cv::resize(bgr, small, cv::Size(target.width, target.height), 0, 0, cv::INTER_AREA);
+    bgr = small;
+    inv = downsample_inv_depth(inv, s);
+  }
+  View view;
+  if (und) {
+    const Eigen::Vector3f& bg = impl_->background;
+    const cv::Scalar border(bg.z() * 255.0, bg.y() * 255.0, bg.x() * 255.0);
+    cv::remap(bgr, view.image, und->map_x, und->map_y, cv::INTER_LINEAR, cv::BORDER_CONSTANT, border);
+    inv = remap_inv_depth(inv, und->map_x, und->map_y);
+  } else {
+    view.image = bgr;
+  }
+  view.depth.create(inv.rows, inv.cols, CV_32F);
+  for (int y = 0; y < inv.rows; ++y) {
+    const float* p = inv.ptr<float>(y);
+    float* o = view.depth.ptr<float>(y);
+    for (int x = 0; x < inv.cols; ++x) o[x] = p[x] > 0 ? 1.f / p[x] : 0.f;
+  }
+  return view;
+}
+
+}  // namespace horopter::sim

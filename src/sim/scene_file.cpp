@@ -1,0 +1,480 @@
+#include "horopter/sim/scene_file.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <initializer_list>
+#include <map>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "horopter/error.hpp"
+#include "horopter/sim/random.hpp"
+
+namespace horopter::sim {
+namespace {
+
+using json = nlohmann::json;
+constexpr double kDeg = 3.141592653589793 / 180.0;
+
+// A JSON value with its key path, for error messages that name the key.
+class Node {
+ public:
+  Node(const json& j, std::string path, const std::string& file) : j_(j), path_(std::move(path)), file_(file) {}
+
+  [[noreturn]] void fail(const std::string& what, const std::string& key = {}) const {
+    const std::string p = key.empty() ? path_ : sub(key);
+    throw InvalidArgument("scene file: key '" + p + "' " + what, file_, p);
+  }
+  [[nodiscard]] std::string sub(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+  [[nodiscard]] bool has(const std::string& key) const { return j_.is_object() && j_.contains(key); }
+  [[nodiscard]] Node at(const std::string& key) const {
+    if (!has(key)) fail("is missing", key);
+    return Node(j_.at(key), sub(key), file_);
+  }
+  [[nodiscard]] Node item(std::size_t i) const { return Node(j_.at(i), path_ + "[" + std::to_string(i) + "]", file_); }
+  [[nodiscard]] std::size_t size() const { return j_.size(); }
+  [[nodiscard]] const json& raw() const { return j_; }
+  [[nodiscard]] const std::string& path() const { return path_; }
+
+  void object(std::initializer_list<const char*> allowed) const {
+    if (!j_.is_object()) fail("must be an object");
+    for (auto it = j_.begin(); it != j_.end(); ++it) {
+      bool ok = false;
+      for (const char* a : allowed) ok = ok || it.key() == a;
+      if (!ok) fail("is not a known key here", it.key());
+    }
+  }
+  void array() const {
+    if (!j_.is_array()) fail("must be an array");
+  }
+  [[nodiscard]] double number() const {
+    if (!j_.is_number()) fail("must be a number");
+    const double v = j_.get<double>();
+    if (!std::isfinite(v)) fail("must be finite");
+    return v;
+  }
+  [[nodiscard]] double number(const std::string& key, double def) const { return has(key) ? at(key).number() : def; }
+  [[nodiscard]] double positive(const std::string& key, double def) const {
+    const double v = number(key, def);
+    if (!(v > 0)) at(key).fail("must be > 0");
+    return v;
+  }
+  [[nodiscard]] int integer(const std::string& key, int def, int lo, int hi) const {
+    if (!has(key)) return def;
+    const Node n = at(key);
+    if (!n.j_.is_number_integer()) n.fail("must be an integer");
+    const long long v = n.j_.get<long long>();
+    if (v < lo || v > hi) n.fail("must be in " + std::to_string(lo) + ".." + std::to_string(hi));
+    return static_cast<int>(v);
+  }
+  [[nodiscard]] std::string string() const {
+    if (!j_.is_string()) fail("must be a string");
+    return j_.get<std::string>();
+  }
+  [[nodiscard]] std::string string(const std::string& key, const std::string& def) const {
+    return has(key) ? at(key).string() : def;
+  }
+  [[nodiscard]] Eigen::VectorXd vec(std::size_t n) const {
+    if (!j_.is_array() || j_.size() != n) fail("must be an array of " + std::to_string(n) + " numbers");
+    Eigen::VectorXd v(static_cast<Eigen::Index>(n));
+    for (std::size_t i = 0; i < n; ++i) v(static_cast<Eigen::Index>(i)) = item(i).number();
+    return v;
+  }
+  [[nodiscard]] Eigen::Vector3d vec3() const { return vec(3); }
+  [[nodiscard]] Eigen::Vector3d vec3(const std::string& key, const Eigen::Vector3d& def) const {
+    return has(key) ? at(key).vec3() : def;
+  }
+  [[nodiscard]] Eigen::Vector3f color(const std::string& key, const Eigen::Vector3f& def) const {
+    if (!has(key)) return def;
+    const Eigen::Vector3d c = at(key).vec3();
+    if (c.minCoeff() < 0 || c.maxCoeff() > 1) at(key).fail("must hold 3 numbers in [0, 1] (RGB)");
+    return c.cast<float>();
+  }
+
+ private:
+  const json& j_;
+  std::string path_;
+  const std::string& file_;
+};
+
+// Pose from "position"/"center" (metres) and "rpy_deg" (roll about x, pitch about y, yaw about z; R = Rz Ry Rx).
+Eigen::Isometry3d pose(const Node& n, const char* pos_key) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.translation() = n.vec3(pos_key, Eigen::Vector3d::Zero());
+  const Eigen::Vector3d rpy = n.vec3("rpy_deg", Eigen::Vector3d::Zero()) * kDeg;
+  T.linear() = rot_z(rpy.z()) * rot_y(rpy.y()) * rot_x(rpy.x());
+  return T;
+}
+
+struct Reader {
+  std::string file;
+  std::string base_dir;
+  std::string cache;
+  SimulationSpec& spec;
+  bool seed_fixed;
+  std::map<std::string, int> textures;
+
+  std::string resolve(const std::string& p) const {
+    std::string s = p;
+    const std::string var = "${HOROPTER_DATA_CACHE}";
+    if (const auto k = s.find(var); k != std::string::npos) s.replace(k, var.size(), cache);
+    std::filesystem::path fp(s);
+    if (fp.is_relative()) fp = std::filesystem::path(base_dir) / fp;
+    return fp.lexically_normal().string();
+  }
+
+  TextureSpec texture_spec(const Node& n, const std::string& name) {
+    n.object({"type", "color_a", "color_b", "size", "cells", "scale", "octaves", "seed", "path", "max_size",
+              "fallback"});
+    TextureSpec t;
+    const std::string type = n.at("type").string();
+    if (type == "solid") t.kind = TextureSpec::Kind::Solid;
+    else if (type == "checker") t.kind = TextureSpec::Kind::Checker;
+    else if (type == "noise") t.kind = TextureSpec::Kind::Noise;
+    else if (type == "blocks") t.kind = TextureSpec::Kind::Blocks;
+    else if (type == "bricks") t.kind = TextureSpec::Kind::Bricks;
+    else if (type == "image") t.kind = TextureSpec::Kind::Image;
+    else n.at("type").fail("must be one of solid, checker, noise, blocks, bricks, image (got '" + type + "')");
+    t.color_a = n.color("color_a", t.color_a);
+    t.color_b = n.color("color_b", t.color_b);
+    t.size = n.integer("size", t.size, 2, 4096);
+    t.cells = n.integer("cells", t.cells, 1, 1024);
+    t.scale = n.positive("scale", t.scale);
+    t.octaves = n.integer("octaves", t.octaves, 1, 8);
+    const int local = n.integer("seed", 0, 0, 2147483647);
+    t.seed = mix_seed(mix_seed(spec.seed, hash_name(name)), static_cast<std::uint64_t>(local));
+    if (t.kind == TextureSpec::Kind::Image) t.path = resolve(n.at("path").string());
+    return t;
+  }
+
+  void read_textures(const Node& n) {
+    if (!n.raw().is_object()) n.fail("must be an object of named textures");
+    for (auto it = n.raw().begin(); it != n.raw().end(); ++it) {
+      const Node t(it.value(), n.sub(it.key()), file);
+      TextureSpec s = texture_spec(t, it.key());
+      cv::Mat img;
+      if (s.kind == TextureSpec::Kind::Image && !std::filesystem::exists(s.path)) {
+        if (!t.has("fallback"))
+          t.at("path").fail("names an image that does not exist (" + s.path +
+                            "; run scripts/fetch-data.sh or give a \"fallback\" texture)");
+        spec.warnings.push_back("texture '" + it.key() + "': " + s.path + " is missing, using its fallback");
+        s = texture_spec(t.at("fallback"), it.key());
+      }
+      img = make_texture(s);
+      const int max_size = t.integer("max_size", 1024, 16, 4096);
+      if (std::max(img.cols, img.rows) > max_size) {
+        const double f = static_cast<double>(max_size) / std::max(img.cols, img.rows);
+        cv::Mat small;
+        cv::resize(img, small, cv::Size(), f, f, cv::INTER_AREA);
+        img = small;
+      }
+      textures[it.key()] = spec.scene.add_texture(img);
+    }
+  }
+  Material material(const Node& parent) { return parent.has("material") ? material_node(parent.at("material")) : Material{}; }
+  Material material_node(const Node& n) {
+    Material m;
+    n.object({"texture", "color", "tile"});
+    if (n.has("texture")) {
+      const std::string t = n.at("texture").string();
+      const auto it = textures.find(t);
+      if (it == textures.end()) n.at("texture").fail("names a texture that is not defined in \"textures\" ('" + t + "')");
+      m.texture = it->second;
+    }
+    m.color = n.color("color", m.color);
+    m.tile = n.number("tile", 0);
+    if (m.tile < 0) n.at("tile").fail("must be >= 0");
+    return m;
+  }
+
+  void read_object(const Node& n) {
+    const std::string type = n.at("type").string();
+    Scene& sc = spec.scene;
+    if (type == "quad") {
+      n.object({"type", "corners", "material"});
+      const Node c = n.at("corners");
+      if (!c.raw().is_array() || c.size() != 4) c.fail("must be an array of 4 points");
+      sc.add_quad({c.item(0).vec3(), c.item(1).vec3(), c.item(2).vec3(), c.item(3).vec3()}, material(n));
+    } else if (type == "box") {
+      n.object({"type", "center", "size", "rpy_deg", "material"});
+      const Eigen::Vector3d size = n.at("size").vec3();
+      if (size.minCoeff() <= 0) n.at("size").fail("must be positive");
+      sc.add_box(pose(n, "center"), size, material(n));
+    } else if (type == "cylinder") {
+      n.object({"type", "base", "radius", "height", "segments", "rpy_deg", "material"});
+      sc.add_cylinder(pose(n, "base"), n.positive("radius", 0.1), n.positive("height", 1.0),
+                      n.integer("segments", 32, 3, 1024), material(n));
+    } else if (type == "sphere") {
+      n.object({"type", "center", "radius", "segments", "rpy_deg", "material"});
+      sc.add_sphere(pose(n, "center"), n.positive("radius", 0.1), n.integer("segments", 32, 4, 1024), material(n));
+    } else if (type == "stairs") {
+      n.object({"type", "position", "rpy_deg", "steps", "run", "rise", "width", "material"});
+      sc.add_stairs(pose(n, "position"), n.integer("steps", 6, 1, 200), n.positive("run", 0.3), n.positive("rise", 0.17),
+                    n.positive("width", 1.2), material(n));
+    } else if (type == "mesh") {
+      n.object({"type", "path", "position", "rpy_deg", "scale", "material", "optional"});
+      const std::string p = resolve(n.at("path").string());
+      const bool optional = n.has("optional") && n.at("optional").raw().is_boolean() && n.at("optional").raw().get<bool>();
+      if (!std::filesystem::exists(p)) {
+        if (!optional) n.at("path").fail("names a mesh file that does not exist (" + p + ")");
+        spec.warnings.push_back("mesh " + p + " is missing (optional): skipped");
+        return;
+      }
+      sc.add_mesh(load_mesh(p), pose(n, "position"), n.positive("scale", 1.0), material(n));
+    } else if (type == "poster") {
+      n.object({"type", "name", "center", "facing", "width", "height", "corners", "material"});
+      Landmark l;
+      l.name = n.at("name").string();
+      if (n.has("corners")) {
+        const Node c = n.at("corners");
+        if (!c.raw().is_array() || c.size() != 4) c.fail("must be an array of 4 points");
+        for (std::size_t i = 0; i < 4; ++i) l.corners[i] = c.item(i).vec3();
+      } else {
+        const Eigen::Vector3d c = n.at("center").vec3();
+        Eigen::Vector3d f = n.at("facing").vec3();
+        f.z() = 0;
+        if (f.norm() < 1e-9) n.at("facing").fail("must have a horizontal component (posters hang vertically)");
+        f.normalize();
+        const Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
+        const Eigen::Vector3d right = (-f).cross(up);  // the viewer's right when facing the poster
+        const double w = n.positive("width", 0.6) / 2, h = n.positive("height", 0.8) / 2;
+        l.corners = {c - w * right + h * up, c + w * right + h * up, c + w * right - h * up, c - w * right - h * up};
+      }
+      for (const auto& o : sc.landmarks())
+        if (o.name == l.name) n.at("name").fail("repeats the landmark name '" + l.name + "'");
+      sc.add_landmark(l, material(n));
+    } else if (type == "room") {
+      n.object({"type", "min", "max", "floor", "ceiling", "walls"});
+      const Eigen::Vector3d a = n.at("min").vec3(), b = n.at("max").vec3();
+      if ((b - a).minCoeff() <= 0) n.at("max").fail("must be larger than min in x, y and z");
+      auto mat = [&](const char* k) { return n.has(k) ? material_node(n.at(k)) : Material{}; };
+      const Material fl = mat("floor"), ce = mat("ceiling"), wa = mat("walls");
+      using V = Eigen::Vector3d;
+      sc.add_quad({V(a.x(), b.y(), a.z()), V(b.x(), b.y(), a.z()), V(b.x(), a.y(), a.z()), V(a.x(), a.y(), a.z())}, fl);
+      sc.add_quad({V(a.x(), a.y(), b.z()), V(b.x(), a.y(), b.z()), V(b.x(), b.y(), b.z()), V(a.x(), b.y(), b.z())}, ce);
+      sc.add_quad({V(a.x(), b.y(), b.z()), V(b.x(), b.y(), b.z()), V(b.x(), b.y(), a.z()), V(a.x(), b.y(), a.z())}, wa);
+      sc.add_quad({V(b.x(), a.y(), b.z()), V(a.x(), a.y(), b.z()), V(a.x(), a.y(), a.z()), V(b.x(), a.y(), a.z())}, wa);
+      sc.add_quad({V(b.x(), b.y(), b.z()), V(b.x(), a.y(), b.z()), V(b.x(), a.y(), a.z()), V(b.x(), b.y(), a.z())}, wa);
+      sc.add_quad({V(a.x(), a.y(), b.z()), V(a.x(), b.y(), b.z()), V(a.x(), b.y(), a.z()), V(a.x(), a.y(), a.z())}, wa);
+    } else {
+      n.at("type").fail("must be one of quad, box, cylinder, sphere, stairs, mesh, poster, room (got '" + type + "')");
+    }
+  }
+
+  EyeCamera camera(const Node& n) {
+    n.object({"name", "eye", "width", "height", "fx", "fy", "cx", "cy", "skew", "dist", "eye_T_cam"});
+    EyeCamera c;
+    c.name = n.at("name").string();
+    if (c.name.empty() || c.name.find_first_of("/\\. ") != std::string::npos)
+      n.at("name").fail("must be a plain folder name (no / \\ . or space)");
+    const std::string eye = n.at("eye").string();
+    if (eye == "left") c.eye = Eye::Left;
+    else if (eye == "right") c.eye = Eye::Right;
+    else n.at("eye").fail("must be \"left\" or \"right\"");
+    auto& k = c.camera;
+    k.width = n.integer("width", 640, 1, 16384);
+    k.height = n.integer("height", 480, 1, 16384);
+    k.K = Eigen::Matrix3d::Identity();
+    k.K(0, 0) = n.positive("fx", 500);
+    k.K(1, 1) = n.positive("fy", k.K(0, 0));
+    k.K(0, 2) = n.number("cx", (k.width - 1) / 2.0);
+    k.K(1, 2) = n.number("cy", (k.height - 1) / 2.0);
+    k.K(0, 1) = n.number("skew", 0);
+    if (n.has("dist")) {
+      const Eigen::VectorXd d = n.at("dist").vec(5);
+      for (int i = 0; i < 5; ++i) k.dist[static_cast<std::size_t>(i)] = d(i);
+    }
+    if (n.has("eye_T_cam")) {
+      const Node t = n.at("eye_T_cam");
+      t.object({"position", "rpy_deg"});
+      c.eye_T_cam = pose(t, "position");
+    }
+    return c;
+  }
+
+  Keyframe keyframe(const Node& n, const Keyframe& prev) {
+    n.object({"t", "position", "yaw_deg", "pitch_deg", "roll_deg", "pan_deg", "tilt_deg", "vergence_deg",
+              "vergence_left_deg", "vergence_right_deg", "fixation_distance"});
+    Keyframe k = prev;  // unspecified channels are held from the previous keyframe
+    k.t = n.at("t").number();
+    k.position = n.vec3("position", prev.position);
+    k.yaw = n.number("yaw_deg", prev.yaw / kDeg) * kDeg;
+    k.pitch = n.number("pitch_deg", prev.pitch / kDeg) * kDeg;
+    k.roll = n.number("roll_deg", prev.roll / kDeg) * kDeg;
+    k.joints.pan = n.number("pan_deg", prev.joints.pan / kDeg) * kDeg;
+    k.joints.tilt = n.number("tilt_deg", prev.joints.tilt / kDeg) * kDeg;
+    const int nv = static_cast<int>(n.has("vergence_deg")) + static_cast<int>(n.has("fixation_distance")) +
+                   static_cast<int>(n.has("vergence_left_deg") || n.has("vergence_right_deg"));
+    if (nv > 1) n.fail("may give only one of vergence_deg, fixation_distance, vergence_left/right_deg");
+    if (n.has("vergence_deg")) k.joints.vergence_left = k.joints.vergence_right = n.at("vergence_deg").number() * kDeg;
+    if (n.has("fixation_distance"))
+      k.joints.vergence_left = k.joints.vergence_right = vergence_for_distance(spec.head, n.positive("fixation_distance", 1));
+    k.joints.vergence_left = n.number("vergence_left_deg", k.joints.vergence_left / kDeg) * kDeg;
+    k.joints.vergence_right = n.number("vergence_right_deg", k.joints.vergence_right / kDeg) * kDeg;
+    return k;
+  }
+
+  void trajectory(const Node& n) {
+    n.object({"fps", "frames", "interpolation", "keyframes", "shake"});
+    spec.fps = n.positive("fps", 20);
+    const std::string in = n.string("interpolation", "cubic");
+    Interpolation interp = Interpolation::Cubic;
+    if (in == "linear") interp = Interpolation::Linear;
+    else if (in != "cubic") n.at("interpolation").fail("must be \"linear\" or \"cubic\"");
+    const Node ks = n.at("keyframes");
+    ks.array();
+    if (ks.size() == 0) ks.fail("must hold at least one keyframe");
+    std::vector<Keyframe> keys;
+    Keyframe prev;
+    for (std::size_t i = 0; i < ks.size(); ++i) {
+      prev = keyframe(ks.item(i), prev);
+      if (i > 0 && !(prev.t > keys.back().t)) ks.item(i).at("t").fail("must be larger than the previous keyframe's t");
+      keys.push_back(prev);
+    }
+    Shake sh;
+    if (n.has("shake")) {
+      const Node s = n.at("shake");
+      s.object({"t_start", "t_end", "ramp", "amplitude_position", "amplitude_angle_deg", "frequency"});
+      sh.enabled = true;
+      sh.t_start = s.at("t_start").number();
+      sh.t_end = s.at("t_end").number();
+      if (!(sh.t_end > sh.t_start)) s.at("t_end").fail("must be larger than t_start");
+      sh.ramp = s.number("ramp", sh.ramp);
+      sh.amplitude_position = s.number("amplitude_position", sh.amplitude_position);
+      sh.amplitude_angle = s.number("amplitude_angle_deg", sh.amplitude_angle / kDeg) * kDeg;
+      sh.frequency = s.positive("frequency", sh.frequency);
+    }
+    const double dur = keys.back().t - keys.front().t;
+    const int def_frames = static_cast<int>(std::floor(dur * spec.fps + 1e-9)) + 1;
+    spec.frames = n.integer("frames", def_frames, 1, 10000000);
+    spec.trajectory = Trajectory(std::move(keys), interp, sh, spec.seed);
+  }
+
+  void read(const Node& root) {
+    root.object({"seed", "description", "render", "background", "lighting", "sensor", "head", "cameras", "stereo_pair",
+                 "textures", "objects", "trajectory"});
+    if (root.has("seed") && !seed_fixed) {
+      const Node s = root.at("seed");
+      if (!s.raw().is_number_unsigned() && !(s.raw().is_number_integer() && s.raw().get<long long>() >= 0))
+        s.fail("must be a non-negative integer");
+      spec.seed = s.raw().get<std::uint64_t>();
+    }
+    if (root.has("render")) {
+      const Node r = root.at("render");
+      r.object({"supersampling", "near", "far", "anisotropy"});
+      spec.render.supersampling = r.integer("supersampling", 1, 1, 4);
+      spec.render.near = r.positive("near", spec.render.near);
+      spec.render.far = r.positive("far", spec.render.far);
+      if (!(spec.render.far > spec.render.near)) r.at("far").fail("must be larger than near");
+      spec.render.anisotropy = r.integer("anisotropy", spec.render.anisotropy, 1, 16);
+    }
+    spec.scene.background = root.color("background", spec.scene.background);
+    if (root.has("lighting")) {
+      const Node l = root.at("lighting");
+      l.object({"direction", "ambient", "diffuse"});
+      spec.scene.lighting.direction = l.vec3("direction", spec.scene.lighting.direction);
+      if (spec.scene.lighting.direction.norm() < 1e-12) l.at("direction").fail("must not be zero");
+      spec.scene.lighting.ambient = l.number("ambient", spec.scene.lighting.ambient);
+      spec.scene.lighting.diffuse = l.number("diffuse", spec.scene.lighting.diffuse);
+    }
+    if (root.has("sensor")) {
+      const Node s = root.at("sensor");
+      s.object({"noise_sigma", "exposure_amplitude", "exposure_period", "exposure_jitter"});
+      spec.sensor.noise_sigma = s.number("noise_sigma", 0);
+      spec.sensor.exposure_amplitude = s.number("exposure_amplitude", 0);
+      spec.sensor.exposure_period = s.positive("exposure_period", spec.sensor.exposure_period);
+      spec.sensor.exposure_jitter = s.number("exposure_jitter", 0);
+      if (spec.sensor.noise_sigma < 0) s.at("noise_sigma").fail("must be >= 0");
+      if (spec.sensor.exposure_jitter < 0) s.at("exposure_jitter").fail("must be >= 0");
+    }
+    if (root.has("head")) {
+      const Node h = root.at("head");
+      h.object({"baseline", "neck_offset"});
+      spec.head.baseline = h.positive("baseline", spec.head.baseline);
+      spec.head.neck_offset = h.vec3("neck_offset", spec.head.neck_offset);
+    }
+    const Node cams = root.at("cameras");
+    cams.array();
+    for (std::size_t i = 0; i < cams.size(); ++i) {
+      spec.cameras.push_back(camera(cams.item(i)));
+      for (std::size_t j = 0; j + 1 < spec.cameras.size(); ++j)
+        if (spec.cameras[j].name == spec.cameras.back().name) cams.item(i).at("name").fail("repeats a camera name");
+    }
+    if (spec.cameras.size() < 2) cams.fail("must hold at least two cameras (a left and a right one)");
+    std::array<std::string, 2> pair{spec.cameras[0].name, spec.cameras[1].name};
+    if (root.has("stereo_pair")) {
+      const Node p = root.at("stereo_pair");
+      if (!p.raw().is_array() || p.size() != 2) p.fail("must be an array of two camera names");
+      pair = {p.item(0).string(), p.item(1).string()};
+    }
+    for (int k = 0; k < 2; ++k) {
+      int idx = -1;
+      for (std::size_t i = 0; i < spec.cameras.size(); ++i)
+        if (spec.cameras[i].name == pair[static_cast<std::size_t>(k)]) idx = static_cast<int>(i);
+      if (idx < 0) root.fail("names a camera that is not in \"cameras\"", "stereo_pair");
+      spec.stereo_pair[static_cast<std::size_t>(k)] = idx;
+    }
+    if (spec.cameras[static_cast<std::size_t>(spec.stereo_pair[0])].eye != Eye::Left ||
+        spec.cameras[static_cast<std::size_t>(spec.stereo_pair[1])].eye != Eye::Right)
+      root.fail("must name a left-eye camera first and a right-eye camera second", "stereo_pair");
+    if (root.has("textures")) read_textures(root.at("textures"));
+    const Node objs = root.at("objects");
+    objs.array();
+    for (std::size_t i = 0; i < objs.size(); ++i) read_object(objs.item(i));
+    trajectory(root.at("trajectory"));
+  }
+};
+
+std::string line_col(const std::string& text, std::size_t byte) {
+  std::size_t line = 1, col = 1;
+  for (std::size_t i = 0; i < std::min(byte, text.size()); ++i) {
+    if (text[i] == '\n') {
+      ++line;
+      col = 1;
+    } else {
+      ++col;
+    }
+  }
+  return "line " + std::to_string(line) + ", column " + std::to_string(col);
+}
+
+}  // namespace
+
+SimulationSpec parse_scene(const std::string& text, const std::string& name, const std::string& base_dir,
+                           const SceneFileOptions& options) {
+  json j;
+  try {
+    j = json::parse(text);
+  } catch (const json::parse_error& e) {
+    // e.byte is the 1-based position just past the offending character.
+    const std::size_t at = e.byte > 0 ? e.byte - 1 : 0;
+    throw IoError("scene file: malformed JSON at " + line_col(text, at) + ": " + e.what(), name, line_col(text, at));
+  }
+  SimulationSpec spec;
+  spec.source = name;
+  if (options.seed) spec.seed = *options.seed;
+  std::string cache = options.data_cache;
+  if (cache.empty()) {
+    const char* env = std::getenv("HOROPTER_DATA_CACHE");
+    cache = env && *env ? env : ".cache/data";
+  }
+  Reader r{name, base_dir, cache, spec, options.seed.has_value(), {}};
+  r.read(Node(j, "", name));
+  if (options.seed) spec.seed = *options.seed;
+  return spec;
+}
+
+SimulationSpec load_scene_file(const std::string& path, const SceneFileOptions& options) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw IoError("scene file: cannot open the file", path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string dir = std::filesystem::path(path).parent_path().string();
+  return parse_scene(ss.str(), path, dir.empty() ? "." : dir, options);
+}
+
+}  // namespace horopter::sim

@@ -1,0 +1,88 @@
+#include "horopter/sim/trajectory.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <string>
+
+#include "horopter/error.hpp"
+#include "horopter/sim/random.hpp"
+
+namespace horopter::sim {
+namespace {
+
+constexpr int kChannels = 10;
+
+std::array<double, kChannels> channels(const Keyframe& k) {
+  return {k.position.x(), k.position.y(), k.position.z(), k.yaw, k.pitch, k.roll,
+          k.joints.pan,   k.joints.tilt,  k.joints.vergence_left, k.joints.vergence_right};
+}
+
+}  // namespace
+
+Trajectory::Trajectory(std::vector<Keyframe> keys, Interpolation interp, Shake shake, std::uint64_t seed)
+    : keys_(std::move(keys)), interp_(interp), shake_(shake) {
+  if (keys_.empty()) throw InvalidArgument("trajectory: at least one keyframe is needed");
+  for (std::size_t i = 1; i < keys_.size(); ++i)
+    if (!(keys_[i].t > keys_[i - 1].t))
+      throw InvalidArgument("trajectory: keyframe times must increase strictly", {},
+                            "keyframes[" + std::to_string(i) + "].t");
+  SplitMix64 g(mix_seed(seed, hash_name("shake")));
+  for (auto& ch : freq_)
+    for (double& f : ch) f = 0.6 + g.uniform();
+  for (auto& ch : phase_)
+    for (double& p : ch) p = 6.283185307179586 * g.uniform();
+}
+
+HeadState Trajectory::at(double t) const {
+  std::array<double, kChannels> v{};
+  if (keys_.size() == 1 || t <= keys_.front().t) {
+    v = channels(keys_.front());
+  } else if (t >= keys_.back().t) {
+    v = channels(keys_.back());
+  } else {
+    std::size_t i = 1;
+    while (keys_[i].t < t) ++i;  // keys_[i-1].t < t <= keys_[i].t
+    const std::size_t a = i - 1, b = i;
+    const double h = keys_[b].t - keys_[a].t;
+    const double s = (t - keys_[a].t) / h;
+    const auto pa = channels(keys_[a]), pb = channels(keys_[b]);
+    if (interp_ == Interpolation::Linear) {
+      for (int c = 0; c < kChannels; ++c) v[c] = pa[c] + s * (pb[c] - pa[c]);
+    } else {
+      // Catmull–Rom tangents for non-uniform times, zero at the ends.
+      auto tangent = [&](std::size_t k) {
+        std::array<double, kChannels> m{};
+        if (k == 0 || k + 1 == keys_.size()) return m;
+        const auto p0 = channels(keys_[k - 1]), p1 = channels(keys_[k + 1]);
+        for (int c = 0; c < kChannels; ++c) m[c] = (p1[c] - p0[c]) / (keys_[k + 1].t - keys_[k - 1].t);
+        return m;
+      };
+      const auto ma = tangent(a), mb = tangent(b);
+      const double s2 = s * s, s3 = s2 * s;
+      const double h00 = 2 * s3 - 3 * s2 + 1, h10 = s3 - 2 * s2 + s, h01 = -2 * s3 + 3 * s2, h11 = s3 - s2;
+      for (int c = 0; c < kChannels; ++c) v[c] = h00 * pa[c] + h10 * h * ma[c] + h01 * pb[c] + h11 * h * mb[c];
+    }
+  }
+  if (shake_.enabled && t > shake_.t_start && t < shake_.t_end) {
+    double env = 1;
+    if (shake_.ramp > 0) {
+      const double e = std::min({1.0, (t - shake_.t_start) / shake_.ramp, (shake_.t_end - t) / shake_.ramp});
+      env = 0.5 - 0.5 * std::cos(3.141592653589793 * e);
+    }
+    for (int c = 0; c < 6; ++c) {
+      const double amp = (c < 3 ? shake_.amplitude_position : shake_.amplitude_angle) / 3.0;
+      double d = 0;
+      for (int k = 0; k < 3; ++k)
+        d += amp * std::sin(6.283185307179586 * shake_.frequency * freq_[c][k] * t + phase_[c][k]);
+      v[c] += env * d;
+    }
+  }
+  HeadState st;
+  st.t = t;
+  st.world_T_base = world_T_base({v[0], v[1], v[2]}, v[3], v[4], v[5]);
+  st.joints = {v[6], v[7], v[8], v[9]};
+  return st;
+}
+
+}  // namespace horopter::sim
