@@ -1,0 +1,14 @@
+# slam: MonoSLAM-style stereo EKF with the motor correction (paper Sec. 4.1, 4.4).
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+horopter_add_module(NAME slam
+  SOURCES stereo_ekf.cpp
+  LIBS Eigen3::Eigen
+  PACKAGES "Eigen3 3.4 NO_MODULE")
+# GCC 12 reports false positives inside its own AVX-512 intrinsics when Eigen
+# is compiled with -march=native (GCC bug 105593: "__Y may be used
+# uninitialized"; array-bounds on 6-vectors). Silence only those two, only for
+# GCC < 13, only on this module's own targets.
+set(HOROPTER_SLAM_GCC12_WORKAROUND
+  $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-maybe-uninitialized -Wno-array-bounds>
+  CACHE INTERNAL "")
+target_compile_options(horopter_slam PRIVATE ${HOROPTER_SLAM_GCC12_WORKAROUND})

@@ -1,0 +1,491 @@
+#include <horopter/slam/stereo_ekf.hpp>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <unordered_set>
+
+namespace horopter::slam {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double us_since(Clock::time_point t0) {
+  return std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
+}
+
+// Regularised upper tail Q(k/2, x/2) for even dof k: e^{-x/2} sum_{i<k/2} (x/2)^i / i!.
+double chi2_sf_even(double x, int dof) {
+  const double h = 0.5 * x;
+  double term = std::exp(-h), sum = 0.0;
+  for (int i = 0; i < dof / 2; ++i) {
+    sum += term;
+    term *= h / (i + 1);
+  }
+  return sum;
+}
+// Acklam's rational approximation of the standard normal quantile.
+double normal_quantile(double p) {
+  static const double a[] = {-3.969683028665376e+01, 2.209460984245205e+02, -2.759285104469687e+02,
+                             1.383577518672690e+02,  -3.066479806614716e+01, 2.506628277459239e+00};
+  static const double b[] = {-5.447609879822406e+01, 1.615858368580409e+02, -1.556989798598866e+02,
+                             6.680131188771972e+01,  -1.328068155288572e+01};
+  static const double c[] = {-7.784894002430293e-03, -3.223964580411365e-01, -2.400758277161838e+00,
+                             -2.549732539343734e+00, 4.374664141464968e+00,  2.938163982698783e+00};
+  static const double d[] = {7.784695709041462e-03, 3.224671290700398e-01, 2.445134137142996e+00,
+                             3.754408661907416e+00};
+  const double pl = 0.02425;
+  if (p < pl) {
+    const double q = std::sqrt(-2 * std::log(p));
+    return (((((c[0] * q + c[1]) * q + c[2]) * q + c[3]) * q + c[4]) * q + c[5]) /
+           ((((d[0] * q + d[1]) * q + d[2]) * q + d[3]) * q + 1);
+  }
+  if (p > 1 - pl) return -normal_quantile(1 - p);
+  const double q = p - 0.5, r = q * q;
+  return (((((a[0] * r + a[1]) * r + a[2]) * r + a[3]) * r + a[4]) * r + a[5]) * q /
+         (((((b[0] * r + b[1]) * r + b[2]) * r + b[3]) * r + b[4]) * r + 1);
+}
+}  // namespace
+
+double chi2_quantile(double p, int dof) {
+  if (!(p > 0 && p < 1) || dof < 1) throw InvalidArgument("chi2_quantile needs 0 < p < 1 and dof >= 1");
+  if (dof % 2 == 0 && dof <= 200) {
+    double lo = 0, hi = dof + 20.0 * std::sqrt(2.0 * dof) + 50;
+    for (int it = 0; it < 200; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      if (1.0 - chi2_sf_even(mid, dof) < p) lo = mid; else hi = mid;
+    }
+    return 0.5 * (lo + hi);
+  }
+  const double z = normal_quantile(p), k = dof;
+  const double w = 1 - 2 / (9 * k) + z * std::sqrt(2 / (9 * k));
+  return k * w * w * w;
+}
+
+StereoEkf::StereoEkf(const StereoRig& rig, const FilterOptions& options, const HeadState& initial,
+                     const Eigen::Matrix<double, 12, 12>& initial_covariance)
+    : rig_(rig), opt_(options) {
+  if (!initial.t.allFinite() || !initial.q.allFinite() || !initial.v.allFinite() || !initial.w.allFinite() ||
+      !initial_covariance.allFinite())
+    throw InvalidArgument("StereoEkf: non-finite initial state or covariance");
+  if (std::abs(initial.q.norm() - 1.0) > 1e-6) throw InvalidArgument("StereoEkf: initial quaternion is not unit");
+  if ((initial_covariance - initial_covariance.transpose()).cwiseAbs().maxCoeff() > 1e-12 * (1 + initial_covariance.cwiseAbs().maxCoeff()))
+    throw InvalidArgument("StereoEkf: initial covariance is not symmetric");
+  HeadState h = initial;
+  h.q.normalize();
+  head_ = head_to_params(opt_.variant, h);
+  nh_ = head_dim(opt_.variant);
+  n_ = nh_;
+  reserve(nh_ + 3 * 16);
+  const MatX T = head_perturbation_map(opt_.variant, head_);
+  const MatX P0 = T * initial_covariance * T.transpose();
+  P_.topLeftCorner(nh_, nh_) = P0;
+}
+
+StereoEkf::StereoEkf(const StereoRig& rig, const FilterOptions& options, const FilterSnapshot& s)
+    : rig_(rig), opt_(options) {
+  opt_.variant = s.variant;
+  validate_snapshot(s);
+  head_ = s.head;
+  nh_ = head_dim(s.variant);
+  features_ = s.features;
+  n_ = static_cast<int>(s.covariance.rows());
+  reserve(n_);
+  P_.topLeftCorner(n_, n_) = s.covariance;
+  frame_ = s.frame;
+  next_id_ = s.next_id;
+}
+
+void StereoEkf::validate_snapshot(const FilterSnapshot& s) const {
+  if (s.head.size() != head_params(s.variant) || !s.head.allFinite())
+    throw InvalidArgument("StereoEkf: snapshot head has the wrong size or is not finite");
+  int off = head_dim(s.variant);
+  std::unordered_set<int> ids;
+  for (const Feature& f : s.features) {
+    if (f.offset != off) throw InvalidArgument("StereoEkf: snapshot feature offsets are inconsistent", {}, std::to_string(f.id));
+    if (!ids.insert(f.id).second || f.id < 0 || f.id >= s.next_id)
+      throw InvalidArgument("StereoEkf: snapshot feature ids are invalid", {}, std::to_string(f.id));
+    if (!f.y.allFinite()) throw InvalidArgument("StereoEkf: snapshot feature is not finite", {}, std::to_string(f.id));
+    off += feature_dim(f.type);
+  }
+  if (s.covariance.rows() != off || s.covariance.cols() != off || !s.covariance.allFinite())
+    throw InvalidArgument("StereoEkf: snapshot covariance has the wrong size or is not finite");
+}
+
+void StereoEkf::reserve(int n) {
+  if (P_.rows() >= n) return;
+  int cap = std::max<int>(n, static_cast<int>(P_.rows() * 2));
+  MatX Q = MatX::Zero(cap, cap);
+  if (n_ > 0 && P_.rows() > 0) Q.topLeftCorner(n_, n_).triangularView<Eigen::Lower>() = P_.topLeftCorner(n_, n_);
+  P_.swap(Q);
+}
+
+void StereoEkf::set_rig(const StereoRig& rig) {
+  auto ok = [](const Pose& p) {
+    return p.R.allFinite() && p.t.allFinite() && (p.R.transpose() * p.R - Mat3::Identity()).cwiseAbs().maxCoeff() < 1e-6;
+  };
+  if (!ok(rig.head_T_left) || !ok(rig.head_T_right))
+    throw InvalidArgument("StereoEkf::set_rig: head_T_left / head_T_right must be finite rigid transforms");
+  rig_ = rig;
+}
+
+MatX StereoEkf::sym_block(int off, int size) const {
+  return P_.block(off, off, size, size).selfadjointView<Eigen::Lower>();
+}
+
+void StereoEkf::predict(double dt) {
+  if (!(dt >= 0) || !std::isfinite(dt)) throw InvalidArgument("StereoEkf::predict: dt must be finite and >= 0", {}, std::to_string(dt));
+  const auto t0 = Clock::now();
+  MatX F, G;
+  const VecX xn = head_predict(opt_.variant, head_, dt, &F, &G);
+  const Eigen::Matrix<double, 6, 6> Qn = impulse_covariance(dt, opt_.sigma_accel, opt_.sigma_alpha);
+  const MatX Phh = sym_block(0, nh_);
+  P_.topLeftCorner(nh_, nh_) = F * Phh * F.transpose() + G * Qn * G.transpose();
+  if (n_ > nh_) {
+    // cross blocks P_{f,h} <- P_{f,h} F^T (stored below the head block)
+    auto C = P_.block(nh_, 0, n_ - nh_, nh_);
+    const MatX Cn = C * F.transpose();
+    C = Cn;
+  }
+  head_ = xn;
+  ++frame_;
+  timings_ = StageTimings{};
+  timings_.predict_us = us_since(t0);
+}
+
+int StereoEkf::index_of(int id) const {
+  for (std::size_t k = 0; k < features_.size(); ++k)
+    if (features_[k].id == id) return static_cast<int>(k);
+  return -1;
+}
+
+const Feature* StereoEkf::find_feature(int id) const {
+  const int k = index_of(id);
+  return k < 0 ? nullptr : &features_[k];
+}
+
+std::optional<int> StereoEkf::add_feature(const Vec3& point_head, const Mat3& cov_head, Patch patch,
+                                          std::optional<FeatureType> type) {
+  if (!point_head.allFinite() || !cov_head.allFinite())
+    throw InvalidArgument("StereoEkf::add_feature: non-finite point or covariance");
+  if ((cov_head - cov_head.transpose()).cwiseAbs().maxCoeff() > 1e-9 * (1 + cov_head.cwiseAbs().maxCoeff()))
+    throw InvalidArgument("StereoEkf::add_feature: covariance is not symmetric");
+  Eigen::LLT<Mat3> llt(cov_head);
+  if (llt.info() != Eigen::Success) throw InvalidArgument("StereoEkf::add_feature: covariance is not positive definite");
+  if (point_head.z() <= 0) throw InvalidArgument("StereoEkf::add_feature: point is behind the head");
+  if (patch.size < 0 || patch.pixels.size() != static_cast<std::size_t>(patch.size) * patch.size)
+    throw InvalidArgument("StereoEkf::add_feature: patch size does not match its pixels");
+  if (feature_count() >= opt_.max_features) return std::nullopt;
+  const auto t0 = Clock::now();
+  const Vec3 anchor = rig_.head_T_left.t;
+  const FeatureType ft = type ? *type
+                              : ((point_head - anchor).norm() > opt_.inverse_depth_beyond ? FeatureType::InverseDepth
+                                                                                          : FeatureType::Xyz);
+  Eigen::Matrix<double, 6, Eigen::Dynamic> Jh;
+  Eigen::Matrix<double, 6, 3> Jp;
+  const Vec6 y = feature_from_head_point(opt_.variant, head_, point_head, ft, anchor, &Jh, &Jp);
+  const int d = feature_dim(ft);
+  const MatX Jhd = Jh.topRows(d);
+  const MatX Jpd = Jp.topRows(d);
+  reserve(n_ + d);
+  // New rows (n_.. n_+d) x all columns: [Jh P_hh | Jh P_h,f | P_yy]
+  const MatX Phh = sym_block(0, nh_);
+  P_.block(n_, 0, d, nh_) = Jhd * Phh;
+  if (n_ > nh_) P_.block(n_, nh_, d, n_ - nh_) = (P_.block(nh_, 0, n_ - nh_, nh_) * Jhd.transpose()).transpose();
+  P_.block(n_, n_, d, d) = Jhd * Phh * Jhd.transpose() + Jpd * cov_head * Jpd.transpose();
+  Feature f;
+  f.id = next_id_++;
+  f.type = ft;
+  f.offset = n_;
+  f.y = y;
+  f.last_matched = frame_;
+  f.patch = std::move(patch);
+  features_.push_back(std::move(f));
+  n_ += d;
+  timings_.manage_us += us_since(t0);
+  return features_.back().id;
+}
+
+void StereoEkf::erase_feature_at(std::size_t k) {
+  const int off = features_[k].offset, d = feature_dim(features_[k].type);
+  const int rest = n_ - off - d;
+  if (rest > 0) {
+    const MatX below = P_.block(off + d, 0, rest, off);
+    P_.block(off, 0, rest, off) = below;
+    const MatX tail = P_.block(off + d, off + d, rest, rest).triangularView<Eigen::Lower>();
+    P_.block(off, off, rest, rest).triangularView<Eigen::Lower>() = tail;
+  }
+  features_.erase(features_.begin() + static_cast<std::ptrdiff_t>(k));
+  for (std::size_t j = k; j < features_.size(); ++j) features_[j].offset -= d;
+  n_ -= d;
+}
+
+void StereoEkf::remove_feature(int id) {
+  const int k = index_of(id);
+  if (k < 0) throw InvalidArgument("StereoEkf::remove_feature: unknown feature id", {}, std::to_string(id));
+  erase_feature_at(static_cast<std::size_t>(k));
+}
+
+std::optional<MeasurementPrediction> StereoEkf::predict_measurement(int id) const {
+  const int k = index_of(id);
+  if (k < 0) throw InvalidArgument("StereoEkf::predict_measurement: unknown feature id", {}, std::to_string(id));
+  const Feature& f = features_[k];
+  const StereoPrediction p = predict_stereo(opt_.variant, head_, rig_, f.type, f.y);
+  if (!p.front[0] && !p.front[1]) return std::nullopt;
+  const int d = feature_dim(f.type);
+  const MatX Phh = sym_block(0, nh_);
+  const MatX Pff = sym_block(f.offset, d);
+  const MatX Pfh = P_.block(f.offset, 0, d, nh_);
+  const MatX Hh = p.H_head, Hf = p.H_feat;
+  const MatX HfPfh = Hf * Pfh;
+  Eigen::Matrix4d S = Hh * Phh * Hh.transpose() + Hf * Pff * Hf.transpose() + HfPfh * Hh.transpose() +
+                      (HfPfh * Hh.transpose()).transpose();
+  S.diagonal().array() += opt_.sigma_pixel * opt_.sigma_pixel;
+  MeasurementPrediction m;
+  m.z = p.z;
+  m.S = S;
+  m.in_view[0] = p.front[0] && rig_.left.in_image(p.z.head<2>(), opt_.image_border);
+  m.in_view[1] = p.front[1] && rig_.right.in_image(p.z.tail<2>(), opt_.image_border);
+  return m;
+}
+
+std::vector<int> StereoEkf::features_in_view() const {
+  std::vector<int> ids;
+  for (const Feature& f : features_) {
+    const StereoPrediction p = predict_stereo(opt_.variant, head_, rig_, f.type, f.y, false);
+    if ((p.front[0] && rig_.left.in_image(p.z.head<2>(), opt_.image_border)) ||
+        (p.front[1] && rig_.right.in_image(p.z.tail<2>(), opt_.image_border)))
+      ids.push_back(f.id);
+  }
+  return ids;
+}
+
+UpdateReport StereoEkf::update(const std::vector<StereoObservation>& observations) {
+  // ---- validation: nothing is changed before this passes ----
+  std::vector<int> idx(observations.size());
+  {
+    std::unordered_set<int> seen;
+    for (std::size_t i = 0; i < observations.size(); ++i) {
+      const StereoObservation& o = observations[i];
+      if (!seen.insert(o.id).second) throw InvalidArgument("StereoEkf::update: feature observed twice", {}, std::to_string(o.id));
+      idx[i] = index_of(o.id);
+      if (idx[i] < 0) throw InvalidArgument("StereoEkf::update: unknown feature id", {}, std::to_string(o.id));
+      if (!o.has_left && !o.has_right) throw InvalidArgument("StereoEkf::update: observation without a camera", {}, std::to_string(o.id));
+      if ((o.has_left && !o.left.allFinite()) || (o.has_right && !o.right.allFinite()))
+        throw InvalidArgument("StereoEkf::update: non-finite measurement", {}, std::to_string(o.id));
+    }
+  }
+  UpdateReport rep;
+  rep.observed = static_cast<int>(observations.size());
+  const auto t0 = Clock::now();
+  const double r2 = opt_.sigma_pixel * opt_.sigma_pixel;
+  const MatX Phh = sym_block(0, nh_);
+
+  // ---- linearise + gate each observation on its own (head + feature blocks only) ----
+  struct Row {
+    int k;           // feature index
+    int rows[4];     // which of (ul, vl, ur, vr)
+    int m;           // number of rows
+    Eigen::Vector4d nu;
+    MatX Hh, Hf;
+  };
+  std::vector<Row> acc;
+  acc.reserve(observations.size());
+  std::vector<char> matched(features_.size(), 0);
+  double lin_us = 0;
+  for (std::size_t i = 0; i < observations.size(); ++i) {
+    const auto tl = Clock::now();
+    const StereoObservation& o = observations[i];
+    const Feature& f = features_[idx[i]];
+    const StereoPrediction p = predict_stereo(opt_.variant, head_, rig_, f.type, f.y);
+    lin_us += us_since(tl);
+    Row r;
+    r.k = idx[i];
+    r.m = 0;
+    const bool use[2] = {o.has_left && p.front[0], o.has_right && p.front[1]};
+    const Vec2 meas[2] = {o.left, o.right};
+    for (int c = 0; c < 2; ++c)
+      if (use[c]) {
+        r.rows[r.m] = 2 * c;
+        r.rows[r.m + 1] = 2 * c + 1;
+        r.nu.segment<2>(r.m) = meas[c] - p.z.segment<2>(2 * c);
+        r.m += 2;
+      }
+    if (r.m == 0) continue;
+    r.Hh.resize(r.m, nh_);
+    r.Hf.resize(r.m, feature_dim(f.type));
+    for (int j = 0; j < r.m; ++j) {
+      r.Hh.row(j) = p.H_head.row(r.rows[j]);
+      r.Hf.row(j) = p.H_feat.row(r.rows[j]);
+    }
+    const int d = feature_dim(f.type);
+    const MatX Hh = r.Hh.topRows(r.m), Hf = r.Hf.topRows(r.m);
+    const MatX HfPfh = Hf * P_.block(f.offset, 0, d, nh_);
+    MatX S = Hh * Phh * Hh.transpose() + Hf * sym_block(f.offset, d) * Hf.transpose();
+    const MatX X = HfPfh * Hh.transpose();
+    S += X + X.transpose();
+    S.diagonal().array() += r2;
+    const Eigen::VectorXd nu = r.nu.head(r.m);
+    const double d2 = nu.dot(S.ldlt().solve(nu));
+    if (d2 <= chi2_quantile(opt_.gate_probability, r.m)) {
+      acc.push_back(std::move(r));
+      matched[idx[i]] = 1;
+    } else {
+      ++rep.rejected;
+      rep.rejected_ids.push_back(o.id);
+    }
+  }
+  timings_.linearise_us = lin_us;
+  timings_.gate_us = us_since(t0) - lin_us;
+
+  // ---- joint update ----
+  const auto t1 = Clock::now();
+  int m = 0;
+  for (const Row& r : acc) m += r.m;
+  rep.accepted = static_cast<int>(acc.size());
+  rep.rows = m;
+  if (m > 0) {
+    // P H^T (n x m) from the head block column and the observed features' block columns.
+    MatX PHt(n_, m);
+    MatX Hh(m, nh_);
+    {
+      int row = 0;
+      for (const Row& r : acc) {
+        Hh.middleRows(row, r.m) = r.Hh.topRows(r.m);
+        row += r.m;
+      }
+    }
+    // head block column: rows 0..nh (symmetric diag block) and nh..n (stored below)
+    PHt.topRows(nh_).noalias() = Phh * Hh.transpose();
+    if (n_ > nh_) PHt.bottomRows(n_ - nh_).noalias() = P_.block(nh_, 0, n_ - nh_, nh_) * Hh.transpose();
+    Eigen::VectorXd nu(m);
+    int row = 0;
+    for (const Row& r : acc) {
+      const Feature& f = features_[r.k];
+      const int off = f.offset, d = feature_dim(f.type);
+      const MatX HfT = r.Hf.topRows(r.m).transpose();  // d x rm
+      auto cols = PHt.middleCols(row, r.m);
+      // rows above the feature: P[off.., 0..off]^T
+      cols.topRows(off).noalias() += P_.block(off, 0, d, off).transpose() * HfT;
+      cols.middleRows(off, d).noalias() += sym_block(off, d) * HfT;
+      const int below = n_ - off - d;
+      if (below > 0) cols.bottomRows(below).noalias() += P_.block(off + d, off, below, d) * HfT;
+      nu.segment(row, r.m) = r.nu.head(r.m);
+      row += r.m;
+    }
+    // S = H P H^T + R from the rows of P H^T at the head and observed features.
+    MatX S = Hh * PHt.topRows(nh_);
+    row = 0;
+    for (const Row& r : acc) {
+      const Feature& f = features_[r.k];
+      S.middleRows(row, r.m).noalias() += r.Hf.topRows(r.m) * PHt.middleRows(f.offset, feature_dim(f.type));
+      row += r.m;
+    }
+    S = 0.5 * (S + S.transpose()).eval();
+    S.diagonal().array() += r2;
+    Eigen::LLT<MatX> llt(S);
+    if (llt.info() != Eigen::Success) throw Error("StereoEkf::update: innovation covariance is not positive definite");
+    // W = P H^T L^-T, dx = W L^-1 nu, P <- P - W W^T
+    MatX Wt = PHt.transpose();
+    llt.matrixL().solveInPlace(Wt);
+    Eigen::VectorXd a = nu;
+    llt.matrixL().solveInPlace(a);
+    rep.nis = a.squaredNorm();
+    const Eigen::VectorXd dx = Wt.transpose() * a;
+    const MatX W = Wt.transpose();
+    P_.topLeftCorner(n_, n_).selfadjointView<Eigen::Lower>().rankUpdate(W, -1.0);
+    timings_.update_us = us_since(t1);
+
+    // ---- state correction + normalisation / motor orthogonalisation ----
+    const auto t2 = Clock::now();
+    MatX J;
+    head_ = head_correct(opt_.variant, head_, dx.head(nh_), &J);
+    for (Feature& f : features_) f.y.head(feature_dim(f.type)) += dx.segment(f.offset, feature_dim(f.type));
+    if (opt_.variant != Variant::ErrorState) {
+      const MatX Ph = sym_block(0, nh_);
+      P_.topLeftCorner(nh_, nh_) = J * Ph * J.transpose();
+      if (n_ > nh_) {
+        auto C = P_.block(nh_, 0, n_ - nh_, nh_);
+        const MatX Cn = C * J.transpose();
+        C = Cn;
+      }
+    }
+    timings_.correct_us = us_since(t2);
+  } else {
+    timings_.update_us = us_since(t1);
+  }
+
+  // ---- feature management: failures, deletion, too few ----
+  const auto t3 = Clock::now();
+  std::vector<int> to_delete;
+  for (std::size_t k = 0; k < features_.size(); ++k) {
+    Feature& f = features_[k];
+    if (matched[k]) {
+      f.failures = 0;
+      ++f.times_matched;
+      f.last_matched = frame_;
+      ++rep.predicted_in_view;
+      continue;
+    }
+    const StereoPrediction p = predict_stereo(opt_.variant, head_, rig_, f.type, f.y, false);
+    const bool in_view = (p.front[0] && rig_.left.in_image(p.z.head<2>(), opt_.image_border)) ||
+                         (p.front[1] && rig_.right.in_image(p.z.tail<2>(), opt_.image_border));
+    if (!in_view) continue;  // out of view: kept in the state (Sec. 4.4)
+    ++rep.predicted_in_view;
+    if (++f.failures >= opt_.max_failures) to_delete.push_back(f.id);
+  }
+  for (int id : to_delete) remove_feature(id);
+  rep.deleted = static_cast<int>(to_delete.size());
+  rep.too_few_features = rep.accepted < opt_.min_matched;
+  timings_.manage_us += us_since(t3);
+  return rep;
+}
+
+Pose StereoEkf::world_T_head() const {
+  const HeadState h = head();
+  Pose p;
+  p.R = rotation_matrix(h.q / h.q.norm());
+  p.t = h.t;
+  return p;
+}
+
+Eigen::Matrix<double, 6, 6> StereoEkf::pose_covariance() const {
+  const auto J = pose_error_jacobian(opt_.variant, head_);
+  return J * sym_block(0, nh_) * J.transpose();
+}
+
+double StereoEkf::motor_constraint_error() const {
+  if (opt_.variant != Variant::Motor) return 0.0;
+  return horopter::slam::motor_constraint_error(Vec8(head_.head<8>()));
+}
+
+Vec3 StereoEkf::feature_position(int id) const {
+  const int k = index_of(id);
+  if (k < 0) throw InvalidArgument("StereoEkf::feature_position: unknown feature id", {}, std::to_string(id));
+  return horopter::slam::feature_position(features_[k].type, features_[k].y);
+}
+
+Mat3 StereoEkf::feature_covariance(int id) const {
+  const int k = index_of(id);
+  if (k < 0) throw InvalidArgument("StereoEkf::feature_covariance: unknown feature id", {}, std::to_string(id));
+  const Feature& f = features_[k];
+  Mat3X J;
+  horopter::slam::feature_position(f.type, f.y, &J);
+  return J * sym_block(f.offset, feature_dim(f.type)) * J.transpose();
+}
+
+MatX StereoEkf::covariance() const { return sym_block(0, n_); }
+
+FilterSnapshot StereoEkf::snapshot() const {
+  FilterSnapshot s;
+  s.variant = opt_.variant;
+  s.head = head_;
+  s.features = features_;
+  s.covariance = covariance();
+  s.frame = frame_;
+  s.next_id = next_id_;
+  return s;
+}
+
+}  // namespace horopter::slam

@@ -1,0 +1,267 @@
+// Every analytic Jacobian of the slam module against central numerical differences
+// (max-abs difference <= 1e-6 * max(1, max-abs entry), the criterion).
+#include <horopter/slam.hpp>
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "numdiff.hpp"
+
+using namespace horopter::slam;
+using slamtest::jacobian_matches;
+using slamtest::numdiff;
+
+namespace {
+
+const Variant kVariants[] = {Variant::Quaternion, Variant::ErrorState, Variant::Motor};
+
+HeadState sample_head(std::mt19937& g) {
+  std::normal_distribution<double> n(0, 1);
+  HeadState h;
+  h.t = Vec3(n(g), n(g), n(g)) * 0.5;
+  h.q = Vec4(n(g), n(g), n(g), n(g)).normalized();
+  h.v = Vec3(n(g), n(g), n(g)) * 0.3;
+  h.w = Vec3(n(g), n(g), n(g)) * 0.4;
+  return h;
+}
+
+// boxplus / boxminus of the covariance coordinates
+VecX boxplus(Variant var, const VecX& x, const VecX& d) {
+  if (var == Variant::ErrorState) return head_correct(var, x, d);
+  return x + d;
+}
+VecX boxminus(Variant var, const VecX& x1, const VecX& x0) {
+  if (var != Variant::ErrorState) return x1 - x0;
+  const HeadState a = params_to_head(var, x1), b = params_to_head(var, x0);
+  VecX d(12);
+  const Mat3 R0 = rotation_matrix(b.q), R1 = rotation_matrix(a.q);
+  const Vec3 th = so3_log(R0.transpose() * R1);
+  d.segment<3>(0) = so3_left_jacobian(th).inverse() * (R0.transpose() * (a.t - b.t));
+  d.segment<3>(3) = th;
+  d.segment<3>(6) = a.v - b.v;
+  d.segment<3>(9) = a.w - b.w;
+  return d;
+}
+
+StereoRig test_rig() {
+  CameraModel c;
+  c.fx = 520;
+  c.fy = 515;
+  c.cx = 318;
+  c.cy = 242;
+  c.k1 = -0.21;
+  c.k2 = 0.08;
+  c.p1 = 1.2e-3;
+  c.p2 = -8e-4;
+  c.k3 = -0.01;
+  CameraModel r = c;
+  r.fx = 524;
+  r.k1 = -0.18;
+  const Mat3 R = so3_exp(Vec3(0.01, -0.05, 0.004));
+  return StereoRig::from_calibration(c, r, R, Vec3(-0.12, 0.003, 0.002));
+}
+
+}  // namespace
+
+TEST(SlamJacobians, QuaternionHelpers) {
+  std::mt19937 g(1);
+  std::normal_distribution<double> n(0, 1);
+  for (int trial = 0; trial < 5; ++trial) {
+    const Vec4 q(n(g), n(g), n(g), n(g));
+    const Vec3 a(n(g), n(g), n(g));
+    Mat34 J;
+    rotate(q, a, &J);
+    EXPECT_TRUE(jacobian_matches(J, numdiff([&](const VecX& d) -> VecX { return rotate(q + d, a); }, 4)));
+    rotate_inverse(q, a, &J);
+    EXPECT_TRUE(jacobian_matches(J, numdiff([&](const VecX& d) -> VecX { return rotate_inverse(q + d, a); }, 4)));
+    for (double s : {1.0, 1e-2, 1e-4}) {
+      const Vec3 phi = Vec3(n(g), n(g), n(g)) * s;
+      Mat43 Je;
+      qexp(phi, &Je);
+      EXPECT_TRUE(jacobian_matches(Je, numdiff([&](const VecX& d) -> VecX { return qexp(phi + d); }, 3)));
+    }
+    // right Jacobian: Exp(phi + d) = Exp(phi) Exp(J_r d)
+    const Vec3 phi(n(g), n(g), n(g));
+    const Mat3 Jr = so3_right_jacobian(phi);
+    EXPECT_TRUE(jacobian_matches(Jr, numdiff([&](const VecX& d) -> VecX {
+      return so3_log(so3_exp(phi).transpose() * so3_exp(phi + d));
+    }, 3)));
+    // rotation error jacobian: theta = log(R(q0)^T R(q)) for unit q near q0
+    const Vec4 q0 = q.normalized();
+    EXPECT_TRUE(jacobian_matches(rotation_error_jacobian(q0), numdiff([&](const VecX& d) -> VecX {
+      const Vec4 qq = q0 + d;
+      return so3_log(rotation_matrix(q0).transpose() * rotation_matrix(qq / qq.norm()));
+    }, 4)));
+  }
+  // quaternion <-> rotation matrix agree with Eigen's convention
+  const Vec4 q = Vec4(0.3, -0.2, 0.5, 0.7).normalized();
+  EXPECT_LT((rotation_matrix(q) - from_wxyz(q).toRotationMatrix()).cwiseAbs().maxCoeff(), 1e-15);
+}
+
+TEST(SlamJacobians, CameraProjectionWithDistortion) {
+  const StereoRig rig = test_rig();
+  std::mt19937 g(2);
+  std::uniform_real_distribution<double> u(-0.6, 0.6);
+  for (int trial = 0; trial < 10; ++trial) {
+    const Vec3 X(u(g), u(g), 1.0 + 3 * (u(g) + 0.6));
+    Mat23 J;
+    (void)rig.left.project(X, &J);
+    EXPECT_TRUE(jacobian_matches(J, numdiff([&](const VecX& d) -> VecX { return rig.left.project(X + d); }, 3)));
+  }
+}
+
+TEST(SlamJacobians, MotionModelStateAndNoise) {
+  std::mt19937 g(3);
+  for (Variant var : kVariants) {
+    for (int trial = 0; trial < 4; ++trial) {
+      const HeadState h = sample_head(g);
+      const VecX x = head_to_params(var, h);
+      const double dt = 1.0 / 30.0 * (1 + trial);
+      MatX F, G;
+      const VecX xp = head_predict(var, x, dt, &F, &G);
+      const int nd = head_dim(var);
+      const MatX Fn = numdiff([&](const VecX& d) -> VecX {
+        return boxminus(var, head_predict(var, boxplus(var, x, d), dt), xp);
+      }, nd);
+      EXPECT_TRUE(jacobian_matches(F, Fn)) << to_string(var);
+      // noise: Eq. 13 with impulses n = (V, W) added to v and w before the step
+      const MatX Gn = numdiff([&](const VecX& n) -> VecX {
+        HeadState hh = params_to_head(var, x);
+        hh.v += n.head<3>();
+        hh.w += n.tail<3>();
+        VecX xi = x;
+        const int vo = var == Variant::Motor ? 8 : 7;
+        xi.segment<3>(vo) = hh.v;
+        xi.segment<3>(vo + 3) = hh.w;
+        return boxminus(var, head_predict(var, xi, dt), xp);
+      }, 6);
+      EXPECT_TRUE(jacobian_matches(G, Gn)) << to_string(var);
+    }
+  }
+}
+
+TEST(SlamJacobians, MotorOrthogonalisationAndTranslation) {
+  std::mt19937 g(4);
+  std::normal_distribution<double> n(0, 1);
+  for (int trial = 0; trial < 6; ++trial) {
+    const HeadState h = sample_head(g);
+    Vec8 m = motor_from_pose(h.q, h.t);
+    for (int i = 0; i < 8; ++i) m[i] += 0.05 * n(g);  // not a motor any more
+    Mat8 J;
+    const Vec8 mo = motor_orthogonalise(m, &J);
+    EXPECT_LE(motor_constraint_error(mo), 1e-14);
+    EXPECT_TRUE(jacobian_matches(J, numdiff([&](const VecX& d) -> VecX { return motor_orthogonalise(m + d); }, 8)));
+    Eigen::Matrix<double, 3, 8> Jt;
+    motor_translation(m, &Jt);
+    EXPECT_TRUE(jacobian_matches(Jt, numdiff([&](const VecX& d) -> VecX { return motor_translation(m + d); }, 8)));
+    // idempotent on motors
+    EXPECT_LT((motor_orthogonalise(mo) - mo).cwiseAbs().maxCoeff(), 1e-15);
+  }
+}
+
+TEST(SlamJacobians, StereoMeasurementModel) {
+  const StereoRig rig = test_rig();
+  std::mt19937 g(5);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (Variant var : kVariants) {
+    for (FeatureType ft : {FeatureType::Xyz, FeatureType::InverseDepth}) {
+      for (int trial = 0; trial < 4; ++trial) {
+        HeadState h = sample_head(g);
+        const VecX x = head_to_params(var, h);
+        const Vec3 ph(0.4 * u(g), 0.3 * u(g), 2.5 + u(g));  // in front of both cameras
+        const Vec6 y = feature_from_head_point(var, x, ph, ft, rig.head_T_left.t);
+        const StereoPrediction p = predict_stereo(var, x, rig, ft, y);
+        ASSERT_TRUE(p.front[0] && p.front[1]);
+        const MatX Hh = numdiff([&](const VecX& d) -> VecX {
+          return predict_stereo(var, boxplus(var, x, d), rig, ft, y, false).z;
+        }, head_dim(var));
+        EXPECT_TRUE(jacobian_matches(p.H_head, Hh)) << to_string(var);
+        const int fd = feature_dim(ft);
+        const MatX Hf = numdiff([&](const VecX& d) -> VecX {
+          Vec6 yy = y;
+          yy.head(fd) += d;
+          return predict_stereo(var, x, rig, ft, yy, false).z;
+        }, fd);
+        EXPECT_TRUE(jacobian_matches(p.H_feat, Hf)) << to_string(var);
+        // the prediction reproduces the point: project p_h directly
+        const Vec3 pl = rig.head_T_left.inverse().apply(ph);
+        EXPECT_LT((p.z.head<2>() - rig.left.project(pl)).norm(), 1e-8);
+      }
+    }
+  }
+}
+
+TEST(SlamJacobians, FeatureInitialisation) {
+  const StereoRig rig = test_rig();
+  std::mt19937 g(6);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (Variant var : kVariants) {
+    for (FeatureType ft : {FeatureType::Xyz, FeatureType::InverseDepth}) {
+      const VecX x = head_to_params(var, sample_head(g));
+      const Vec3 ph(0.5 * u(g), 0.5 * u(g), 3 + u(g));
+      Eigen::Matrix<double, 6, Eigen::Dynamic> Jh;
+      Eigen::Matrix<double, 6, 3> Jp;
+      const Vec6 y = feature_from_head_point(var, x, ph, ft, rig.head_T_left.t, &Jh, &Jp);
+      const int fd = feature_dim(ft);
+      const MatX Jhn = numdiff([&](const VecX& d) -> VecX {
+        return feature_from_head_point(var, boxplus(var, x, d), ph, ft, rig.head_T_left.t).head(fd);
+      }, head_dim(var));
+      EXPECT_TRUE(jacobian_matches(Jh.topRows(fd), Jhn)) << to_string(var);
+      const MatX Jpn = numdiff([&](const VecX& d) -> VecX {
+        return feature_from_head_point(var, x, ph + d, ft, rig.head_T_left.t).head(fd);
+      }, 3);
+      EXPECT_TRUE(jacobian_matches(Jp.topRows(fd), Jpn)) << to_string(var);
+      // Euclidean position round trip and its Jacobian
+      Mat3 R;
+      Vec3 t;
+      head_pose(var, x, R, t);
+      Mat3X JX;
+      EXPECT_LT((feature_position(ft, y, &JX) - (R * ph + t)).norm(), 1e-12);
+      EXPECT_TRUE(jacobian_matches(JX, numdiff([&](const VecX& d) -> VecX {
+        Vec6 yy = y;
+        yy.head(fd) += d;
+        return feature_position(ft, yy);
+      }, fd)));
+    }
+  }
+}
+
+TEST(SlamJacobians, PoseErrorAndPerturbationMaps) {
+  std::mt19937 g(7);
+  for (Variant var : kVariants) {
+    const HeadState h = sample_head(g);
+    const VecX x = head_to_params(var, h);
+    // Quaternion / motor: est = true + d (additive covariance coordinates);
+    // error state: true = est [+] d. e = (log(R_true^T R_est), t_est - t_true).
+    const auto Je = pose_error_jacobian(var, x);
+    const MatX Jen = numdiff([&](const VecX& d) -> VecX {
+      const bool es = var == Variant::ErrorState;
+      const HeadState est = es ? h : params_to_head(var, x + d);
+      const HeadState tru = es ? params_to_head(var, head_correct(var, x, d)) : h;
+      Eigen::VectorXd out(6);
+      out.head<3>() = so3_log(rotation_matrix(tru.q / tru.q.norm()).transpose() * rotation_matrix(est.q / est.q.norm()));
+      out.tail<3>() = est.t - tru.t;
+      return out;
+    }, head_dim(var));
+    EXPECT_TRUE(jacobian_matches(Je, Jen)) << to_string(var);
+    // physical perturbation (theta_head, dt, dv, dw) -> covariance coordinates
+    const MatX T = head_perturbation_map(var, x);
+    const MatX Tn = numdiff([&](const VecX& p) -> VecX {
+      HeadState hh = h;
+      hh.q = qmul(h.q, qexp(p.segment<3>(0)));
+      hh.t += p.segment<3>(3);
+      hh.v += p.segment<3>(6);
+      hh.w += p.segment<3>(9);
+      return boxminus(var, head_to_params(var, hh), x);
+    }, 12);
+    EXPECT_TRUE(jacobian_matches(T, Tn)) << to_string(var);
+    // normalisation / orthogonalisation Jacobian of the correction at dx = 0
+    MatX Jn;
+    const VecX xc = head_correct(var, x, VecX::Zero(head_dim(var)), &Jn);
+    const MatX Jnn = numdiff([&](const VecX& d) -> VecX { return boxminus(var, head_correct(var, xc + (var == Variant::ErrorState ? VecX::Zero(13) : VecX(d)), VecX::Zero(head_dim(var))), xc); }, head_dim(var));
+    if (var != Variant::ErrorState) {
+      EXPECT_TRUE(jacobian_matches(Jn, Jnn)) << to_string(var);
+    }
+  }
+}
