@@ -127,6 +127,56 @@ float subpixel(const std::vector<float>& sc, int best) {
   return static_cast<float>(std::clamp(0.5 * (sm - sp) / den, -0.5, 0.5));
 }
 
+/// Gauss-Newton refinement of a rectified disparity (1-D Lucas-Kanade on the
+/// normalised windows): minimises |Lhat - Rhat(d)|^2 = 2 - 2 ZNCC(d), with
+/// Rhat(d) the zero-mean unit-norm right window centred at (cx - d, cy),
+/// dRhat/dd = -(I - Rhat Rhat^T)(g_x - mean g_x)/|R - mean R|.
+/// Stays within 1 px of d_int; returns d unchanged when ill-conditioned.
+double refine_gauss_newton(const cv::Mat& right, const float* lhat, int h, float cx, float cy, double d,
+                           int d_int, int iterations) {
+  const int w = 2 * h + 1, N = w * w;
+  cv::Mat patch;
+  std::vector<double> R(static_cast<std::size_t>(N)), g(static_cast<std::size_t>(N));
+  for (int it = 0; it < iterations; ++it) {
+    cv::getRectSubPix(right, cv::Size(w + 2, w), cv::Point2f(cx - static_cast<float>(d), cy), patch, CV_32F);
+    double sr = 0, sg = 0;
+    for (int r = 0; r < w; ++r) {
+      const float* row = patch.ptr<float>(r);
+      for (int j = 0; j < w; ++j) {
+        const auto k = static_cast<std::size_t>(r * w + j);
+        R[k] = row[j + 1];
+        g[k] = 0.5 * (row[j + 2] - row[j]);
+        sr += R[k];
+        sg += g[k];
+      }
+    }
+    const double mr = sr / N, mg = sg / N;
+    double nn = 0;
+    for (int k = 0; k < N; ++k) nn += (R[static_cast<std::size_t>(k)] - mr) * (R[static_cast<std::size_t>(k)] - mr);
+    if (!(nn > 1e-6 * N)) return d;
+    const double n = std::sqrt(nn);
+    double gr = 0;
+    for (int k = 0; k < N; ++k) {
+      auto& rk = R[static_cast<std::size_t>(k)];
+      auto& gk = g[static_cast<std::size_t>(k)];
+      rk = (rk - mr) / n;
+      gk = -(gk - mg) / n;
+      gr += gk * rk;
+    }
+    double num = 0, den = 0;
+    for (int k = 0; k < N; ++k) {
+      const double gk = g[static_cast<std::size_t>(k)] - gr * R[static_cast<std::size_t>(k)];
+      num += gk * (lhat[k] - R[static_cast<std::size_t>(k)]);
+      den += gk * gk;
+    }
+    if (!(den > 1e-12)) return d;
+    const double step = std::clamp(num / den, -0.5, 0.5);
+    d = std::clamp(d + step, d_int - 1.0, d_int + 1.0);
+    if (std::abs(step) < 1e-3) break;
+  }
+  return d;
+}
+
 void count(MatchStats* st, Verdict v) {
   if (!st) return;
   switch (v) {
@@ -177,56 +227,93 @@ std::vector<Match> ZnccMatcher::match_rectified(const std::vector<cv::Point2f>& 
   const ZnccParams& p = params_;
   const int h = p.half_window, w = 2 * h + 1, N = w * w;
   const int D = p.d_max - p.d_min + 1;
+  const int ws = D + 2 * h;
   const cv::Size sz = left_.size();
+  // Window offsets: the centred window, then (shiftable windows) the windows
+  // shifted by h left/right and, for 2, up/down.
+  std::vector<cv::Point> offsets;
+  offsets.reserve(5);
+  offsets.emplace_back(0, 0);
+  if (p.shiftable_windows >= 1) {
+    offsets.emplace_back(-h, 0);
+    offsets.emplace_back(h, 0);
+  }
+  if (p.shiftable_windows >= 2) {
+    offsets.emplace_back(0, -h);
+    offsets.emplace_back(0, h);
+  }
+  const std::size_t K = offsets.size();
   std::vector<Match> out;
   out.reserve(pts.size());
-  cv::Mat win, tmpl_r, strip;
-  std::vector<float> raw(static_cast<std::size_t>(D)), sc(static_cast<std::size_t>(D)),
+  cv::Mat win, tmpl_r, back_strip;
+  std::vector<cv::Mat> strips(K);
+  std::vector<std::vector<float>> sc(K, std::vector<float>(static_cast<std::size_t>(D)));
+  std::vector<float> raw(static_cast<std::size_t>(D)), comb(static_cast<std::size_t>(D)),
       back(static_cast<std::size_t>(D));
+  std::vector<int> arg(static_cast<std::size_t>(D));
   for (std::size_t i = 0; i < pts.size(); ++i) {
     const float xl = pts[i].x, yl = pts[i].y;
     if (!std::isfinite(xl) || !std::isfinite(yl) || !inside(xl, yl, h, sz)) {
       if (st) ++st->border;
       continue;
     }
-    // Left window: sampled, zero-meaned and normalised once.
-    cv::getRectSubPix(left_, cv::Size(w, w), cv::Point2f(xl, yl), win, CV_32F);
-    if (!win.isContinuous()) win = win.clone();
-    if (normalise(win.ptr<float>(), N) < std::max(p.min_texture, 1e-6)) {
-      if (st) ++st->no_texture;
+    bool textured = false, any_window = false;
+    for (std::size_t k = 0; k < K; ++k) {
+      auto& s_k = sc[k];
+      std::fill(s_k.begin(), s_k.end(), kInvalid);
+      const float cx = xl + static_cast<float>(offsets[k].x), cy = yl + static_cast<float>(offsets[k].y);
+      if (!inside(cx, cy, h, sz)) continue;
+      any_window = true;
+      // Left window: sampled, zero-meaned and normalised once (per window position).
+      cv::getRectSubPix(left_, cv::Size(w, w), cv::Point2f(cx, cy), win, CV_32F);
+      if (!win.isContinuous()) win = win.clone();
+      if (normalise(win.ptr<float>(), N) < std::max(p.min_texture, 1e-6)) continue;
+      textured = true;
+      // Right strip: column c <-> x = cx - d_max - h + c; candidate d <-> columns [d_max - d, +w).
+      cv::getRectSubPix(right_, cv::Size(ws, w),
+                        cv::Point2f(cx - static_cast<float>(p.d_max + h) + 0.5f * static_cast<float>(ws - 1), cy),
+                        strips[k], CV_32F);
+      strip_scores(win.ptr<float>(), w, strips[k], raw.data());
+      for (int di = 0; di < D; ++di)
+        if (inside(cx - static_cast<float>(p.d_min + di), cy, h, sz))
+          s_k[static_cast<std::size_t>(di)] = raw[static_cast<std::size_t>(D - 1 - di)];
+    }
+    if (!any_window || !textured) {
+      if (st) ++(any_window ? st->no_texture : st->border);
       continue;
     }
-    // Right strip: column c <-> x = xl - d_max - h + c; candidate d <-> columns [d_max - d, +w).
-    const int ws = D + 2 * h;
-    cv::getRectSubPix(right_, cv::Size(ws, w),
-                      cv::Point2f(xl - static_cast<float>(p.d_max + h) + 0.5f * static_cast<float>(ws - 1), yl),
-                      strip, CV_32F);
-    strip_scores(win.ptr<float>(), w, strip, raw.data());
+    // Score of a disparity: the best of its windows.
     for (int di = 0; di < D; ++di) {
-      const int d = p.d_min + di;
-      const bool ok = inside(xl - d, yl, h, sz);
-      sc[static_cast<std::size_t>(di)] = ok ? raw[static_cast<std::size_t>(D - 1 - di)] : kInvalid;
+      float b = kInvalid;
+      int a = -1;
+      for (std::size_t k = 0; k < K; ++k)
+        if (sc[k][static_cast<std::size_t>(di)] > b) b = sc[k][static_cast<std::size_t>(di)], a = static_cast<int>(k);
+      comb[static_cast<std::size_t>(di)] = b;
+      arg[static_cast<std::size_t>(di)] = a;
     }
     int best = -1;
-    const Verdict v = pick(sc, p, true, best);
+    const Verdict v = pick(comb, p, true, best);
     if (v != Verdict::ok) {
       count(st, v);
       continue;
     }
+    const auto kb = static_cast<std::size_t>(arg[static_cast<std::size_t>(best)]);
+    const float ox = static_cast<float>(offsets[kb].x), oy = static_cast<float>(offsets[kb].y);
     const int d_best = p.d_min + best;
     if (p.left_right_check) {
-      // Right window at the best candidate becomes the template; search the left row.
+      // Right window of the winning position at the best candidate becomes the
+      // template; search the left row.
       const int q = D - 1 - best;
-      strip(cv::Rect(q, 0, w, w)).copyTo(tmpl_r);
+      strips[kb](cv::Rect(q, 0, w, w)).copyTo(tmpl_r);
       normalise(tmpl_r.ptr<float>(), N);
-      const float xr = xl - static_cast<float>(d_best);
+      const float xr = xl + ox - static_cast<float>(d_best), yr = yl + oy;
       cv::getRectSubPix(left_, cv::Size(ws, w),
-                        cv::Point2f(xr + static_cast<float>(p.d_min - h) + 0.5f * static_cast<float>(ws - 1), yl),
-                        strip, CV_32F);
-      strip_scores(tmpl_r.ptr<float>(), w, strip, raw.data());
+                        cv::Point2f(xr + static_cast<float>(p.d_min - h) + 0.5f * static_cast<float>(ws - 1), yr),
+                        back_strip, CV_32F);
+      strip_scores(tmpl_r.ptr<float>(), w, back_strip, raw.data());
       for (int di = 0; di < D; ++di)
         back[static_cast<std::size_t>(di)] =
-            inside(xr + static_cast<float>(p.d_min + di), yl, h, sz) ? raw[static_cast<std::size_t>(di)] : kInvalid;
+            inside(xr + static_cast<float>(p.d_min + di), yr, h, sz) ? raw[static_cast<std::size_t>(di)] : kInvalid;
       int best_back = -1;
       const auto it = std::max_element(back.begin(), back.end());
       if (*it != kInvalid) best_back = static_cast<int>(it - back.begin());
@@ -235,13 +322,25 @@ std::vector<Match> ZnccMatcher::match_rectified(const std::vector<cv::Point2f>& 
         continue;
       }
     }
-    const float delta = p.subpixel ? subpixel(sc, best) : 0.f;
+    // Sub-pixel: parabola through the score curve of the winning window
+    // position, then Gauss-Newton on the normalised windows.
+    double d_sub = d_best;
+    if (p.subpixel) {
+      d_sub += subpixel(sc[kb], best);
+      if (p.subpixel_iterations > 0) {
+        cv::getRectSubPix(left_, cv::Size(w, w), cv::Point2f(xl + ox, yl + oy), win, CV_32F);
+        if (!win.isContinuous()) win = win.clone();
+        normalise(win.ptr<float>(), N);
+        d_sub = refine_gauss_newton(right_, win.ptr<float>(), h, xl + ox, yl + oy, d_sub, d_best,
+                                    p.subpixel_iterations);
+      }
+    }
     Match m;
     m.index = i;
     m.left = pts[i];
-    m.disparity = static_cast<float>(d_best) + delta;
+    m.disparity = static_cast<float>(d_sub);
     m.right = cv::Point2f(xl - m.disparity, yl);
-    m.score = sc[static_cast<std::size_t>(best)];
+    m.score = comb[static_cast<std::size_t>(best)];
     out.push_back(m);
     if (st) ++st->matched;
   }

@@ -4,4 +4,5 @@ horopter_add_test(NAME test_stereo MODULE stereo
   SOURCES
     test_calibration.cpp
     test_zncc.cpp
+    test_middlebury.cpp
   LIBS horopter::stereo ZLIB::ZLIB)

@@ -40,7 +40,16 @@ struct ZnccParams {
   bool left_right_check = true;  ///< search back from the right match
   int lr_tolerance = 1;          ///< px, |d_lr - d_rl| allowed
   double min_texture = 2.0;      ///< reject a left window whose grey std is below (grey levels)
-  bool subpixel = true;          ///< parabola through the scores at d-1, d, d+1
+  bool subpixel = true;          ///< parabola through the scores at d-1, d, d+1, then:
+  /// Gauss-Newton iterations on the normalised windows after the parabola
+  /// (rectified path only; 0 = parabola only).
+  int subpixel_iterations = 5;
+  /// Shiftable windows (rectified path only), against the foreground
+  /// fattening of windows that straddle a depth edge: 0 = the centred window
+  /// only (the paper's matcher); 1 = also the windows shifted by half_window
+  /// left and right; 2 = also up and down. The score of a disparity is the
+  /// best of its windows; each window is still normalised once per point.
+  int shiftable_windows = 0;
 };
 
 /// One correspondence. index is the position of the left point in the input.
