@@ -8,6 +8,7 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
+#include "horopter/cga/eigen.hpp"
 #include "horopter/error.hpp"
 
 namespace horopter::stereo {
@@ -118,6 +119,25 @@ PlaneFit fit_plane_robust(const std::vector<Eigen::Vector3d>& pts, double thresh
   PlaneFit g;
   if (cur.size() >= 3 && ls_plane(pts, cur, g)) f = g;
   return f;
+}
+
+cga::Sphere<double> to_cga(const CoveringSphere& s) { return cga::sphere(cga::to_vec3(s.centre), s.radius); }
+
+cga::Plane<double> to_cga(const PlaneFit& p) { return cga::plane(cga::to_vec3(p.normal), p.d); }
+
+LandmarkGeometry landmark_geometry(const std::vector<Eigen::Vector3d>& points, double share,
+                                   double plane_threshold) {
+  check_points(points, 3);
+  if (!(plane_threshold > 0)) throw InvalidArgument("Plane inlier threshold must be positive.");
+  LandmarkGeometry g{centre_of_gravity(points), covering_sphere(points, share), std::nullopt, {}, std::nullopt};
+  g.cga_sphere = to_cga(g.sphere);
+  try {
+    g.plane = fit_plane_robust(points, plane_threshold);
+    g.cga_plane = to_cga(*g.plane);
+  } catch (const InvalidArgument&) {
+    // collinear points: no plane (legitimately absent)
+  }
+  return g;
 }
 
 }  // namespace horopter::stereo

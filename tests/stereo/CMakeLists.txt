@@ -5,4 +5,6 @@ horopter_add_test(NAME test_stereo MODULE stereo
     test_calibration.cpp
     test_zncc.cpp
     test_middlebury.cpp
+    test_triangulation.cpp
+    test_landmark.cpp
   LIBS horopter::stereo ZLIB::ZLIB)

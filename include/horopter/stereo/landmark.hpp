@@ -9,7 +9,12 @@
 #include <cstdint>
 #include <vector>
 
+#include <optional>
+
 #include <Eigen/Core>
+
+#include "horopter/cga/plane.hpp"
+#include "horopter/cga/sphere.hpp"
 
 namespace horopter::stereo {
 
@@ -52,5 +57,29 @@ struct PlaneFit {
 /// Least-squares plane through all points (no outlier rejection).
 /// @throws horopter::InvalidArgument as fit_plane_robust.
 [[nodiscard]] PlaneFit fit_plane_least_squares(const std::vector<Eigen::Vector3d>& points);
+
+/// The covering sphere as a CGA sphere (centre, radius): the entity stored
+/// in the map and labelled as the landmark (Sec. 4.3, Fig. 6(b)).
+[[nodiscard]] cga::Sphere<double> to_cga(const CoveringSphere& s);
+
+/// The plane as a CGA plane n . x = d.
+[[nodiscard]] cga::Plane<double> to_cga(const PlaneFit& p);
+
+/// Everything Sec. 4.3 derives from the triangulated points of a landmark
+/// region, as plain Eigen values and as CGA entities.
+struct LandmarkGeometry {
+  Eigen::Vector3d centre_of_gravity;
+  CoveringSphere sphere;
+  std::optional<PlaneFit> plane;  ///< empty when the points are (nearly) collinear
+  cga::Sphere<double> cga_sphere;
+  std::optional<cga::Plane<double>> cga_plane;
+};
+
+/// @param share share of the points the covering sphere holds, in (0, 1].
+/// @param plane_threshold RANSAC inlier distance (units of the points).
+/// @throws horopter::InvalidArgument as covering_sphere() / fit_plane_robust();
+///         fewer than 3 points.
+[[nodiscard]] LandmarkGeometry landmark_geometry(const std::vector<Eigen::Vector3d>& points,
+                                                 double share, double plane_threshold);
 
 }  // namespace horopter::stereo
