@@ -48,9 +48,11 @@ endif()
 # in include/horopter/<module>/. A module whose folder does not exist yet is
 # simply not built.
 set(HOROPTER_ALL_MODULES cga binocular stereo sim slam recognition foveation)
+set(HOROPTER_ENABLE_MODULES "${HOROPTER_ALL_MODULES}" CACHE STRING
+  "Modules to build (a subset of: ${HOROPTER_ALL_MODULES}); e.g. -DHOROPTER_ENABLE_MODULES=cga for the algebra alone")
 set(HOROPTER_MODULES "")
 foreach(m IN LISTS HOROPTER_ALL_MODULES)
-  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/src/${m}/CMakeLists.txt")
+  if(m IN_LIST HOROPTER_ENABLE_MODULES AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/src/${m}/CMakeLists.txt")
     add_subdirectory(src/${m})
     list(APPEND HOROPTER_MODULES ${m})
   endif()

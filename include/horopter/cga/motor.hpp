@@ -332,8 +332,15 @@ Twist<T> log(const Motor<T>& m, Mat6<T>* J_xi_M = nullptr) {
   const Vec3<T> t = m.translation();
   Vec3<T> omega = log(r);
   const Vec3<T> v{-r[3], r[2], -r[1]};
-  if (norm(v) == T(0) && r[0] < 0 && norm(t) > T(0)) omega = normalized(t) * (T(2) * std::numbers::pi_v<T>);
-  const Vec3<T> rho = detail::so3_left_jacobian_inverse(omega) * t;
+  Vec3<T> rho;
+  if (norm(v) == T(0) && r[0] < 0) {
+    // R = −1: θ = 2π about an axis along t (e3 if t = 0). V(ω) = I along the axis, so ρ = t;
+    // V⁻¹ itself is singular across the axis at θ = 2π.
+    if (norm(t) > T(0)) omega = normalized(t) * (T(2) * std::numbers::pi_v<T>);
+    rho = t;
+  } else {
+    rho = detail::so3_left_jacobian_inverse(omega) * t;
+  }
   Twist<T> xi{rho, omega};
   if (J_xi_M != nullptr) *J_xi_M = right_jacobian_inverse(xi);
   return xi;
