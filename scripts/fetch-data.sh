@@ -45,10 +45,23 @@ FILES=(
   "python3-skimage|usr/lib/python3/dist-packages/skimage/data/motorcycle_disp.npz|stereo/motorcycle/motorcycle_disp.npz"
   # --- end stereo ---
   # --- sim ---
+  "opencv-doc|usr/share/doc/opencv-doc/examples/data/graf1.png|sim/textures/graf1.png"
+  "opencv-doc|usr/share/doc/opencv-doc/examples/data/box.png|sim/textures/box.png"
+  "opencv-doc|usr/share/doc/opencv-doc/examples/data/messi5.jpg|sim/textures/messi5.jpg"
+  "opencv-doc|usr/share/doc/opencv-doc/examples/data/building.jpg|sim/textures/building.jpg"
+  "opencv-doc|usr/share/doc/opencv-doc/examples/data/starry_night.jpg|sim/textures/starry_night.jpg"
+  "opencv-doc|usr/share/doc/opencv-doc/examples/viz/data/bunny.ply|sim/meshes/bunny.ply"
+  "opencv-doc|usr/share/doc/opencv-doc/examples/surface_matching/data/parasaurolophus_6700.ply|sim/meshes/parasaurolophus_6700.ply"
+  "python3-skimage|usr/lib/python3/dist-packages/skimage/data/brick.png|sim/textures/brick.png"
+  "python3-skimage|usr/lib/python3/dist-packages/skimage/data/grass.png|sim/textures/grass.png"
+  "python3-skimage|usr/lib/python3/dist-packages/skimage/data/gravel.png|sim/textures/gravel.png"
   # --- end sim ---
   # --- slam ---
   # --- end slam ---
   # --- binocular ---
+  "opencv-doc|usr/share/doc/opencv-doc/examples/data/fruits.jpg|binocular/fruits.jpg"
+  "opencv-doc|usr/share/doc/opencv-doc/examples/data/aloeL.jpg|binocular/aloe/aloeL.jpg"
+  "opencv-doc|usr/share/doc/opencv-doc/examples/data/aloeGT.png|binocular/aloe/aloeGT.png"
   # --- end binocular ---
 )
 

@@ -5,7 +5,7 @@
 # Eigen); the image parts (remap tables, disparity maps, cyclopean PNG) are
 # compiled here with OpenCV.
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc calib3d imgcodecs)
 horopter_add_module(NAME binocular
   SOURCES
     calibration.cpp
@@ -13,5 +13,5 @@ horopter_add_module(NAME binocular
     disparity.cpp
     cyclopean.cpp
   MODULES cga
-  LIBS Eigen3::Eigen opencv_core opencv_imgproc opencv_imgcodecs
-  PACKAGES "Eigen3 3.4 NO_MODULE" "OpenCV 4 COMPONENTS core imgproc imgcodecs")
+  LIBS Eigen3::Eigen opencv_core opencv_imgproc opencv_calib3d opencv_imgcodecs
+  PACKAGES "Eigen3 3.4 NO_MODULE" "OpenCV 4 COMPONENTS core imgproc calib3d imgcodecs")
