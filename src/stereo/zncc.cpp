@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <optional>
 #include <string>
@@ -15,63 +16,148 @@ namespace {
 
 constexpr float kInvalid = -std::numeric_limits<float>::infinity();
 
+using v8f = float __attribute__((vector_size(32)));
+
+inline v8f load8(const float* p) {
+  v8f v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+
+/// sum_i a_i b_i in 8 float lanes (the order differs from a serial sum).
+inline float dot8(const float* a, const float* b, int n) {
+  v8f acc{};
+  int i = 0;
+  for (; i + 8 <= n; i += 8) acc += load8(a + i) * load8(b + i);
+  float s = 0.f;
+  for (; i < n; ++i) s += a[i] * b[i];
+  for (int l = 0; l < 8; ++l) s += acc[l];
+  return s;
+}
+
+/// sum_i a_i in 8 float lanes.
+inline float sum8(const float* a, int n) {
+  v8f acc{};
+  int i = 0;
+  for (; i + 8 <= n; i += 8) acc += load8(a + i);
+  float s = 0.f;
+  for (; i < n; ++i) s += a[i];
+  for (int l = 0; l < 8; ++l) s += acc[l];
+  return s;
+}
+
 /// Zero-means and normalises a window in place to unit L2 norm; returns the
 /// grey standard deviation of the window (0 when flat).
 double normalise(float* w, int n) {
-  double s = 0, ss = 0;
-  for (int i = 0; i < n; ++i) {
-    s += w[i];
-    ss += static_cast<double>(w[i]) * w[i];
-  }
-  const double mean = s / n;
-  const double var = std::max(0.0, ss - s * mean);  // sum of squared deviations
+  const float m = sum8(w, n) / static_cast<float>(n);
+  for (int i = 0; i < n; ++i) w[i] -= m;  // two-pass: no cancellation
+  const double var = dot8(w, w, n);       // sum of squared deviations
   if (var <= 1e-9) return 0.0;
-  const float m = static_cast<float>(mean);
   const float inv = static_cast<float>(1.0 / std::sqrt(var));
-  for (int i = 0; i < n; ++i) w[i] = (w[i] - m) * inv;
+  for (int i = 0; i < n; ++i) w[i] *= inv;
   return std::sqrt(var / n);
 }
 
+/// Dot products of the template with the candidate windows q0 .. q0 + 8*kV - 1
+/// of the strip; the kV accumulators stay in registers over the whole window.
+template <int kV>
+inline void correlate_block(const float* __restrict tmpl, int w, const cv::Mat& strip, int q0, float* __restrict cr) {
+  v8f acc[kV];
+  for (int v = 0; v < kV; ++v) acc[v] = v8f{};
+  for (int r = 0; r < w; ++r) {
+    const float* row = strip.ptr<float>(r) + q0;
+    const float* t = tmpl + r * w;
+    for (int j = 0; j < w; ++j) {
+      const float a = t[j];
+      for (int v = 0; v < kV; ++v) acc[v] += a * load8(row + j + 8 * v);
+    }
+  }
+  std::memcpy(cr + q0, acc, sizeof acc);
+}
+
 /// Scores of all candidate windows of a strip (rows = w, cols = D + w - 1)
-/// against a zero-mean unit-norm template: the dot products are accumulated
-/// for all candidates at once (vectorised over q), the window sums and sums of
-/// squares come from the strip's summed-area table (column sums + prefix).
-void strip_scores(const float* __restrict tmpl, int w, const cv::Mat& strip, float* __restrict out) {
+/// against a zero-mean unit-norm template: one multiply-add per window pixel
+/// and candidate, vectorised over the candidates. The window sums and sums of
+/// squares come from the image's integral images when the strip is a view of
+/// the image at integer position (x0, y0) (isum/isq non-null), otherwise from
+/// the strip's own summed-area table (column sums + prefix).
+void strip_scores(const float* __restrict tmpl, int w, const cv::Mat& strip, float* __restrict out,
+                  const cv::Mat* isum = nullptr, const cv::Mat* isq = nullptr, int x0 = 0, int y0 = 0) {
   const int cols = strip.cols;
   const int D = cols - w + 1;
   const int N = w * w;
-  thread_local std::vector<float> corr;
+  thread_local std::vector<float> corr, var;
   thread_local std::vector<double> ps, pq;
-  corr.assign(static_cast<std::size_t>(D), 0.f);
-  ps.assign(static_cast<std::size_t>(cols) + 1, 0.0);
-  pq.assign(static_cast<std::size_t>(cols) + 1, 0.0);
+  corr.resize(static_cast<std::size_t>(D) + 32);
+  var.resize(static_cast<std::size_t>(D));
   float* __restrict cr = corr.data();
-  for (int r = 0; r < w; ++r) {
-    const float* row = strip.ptr<float>(r);
-    for (int j = 0; j < w; ++j) {
-      const float a = tmpl[r * w + j];
-      const float* __restrict s = row + j;
-      for (int q = 0; q < D; ++q) cr[q] += a * s[q];
-    }
-  }
-  // Summed-area table of the strip along x (its rows are exactly the window rows).
-  for (int c = 0; c < cols; ++c) {
-    double cs = 0, cq = 0;
+  int q0 = 0;
+  for (; q0 + 32 <= D; q0 += 32) correlate_block<4>(tmpl, w, strip, q0, cr);
+  for (; q0 + 8 <= D; q0 += 8) correlate_block<1>(tmpl, w, strip, q0, cr);
+  for (int q = q0; q < D; ++q) {
+    float a = 0.f;
     for (int r = 0; r < w; ++r) {
-      const double v = strip.ptr<float>(r)[c];
-      cs += v;
-      cq += v * v;
+      const float* row = strip.ptr<float>(r) + q;
+      for (int j = 0; j < w; ++j) a += tmpl[r * w + j] * row[j];
     }
-    ps[static_cast<std::size_t>(c) + 1] = ps[static_cast<std::size_t>(c)] + cs;
-    pq[static_cast<std::size_t>(c) + 1] = pq[static_cast<std::size_t>(c)] + cq;
+    cr[q] = a;
   }
+  // Sum of squared deviations of every candidate window (double: exact box sums).
+  float* __restrict vr = var.data();
+  const double invN = 1.0 / N;
+  if (isum && isq) {
+    const double* st = isum->ptr<double>(y0) + x0;
+    const double* sb = isum->ptr<double>(y0 + w) + x0;
+    const double* qt = isq->ptr<double>(y0) + x0;
+    const double* qb = isq->ptr<double>(y0 + w) + x0;
+    for (int q = 0; q < D; ++q) {
+      const double sum = sb[q + w] - st[q + w] - sb[q] + st[q];
+      const double ss = qb[q + w] - qt[q + w] - qb[q] + qt[q];
+      vr[q] = static_cast<float>(ss - sum * sum * invN);
+    }
+  } else {
+    ps.assign(static_cast<std::size_t>(cols) + 1, 0.0);
+    pq.assign(static_cast<std::size_t>(cols) + 1, 0.0);
+    for (int c = 0; c < cols; ++c) {
+      double cs = 0, cq = 0;
+      for (int r = 0; r < w; ++r) {
+        const double v = strip.ptr<float>(r)[c];
+        cs += v;
+        cq += v * v;
+      }
+      ps[static_cast<std::size_t>(c) + 1] = ps[static_cast<std::size_t>(c)] + cs;
+      pq[static_cast<std::size_t>(c) + 1] = pq[static_cast<std::size_t>(c)] + cq;
+    }
+    for (int q = 0; q < D; ++q) {
+      const double sum = ps[static_cast<std::size_t>(q + w)] - ps[static_cast<std::size_t>(q)];
+      const double ss = pq[static_cast<std::size_t>(q + w)] - pq[static_cast<std::size_t>(q)];
+      vr[q] = static_cast<float>(ss - sum * sum * invN);
+    }
+  }
+  // ZNCC = <Lhat, R> / sqrt(sum (R - mean R)^2) (branch-free, vectorisable).
+  const float thr = 1e-6f * static_cast<float>(N);
   for (int q = 0; q < D; ++q) {
-    const double s = ps[static_cast<std::size_t>(q + w)] - ps[static_cast<std::size_t>(q)];
-    const double ss = pq[static_cast<std::size_t>(q + w)] - pq[static_cast<std::size_t>(q)];
-    const double var = ss - s * s / N;
-    out[q] = var > 1e-6 * N ? static_cast<float>(std::clamp(cr[q] / std::sqrt(var), -1.0, 1.0))
-                            : kInvalid;
+    const float v = vr[q] > thr ? vr[q] : 1.f;
+    const float z = std::min(1.f, std::max(-1.f, cr[q] / std::sqrt(v)));
+    out[q] = vr[q] > thr ? z : kInvalid;
   }
+}
+
+/// A (cols x rows) block of img whose top-left sample is at (x0, y0): a view
+/// into the image when (x0, y0) is integer and the block lies inside (sets
+/// *integer), otherwise a bilinear resample (border replicated) into buf.
+cv::Mat sample_block(const cv::Mat& img, float x0, float y0, int cols, int rows, cv::Mat& buf, bool* integer) {
+  const bool whole = x0 == std::floor(x0) && y0 == std::floor(y0);
+  const cv::Rect r(static_cast<int>(x0), static_cast<int>(y0), cols, rows);
+  if (whole && (r & cv::Rect(0, 0, img.cols, img.rows)) == r) {
+    if (integer) *integer = true;
+    return img(r);
+  }
+  if (integer) *integer = false;
+  cv::getRectSubPix(img, cv::Size(cols, rows),
+                    cv::Point2f(x0 + 0.5f * static_cast<float>(cols - 1), y0 + 0.5f * static_cast<float>(rows - 1)), buf,
+                    CV_32F);
+  return buf;
 }
 
 /// Score of one sampled window against a zero-mean unit-norm template.
@@ -136,39 +222,31 @@ double refine_gauss_newton(const cv::Mat& right, const float* lhat, int h, float
                            int d_int, int iterations) {
   const int w = 2 * h + 1, N = w * w;
   cv::Mat patch;
-  std::vector<double> R(static_cast<std::size_t>(N)), g(static_cast<std::size_t>(N));
+  thread_local std::vector<float> Rb, gb, eb;
+  Rb.resize(static_cast<std::size_t>(N));
+  gb.resize(static_cast<std::size_t>(N));
+  eb.resize(static_cast<std::size_t>(N));
+  float* R = Rb.data();
+  float* g = gb.data();
+  float* e = eb.data();
   for (int it = 0; it < iterations; ++it) {
     cv::getRectSubPix(right, cv::Size(w + 2, w), cv::Point2f(cx - static_cast<float>(d), cy), patch, CV_32F);
-    double sr = 0, sg = 0;
     for (int r = 0; r < w; ++r) {
       const float* row = patch.ptr<float>(r);
       for (int j = 0; j < w; ++j) {
-        const auto k = static_cast<std::size_t>(r * w + j);
-        R[k] = row[j + 1];
-        g[k] = 0.5 * (row[j + 2] - row[j]);
-        sr += R[k];
-        sg += g[k];
+        R[r * w + j] = row[j + 1];
+        g[r * w + j] = 0.5f * (row[j + 2] - row[j]);
       }
     }
-    const double mr = sr / N, mg = sg / N;
-    double nn = 0;
-    for (int k = 0; k < N; ++k) nn += (R[static_cast<std::size_t>(k)] - mr) * (R[static_cast<std::size_t>(k)] - mr);
+    const float mr = sum8(R, N) / static_cast<float>(N), mg = sum8(g, N) / static_cast<float>(N);
+    for (int k = 0; k < N; ++k) R[k] -= mr, g[k] = mg - g[k];  // g = -(g_x - mean g_x)
+    const double nn = dot8(R, R, N);
     if (!(nn > 1e-6 * N)) return d;
-    const double n = std::sqrt(nn);
-    double gr = 0;
-    for (int k = 0; k < N; ++k) {
-      auto& rk = R[static_cast<std::size_t>(k)];
-      auto& gk = g[static_cast<std::size_t>(k)];
-      rk = (rk - mr) / n;
-      gk = -(gk - mg) / n;
-      gr += gk * rk;
-    }
-    double num = 0, den = 0;
-    for (int k = 0; k < N; ++k) {
-      const double gk = g[static_cast<std::size_t>(k)] - gr * R[static_cast<std::size_t>(k)];
-      num += gk * (lhat[k] - R[static_cast<std::size_t>(k)]);
-      den += gk * gk;
-    }
+    const float inv = static_cast<float>(1.0 / std::sqrt(nn));
+    for (int k = 0; k < N; ++k) R[k] *= inv, g[k] *= inv;
+    const float gr = dot8(g, R, N);
+    for (int k = 0; k < N; ++k) g[k] -= gr * R[k], e[k] = lhat[k] - R[k];
+    const double num = dot8(g, e, N), den = dot8(g, g, N);
     if (!(den > 1e-12)) return d;
     const double step = std::clamp(num / den, -0.5, 0.5);
     d = std::clamp(d + step, d_int - 1.0, d_int + 1.0);
@@ -220,6 +298,8 @@ ZnccMatcher::ZnccMatcher(const cv::Mat& left, const cv::Mat& right, const ZnccPa
     throw InvalidArgument("ZNCC parameters out of range (min_score, uniqueness, lr_tolerance, min_texture).");
   left_ = to_float_grey(left, "left");
   right_ = to_float_grey(right, "right");
+  cv::integral(left_, left_sum_, left_sq_, CV_64F, CV_64F);
+  cv::integral(right_, right_sum_, right_sq_, CV_64F, CV_64F);
 }
 
 std::vector<Match> ZnccMatcher::match_rectified(const std::vector<cv::Point2f>& pts,
@@ -245,8 +325,8 @@ std::vector<Match> ZnccMatcher::match_rectified(const std::vector<cv::Point2f>& 
   const std::size_t K = offsets.size();
   std::vector<Match> out;
   out.reserve(pts.size());
-  cv::Mat win, tmpl_r, back_strip;
-  std::vector<cv::Mat> strips(K);
+  cv::Mat win, tmpl_r, back_strip, buf;
+  std::vector<cv::Mat> strips(K), strip_buf(K);
   std::vector<std::vector<float>> sc(K, std::vector<float>(static_cast<std::size_t>(D)));
   std::vector<float> raw(static_cast<std::size_t>(D)), comb(static_cast<std::size_t>(D)),
       back(static_cast<std::size_t>(D));
@@ -265,15 +345,18 @@ std::vector<Match> ZnccMatcher::match_rectified(const std::vector<cv::Point2f>& 
       if (!inside(cx, cy, h, sz)) continue;
       any_window = true;
       // Left window: sampled, zero-meaned and normalised once (per window position).
-      cv::getRectSubPix(left_, cv::Size(w, w), cv::Point2f(cx, cy), win, CV_32F);
-      if (!win.isContinuous()) win = win.clone();
+      sample_block(left_, cx - static_cast<float>(h), cy - static_cast<float>(h), w, w, buf, nullptr).copyTo(win);
       if (normalise(win.ptr<float>(), N) < std::max(p.min_texture, 1e-6)) continue;
       textured = true;
       // Right strip: column c <-> x = cx - d_max - h + c; candidate d <-> columns [d_max - d, +w).
-      cv::getRectSubPix(right_, cv::Size(ws, w),
-                        cv::Point2f(cx - static_cast<float>(p.d_max + h) + 0.5f * static_cast<float>(ws - 1), cy),
-                        strips[k], CV_32F);
-      strip_scores(win.ptr<float>(), w, strips[k], raw.data());
+      const float sx = cx - static_cast<float>(p.d_max + h), sy = cy - static_cast<float>(h);
+      bool integer = false;
+      strips[k] = sample_block(right_, sx, sy, ws, w, strip_buf[k], &integer);
+      if (integer)
+        strip_scores(win.ptr<float>(), w, strips[k], raw.data(), &right_sum_, &right_sq_, static_cast<int>(sx),
+                     static_cast<int>(sy));
+      else
+        strip_scores(win.ptr<float>(), w, strips[k], raw.data());
       for (int di = 0; di < D; ++di)
         if (inside(cx - static_cast<float>(p.d_min + di), cy, h, sz))
           s_k[static_cast<std::size_t>(di)] = raw[static_cast<std::size_t>(D - 1 - di)];
@@ -307,10 +390,14 @@ std::vector<Match> ZnccMatcher::match_rectified(const std::vector<cv::Point2f>& 
       strips[kb](cv::Rect(q, 0, w, w)).copyTo(tmpl_r);
       normalise(tmpl_r.ptr<float>(), N);
       const float xr = xl + ox - static_cast<float>(d_best), yr = yl + oy;
-      cv::getRectSubPix(left_, cv::Size(ws, w),
-                        cv::Point2f(xr + static_cast<float>(p.d_min - h) + 0.5f * static_cast<float>(ws - 1), yr),
-                        back_strip, CV_32F);
-      strip_scores(tmpl_r.ptr<float>(), w, back_strip, raw.data());
+      const float sx = xr + static_cast<float>(p.d_min - h), sy = yr - static_cast<float>(h);
+      bool integer = false;
+      const cv::Mat bs = sample_block(left_, sx, sy, ws, w, back_strip, &integer);
+      if (integer)
+        strip_scores(tmpl_r.ptr<float>(), w, bs, raw.data(), &left_sum_, &left_sq_, static_cast<int>(sx),
+                     static_cast<int>(sy));
+      else
+        strip_scores(tmpl_r.ptr<float>(), w, bs, raw.data());
       for (int di = 0; di < D; ++di)
         back[static_cast<std::size_t>(di)] =
             inside(xr + static_cast<float>(p.d_min + di), yr, h, sz) ? raw[static_cast<std::size_t>(di)] : kInvalid;

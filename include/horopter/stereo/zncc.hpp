@@ -11,11 +11,13 @@
 /// Rectified path: the left window is sampled once (bilinear at the point's
 /// sub-pixel position), zero-meaned and normalised to unit norm (Lhat), so
 /// that ZNCC = <Lhat, R> / sqrt(sum R^2 - (sum R)^2 / N) (because sum Lhat = 0).
-/// The right row strip covering the whole interval is sampled once at the
-/// same sub-pixel row; its window sums and sums of squares come from its
-/// summed-area (integral) table, and the dot products <Lhat, R_d> of all
-/// candidates are accumulated together, vectorised across candidates
-/// (one multiply-add per window pixel and candidate).
+/// The right windows' sums and sums of squares come from the integral images
+/// of the right image (computed once per pair) when the point has integer
+/// coordinates (Canny points, Shi-Tomasi corners); for a sub-pixel point the
+/// right row strip covering the whole interval is resampled once at the same
+/// sub-pixel offset and its own summed-area table is used. The dot products
+/// <Lhat, R_d> of all candidates are accumulated together, vectorised across
+/// candidates (one multiply-add per window pixel and candidate).
 /// F path: candidate windows are centred on the epipolar line F x_left at
 /// x_right = x_left - d and sampled bilinearly one by one, so their means and
 /// variances are computed from the samples (no integral-table shortcut).
@@ -94,6 +96,7 @@ class ZnccMatcher {
 
  private:
   cv::Mat left_, right_;  // CV_32F grey
+  cv::Mat left_sum_, left_sq_, right_sum_, right_sq_;  // integral images (CV_64F)
   ZnccParams params_;
 };
 
