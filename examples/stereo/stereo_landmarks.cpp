@@ -1,0 +1,230 @@
+// stereo_landmarks: the stereo pipeline of Sec. 4.3 on real image pairs.
+//
+//   stereo_landmarks calibrate --pairs DIR [--board 9x6] [--square 0.025] --out calib.yml
+//       chessboard calibration from DIR/left*.{jpg,png} + DIR/right*.{jpg,png}
+//   stereo_landmarks match --calib calib.yml (--left L --right R | --left-dir DL --right-dir DR)
+//       [--roi x,y,w,h] [--points canny|corners] [--dmin 0 --dmax 63] [--window 11]
+//       [--sigma 0.5] [--share 0.9] --out DIR
+//       per pair: <stem>_matches.csv, <stem>_cloud.ply (per-point covariance trace),
+//       <stem>_disparity.png; the landmark's centre of gravity, covering sphere and
+//       plane on stdout. Every file is written to a temporary name and renamed.
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "horopter/error.hpp"
+#include "horopter/stereo.hpp"
+
+namespace fs = std::filesystem;
+using namespace horopter::stereo;
+
+namespace {
+
+std::vector<fs::path> images_with_prefix(const fs::path& dir, const std::string& prefix) {
+  std::vector<fs::path> out;
+  if (!fs::is_directory(dir)) throw horopter::IoError("Not a folder.", dir.string());
+  for (const auto& e : fs::directory_iterator(dir)) {
+    const std::string n = e.path().filename().string();
+    std::string ext = e.path().extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    if (e.is_regular_file() && n.rfind(prefix, 0) == 0 && (ext == ".jpg" || ext == ".png" || ext == ".jpeg"))
+      out.push_back(e.path());
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+/// Writes text through a temporary file in the same folder, then renames it.
+void write_atomic(const fs::path& file, const std::string& text) {
+  const fs::path tmp = file.parent_path() / ("." + file.filename().string() + ".tmp");
+  {
+    std::ofstream o(tmp, std::ios::binary);
+    if (!o) throw horopter::IoError("Cannot write file.", file.string());
+    o << text;
+    if (!o) throw horopter::IoError("Cannot write file.", file.string());
+  }
+  std::error_code ec;
+  fs::rename(tmp, file, ec);
+  if (ec) {
+    fs::remove(tmp, ec);
+    throw horopter::IoError("Cannot rename file into place.", file.string());
+  }
+}
+
+void write_png_atomic(const fs::path& file, const cv::Mat& img) {
+  const fs::path tmp = file.parent_path() / ("." + file.stem().string() + ".tmp.png");
+  if (!cv::imwrite(tmp.string(), img)) throw horopter::IoError("Cannot write image.", file.string());
+  std::error_code ec;
+  fs::rename(tmp, file, ec);
+  if (ec) {
+    fs::remove(tmp, ec);
+    throw horopter::IoError("Cannot rename image into place.", file.string());
+  }
+}
+
+cv::Rect parse_roi(const std::string& s, cv::Size size) {
+  if (s.empty()) return {0, 0, size.width, size.height};
+  int x, y, w, h;
+  char c1, c2, c3;
+  std::istringstream in(s);
+  if (!(in >> x >> c1 >> y >> c2 >> w >> c3 >> h) || c1 != ',' || c2 != ',' || c3 != ',')
+    throw horopter::InvalidArgument("--roi must be x,y,w,h.", {}, s);
+  return {x, y, w, h};
+}
+
+int run_calibrate(const fs::path& dir, const std::string& board, double square, const fs::path& out) {
+  int bw = 0, bh = 0;
+  if (std::sscanf(board.c_str(), "%dx%d", &bw, &bh) != 2) throw horopter::InvalidArgument("--board must be WxH.", {}, board);
+  const auto L = images_with_prefix(dir, "left"), R = images_with_prefix(dir, "right");
+  if (L.size() != R.size() || L.empty())
+    throw horopter::InvalidArgument("The folder must hold as many left* as right* images.", dir.string());
+  std::vector<std::pair<fs::path, fs::path>> pairs;
+  for (std::size_t i = 0; i < L.size(); ++i) pairs.emplace_back(L[i], R[i]);
+  const auto c = calibrate_chessboard(pairs, {{bw, bh}, square, 0.0});
+  for (const auto& f : c.failures) std::cout << "left out: " << f.file.string() << ": " << f.reason << "\n";
+  std::cout << "calibrated from " << c.used.size() << " pairs: RMS " << c.rms << " px; baseline "
+            << cv::norm(c.calib.T) << "\n";
+  write_calibration(out, c.calib);
+  std::cout << "wrote " << out.string() << "\n";
+  return 0;
+}
+
+struct MatchOptions {
+  fs::path calib, left, right, left_dir, right_dir, out;
+  std::string roi, points = "canny";
+  int dmin = 0, dmax = 63, window = 11, max_corners = 2000;
+  double sigma = 0.5, share = 0.9, plane_threshold = 0.005;
+};
+
+int run_match(const MatchOptions& o) {
+  std::vector<std::string> notes;
+  StereoCalibration calib = read_calibration(o.calib, &notes);
+  for (const auto& n : notes) std::cout << "note: " << n << "\n";
+  std::vector<std::pair<fs::path, fs::path>> pairs;
+  if (!o.left.empty() || !o.right.empty()) {
+    if (o.left.empty() || o.right.empty()) throw horopter::InvalidArgument("Give both --left and --right.");
+    pairs.emplace_back(o.left, o.right);
+  } else {
+    const auto L = images_with_prefix(o.left_dir, ""), R = images_with_prefix(o.right_dir, "");
+    if (L.size() != R.size() || L.empty())
+      throw horopter::InvalidArgument("--left-dir and --right-dir must hold the same number of images.");
+    for (std::size_t i = 0; i < L.size(); ++i) pairs.emplace_back(L[i], R[i]);
+  }
+  if (o.window < 3 || o.window % 2 == 0) throw horopter::InvalidArgument("--window must be odd and >= 3.");
+  if (!fs::is_directory(o.out)) throw horopter::IoError("Output folder does not exist.", o.out.string());
+  // Read every image first: a bad input stops before anything is written.
+  std::vector<std::pair<cv::Mat, cv::Mat>> images;
+  for (const auto& [l, r] : pairs) images.emplace_back(read_grey(l), read_grey(r));
+  resolve_image_size(calib, images.front().first.size());
+  for (const auto& [l, r] : images) check_pair(calib, l, r);
+  const Rectification rect = make_rectification(calib);
+  Eigen::Matrix4d Q;
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) Q(i, j) = rect.Q.at<double>(i, j);
+  ZnccParams zp;
+  zp.half_window = o.window / 2;
+  zp.d_min = o.dmin;
+  zp.d_max = o.dmax;
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    const auto [l, r] = rectify_pair(rect, images[k].first, images[k].second);
+    const cv::Rect roi = parse_roi(o.roi, l.size());
+    const auto pts = o.points == "corners" ? shi_tomasi_corners(l, roi, {o.max_corners, 0.01, 5.0, 3}) : canny_points(l, roi);
+    MatchStats st;
+    const auto matches = ZnccMatcher(l, r, zp).match_rectified(pts, &st);
+    std::ostringstream csv, ply;
+    csv << "index,x_left,y_left,x_right,y_right,disparity,score,X,Y,Z,cov_trace\n";
+    std::vector<Eigen::Vector3d> cloud;
+    std::vector<double> traces;
+    for (const auto& m : matches) {
+      const auto t = triangulate_disparity(Q, m.left.x, m.left.y, m.disparity, o.sigma);
+      if (!t) continue;
+      cloud.push_back(t->X);
+      traces.push_back(t->cov.trace());
+      csv << m.index << ',' << m.left.x << ',' << m.left.y << ',' << m.right.x << ',' << m.right.y << ',' << m.disparity << ','
+          << m.score << ',' << t->X.x() << ',' << t->X.y() << ',' << t->X.z() << ',' << t->cov.trace() << '\n';
+    }
+    ply << "ply\nformat ascii 1.0\ncomment horopter stereo_landmarks: rectified left camera frame, units of T\n"
+        << "element vertex " << cloud.size() << "\nproperty float x\nproperty float y\nproperty float z\n"
+        << "property float cov_trace\nend_header\n";
+    for (std::size_t i = 0; i < cloud.size(); ++i)
+      ply << cloud[i].x() << ' ' << cloud[i].y() << ' ' << cloud[i].z() << ' ' << traces[i] << '\n';
+    // Disparity visualisation: matched points coloured by disparity over the rectified left image.
+    cv::Mat vis;
+    cv::cvtColor(l, vis, cv::COLOR_GRAY2BGR);
+    cv::Mat lut(1, 256, CV_8UC1);
+    for (int i = 0; i < 256; ++i) lut.at<uchar>(i) = static_cast<uchar>(i);
+    cv::Mat colours;
+    cv::applyColorMap(lut, colours, cv::COLORMAP_JET);
+    for (const auto& m : matches) {
+      const double a = (m.disparity - o.dmin) / std::max(1, o.dmax - o.dmin);
+      const auto c = colours.at<cv::Vec3b>(0, std::clamp(static_cast<int>(a * 255), 0, 255));
+      cv::circle(vis, m.left, 1, cv::Scalar(c[0], c[1], c[2]), cv::FILLED);
+    }
+    cv::rectangle(vis, roi, cv::Scalar(255, 255, 255));
+    const std::string stem = pairs[k].first.stem().string();
+    write_atomic(o.out / (stem + "_matches.csv"), csv.str());
+    write_atomic(o.out / (stem + "_cloud.ply"), ply.str());
+    write_png_atomic(o.out / (stem + "_disparity.png"), vis);
+    std::cout << stem << ": " << pts.size() << " points, " << matches.size() << " matched (border " << st.border
+              << ", no texture " << st.no_texture << ", low score " << st.low_score << ", at bound " << st.at_bound
+              << ", not unique " << st.not_unique << ", left-right " << st.lr_failed << ")\n";
+    if (cloud.size() >= 3) {
+      const auto g = landmark_geometry(cloud, o.share, o.plane_threshold);
+      std::cout << "  centre of gravity " << g.centre_of_gravity.transpose() << "; covering sphere radius "
+                << g.sphere.radius << " (" << g.sphere.inside << " of " << cloud.size() << " points)\n";
+      if (g.plane)
+        std::cout << "  plane normal " << g.plane->normal.transpose() << ", d " << g.plane->d << ", "
+                  << g.plane->inliers.size() << " inliers, RMS " << g.plane->rms << "\n";
+    }
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Horopter stereo: calibration, ZNCC matching, triangulation and landmark geometry (Sec. 4.3)"};
+  app.require_subcommand(1);
+  fs::path pairs_dir, calib_out;
+  std::string board = "9x6";
+  double square = 0.025;
+  auto* cal = app.add_subcommand("calibrate", "Stereo calibration from chessboard pairs (left*/right* images)");
+  cal->add_option("--pairs", pairs_dir, "Folder with left*.jpg|png and right*.jpg|png")->required();
+  cal->add_option("--board", board, "Inner corners WxH")->capture_default_str();
+  cal->add_option("--square", square, "Square size (unit of T)")->capture_default_str();
+  cal->add_option("--out", calib_out, "Calibration file to write (.yml or .xml)")->required();
+  MatchOptions o;
+  auto* mat = app.add_subcommand("match", "Match, triangulate and describe a landmark region");
+  mat->add_option("--calib", o.calib, "Stereo calibration (OpenCV YAML/XML)")->required();
+  auto* l = mat->add_option("--left", o.left, "Left image");
+  mat->add_option("--right", o.right, "Right image");
+  auto* ld = mat->add_option("--left-dir", o.left_dir, "Folder of left images (paired by sorted name)");
+  mat->add_option("--right-dir", o.right_dir, "Folder of right images");
+  l->excludes(ld);
+  mat->add_option("--roi", o.roi, "Region of interest x,y,w,h in the rectified left image");
+  mat->add_option("--points", o.points, "canny or corners")->check(CLI::IsMember({"canny", "corners"}))->capture_default_str();
+  mat->add_option("--dmin", o.dmin, "Smallest disparity (px)")->capture_default_str();
+  mat->add_option("--dmax", o.dmax, "Largest disparity (px)")->capture_default_str();
+  mat->add_option("--window", o.window, "ZNCC window size (odd)")->capture_default_str();
+  mat->add_option("--sigma", o.sigma, "Pixel noise std for the covariance (px)")->capture_default_str();
+  mat->add_option("--share", o.share, "Share of points inside the covering sphere")->capture_default_str();
+  mat->add_option("--plane-threshold", o.plane_threshold, "Plane inlier distance (unit of T)")->capture_default_str();
+  mat->add_option("--out", o.out, "Output folder (must exist)")->required();
+  CLI11_PARSE(app, argc, argv);
+  try {
+    if (*cal) return run_calibrate(pairs_dir, board, square, calib_out);
+    return run_match(o);
+  } catch (const horopter::Error& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 1;
+  }
+}
