@@ -18,17 +18,20 @@ constexpr float kInvalid = -std::numeric_limits<float>::infinity();
 
 using v8f = float __attribute__((vector_size(32)));
 
-inline v8f load8(const float* p) {
-  v8f v;
-  std::memcpy(&v, p, sizeof v);
-  return v;
-}
+// Loads through an out-parameter: returning a 32-byte vector by value changes
+// the ABI when AVX is not enabled (-Wpsabi), e.g. in the sanitizer build.
+inline void load8(v8f& v, const float* p) { std::memcpy(&v, p, sizeof v); }
 
 /// sum_i a_i b_i in 8 float lanes (the order differs from a serial sum).
 inline float dot8(const float* a, const float* b, int n) {
   v8f acc{};
   int i = 0;
-  for (; i + 8 <= n; i += 8) acc += load8(a + i) * load8(b + i);
+  for (; i + 8 <= n; i += 8) {
+    v8f x, y;
+    load8(x, a + i);
+    load8(y, b + i);
+    acc += x * y;
+  }
   float s = 0.f;
   for (; i < n; ++i) s += a[i] * b[i];
   for (int l = 0; l < 8; ++l) s += acc[l];
@@ -39,7 +42,11 @@ inline float dot8(const float* a, const float* b, int n) {
 inline float sum8(const float* a, int n) {
   v8f acc{};
   int i = 0;
-  for (; i + 8 <= n; i += 8) acc += load8(a + i);
+  for (; i + 8 <= n; i += 8) {
+    v8f x;
+    load8(x, a + i);
+    acc += x;
+  }
   float s = 0.f;
   for (; i < n; ++i) s += a[i];
   for (int l = 0; l < 8; ++l) s += acc[l];
@@ -69,7 +76,11 @@ inline void correlate_block(const float* __restrict tmpl, int w, const cv::Mat& 
     const float* t = tmpl + r * w;
     for (int j = 0; j < w; ++j) {
       const float a = t[j];
-      for (int v = 0; v < kV; ++v) acc[v] += a * load8(row + j + 8 * v);
+      for (int v = 0; v < kV; ++v) {
+        v8f x;
+        load8(x, row + j + 8 * v);
+        acc[v] += a * x;
+      }
     }
   }
   std::memcpy(cr + q0, acc, sizeof acc);
