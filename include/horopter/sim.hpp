@@ -2,6 +2,7 @@
 /// @file
 /// Umbrella header of horopter::sim (synthetic binocular world with ground truth).
 
+#include "horopter/error.hpp"
 #include "horopter/sim/camera.hpp"
 #include "horopter/sim/head.hpp"
 #include "horopter/sim/mesh_io.hpp"

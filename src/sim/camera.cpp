@@ -25,16 +25,16 @@ Eigen::Vector2d PinholeCamera::distort_normalised(const Eigen::Vector2d& xy) con
 
 Eigen::Vector2d PinholeCamera::project(const Eigen::Vector3d& X) const {
   const Eigen::Vector2d d = distort_normalised({X.x() / X.z(), X.y() / X.z()});
-  return {K(0, 0) * d.x() + K(0, 1) * d.y() + K(0, 2), K(1, 1) * d.y() + K(1, 2)};
+  return {K(0, 0) * d.x() + K(0, 2), K(1, 1) * d.y() + K(1, 2)};
 }
 
 void PinholeCamera::validate() const {
   if (width <= 0 || height <= 0 || width > 16384 || height > 16384)
     throw InvalidArgument("camera: image size must be in 1..16384", {},
                           std::to_string(width) + "x" + std::to_string(height));
-  if (!K.allFinite() || !(K(0, 0) > 0) || !(K(1, 1) > 0) || K(1, 0) != 0 || K(2, 0) != 0 || K(2, 1) != 0 ||
-      K(2, 2) != 1)
-    throw InvalidArgument("camera: K must be [fx s cx; 0 fy cy; 0 0 1] with fx, fy > 0");
+  if (!K.allFinite() || !(K(0, 0) > 0) || !(K(1, 1) > 0) || K(0, 1) != 0 || K(1, 0) != 0 || K(2, 0) != 0 ||
+      K(2, 1) != 0 || K(2, 2) != 1)
+    throw InvalidArgument("camera: K must be [fx 0 cx; 0 fy cy; 0 0 1] with fx, fy > 0 (OpenCV's model has no skew)");
   for (double d : dist)
     if (!std::isfinite(d)) throw InvalidArgument("camera: distortion coefficient is not finite");
 }

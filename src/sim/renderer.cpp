@@ -163,21 +163,27 @@ struct Renderer::Impl {
   std::vector<std::pair<int, GLuint>> lists;  // texture index, display list
   std::map<CameraKey, Undistortion> undist;
   std::vector<float> depth;
+  cv::Mat rgba_hi, inv_hi;  // scratch of draw(), reused between calls
 
+  // The drawable only grows: cameras of different sizes render into its
+  // lower-left corner (viewport + scissor), so Mesa never reallocates its
+  // depth buffer between views (that costs a memset and page faults).
   void make_current(int w, int h) {
-    if (w != bw || h != bh || buffer.empty()) {
-      buffer.assign(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 4, 0);
-      bw = w;
-      bh = h;
-    }
-    if (!OSMesaMakeCurrent(ctx, buffer.data(), GL_UNSIGNED_BYTE, w, h))
-      throw Error("renderer: OSMesaMakeCurrent failed", {}, std::to_string(w) + "x" + std::to_string(h));
+    const int nw = std::max(w, bw), nh = std::max(h, bh);
+    const std::size_t need = static_cast<std::size_t>(nw) * static_cast<std::size_t>(nh) * 4;
+    if (buffer.size() < need) buffer.resize(need);
+    if (!OSMesaMakeCurrent(ctx, buffer.data(), GL_UNSIGNED_BYTE, nw, nh))
+      throw Error("renderer: OSMesaMakeCurrent failed", {}, std::to_string(nw) + "x" + std::to_string(nh));
+    bw = nw;
+    bh = nh;
   }
 
   // Renders an undistorted camera at its own size; returns RGB(A) and inverse depth.
   void draw(const PinholeCamera& cam, const Eigen::Isometry3d& world_T_cam, cv::Mat& rgba, cv::Mat& inv) {
     make_current(cam.width, cam.height);
     glViewport(0, 0, cam.width, cam.height);
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(0, 0, cam.width, cam.height);
     glClearColor(background.x(), background.y(), background.z(), 1.f);
     glClearDepth(1.0);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -205,16 +211,19 @@ struct Renderer::Impl {
       glCallList(list);
     }
     glFinish();
-    rgba = cv::Mat(cam.height, cam.width, CV_8UC4, buffer.data());  // row v = image row v (see gl_projection)
+    // Row v of the drawable is image row v (see gl_projection); rows are bw pixels apart.
+    rgba = cv::Mat(cam.height, cam.width, CV_8UC4, buffer.data(), static_cast<std::size_t>(bw) * 4);
     depth.resize(static_cast<std::size_t>(cam.width) * static_cast<std::size_t>(cam.height));
     glReadPixels(0, 0, cam.width, cam.height, GL_DEPTH_COMPONENT, GL_FLOAT, depth.data());
     inv.create(cam.height, cam.width, CV_32F);
+    // 1/z is affine in the window depth d (inverse of linearise_depth):
+    // 1/z = ((f + n) - (2d - 1)(f - n)) / (2 f n) = a + b d.
     const double n = opt.near, f = opt.far;
+    const double a = 1.0 / n, b = -(f - n) / (f * n);  // in double: a + b d cancels for far points
     for (int y = 0; y < cam.height; ++y) {
       const float* d = depth.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(cam.width);
       float* o = inv.ptr<float>(y);
-      for (int x = 0; x < cam.width; ++x)
-        o[x] = d[x] >= 1.f ? 0.f : static_cast<float>(1.0 / linearise_depth(d[x], n, f));
+      for (int x = 0; x < cam.width; ++x) o[x] = d[x] >= 1.f ? 0.f : static_cast<float>(a + b * d[x]);
     }
   }
 };
@@ -266,7 +275,7 @@ Renderer::Renderer(const Scene& scene, RenderOptions options) : impl_(std::make_
 
 Renderer::~Renderer() {
   if (impl_ && impl_->ctx) {
-    impl_->make_current(impl_->bw > 0 ? impl_->bw : 16, impl_->bh > 0 ? impl_->bh : 16);
+    impl_->make_current(16, 16);
     for (const auto& l : impl_->lists) glDeleteLists(l.second, 1);
     if (!impl_->textures.empty()) glDeleteTextures(static_cast<GLsizei>(impl_->textures.size()), impl_->textures.data());
     OSMesaDestroyContext(impl_->ctx);
@@ -297,8 +306,10 @@ View Renderer::render(const PinholeCamera& camera, const Eigen::Isometry3d& worl
   hi.K(1, 1) *= s;
   hi.K(0, 2) = s * (target.K(0, 2) + 0.5) - 0.5;
   hi.K(1, 2) = s * (target.K(1, 2) + 0.5) - 0.5;
-  cv::Mat rgba, inv;
-  impl_->draw(hi, world_T_cam, rgba, inv);
+  cv::Mat& rgba = impl_->rgba_hi;
+  cv::Mat inv;
+  impl_->draw(hi, world_T_cam, rgba, impl_->inv_hi);
+  inv = impl_->inv_hi;
   cv::Mat bgr;
   cv::cvtColor(rgba, bgr, cv::COLOR_RGBA2BGR);
   if (s > 1) {

@@ -266,7 +266,7 @@ struct Reader {
   }
 
   EyeCamera camera(const Node& n) {
-    n.object({"name", "eye", "width", "height", "fx", "fy", "cx", "cy", "skew", "dist", "eye_T_cam"});
+    n.object({"name", "eye", "width", "height", "fx", "fy", "cx", "cy", "dist", "eye_T_cam"});
     EyeCamera c;
     c.name = n.at("name").string();
     if (c.name.empty() || c.name.find_first_of("/\\. ") != std::string::npos)
@@ -283,7 +283,6 @@ struct Reader {
     k.K(1, 1) = n.positive("fy", k.K(0, 0));
     k.K(0, 2) = n.number("cx", (k.width - 1) / 2.0);
     k.K(1, 2) = n.number("cy", (k.height - 1) / 2.0);
-    k.K(0, 1) = n.number("skew", 0);
     if (n.has("dist")) {
       const Eigen::VectorXd d = n.at("dist").vec(5);
       for (int i = 0; i < 5; ++i) k.dist[static_cast<std::size_t>(i)] = d(i);
@@ -383,7 +382,9 @@ struct Reader {
     }
     if (root.has("sensor")) {
       const Node s = root.at("sensor");
-      s.object({"noise_sigma", "exposure_amplitude", "exposure_period", "exposure_jitter"});
+      s.object({"blur_sigma", "noise_sigma", "exposure_amplitude", "exposure_period", "exposure_jitter"});
+      spec.sensor.blur_sigma = s.number("blur_sigma", 0);
+      if (spec.sensor.blur_sigma < 0 || spec.sensor.blur_sigma > 10) s.at("blur_sigma").fail("must be in 0..10");
       spec.sensor.noise_sigma = s.number("noise_sigma", 0);
       spec.sensor.exposure_amplitude = s.number("exposure_amplitude", 0);
       spec.sensor.exposure_period = s.positive("exposure_period", spec.sensor.exposure_period);

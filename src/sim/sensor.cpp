@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <opencv2/imgproc.hpp>
+
 #include "horopter/error.hpp"
 #include "horopter/sim/random.hpp"
 
@@ -23,6 +25,8 @@ double exposure_gain(const SensorModel& m, std::uint64_t seed, long frame, int c
 void apply_sensor(cv::Mat& img, const SensorModel& m, std::uint64_t seed, long frame, int camera, double t) {
   if (!m.active()) return;
   if (img.depth() != CV_8U) throw InvalidArgument("sensor: the image must be 8-bit");
+  if (m.blur_sigma > 0) cv::GaussianBlur(img, img, cv::Size(0, 0), m.blur_sigma, m.blur_sigma, cv::BORDER_REPLICATE);
+  if (m.noise_sigma <= 0 && m.exposure_amplitude == 0 && m.exposure_jitter <= 0) return;
   const double gain = exposure_gain(m, seed, frame, camera, t);
   const double sig = m.noise_sigma * std::sqrt(3.0);  // (sum of 4 U(0,1)) - 2 has variance 1/3
   const int cols = img.cols * img.channels();
@@ -39,7 +43,7 @@ void apply_sensor(cv::Mat& img, const SensorModel& m, std::uint64_t seed, long f
                          65536.0;
         v += sig * (s - 2.0);
       }
-      p[x] = static_cast<unsigned char>(std::clamp(std::lround(v), 0L, 255L));
+      p[x] = static_cast<unsigned char>(std::clamp(v + 0.5, 0.0, 255.0));  // round half up
     }
   }
 }

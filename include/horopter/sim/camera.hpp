@@ -14,7 +14,8 @@ namespace horopter::sim {
 
 /// Camera frame: OpenCV convention (x right, y down, z forward along the
 /// optical axis). Pixel (0,0) has its centre at image coordinates (0,0):
-/// u = fx x/z + s y/z + cx, v = fy y/z + cy for an undistorted camera.
+/// u = fx x/z + cx, v = fy y/z + cy for an undistorted camera. As in OpenCV
+/// (cv::projectPoints, cv::stereoCalibrate) there is no skew: K(0,1) must be 0.
 struct PinholeCamera {
   int width = 640;
   int height = 480;
@@ -28,7 +29,7 @@ struct PinholeCamera {
   [[nodiscard]] Eigen::Vector2d project(const Eigen::Vector3d& X_cam) const;
   /// Distorted normalised coordinates (x'', y'') of undistorted ones (x, y).
   [[nodiscard]] Eigen::Vector2d distort_normalised(const Eigen::Vector2d& xy) const;
-  /// Throws horopter::InvalidArgument for a non-positive size or focal length, NaN entries.
+  /// Throws horopter::InvalidArgument for a non-positive size or focal length, skew, NaN entries.
   void validate() const;
 };
 

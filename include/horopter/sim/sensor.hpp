@@ -1,7 +1,8 @@
 #pragma once
 /// @file
-/// Sensor effects applied to a rendered 8-bit image: exposure (gain) change
-/// and additive noise, both seeded and deterministic.
+/// Sensor effects applied to a rendered 8-bit image: optical blur (Gaussian
+/// point spread), exposure (gain) change and additive noise, seeded and
+/// deterministic.
 
 #include <cstdint>
 
@@ -14,13 +15,17 @@ namespace horopter::sim {
 /// I' = clamp(round(gain * I + noise_sigma * e)), e approximately standard
 /// normal per pixel and channel (Irwin–Hall sum of 4 uniforms, scaled to unit
 /// variance; tails end at 3.46 sigma).
+/// The blur (if blur_sigma > 0) comes first: a Gaussian PSF of blur_sigma pixels
+/// (cv::GaussianBlur, replicated border). It is point-symmetric, so it does not
+/// move corners or edges of the ideal image.
 struct SensorModel {
+  double blur_sigma = 0;           ///< pixels
   double noise_sigma = 0;          ///< grey levels (0..255 scale)
   double exposure_amplitude = 0;   ///< relative
   double exposure_period = 10;     ///< seconds
   double exposure_jitter = 0;      ///< relative, per frame
   [[nodiscard]] bool active() const noexcept {
-    return noise_sigma > 0 || exposure_amplitude != 0 || exposure_jitter > 0;
+    return blur_sigma > 0 || noise_sigma > 0 || exposure_amplitude != 0 || exposure_jitter > 0;
   }
 };
 

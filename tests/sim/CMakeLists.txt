@@ -1,0 +1,12 @@
+horopter_add_test(NAME test_sim MODULE sim
+  SOURCES test_camera.cpp test_render.cpp test_scene_file.cpp test_writer.cpp
+  LIBS horopter::sim)
+target_compile_definitions(test_sim PRIVATE
+  HOROPTER_SIM_SCENES_DIR="${PROJECT_SOURCE_DIR}/examples/sim/scenes")
+
+# The calibration the sim writes, read back by the stereo module's reader.
+if(TARGET horopter_stereo)
+  horopter_add_test(NAME test_sim_stereo MODULE sim
+    SOURCES test_stereo_reader.cpp
+    LIBS horopter::sim horopter::stereo)
+endif()

@@ -1,0 +1,123 @@
+// Scene files: the shipped ones parse; malformed ones give a horopter::Error
+// that names the line (JSON syntax) or the key path (content).
+#include <filesystem>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "horopter/sim.hpp"
+#include "sim_test_scene.hpp"
+
+using namespace horopter::sim;
+
+namespace {
+
+std::string replace(std::string s, const std::string& from, const std::string& to) {
+  const auto k = s.find(from);
+  EXPECT_NE(k, std::string::npos) << from;
+  if (k != std::string::npos) s.replace(k, from.size(), to);
+  return s;
+}
+
+// The exception message and value() of a failing parse.
+template <class E>
+std::pair<std::string, std::string> error_of(const std::string& text) {
+  try {
+    (void)parse_scene(text, "test.json", ".");
+  } catch (const E& e) {
+    return {e.what(), e.value()};
+  } catch (const std::exception& e) {
+    ADD_FAILURE() << "wrong exception type: " << e.what();
+    return {};
+  }
+  ADD_FAILURE() << "no exception";
+  return {};
+}
+
+}  // namespace
+
+TEST(SimSceneFile, SmallSceneParses) {
+  const SimulationSpec s = parse_scene(sim_test::small_scene(), "test.json", ".");
+  EXPECT_EQ(s.seed, 5u);
+  EXPECT_EQ(s.cameras.size(), 2u);
+  EXPECT_EQ(s.frames, 11);  // 1 s at 10 fps, both ends
+  EXPECT_EQ(s.scene.landmarks().size(), 1u);
+  EXPECT_EQ(s.cameras[1].camera.K(0, 2), 80.5);
+  EXPECT_EQ(s.cameras[0].camera.K(0, 2), 79.5);  // default (w - 1) / 2
+  // fixation_distance 3 m -> symmetric vergence atan(B/2 / 3).
+  EXPECT_NEAR(s.trajectory.keys()[1].joints.vergence_left, std::atan2(0.06, 3.0), 1e-15);
+  EXPECT_NEAR(s.trajectory.keys()[1].joints.pan, 5 * M_PI / 180, 1e-15);
+  // The seed option overrides the file.
+  SceneFileOptions o;
+  o.seed = 0;
+  EXPECT_EQ(parse_scene(sim_test::small_scene(), "test.json", ".", o).seed, 0u);
+}
+
+TEST(SimSceneFile, ShippedScenesParse) {
+  int n = 0;
+  for (const auto& e : std::filesystem::directory_iterator(HOROPTER_SIM_SCENES_DIR)) {
+    if (e.path().extension() != ".json") continue;
+    SceneFileOptions o;
+    o.data_cache = "/nonexistent-cache";  // photo textures must fall back to procedural ones
+    const SimulationSpec s = load_scene_file(e.path().string(), o);
+    EXPECT_GE(s.frames, 100) << e.path();
+    EXPECT_GT(s.scene.triangle_count(), 10u) << e.path();
+    ++n;
+  }
+  EXPECT_GE(n, 4);
+}
+
+TEST(SimSceneFile, SyntaxErrorNamesTheLine) {
+  // Drop the comma after the "seed" line (line 2): the error is on line 3.
+  const std::string bad = replace(sim_test::small_scene(), "\"seed\": 5,", "\"seed\": 5");
+  const auto [what, value] = error_of<horopter::IoError>(bad);
+  EXPECT_NE(what.find("line 3"), std::string::npos) << what;
+  EXPECT_NE(what.find("test.json"), std::string::npos) << what;
+  EXPECT_EQ(value.rfind("line 3", 0), 0u) << value;
+}
+
+TEST(SimSceneFile, ContentErrorsNameTheKey) {
+  const std::string s = sim_test::small_scene();
+  struct Case {
+    std::string from, to, key;
+  };
+  const Case cases[] = {
+      {"\"size\": [0.5, 0.5, 0.6]", "\"sise\": [0.5, 0.5, 0.6]", "objects[2].sise"},
+      {"\"size\": [0.5, 0.5, 0.6]", "\"size\": [0.5, 0.5]", "objects[2].size"},
+      {"\"size\": [0.5, 0.5, 0.6]", "\"size\": [0.5, -0.5, 0.6]", "objects[2].size"},
+      {"\"fx\": 131", "\"fx\": \"big\"", "cameras[1].fx"},
+      {"{\"t\": 1,", "{\"t\": 0,", "trajectory.keyframes[1].t"},
+      {"\"texture\": \"poster\"", "\"texture\": \"posterr\"", "objects[1].material.texture"},
+      {"\"type\": \"box\"", "\"type\": \"boxx\"", "objects[2].type"},
+      {"\"eye\": \"right\"", "\"eye\": \"middle\"", "cameras[1].eye"},
+      {"\"walls\": {\"texture\": \"wall\", \"tile\": 1.0}", "\"walls\": {\"texture\": \"wall\", \"tile\": -1}",
+       "objects[0].walls.tile"},
+      {"\"noise_sigma\": 2.0", "\"noise_sigma\": -2.0", "sensor.noise_sigma"},
+      {"\"fps\": 10", "\"fps\": 0", "trajectory.fps"},
+  };
+  for (const auto& c : cases) {
+    const auto [what, value] = error_of<horopter::InvalidArgument>(replace(s, c.from, c.to));
+    EXPECT_EQ(value, c.key) << what;
+    EXPECT_NE(what.find("'" + c.key + "'"), std::string::npos) << what;
+  }
+  // Missing required key.
+  const auto [what, value] = error_of<horopter::InvalidArgument>(replace(s, "\"name\": \"P\", ", ""));
+  EXPECT_EQ(value, "objects[1].name") << what;
+  EXPECT_NE(what.find("missing"), std::string::npos) << what;
+}
+
+TEST(SimSceneFile, MissingImageWithoutFallbackIsAnError) {
+  const std::string s = replace(sim_test::small_scene(), "\"wall\": {\"type\": \"noise\"}",
+                                "\"wall\": {\"type\": \"image\", \"path\": \"no/such/file.png\"}");
+  const auto [what, value] = error_of<horopter::InvalidArgument>(s);
+  EXPECT_EQ(value, "textures.wall.path") << what;
+  const std::string f = replace(sim_test::small_scene(), "\"wall\": {\"type\": \"noise\"}",
+                                "\"wall\": {\"type\": \"image\", \"path\": \"no/such/file.png\", \"fallback\": {\"type\": \"noise\"}}");
+  const SimulationSpec spec = parse_scene(f, "test.json", ".");
+  ASSERT_EQ(spec.warnings.size(), 1u);
+  EXPECT_NE(spec.warnings[0].find("fallback"), std::string::npos);
+}
+
+TEST(SimSceneFile, MissingFileIsIoError) {
+  EXPECT_THROW((void)load_scene_file("/nonexistent/scene.json"), horopter::IoError);
+}

@@ -1,0 +1,225 @@
+// Determinism (seed), the output files of a sequence, and the calibration
+// file read back with cv::FileStorage under the stereo module's names.
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <opencv2/calib3d.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include "horopter/sim.hpp"
+#include "sim_test_scene.hpp"
+
+using namespace horopter::sim;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path scratch(const std::string& name) {
+  const fs::path p = fs::temp_directory_path() / ("horopter_sim_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(p);
+  return p;
+}
+
+Frame render_frame(std::uint64_t seed, long frame) {
+  SceneFileOptions o;
+  o.seed = seed;
+  Simulator sim(parse_scene(sim_test::small_scene(), "test.json", ".", o));
+  return sim.render(frame);
+}
+
+bool same(const cv::Mat& a, const cv::Mat& b) {
+  return a.size() == b.size() && a.type() == b.type() && cv::norm(a, b, cv::NORM_INF) == 0;
+}
+
+cv::Mat to_cv(const Eigen::MatrixXd& m) {
+  cv::Mat o(static_cast<int>(m.rows()), static_cast<int>(m.cols()), CV_64F);
+  for (int r = 0; r < o.rows; ++r)
+    for (int c = 0; c < o.cols; ++c) o.at<double>(r, c) = m(r, c);
+  return o;
+}
+
+}  // namespace
+
+TEST(SimDeterminism, SameSeedIdenticalDifferentSeedDiffers) {
+  const Frame a = render_frame(11, 4), b = render_frame(11, 4), c = render_frame(12, 4);
+  ASSERT_EQ(a.views.size(), 2u);
+  for (std::size_t k = 0; k < 2; ++k) {
+    EXPECT_TRUE(same(a.views[k].image, b.views[k].image)) << "camera " << k;
+    EXPECT_TRUE(same(a.views[k].depth, b.views[k].depth)) << "camera " << k;
+    cv::Mat diff;
+    cv::absdiff(a.views[k].image, c.views[k].image, diff);
+    const double share = cv::countNonZero(diff.reshape(1)) / static_cast<double>(diff.total() * 3);
+    EXPECT_GT(share, 0.5) << "a different seed changes most pixels (noise, textures)";
+  }
+  EXPECT_EQ(a.truth.world_T_head.matrix(), b.truth.world_T_head.matrix());
+}
+
+TEST(SimDeterminism, NoiseHasTheRequestedSigma) {
+  // The same frame with and without noise: the difference has sigma ~ noise_sigma.
+  std::string text = sim_test::small_scene();
+  const auto k = text.find("\"exposure_amplitude\": 0.05, \"exposure_jitter\": 0.02");
+  text.replace(k, std::string("\"exposure_amplitude\": 0.05, \"exposure_jitter\": 0.02").size(), "\"exposure_jitter\": 0");
+  Simulator noisy(parse_scene(text, "t", "."));
+  std::string clean_text = text;
+  clean_text.replace(clean_text.find("\"noise_sigma\": 2.0"), 18, "\"noise_sigma\": 0.0");
+  Simulator clean(parse_scene(clean_text, "t", "."));
+  const Frame a = noisy.render(3), b = clean.render(3);
+  cv::Mat d;
+  a.views[0].image.convertTo(d, CV_64F);
+  cv::Mat e;
+  b.views[0].image.convertTo(e, CV_64F);
+  d -= e;
+  cv::Scalar mean, sd;
+  cv::meanStdDev(d.reshape(1), mean, sd);
+  EXPECT_NEAR(sd[0], 2.0, 0.1);
+  EXPECT_NEAR(mean[0], 0.0, 0.1);
+}
+
+TEST(SimWriter, CalibrationReadsBackWithOpenCvNames) {
+  const SimulationSpec spec = parse_scene(sim_test::small_scene(), "t", ".");
+  const fs::path dir = scratch("calib");
+  fs::create_directories(dir);
+  const StereoCalibration c = stereo_calibration(spec, 0, 1);
+  write_stereo_calibration((dir / "calib.yml").string(), c);
+  cv::FileStorage fsr((dir / "calib.yml").string(), cv::FileStorage::READ);
+  ASSERT_TRUE(fsr.isOpened());
+  cv::Mat M1, D1, M2, D2, R, T, E, F;
+  int w = 0, h = 0;
+  fsr["M1"] >> M1;
+  fsr["D1"] >> D1;
+  fsr["M2"] >> M2;
+  fsr["D2"] >> D2;
+  fsr["R"] >> R;
+  fsr["T"] >> T;
+  fsr["E"] >> E;
+  fsr["F"] >> F;
+  fsr["image_width"] >> w;
+  fsr["image_height"] >> h;
+  EXPECT_EQ(w, 160);
+  EXPECT_EQ(h, 120);
+  ASSERT_EQ(M1.size(), cv::Size(3, 3));
+  ASSERT_EQ(D1.total(), 5u);
+  EXPECT_EQ(cv::norm(M1, to_cv(spec.cameras[0].camera.K), cv::NORM_INF), 0);
+  EXPECT_EQ(cv::norm(M2, to_cv(spec.cameras[1].camera.K), cv::NORM_INF), 0);
+  EXPECT_DOUBLE_EQ(D1.at<double>(0), -0.05);
+  EXPECT_DOUBLE_EQ(D1.at<double>(1), 0.01);
+  EXPECT_EQ(cv::norm(D2), 0);
+  // Zero joint angles: parallel eyes, right centre at (+B, 0, 0) in the left frame: -R^T T.
+  ASSERT_EQ(T.total(), 3u);
+  const cv::Mat rc = -R.t() * T.reshape(1, 3);
+  EXPECT_NEAR(rc.at<double>(0), 0.12, 1e-12);
+  EXPECT_NEAR(rc.at<double>(1), 0, 1e-12);
+  EXPECT_NEAR(cv::norm(R, cv::Mat::eye(3, 3, CV_64F), cv::NORM_INF), 0, 1e-12);
+  // X_r = R X_l + T on a world point seen by both cameras, and x_r^T F x_l = 0 (pixels, undistorted).
+  const Eigen::Vector3d Xl(0.3, -0.2, 2.5);
+  cv::Mat xl = (cv::Mat_<double>(3, 1) << Xl.x(), Xl.y(), Xl.z());
+  const cv::Mat Xr = R * xl + T.reshape(1, 3);
+  const cv::Mat ul = M1 * xl / Xl.z(), ur = M2 * Xr / Xr.at<double>(2);
+  EXPECT_NEAR(cv::Mat(ur.t() * F * ul).at<double>(0), 0, 1e-9);
+  EXPECT_NEAR(cv::norm(E - [&] {
+                cv::Mat tx = (cv::Mat_<double>(3, 3) << 0, -T.at<double>(2), T.at<double>(1), T.at<double>(2), 0,
+                              -T.at<double>(0), -T.at<double>(1), T.at<double>(0), 0);
+                return cv::Mat(tx * R);
+              }()),
+              0, 1e-12);
+  // With vergence the eyes turn inward: left_R_right = Ry(-(v_l + v_r)) (the right
+  // axis turns toward the left eye), so R = right_R_left is Ry(+(v_l + v_r)).
+  JointAngles q;
+  q.vergence_left = 0.05;
+  q.vergence_right = 0.03;
+  const StereoCalibration cv_ = stereo_calibration(spec, 0, 1, q);
+  EXPECT_NEAR(Eigen::AngleAxisd(cv_.R).angle(), 0.08, 1e-12);
+  EXPECT_NEAR(Eigen::AngleAxisd(cv_.R).axis().y(), 1, 1e-12);
+  // The axes cross at the fixation point; a point 100 m out on the left axis
+  // lies beyond it, hence to the right (x > 0) of the right camera's axis.
+  const Eigen::Vector3d far_r = cv_.R * Eigen::Vector3d(0, 0, 100) + cv_.T;
+  EXPECT_GT(far_r.x(), 0);
+  fs::remove_all(dir);
+}
+
+TEST(SimWriter, SequenceFilesAndFormats) {
+  SceneFileOptions o;
+  Simulator sim(parse_scene(sim_test::small_scene(), "t", ".", o));
+  const fs::path dir = scratch("seq");
+  {
+    SequenceWriter w(dir.string(), sim.spec(), {DepthFormat::Png16});
+    for (long i = 0; i < 3; ++i) w.write(sim.render(i));
+    w.finish();
+  }
+  for (const char* f : {"calib.yml", "groundtruth.txt", "joints.csv", "landmarks.csv", "head_T_left.txt",
+                        "head_T_right.txt", "info.json", "left/000000.png", "right/000002.png",
+                        "depth_left/000001.png"})
+    EXPECT_TRUE(fs::exists(dir / f)) << f;
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << "left-over temporary " << e.path();
+  // TUM lines: t tx ty tz qx qy qz qw = world_T_head.
+  std::ifstream gt(dir / "groundtruth.txt");
+  std::string line;
+  std::getline(gt, line);
+  EXPECT_EQ(line[0], '#');
+  for (long i = 0; i < 3; ++i) {
+    ASSERT_TRUE(std::getline(gt, line));
+    std::istringstream ls(line);
+    double t, x, y, z, qx, qy, qz, qw;
+    ls >> t >> x >> y >> z >> qx >> qy >> qz >> qw;
+    const FrameTruth tr = sim.truth(i);
+    EXPECT_NEAR(t, tr.t, 1e-6);
+    EXPECT_NEAR(x, tr.world_T_head.translation().x(), 1e-9);
+    const Eigen::Quaterniond q(qw, qx, qy, qz);
+    EXPECT_NEAR(q.angularDistance(Eigen::Quaterniond(tr.world_T_head.linear())), 0, 1e-8);
+  }
+  // 16-bit depth in millimetres equals the float depth rounded.
+  const cv::Mat mm = cv::imread((dir / "depth_left/000001.png").string(), cv::IMREAD_UNCHANGED);
+  ASSERT_EQ(mm.type(), CV_16U);
+  const Frame f1 = sim.render(1);
+  const float z = f1.views[0].depth.at<float>(60, 80);
+  ASSERT_GT(z, 0);
+  EXPECT_EQ(mm.at<std::uint16_t>(60, 80), static_cast<std::uint16_t>(std::lround(z * 1000.0)));
+  // Landmark P (on the end wall, straight ahead) is visible in both cameras.
+  std::ifstream lm(dir / "landmarks.csv");
+  std::string all((std::istreambuf_iterator<char>(lm)), std::istreambuf_iterator<char>());
+  EXPECT_NE(all.find("0,0.000000,left,P,"), std::string::npos) << all;
+  EXPECT_NE(all.find("0,0.000000,right,P,"), std::string::npos) << all;
+  // The PNG images are the rendered ones.
+  const cv::Mat img = cv::imread((dir / "left/000001.png").string(), cv::IMREAD_COLOR);
+  EXPECT_EQ(cv::norm(img, f1.views[0].image, cv::NORM_INF), 0);
+  fs::remove_all(dir);
+}
+
+TEST(SimWriter, PfmRoundTrip) {
+  const fs::path dir = scratch("pfm");
+  fs::create_directories(dir);
+  cv::Mat m(7, 5, CV_32F);
+  for (int y = 0; y < 7; ++y)
+    for (int x = 0; x < 5; ++x) m.at<float>(y, x) = 0.25f * static_cast<float>(y * 5 + x) + 0.125f;
+  write_pfm((dir / "d.pfm").string(), m);
+  const cv::Mat r = read_pfm((dir / "d.pfm").string());
+  EXPECT_EQ(cv::norm(m, r, cv::NORM_INF), 0);
+  EXPECT_THROW((void)read_pfm((dir / "none.pfm").string()), horopter::IoError);
+  fs::remove_all(dir);
+}
+
+TEST(SimWriter, LandmarkBoxMatchesProjectedCorners) {
+  Simulator sim(parse_scene(sim_test::small_scene(), "t", "."));
+  const Frame f = sim.render(0);
+  const auto& l = sim.spec().scene.landmarks().at(0);
+  for (const auto& b : f.landmarks) {
+    const PinholeCamera& cam = sim.spec().cameras[static_cast<std::size_t>(b.camera)].camera;
+    const Eigen::Isometry3d cam_T_world =
+        (f.truth.world_T_head * f.truth.head_T_cam[static_cast<std::size_t>(b.camera)]).inverse();
+    double x0 = 1e9, x1 = -1e9;
+    for (const auto& c : l.corners) {
+      const Eigen::Vector2d p = cam.project(cam_T_world * c);
+      x0 = std::min(x0, p.x());
+      x1 = std::max(x1, p.x());
+    }
+    // A flat quad: the box of the border is within a pixel of the corners' box (distortion bends edges slightly).
+    EXPECT_NEAR(b.x_min, x0, 1.0);
+    EXPECT_NEAR(b.x_max, x1, 1.0);
+    EXPECT_GT(b.visible_fraction, 0.99);
+  }
+  EXPECT_EQ(f.landmarks.size(), 2u);
+}
