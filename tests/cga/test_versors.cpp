@@ -40,6 +40,23 @@ TEST(Motors, ApplicationEqualsEigenIsometry) {
   }
 }
 
+TEST(Motors, BatchFormEqualsPointByPoint) {
+  Rng<double> rng(36);
+  std::vector<Point<double>> in, out(37);
+  for (int i = 0; i < 37; ++i) in.push_back(point(rng.vec3(4)));
+  const auto m = rng.motor_(3);
+  transform_points(m, in.data(), out.data(), in.size());
+  for (std::size_t i = 0; i < in.size(); ++i) {
+    const Point<double> ref = apply(m, in[i]);
+    EXPECT_LE(max_diff(out[i], ref), 1e-12) << i;
+    EXPECT_EQ(out[i].weight(), 1.0);
+    EXPECT_NEAR(out[i].get<blades::einf>(), 0.5 * squared_norm(out[i].euclidean()), 1e-12);
+  }
+  std::vector<Point<float>> inf(5, point(1.0f, 2.0f, 3.0f)), outf(5);
+  transform_points(Motor<float>(rotor(Vec3f{0, 0, 1}, 0.5f), Vec3f{1, 0, 0}), inf.data(), outf.data(), 5);
+  EXPECT_NEAR(outf[4].euclidean().x, 1.0f + std::cos(0.5f) - 2.0f * std::sin(0.5f), 1e-5f);
+}
+
 TEST(Motors, SplitMatchesTheGenericProduct) {
   // R′ = ½ t R computed by the generic product, vs dual_rotor()
   Rng<double> rng(32);

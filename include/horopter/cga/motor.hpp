@@ -21,6 +21,8 @@
 /// Invariant of motors made here: M M̃ = 1 (orthogonalize() restores it).
 
 #include <cassert>
+#include <cstring>
+#include <type_traits>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -92,13 +94,23 @@ class Motor : public Mv<T, blades::motor> {
   }
   [[nodiscard]] constexpr Mat3<T> rotation_matrix() const { return rotor().matrix(); }
 
+  /// t = 2⟨R′R̃⟩₁ for a unit motor (no division; translation() divides by R R̃).
+  [[nodiscard]] constexpr Vec3<T> translation_unit() const {
+    const T s = (*this)[0], b12 = (*this)[1], b13 = (*this)[2], b23 = (*this)[3];
+    // stored dual coefficients are −R′: t = −2 (…) with r_i = −c_i folded in
+    const T c1 = (*this)[4], c2 = (*this)[5], c3 = (*this)[6], c4 = (*this)[7];
+    return {T(-2) * (c1 * s + c2 * b12 + c3 * b13 + c4 * b23), T(-2) * (c2 * s - c1 * b12 + c3 * b23 - c4 * b13),
+            T(-2) * (c3 * s - c1 * b13 - c2 * b23 + c4 * b12)};
+  }
   /// M x M̃ for a Euclidean point x: the dedicated formula through the
-  /// rotation it encodes, x' = R x R̃ + t (unit motor).
+  /// rotation it encodes, x' = R x R̃ + t (unit motor), with R x R̃ in the
+  /// two-cross-product form x + 2w(v×x) + 2v×(v×x) of the quaternion
+  /// (w, v) = (s, −b23, b13, −b12) and t = 2⟨R′R̃⟩₁.
   [[nodiscard]] constexpr Vec3<T> transform(const Vec3<T>& p) const {
     const T w = (*this)[0];
     const Vec3<T> v{-(*this)[3], (*this)[2], -(*this)[1]};
     const Vec3<T> uv = cross(v, p) * T(2);
-    return p + uv * w + cross(v, uv) + translation();
+    return p + uv * w + cross(v, uv) + translation_unit();
   }
   /// M X M̃ for a normalised conformal point, as a normalised point.
   [[nodiscard]] constexpr Point<T> transform(const Point<T>& x) const {
@@ -451,17 +463,52 @@ template <class T = double>
 struct MotorMatrix {
   Mat3<T> r;
   Vec3<T> t;
-  explicit MotorMatrix(const Motor<T>& m) : r(m.rotation_matrix()), t(m.translation()) {}
+  explicit MotorMatrix(const Motor<T>& m) : r(m.rotation_matrix()), t(m.translation_unit()) {}
   [[nodiscard]] constexpr Vec3<T> operator()(const Vec3<T>& x) const { return r * x + t; }
   [[nodiscard]] constexpr Point<T> operator()(const Point<T>& x) const {
     return Point<T>(r * Vec3<T>{x[0], x[1], x[2]} + t);
   }
 };
 
-/// Applies one motor to n normalised points: out[i] = M in[i] M̃.
+namespace detail {
+#if defined(__GNUC__)
+/// 8 doubles in one register (GCC/Clang vector extension; portable code below).
+typedef double v8d __attribute__((vector_size(64)));
+#endif
+}  // namespace detail
+
+/// Applies one motor to n normalised points: out[i] = M in[i] M̃ (the batch
+/// form: the motor is converted to a 3×4 matrix once). The e∞ coefficient
+/// uses that a rigid motion keeps lengths: ½|Rx + t|² = ½|x|² + x·(Rᵀt) +
+/// ½|t|², with ½|x|² the input's own e∞ coefficient (points have weight 1).
+/// So all five output coefficients [e1, e2, e3, e0, e∞] are one affine map
+/// of the input's (x, y, z, e∞): for double with GCC/Clang each point is
+/// four broadcast multiply-adds on one 8-wide register, the same count as
+/// Eigen's Isometry3d × Vector3d.
 template <class T>
 void transform_points(const Motor<T>& m, const Point<T>* in, Point<T>* out, std::size_t n) {
   const MotorMatrix<T> mm(m);
+#if defined(__GNUC__)
+  if constexpr (std::is_same_v<T, double>) {
+    using detail::v8d;
+    static_assert(sizeof(Point<double>) == 5 * sizeof(double));
+    const Vec3<double> u = transpose(mm.r) * mm.t;
+    const double half_t2 = 0.5 * dot(mm.t, mm.t);
+    const v8d c0{mm.r(0, 0), mm.r(1, 0), mm.r(2, 0), 0.0, u.x, 0.0, 0.0, 0.0};
+    const v8d c1{mm.r(0, 1), mm.r(1, 1), mm.r(2, 1), 0.0, u.y, 0.0, 0.0, 0.0};
+    const v8d c2{mm.r(0, 2), mm.r(1, 2), mm.r(2, 2), 0.0, u.z, 0.0, 0.0, 0.0};
+    const v8d c4{0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0};
+    const v8d t8{mm.t.x, mm.t.y, mm.t.z, 1.0, half_t2, 0.0, 0.0, 0.0};
+    for (std::size_t i = 0; i < n; ++i) {
+      const double* p = in[i].data();
+      const v8d y = c0 * p[0] + c1 * p[1] + c2 * p[2] + c4 * p[4] + t8;
+      double* o = out[i].data();
+      std::memcpy(o, &y, 4 * sizeof(double));
+      o[4] = y[4];
+    }
+    return;
+  }
+#endif
   for (std::size_t i = 0; i < n; ++i) out[i] = mm(in[i]);
 }
 

@@ -1,0 +1,315 @@
+// Microbenchmarks of the algebra core, each paired with a baseline in the
+// same binary: names cga/<op> and baseline/<op>. Each benchmark walks an
+// array of random inputs (the same for an op and its baseline) and keeps its
+// results with benchmark::DoNotOptimize; time is per operation.
+//
+//   ./build/bench/bench_cga --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+//   ./build/bench/bench_cga --benchmark_format=json
+#include <benchmark/benchmark.h>
+
+#include <Eigen/Geometry>
+#include <array>
+#include <random>
+#include <vector>
+
+#include "horopter/cga.hpp"
+#include "horopter/cga/eigen.hpp"
+
+using namespace horopter::cga;
+
+namespace {
+
+constexpr std::size_t kN = 1024;  // inputs per array (fits in L1/L2)
+constexpr std::size_t kBatch = 10000;
+
+struct Inputs {
+  std::vector<Motor<double>> motors;
+  std::vector<Eigen::Quaterniond> quats;
+  std::vector<Eigen::Vector3d> trans;
+  std::vector<Eigen::Isometry3d> isos;
+  std::vector<Point<double>> points;
+  std::vector<Eigen::Vector3d> vecs;
+  std::vector<Sphere<double>> spheres;
+  std::vector<PointPair<double>> pairs;
+  std::vector<Twist<double>> twists;
+  std::vector<Multivector<double>> dense;
+  Inputs() {
+    std::mt19937_64 g(1);
+    std::uniform_real_distribution<double> u(-1, 1);
+    auto v3 = [&](double s) { return Vec3d{s * u(g), s * u(g), s * u(g)}; };
+    for (std::size_t i = 0; i < kBatch; ++i) {
+      const Vec3d axis = normalized(v3(1) + Vec3d{0, 0, 1e-3});
+      const Motor<double> m(rotor(axis, 3 * u(g)), v3(2));
+      motors.push_back(m);
+      quats.push_back(to_eigen(m.rotor()));
+      trans.push_back(to_eigen(m.translation()));
+      isos.push_back(to_isometry(m));
+      const Vec3d x = v3(3);
+      points.push_back(point(x));
+      vecs.push_back(to_eigen(x));
+      spheres.push_back(sphere(v3(1), 1.0 + 0.5 * u(g)));
+      pairs.push_back(point_pair(point(v3(2)), point(v3(2))));
+      twists.push_back(log(m));
+      if (dense.size() < kN) {
+        std::array<double, 32> c{};
+        for (auto& x2 : c) x2 = u(g);
+        dense.emplace_back(c);
+      }
+    }
+  }
+};
+const Inputs& inputs() {
+  static const Inputs in;
+  return in;
+}
+
+// ---- motor composition ----------------------------------------------------
+void cga_motor_compose(benchmark::State& st) {
+  const auto& in = inputs();
+  std::vector<Motor<double>> out(kN);
+  for (auto _ : st) {
+    for (std::size_t i = 0; i < kN; ++i) out[i] = in.motors[i] * in.motors[i + 1];
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  st.SetItemsProcessed(static_cast<int64_t>(st.iterations() * kN));
+}
+void baseline_quat_translation_compose(benchmark::State& st) {
+  const auto& in = inputs();
+  std::vector<Eigen::Quaterniond> q(kN);
+  std::vector<Eigen::Vector3d> t(kN);
+  for (auto _ : st) {
+    for (std::size_t i = 0; i < kN; ++i) {
+      q[i] = in.quats[i] * in.quats[i + 1];
+      t[i] = in.trans[i] + in.quats[i] * in.trans[i + 1];
+    }
+    benchmark::DoNotOptimize(q.data());
+    benchmark::DoNotOptimize(t.data());
+    benchmark::ClobberMemory();
+  }
+  st.SetItemsProcessed(static_cast<int64_t>(st.iterations() * kN));
+}
+void baseline_isometry_compose(benchmark::State& st) {
+  const auto& in = inputs();
+  std::vector<Eigen::Isometry3d> out(kN);
+  for (auto _ : st) {
+    for (std::size_t i = 0; i < kN; ++i) out[i] = in.isos[i] * in.isos[i + 1];
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  st.SetItemsProcessed(static_cast<int64_t>(st.iterations() * kN));
+}
+
+// ---- one motor applied to an array of points, the dedicated formula per point
+void cga_motor_apply_point(benchmark::State& st) {
+  const auto& in = inputs();
+  std::vector<Point<double>> out(kN);
+  std::size_t k = 0;
+  for (auto _ : st) {
+    const Motor<double> m = in.motors[k++ % kN];  // a local: cannot alias the output
+    for (std::size_t i = 0; i < kN; ++i) out[i] = m.transform(in.points[i]);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  st.SetItemsProcessed(static_cast<int64_t>(st.iterations() * kN));
+}
+void baseline_quat_apply_point(benchmark::State& st) {
+  const auto& in = inputs();
+  std::vector<Eigen::Vector3d> out(kN);
+  std::size_t k = 0;
+  for (auto _ : st) {
+    // references: Eigen's fastest form here (a local copy of q is several times slower with g++ 12)
+    const Eigen::Quaterniond& q = in.quats[k % kN];
+    const Eigen::Vector3d& t = in.trans[k++ % kN];
+    for (std::size_t i = 0; i < kN; ++i) out[i] = q * in.vecs[i] + t;
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  st.SetItemsProcessed(static_cast<int64_t>(st.iterations() * kN));
+}
+/// A different motor for every point (nothing to hoist), for context.
+void cga_motor_apply_point_varying(benchmark::State& st) {
+  const auto& in = inputs();
+  std::vector<Point<double>> out(kN);
+  for (auto _ : st) {
+    for (std::size_t i = 0; i < kN; ++i) out[i] = in.motors[i].transform(in.points[i]);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  st.SetItemsProcessed(static_cast<int64_t>(st.iterations() * kN));
+}
+void baseline_quat_apply_point_varying(benchmark::State& st) {
+  const auto& in = inputs();
+  std::vector<Eigen::Vector3d> out(kN);
+  for (auto _ : st) {
+    for (std::size_t i = 0; i < kN; ++i) out[i] = in.quats[i] * in.vecs[i] + in.trans[i];
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  st.SetItemsProcessed(static_cast<int64_t>(st.iterations() * kN));
+}
+/// The generic sandwich M X M̃ through the compile-time products, for context.
+void cga_motor_apply_point_sandwich(benchmark::State& st) {
+  const auto& in = inputs();
+  std::vector<Point<double>> out(kN);
+  for (auto _ : st) {
+    for (std::size_t i = 0; i < kN; ++i) out[i] = apply(in.motors[i], in.points[i]);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  st.SetItemsProcessed(static_cast<int64_t>(st.iterations() * kN));
+}
+
+// ---- one motor applied to 1e4 points ----------------------------------------
+void cga_motor_apply_point_batch(benchmark::State& st) {
+  const auto& in = inputs();
+  std::vector<Point<double>> out(kBatch);
+  std::size_t k = 0;
+  for (auto _ : st) {
+    transform_points(in.motors[k++ % kN], in.points.data(), out.data(), kBatch);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  st.SetItemsProcessed(static_cast<int64_t>(st.iterations() * kBatch));
+}
+void baseline_isometry_apply_point_batch(benchmark::State& st) {
+  const auto& in = inputs();
+  std::vector<Eigen::Vector3d> out(kBatch);
+  std::size_t k = 0;
+  for (auto _ : st) {
+    const Eigen::Isometry3d iso = in.isos[k++ % kN];
+    for (std::size_t i = 0; i < kBatch; ++i) out[i] = iso * in.vecs[i];
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  st.SetItemsProcessed(static_cast<int64_t>(st.iterations() * kBatch));
+}
+
+// ---- dense geometric product ------------------------------------------------
+struct DenseTable {
+  std::array<int, 1024> idx{};
+  std::array<double, 1024> sign{};
+  DenseTable() {
+    for (unsigned i = 0; i < 32; ++i)
+      for (unsigned j = 0; j < 32; ++j) {
+        idx[i * 32 + j] = static_cast<int>(i ^ j);
+        sign[i * 32 + j] = detail::pm_product_sign(i, j);
+      }
+  }
+};
+void cga_dense_geometric(benchmark::State& st) {
+  const auto& in = inputs();
+  std::vector<Multivector<double>> out(kN - 1);
+  for (auto _ : st) {
+    for (std::size_t i = 0; i + 1 < kN; ++i) out[i] = in.dense[i] * in.dense[i + 1];
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  st.SetItemsProcessed(static_cast<int64_t>(st.iterations() * (kN - 1)));
+}
+void baseline_dense_table_geometric(benchmark::State& st) {
+  // this exact baseline: precomputed runtime arrays of result index and sign
+  // for all 32×32 blade pairs, one loop over the 1024 pairs doing r[idx] += sign·a[i]·b[j]
+  const auto& in = inputs();
+  static const DenseTable tab;
+  std::vector<std::array<double, 32>> out(kN - 1);
+  for (auto _ : st) {
+    for (std::size_t n = 0; n + 1 < kN; ++n) {
+      const auto& a = in.dense[n].coeffs();
+      const auto& b = in.dense[n + 1].coeffs();
+      std::array<double, 32> r{};
+      for (int p = 0; p < 1024; ++p) r[static_cast<std::size_t>(tab.idx[p])] += tab.sign[p] * a[p >> 5] * b[p & 31];
+      out[n] = r;
+    }
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  st.SetItemsProcessed(static_cast<int64_t>(st.iterations() * (kN - 1)));
+}
+/// The 1024-term unrolled product from the compile-time term list, for context.
+void cga_dense_geometric_unrolled(benchmark::State& st) {
+  const auto& in = inputs();
+  std::vector<Multivector<double>> out(kN - 1);
+  for (auto _ : st) {
+    for (std::size_t i = 0; i + 1 < kN; ++i) out[i] = in.dense[i].geometric_unrolled(in.dense[i + 1]);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  st.SetItemsProcessed(static_cast<int64_t>(st.iterations() * (kN - 1)));
+}
+
+// ---- entities -------------------------------------------------------------------
+void cga_sphere_from_points(benchmark::State& st) {
+  const auto& in = inputs();
+  std::vector<std::optional<Sphere<double>>> out(kN);
+  for (auto _ : st) {
+    for (std::size_t i = 0; i < kN; ++i)
+      out[i] = sphere_through(in.points[i], in.points[i + 1], in.points[i + 2], in.points[i + 3]);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  st.SetItemsProcessed(static_cast<int64_t>(st.iterations() * kN));
+}
+void cga_meet_sphere_sphere(benchmark::State& st) {
+  const auto& in = inputs();
+  std::vector<Circle<double>> out(kN);
+  for (auto _ : st) {
+    for (std::size_t i = 0; i < kN; ++i) out[i] = meet(in.spheres[i], in.spheres[i + 1]);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  st.SetItemsProcessed(static_cast<int64_t>(st.iterations() * kN));
+}
+void cga_point_pair_points(benchmark::State& st) {
+  const auto& in = inputs();
+  std::vector<std::optional<std::pair<Point<double>, Point<double>>>> out(kN);
+  for (auto _ : st) {
+    for (std::size_t i = 0; i < kN; ++i) out[i] = in.pairs[i].points();
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  st.SetItemsProcessed(static_cast<int64_t>(st.iterations() * kN));
+}
+void cga_motor_log(benchmark::State& st) {
+  const auto& in = inputs();
+  std::vector<Twist<double>> out(kN);
+  for (auto _ : st) {
+    for (std::size_t i = 0; i < kN; ++i) out[i] = log(in.motors[i]);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  st.SetItemsProcessed(static_cast<int64_t>(st.iterations() * kN));
+}
+void cga_motor_exp(benchmark::State& st) {
+  const auto& in = inputs();
+  std::vector<Motor<double>> out(kN);
+  for (auto _ : st) {
+    for (std::size_t i = 0; i < kN; ++i) out[i] = exp(in.twists[i]);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  st.SetItemsProcessed(static_cast<int64_t>(st.iterations() * kN));
+}
+
+}  // namespace
+
+BENCHMARK(cga_motor_compose)->Name("cga/motor_compose");
+BENCHMARK(baseline_quat_translation_compose)->Name("baseline/quat_translation_compose");
+BENCHMARK(baseline_isometry_compose)->Name("baseline/isometry_compose");
+BENCHMARK(cga_motor_apply_point)->Name("cga/motor_apply_point");
+BENCHMARK(baseline_quat_apply_point)->Name("baseline/quat_apply_point");
+BENCHMARK(cga_motor_apply_point_varying)->Name("cga/motor_apply_point_varying");
+BENCHMARK(baseline_quat_apply_point_varying)->Name("baseline/quat_apply_point_varying");
+BENCHMARK(cga_motor_apply_point_sandwich)->Name("cga/motor_apply_point_sandwich");
+BENCHMARK(cga_motor_apply_point_batch)->Name("cga/motor_apply_point_batch");
+BENCHMARK(baseline_isometry_apply_point_batch)->Name("baseline/isometry_apply_point_batch");
+BENCHMARK(cga_dense_geometric)->Name("cga/dense_geometric");
+BENCHMARK(baseline_dense_table_geometric)->Name("baseline/dense_table_geometric");
+BENCHMARK(cga_dense_geometric_unrolled)->Name("cga/dense_geometric_unrolled");
+BENCHMARK(cga_sphere_from_points)->Name("cga/sphere_from_points");
+BENCHMARK(cga_meet_sphere_sphere)->Name("cga/meet_sphere_sphere");
+BENCHMARK(cga_point_pair_points)->Name("cga/point_pair_points");
+BENCHMARK(cga_motor_log)->Name("cga/motor_log");
+BENCHMARK(cga_motor_exp)->Name("cga/motor_exp");
+
+BENCHMARK_MAIN();
