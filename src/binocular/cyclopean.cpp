@@ -67,8 +67,16 @@ CyclopeanView render_cyclopean(const StereoRig& rig, std::span<const Vec3d> poin
   }
   double range = o.range;
   if (!(range > 0)) {
+    // the 98th percentile of ρ (robust to a few far outliers), and the fixation
+    std::vector<double> rho;
+    rho.reserve(head.size());
+    for (const Vec3d& h : head) rho.push_back(std::hypot(h.y, h.z));
     range = 0;
-    for (const Vec3d& h : head) range = std::max(range, std::hypot(h.y, h.z));
+    if (!rho.empty()) {
+      const auto k = static_cast<std::ptrdiff_t>(0.98 * static_cast<double>(rho.size() - 1));
+      std::nth_element(rho.begin(), rho.begin() + k, rho.end());
+      range = rho[static_cast<std::size_t>(k)];
+    }
     const auto f = rig.fixation_point();
     if (f) {
       const Vec3d fh = rig.head_from_base(*f);

@@ -8,19 +8,20 @@
 namespace horopter::binocular {
 
 cv::Matx44d RectifiedCamera::Q() const {
-  return {1, 0, 0, -cx, 0, 1, 0, -cy, 0, 0, 0, focal, 0, 0, 1.0 / baseline, 0};
+  return {1, 0, 0, -cx, 0, 1, 0, -cy, 0, 0, 0, focal, 0, 0, 1.0 / baseline, doffs / baseline};
 }
 
 RectifiedCamera RectifiedCamera::from_Q(const cv::Matx44d& Q) {
   for (int i = 0; i < 16; ++i)
     if (!std::isfinite(Q.val[i])) throw InvalidArgument("RectifiedCamera::from_Q: Q is not finite");
-  if (!(Q(2, 3) > 0 && std::fabs(Q(3, 2)) > 0 && Q(0, 0) == 1 && Q(1, 1) == 1))
+  if (!(Q(2, 3) > 0 && Q(3, 2) > 0 && Q(0, 0) == 1 && Q(1, 1) == 1))
     throw InvalidArgument("RectifiedCamera::from_Q: Q is not a stereoRectify reprojection matrix");
   RectifiedCamera c;
   c.focal = Q(2, 3);
   c.cx = -Q(0, 3);
   c.cy = -Q(1, 3);
   c.baseline = 1.0 / std::fabs(Q(3, 2));
+  c.doffs = Q(3, 3) * c.baseline;
   return c;
 }
 
@@ -120,7 +121,7 @@ cv::Mat disparity_from_grid(const LogPolarGrid& grid, const RectifiedCamera& cam
     const double u = camera.focal * p.x / p.z + camera.cx, v = camera.focal * p.y / p.z + camera.cy;
     const int c = static_cast<int>(std::lround(u)), r = static_cast<int>(std::lround(v));
     if (c < 0 || r < 0 || c >= size.width || r >= size.height) continue;
-    const float d = static_cast<float>(camera.focal * camera.baseline / p.z);
+    const float d = static_cast<float>(camera.focal * camera.baseline / p.z - camera.doffs);
     float& o = out.at<float>(r, c);
     if (!(o >= d)) o = d;  // NaN or farther -> replace (larger disparity = nearer)
   }

@@ -24,7 +24,8 @@ namespace horopter::binocular {
 
 struct CyclopeanOptions {
   int width = 800, height = 600, margin = 20;
-  /// Largest ρ shown (metres); <= 0: fit the points (1.1 × the largest ρ).
+  /// Largest ρ shown (metres); <= 0: fit the points (1.1 × the 98th
+  /// percentile of their ρ, at least the fixation's).
   double range = 0;
   /// σ range of the colour scale (cv::COLORMAP_JET, blue = σ_min = far);
   /// sigma_max <= sigma_min: the points' own range.

@@ -24,12 +24,14 @@
 
 namespace horopter::binocular {
 
-/// Intrinsics of a rectified pair (pixels) and its baseline (metres).
+/// Intrinsics of a rectified pair (pixels), its baseline (metres) and the
+/// disparity offset doffs = cx' − cx (pixels; Middlebury's "doffs"), so that
+/// Z = fB/(d + doffs).
 struct RectifiedCamera {
-  double focal = 500, cx = 320, cy = 240, baseline = 0.1;
-  /// Q of cv::stereoRectify for this camera (cx' = cx).
+  double focal = 500, cx = 320, cy = 240, baseline = 0.1, doffs = 0;
+  /// Q of cv::stereoRectify for this camera: Q(3,2) = 1/B, Q(3,3) = doffs/B.
   [[nodiscard]] cv::Matx44d Q() const;
-  /// f, cx, cy, B read back from a Q (cx' = cx assumed; B = 1/|Q(3,2)|).
+  /// f, cx, cy, B, doffs read back from a Q (B = 1/|Q(3,2)|, doffs = Q(3,3)·B).
   /// Throws InvalidArgument for a Q that is not of that form.
   static RectifiedCamera from_Q(const cv::Matx44d& Q);
   /// The rectified rig (base = rectified left camera frame).
