@@ -287,3 +287,47 @@ TEST(HoropterPencil, InscribedAngleOnHoropterAndViethMuellerCircles) {
             << "\n[figures] inscribed angle max error on Vieth-Mueller arcs [rad]: " << worst_vm
             << "\n[figures] max relative |X ^ C| of arc points on the core's circles: " << worst_on << "\n";
 }
+
+// The worked example of docs/binocular.md: B = 1 (the paper's unit), head frame = base.
+TEST(HoropterPencil, WorkedExampleNumbers) {
+  const StereoRig rig = StereoRig::from_angles(1.0, 2 * std::atan(0.5 / 2.0));  // fixation at 2 on the median line
+  const HoropterPencil pencil(rig);
+  const Sphered s1 = pencil.sphere(0.5), s2 = pencil.sphere(1.3);
+  const Circled c = HoropterPencil::meet(s1, s2), c0 = pencil.pencil_circle();
+  double lambda = 0;
+  const double res = relative_residual_up_to_scale(c, c0, &lambda);
+  const auto& b0 = static_cast<const Sphered::Base&>(pencil.unit_sphere());
+  const double wedge = cga::max_abs((static_cast<const Sphered::Base&>(s1) ^ static_cast<const Sphered::Base&>(s2)) ^ b0);
+  const auto pp1 = pencil.poncelet_points(pencil.poncelet_from_circle(0.5, 1.3, 0.0));
+  const auto pp2 = pencil.poncelet_points(pencil.poncelet_from_line());
+  ASSERT_TRUE(pp1 && pp2);
+  std::cout.precision(17);
+  std::cout << "[example] s(0.5): centre z " << s1.centre().z << " radius " << s1.radius() << " (sqrt(0.25+0.25) = "
+            << std::sqrt(0.5) << ")\n[example] meet(s(0.5), s(1.3)) = lambda * (s0^e3), lambda = " << lambda
+            << ", residual " << res << "; circle centre (" << c.centre().x << ", " << c.centre().y << ", "
+            << c.centre().z << ") radius " << c.radius() << " normal z " << c.normal().z
+            << "\n[example] max |(s1^s2)^s0| = " << wedge << "; max |meet(z, s0)| = "
+            << cga::max_abs(pencil.paper_circle_meet_s0(0.5, 1.3)) << "\n[example] Poncelet via z ^ pi_0: ("
+            << pp1->first.x << ", " << pp1->first.y << ", " << pp1->first.z << ") (" << pp1->second.x << ", "
+            << pp1->second.y << ", " << pp1->second.z << ")\n[example] Poncelet via L ^ s0: (" << pp2->first.x << ", "
+            << pp2->first.y << ", " << pp2->first.z << ") (" << pp2->second.x << ", " << pp2->second.y << ", "
+            << pp2->second.z << ")\n";
+  EXPECT_NEAR(std::fabs(lambda), 0.8, 1e-15);
+  EXPECT_LT(wedge, 1e-15);
+  EXPECT_NEAR(pp1->first.x, -0.5, 1e-15);
+  EXPECT_NEAR(pp2->second.x, 0.5, 1e-15);
+  // ρi = ½(1 + δ) (B = 1) against √(ρ0² + d²): d = ½√(δ(2 + δ)); far point on the median line z = d + ρ
+  for (double delta : {0.0, 0.5, 1.0, 2.0, 5.0, 10.0}) {
+    const double d = pencil.delta_to_parameter(delta);
+    const double rho = pencil.sphere(d).radius();
+    const double zfar = d + rho;
+    std::cout << "[example] delta " << delta << ": d " << d << ", rho " << rho << " (1/2(1+delta) = "
+              << 0.5 * (1 + delta) << "), far point z " << zfar << ", sigma there "
+              << binocular_from_head(Vec3d{0, 0, zfar}, 0.5).sigma << "\n";
+    EXPECT_NEAR(rho, 0.5 * (1 + delta), 1e-15);
+    // σ on the far arc of that sphere's median circle: the inscribed angle = atan(ρ0/d) (d > 0)
+    if (delta > 0) {
+      EXPECT_NEAR(binocular_from_head(Vec3d{0, 0, zfar}, 0.5).sigma, std::atan(0.5 / d), 1e-14);
+    }
+  }
+}
