@@ -41,6 +41,26 @@ struct is_mv : std::false_type {};
 template <class T, BladeSet S>
 struct is_mv<Mv<T, S>> : std::true_type {};
 
+/// For each blade of set To, its storage index in set From (−1 when absent):
+/// a compile-time table, so that projections and sums cost no blade search.
+template <BladeSet From, BladeSet To>
+inline constexpr auto kIndexMap = [] {
+  std::array<int, static_cast<std::size_t>(set_size(To))> m{};
+  for (int i = 0; i < set_size(To); ++i) {
+    const unsigned b = set_blade(To, i);
+    m[static_cast<std::size_t>(i)] = set_has(From, b) ? set_index(From, b) : -1;
+  }
+  return m;
+}();
+
+/// Sign (±1) per stored blade for reverse / involution / conjugation.
+template <BladeSet S, int (*Sign)(int)>
+inline constexpr auto kGradeSigns = [] {
+  std::array<int, static_cast<std::size_t>(set_size(S))> m{};
+  for (int i = 0; i < set_size(S); ++i) m[static_cast<std::size_t>(i)] = Sign(grade(set_blade(S, i)));
+  return m;
+}();
+
 /// The Mv base of a type (entities derive from Mv).
 template <class T, BladeSet S>
 constexpr const Mv<T, S>& as_mv(const Mv<T, S>& m) { return m; }
@@ -61,17 +81,18 @@ class Mv {
   template <BladeSet S2>
     requires((S2 & ~S) == 0 && S2 != S)
   constexpr Mv(const Mv<T, S2>& o) {  // NOLINT(google-explicit-constructor)
-    for (int i = 0; i < Mv<T, S2>::size; ++i) c_[detail::set_index(S, detail::set_blade(S2, i))] = o.data()[i];
+    constexpr auto map = detail::kIndexMap<S2, S>;
+    for (int i = 0; i < size; ++i)
+      if (map[static_cast<std::size_t>(i)] >= 0) c_[static_cast<std::size_t>(i)] = o.data()[map[static_cast<std::size_t>(i)]];
   }
 
   /// Keeps the blades of S2 that are in S and drops the others.
   template <BladeSet S2>
   [[nodiscard]] constexpr Mv<T, S2> project() const {
     Mv<T, S2> r;
-    for (int i = 0; i < Mv<T, S2>::size; ++i) {
-      const unsigned b = detail::set_blade(S2, i);
-      if (detail::set_has(S, b)) r.data()[i] = c_[detail::set_index(S, b)];
-    }
+    constexpr auto map = detail::kIndexMap<S, S2>;
+    for (int i = 0; i < Mv<T, S2>::size; ++i)
+      if (map[static_cast<std::size_t>(i)] >= 0) r.data()[i] = c_[static_cast<std::size_t>(map[static_cast<std::size_t>(i)])];
     return r;
   }
 
@@ -157,13 +178,15 @@ template <class T = double> constexpr auto pseudoscalar() { return blade<31u, T>
 template <class T, BladeSet A, BladeSet B>
 constexpr Mv<T, A | B> operator+(const Mv<T, A>& a, const Mv<T, B>& b) {
   Mv<T, A | B> r(a);
-  for (int i = 0; i < Mv<T, B>::size; ++i) r[detail::set_index(A | B, detail::set_blade(B, i))] += b[i];
+  constexpr auto map = detail::kIndexMap<A | B, B>;
+  for (int i = 0; i < Mv<T, B>::size; ++i) r[map[static_cast<std::size_t>(i)]] += b[i];
   return r;
 }
 template <class T, BladeSet A, BladeSet B>
 constexpr Mv<T, A | B> operator-(const Mv<T, A>& a, const Mv<T, B>& b) {
   Mv<T, A | B> r(a);
-  for (int i = 0; i < Mv<T, B>::size; ++i) r[detail::set_index(A | B, detail::set_blade(B, i))] -= b[i];
+  constexpr auto map = detail::kIndexMap<A | B, B>;
+  for (int i = 0; i < Mv<T, B>::size; ++i) r[map[static_cast<std::size_t>(i)]] -= b[i];
   return r;
 }
 template <class T, BladeSet S>
@@ -229,8 +252,9 @@ namespace detail {
 template <class T, BladeSet S, int (*Sign)(int)>
 constexpr Mv<T, S> grade_signs(const Mv<T, S>& a) {
   Mv<T, S> r = a;
+  constexpr auto signs = kGradeSigns<S, Sign>;
   for (int i = 0; i < Mv<T, S>::size; ++i)
-    if (Sign(grade(set_blade(S, i))) < 0) r[i] = -r[i];
+    if (signs[static_cast<std::size_t>(i)] < 0) r[i] = -r[i];
   return r;
 }
 }  // namespace detail
