@@ -10,3 +10,12 @@ foreach(m IN LISTS HOROPTER_MODULES)
     horopter_target_warnings(bench_${m})
   endif()
 endforeach()
+
+# The compile-time probe of the algebra core (docs/benchmarks.md): one TU that
+# uses every operation. Time it with
+#   ninja -C build -t commands bench/CMakeFiles/cga_all_ops.dir/cga_all_ops.cpp.o
+if(TARGET horopter::cga)
+  add_library(cga_all_ops OBJECT cga_all_ops.cpp)
+  target_link_libraries(cga_all_ops PRIVATE horopter::cga)
+  horopter_target_warnings(cga_all_ops)
+endif()
