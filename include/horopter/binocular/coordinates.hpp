@@ -12,7 +12,10 @@
 ///
 /// and back, with D = cosh τ − cos σ:
 ///
-///     x = −a sinh τ / D,  ρ = a sin σ / D,  y = −ρ sin κ,  z = ρ cos κ.
+///     x = −a sinh τ / D,  ρ = a sin σ / D,  y = −ρ sin κ,  z = ρ cos κ
+///
+/// (D evaluated as 2 sinh²(τ/2) + 2 sin²(σ/2), which does not cancel for
+/// distant points).
 ///
 /// σ is constant on the horopter circles of a pencil sphere's arc (inscribed
 /// angle theorem: σ on one arc, π − σ on the other) and on the torus they
@@ -101,7 +104,9 @@ cga::Vec3<T> head_from_binocular(const Binocular<T>& b, T a, cga::Mat3<T>* J_p_b
   const T ss = std::sin(b.sigma), cs = std::cos(b.sigma);
   const T sh = std::sinh(b.tau), ch = std::cosh(b.tau);
   const T sk = std::sin(b.kappa), ck = std::cos(b.kappa);
-  const T D = ch - cs;
+  // D = cosh τ − cos σ without cancellation for distant points (σ, τ → 0)
+  const T sh2 = std::sinh(T(0.5) * b.tau), ss2 = std::sin(T(0.5) * b.sigma);
+  const T D = T(2) * (sh2 * sh2 + ss2 * ss2);
   const T x = -a * sh / D, rho = a * ss / D;
   if (J_p_b) {
     auto& J = *J_p_b;
