@@ -376,11 +376,14 @@ std::vector<Match> ZnccMatcher::match_rectified(const std::vector<cv::Point2f>& 
       if (st) ++(any_window ? st->no_texture : st->border);
       continue;
     }
-    // Score of a disparity: the best of its windows.
+    // Score of a disparity: the best of its windows (with window_consistency:
+    // the centred window's, the shifted windows only vote below).
+    const bool consist = p.window_consistency && K > 1;
+    const std::size_t Kc = consist ? 1 : K;
     for (int di = 0; di < D; ++di) {
       float b = kInvalid;
       int a = -1;
-      for (std::size_t k = 0; k < K; ++k)
+      for (std::size_t k = 0; k < Kc; ++k)
         if (sc[k][static_cast<std::size_t>(di)] > b) b = sc[k][static_cast<std::size_t>(di)], a = static_cast<int>(k);
       comb[static_cast<std::size_t>(di)] = b;
       arg[static_cast<std::size_t>(di)] = a;
@@ -390,6 +393,19 @@ std::vector<Match> ZnccMatcher::match_rectified(const std::vector<cv::Point2f>& 
     if (v != Verdict::ok) {
       count(st, v);
       continue;
+    }
+    if (consist) {
+      // A shifted window that lies on another surface (depth edge) prefers
+      // another disparity: reject the point.
+      bool bad = false;
+      for (std::size_t k = 1; k < K && !bad; ++k) {
+        const auto it = std::max_element(sc[k].begin(), sc[k].end());
+        if (*it != kInvalid && std::abs(static_cast<int>(it - sc[k].begin()) - best) > 1) bad = true;
+      }
+      if (bad) {
+        if (st) ++st->depth_edge;
+        continue;
+      }
     }
     const auto kb = static_cast<std::size_t>(arg[static_cast<std::size_t>(best)]);
     const float ox = static_cast<float>(offsets[kb].x), oy = static_cast<float>(offsets[kb].y);

@@ -46,13 +46,7 @@ cv::Mat sgbm_disparity(const cv::Mat& lc, const cv::Mat& rc, int num_disp) {
   return d;  // < 0: no disparity
 }
 
-std::size_t max_points() {
-#if defined(__SANITIZE_ADDRESS__)
-  return 1500;
-#else
-  return 6000;
-#endif
-}
+std::size_t max_points() { return 6000; }  // also under the sanitizers (about 4 s there)
 
 Scores evaluate(const char* name, const cv::Mat& lc, const cv::Mat& rc, const cv::Mat& gt, int num_disp,
                 const ZnccParams& params) {
@@ -103,25 +97,28 @@ Scores evaluate(const char* name, const cv::Mat& lc, const cv::Mat& rc, const cv
   s.ours_all_gt2 = a2 / static_cast<double>(std::max<std::size_t>(1, s.matched));
   std::printf("[stereo] %s: %zu Canny points with GT (of %zu), ours matched %zu (coverage %.1f%%), SGBM(%d) valid %zu (%.1f%%), common %zu\n"
               "[stereo] %s common points: ours >1px %.2f%% >2px %.2f%% MAE %.3f | SGBM >1px %.2f%% >2px %.2f%% MAE %.3f; ours on all its matches >1px %.2f%% >2px %.2f%%\n"
-              "[stereo] %s rejections: border %zu no_texture %zu low_score %zu at_bound %zu not_unique %zu lr %zu\n",
+              "[stereo] %s rejections: border %zu no_texture %zu low_score %zu at_bound %zu not_unique %zu lr %zu depth_edge %zu\n",
               name, s.points, with_gt.size(), s.matched, 100.0 * s.matched / s.points, num_disp, s.sgbm_valid,
               100.0 * s.sgbm_valid / s.points, s.common, name, 100 * s.ours_gt1, 100 * s.ours_gt2, s.ours_mae,
               100 * s.sgbm_gt1, 100 * s.sgbm_gt2, s.sgbm_mae, 100 * s.ours_all_gt1, 100 * s.ours_all_gt2, name,
-              st.border, st.no_texture, st.low_score, st.at_bound, st.not_unique, st.lr_failed);
+              st.border, st.no_texture, st.low_score, st.at_bound, st.not_unique, st.lr_failed, st.depth_edge);
   return s;
 }
 
 int round_up16(double d) { return (static_cast<int>(std::ceil(d)) + 1 + 15) / 16 * 16; }
 
 /// The matcher settings of these tests (docs/stereo.md): 9x9 windows, ZNCC
-/// >= 0.9, uniqueness 0.5, exact left-right consistency, Gauss-Newton
-/// sub-pixel refinement; d in [0, numDisparities - 1] like SGBM.
+/// >= 0.6, uniqueness 1.0, exact left-right consistency, window consistency
+/// with the 4 windows shifted by 4 px, Gauss-Newton sub-pixel refinement;
+/// d in [0, numDisparities - 1] like SGBM.
 ZnccParams middlebury_params(int num_disp) {
   ZnccParams p;
   p.half_window = 4;
-  p.min_score = 0.9;
-  p.uniqueness = 0.5;
+  p.min_score = 0.6;
+  p.uniqueness = 1.0;
   p.lr_tolerance = 0;
+  p.shiftable_windows = 2;
+  p.window_consistency = true;
   p.d_min = 0;
   p.d_max = num_disp - 1;
   return p;
@@ -160,40 +157,36 @@ const Scores& motorcycle() {
 
 }  // namespace
 
-TEST(Middlebury, AloeCoverageAndAccuracy) {
+TEST(Middlebury, AloeCoverageAndTwoPixelErrorsNotAboveSgbm) {
   STEREO_REQUIRE(cache("aloe/aloeGT.png"));
   const Scores& s = aloe();
   EXPECT_GE(static_cast<double>(s.matched) / s.points, 0.60);
   EXPECT_GT(s.common, s.points / 2);
-  // Measured bounds we do meet (the stricter "not above SGBM" is the
-  // DISABLED_ test below): at most 1 percentage point above SGBM's shares.
-  EXPECT_LE(s.ours_gt1, s.sgbm_gt1 + 0.015);
-  EXPECT_LE(s.ours_gt2, s.sgbm_gt2 + 0.01);
-}
-
-TEST(Middlebury, MotorcycleCoverageAndAccuracy) {
-  STEREO_REQUIRE(cache("motorcycle/motorcycle_disp.npz"));
-  const Scores& s = motorcycle();
-  EXPECT_GE(static_cast<double>(s.matched) / s.points, 0.60);
-  EXPECT_GT(s.common, s.points / 2);
+  EXPECT_LE(s.ours_gt2, s.sgbm_gt2);  // the criterion, > 2 px: met
+  // > 1 px: the criterion is NOT met (DISABLED_ test below); measured
+  // bound we do meet: at most 1 percentage point above SGBM's share.
   EXPECT_LE(s.ours_gt1, s.sgbm_gt1 + 0.01);
-  EXPECT_LE(s.ours_gt2, s.sgbm_gt2 + 0.01);
 }
 
-// The criterion: on the common points our shares of errors > 1 px and
-// > 2 px must not exceed SGBM's. NOT MET (see docs/results.md): our shares
-// are 0.1 to 1.3 percentage points above SGBM's, so these tests are disabled
-// (run them with --gtest_also_run_disabled_tests).
-TEST(Middlebury, DISABLED_AloeErrorSharesNotAboveSgbm) {
-  STEREO_REQUIRE(cache("aloe/aloeGT.png"));
-  const Scores& s = aloe();
-  EXPECT_LE(s.ours_gt1, s.sgbm_gt1);
-  EXPECT_LE(s.ours_gt2, s.sgbm_gt2);
-}
-
-TEST(Middlebury, DISABLED_MotorcycleErrorSharesNotAboveSgbm) {
+TEST(Middlebury, MotorcycleCoverageAndTwoPixelErrorsNotAboveSgbm) {
   STEREO_REQUIRE(cache("motorcycle/motorcycle_disp.npz"));
   const Scores& s = motorcycle();
-  EXPECT_LE(s.ours_gt1, s.sgbm_gt1);
+  EXPECT_GE(static_cast<double>(s.matched) / s.points, 0.60);
+  EXPECT_GT(s.common, s.points / 2);
   EXPECT_LE(s.ours_gt2, s.sgbm_gt2);
+  EXPECT_LE(s.ours_gt1, s.sgbm_gt1 + 0.01);
+}
+
+// The criterion for > 1 px: on the common points our share must not
+// exceed SGBM's. NOT MET (docs/results.md: aloe 1.53% vs 0.90%, motorcycle
+// 3.61% vs 3.36%), so these tests are disabled; run them with
+// --gtest_also_run_disabled_tests.
+TEST(Middlebury, DISABLED_AloeOnePixelErrorsNotAboveSgbm) {
+  STEREO_REQUIRE(cache("aloe/aloeGT.png"));
+  EXPECT_LE(aloe().ours_gt1, aloe().sgbm_gt1);
+}
+
+TEST(Middlebury, DISABLED_MotorcycleOnePixelErrorsNotAboveSgbm) {
+  STEREO_REQUIRE(cache("motorcycle/motorcycle_disp.npz"));
+  EXPECT_LE(motorcycle().ours_gt1, motorcycle().sgbm_gt1);
 }

@@ -52,6 +52,11 @@ struct ZnccParams {
   /// left and right; 2 = also up and down. The score of a disparity is the
   /// best of its windows; each window is still normalised once per point.
   int shiftable_windows = 0;
+  /// With shiftable_windows >= 1: choose the disparity with the centred
+  /// window only and reject the point (MatchStats::depth_edge) when a shifted
+  /// window's own best disparity differs by more than 1 px from it, i.e. when
+  /// the window straddles a depth edge.
+  bool window_consistency = false;
 };
 
 /// One correspondence. index is the position of the left point in the input.
@@ -71,6 +76,7 @@ struct MatchStats {
   std::size_t at_bound = 0;      ///< best at d_min or d_max (true match may be outside)
   std::size_t not_unique = 0;    ///< uniqueness test failed
   std::size_t lr_failed = 0;     ///< left-right consistency failed
+  std::size_t depth_edge = 0;    ///< window_consistency: shifted windows disagree
   std::size_t bad_epipolar = 0;  ///< F path: epipolar line closer to vertical than horizontal
   std::size_t matched = 0;
 };
