@@ -220,8 +220,8 @@ TEST(Versors, ReflectionsAreOddVersors) {
     const double e = rng.uniform(-2, 2);
     const auto p2 = reflect(pl, plane(m, e));
     const Vec3d mr = m - n * (2 * dot(n, m));
-    // odd versor: X ↦ −π X π⁻¹ keeps the orientation convention n' = reflected n up to the sign of the map
-    EXPECT_NEAR(std::fabs(dot(p2.normal(), mr)), 1.0, 1e-12);
+    // odd versor: m ↦ −n m n⁻¹ = m − 2(n·m)n, the mirrored normal itself (not its negative)
+    EXPECT_LE(max_diff(p2.normal(), mr), 1e-12);
     // a point of the mirrored plane: the reflection of a point of the original
     const Vec3d on = m * e;
     EXPECT_NEAR(p2.signed_distance(reflect(pl, point(on)).euclidean()), 0.0, 1e-11);
