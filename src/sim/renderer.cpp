@@ -159,6 +159,7 @@ struct Renderer::Impl {
   OSMesaContext ctx = nullptr;
   std::vector<unsigned char> buffer;
   int bw = 0, bh = 0;
+  const unsigned char* current_data = nullptr;
   std::vector<GLuint> textures;
   std::vector<std::pair<int, GLuint>> lists;  // texture index, display list
   std::map<CameraKey, Undistortion> undist;
@@ -172,6 +173,8 @@ struct Renderer::Impl {
     const int nw = std::max(w, bw), nh = std::max(h, bh);
     const std::size_t need = static_cast<std::size_t>(nw) * static_cast<std::size_t>(nh) * 4;
     if (buffer.size() < need) buffer.resize(need);
+    if (nw == bw && nh == bh && OSMesaGetCurrentContext() == ctx && current_data == buffer.data()) return;
+    current_data = buffer.data();
     if (!OSMesaMakeCurrent(ctx, buffer.data(), GL_UNSIGNED_BYTE, nw, nh))
       throw Error("renderer: OSMesaMakeCurrent failed", {}, std::to_string(nw) + "x" + std::to_string(nh));
     bw = nw;

@@ -32,8 +32,12 @@ void commit(const std::string& tmp, const std::string& path) {
   }
 }
 
-std::string tum(double t, const Eigen::Isometry3d& T) {
-  const Eigen::Quaterniond q(T.linear());
+// TUM line; the quaternion's sign is chosen on the hemisphere of the previous
+// one of the same stream (q and -q are the same rotation), so plots stay continuous.
+std::string tum(double t, const Eigen::Isometry3d& T, Eigen::Quaterniond& prev) {
+  Eigen::Quaterniond q(T.linear());
+  if (q.coeffs().dot(prev.coeffs()) < 0) q.coeffs() = -q.coeffs();
+  prev = q;
   char buf[256];
   std::snprintf(buf, sizeof buf, "%.6f %.9f %.9f %.9f %.9f %.9f %.9f %.9f\n", t, T.translation().x(),
                 T.translation().y(), T.translation().z(), q.x(), q.y(), q.z(), q.w());
@@ -123,7 +127,8 @@ void write_stereo_calibration(const std::string& path, const StereoCalibration& 
 }
 
 SequenceWriter::SequenceWriter(std::string dir, const SimulationSpec& spec, WriterOptions options)
-    : dir_(std::move(dir)), spec_(spec), opt_(options), extr_(spec.cameras.size()) {
+    : dir_(std::move(dir)), spec_(spec), opt_(options), extr_(spec.cameras.size()),
+      q_prev_(spec.cameras.size() + 1, Eigen::Quaterniond::Identity()) {
   std::error_code ec;
   fs::create_directories(dir_, ec);
   if (ec) throw IoError("cannot create the output folder", dir_);
@@ -166,9 +171,9 @@ void SequenceWriter::write(const Frame& f) {
     } else if (opt_.depth == DepthFormat::Pfm) {
       write_pfm((fs::path(dir_) / ("depth_" + cam) / (n + ".pfm")).string(), f.views[c].depth);
     }
-    extr_[c] += tum(f.truth.t, f.truth.head_T_cam[c]);
+    extr_[c] += tum(f.truth.t, f.truth.head_T_cam[c], q_prev_[c + 1]);
   }
-  gt_ += tum(f.truth.t, f.truth.world_T_head);
+  gt_ += tum(f.truth.t, f.truth.world_T_head, q_prev_[0]);
   char buf[512];
   std::snprintf(buf, sizeof buf, "%ld,%.6f,%.12f,%.12f,%.12f,%.12f\n", f.truth.index, f.truth.t, f.truth.joints.pan,
                 f.truth.joints.tilt, f.truth.joints.vergence_left, f.truth.joints.vergence_right);

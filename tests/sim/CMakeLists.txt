@@ -1,5 +1,5 @@
 horopter_add_test(NAME test_sim MODULE sim
-  SOURCES test_camera.cpp test_render.cpp test_scene_file.cpp test_writer.cpp
+  SOURCES test_camera.cpp test_render.cpp test_scene_file.cpp test_writer.cpp lsan_suppressions.cpp
   LIBS horopter::sim)
 target_compile_definitions(test_sim PRIVATE
   HOROPTER_SIM_SCENES_DIR="${PROJECT_SOURCE_DIR}/examples/sim/scenes")
@@ -7,6 +7,6 @@ target_compile_definitions(test_sim PRIVATE
 # The calibration the sim writes, read back by the stereo module's reader.
 if(TARGET horopter_stereo)
   horopter_add_test(NAME test_sim_stereo MODULE sim
-    SOURCES test_stereo_reader.cpp
+    SOURCES test_stereo_reader.cpp lsan_suppressions.cpp
     LIBS horopter::sim horopter::stereo)
 endif()

@@ -160,6 +160,7 @@ TEST(SimWriter, SequenceFilesAndFormats) {
   std::string line;
   std::getline(gt, line);
   EXPECT_EQ(line[0], '#');
+  Eigen::Quaterniond prev = Eigen::Quaterniond::Identity();
   for (long i = 0; i < 3; ++i) {
     ASSERT_TRUE(std::getline(gt, line));
     std::istringstream ls(line);
@@ -170,6 +171,8 @@ TEST(SimWriter, SequenceFilesAndFormats) {
     EXPECT_NEAR(x, tr.world_T_head.translation().x(), 1e-9);
     const Eigen::Quaterniond q(qw, qx, qy, qz);
     EXPECT_NEAR(q.angularDistance(Eigen::Quaterniond(tr.world_T_head.linear())), 0, 1e-8);
+    EXPECT_GE(q.coeffs().dot(prev.coeffs()), 0) << "quaternion sign kept continuous";
+    prev = q;
   }
   // 16-bit depth in millimetres equals the float depth rounded.
   const cv::Mat mm = cv::imread((dir / "depth_left/000001.png").string(), cv::IMREAD_UNCHANGED);

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Geometry>
 #include <opencv2/core.hpp>
 
 #include "horopter/sim/simulator.hpp"
@@ -54,6 +55,7 @@ class SequenceWriter {
   WriterOptions opt_;
   std::string gt_, joints_, landmarks_;
   std::vector<std::string> extr_;
+  std::vector<Eigen::Quaterniond> q_prev_;  // [0] world_T_head, [1 + c] head_T_cam
   long frames_ = 0;
 };
 
