@@ -128,22 +128,29 @@ TEST(Binocular, InversionAboutLeftCentreGivesLogPolar) {
         EXPECT_LT(dist(rig.base_from_head(log_polar_image_head(b, frame.half_baseline(), k)), p1),
                   1e-11 * std::fmax(1.0, cga::norm(p1)));
         // P's horopter circle becomes a line through RC′ (and through P′):
-        // (a) geometrically: the images of points of the circle are collinear with RC′ and P′;
+        // (a) geometrically: the images of points of the circle lie on the line through RC′ at polar
+        //     angle σ(P), azimuth κ(P);
         const double d = *pencil.parameter_through(p);
         const double r0 = frame.half_baseline();
         const Vec3d uh{0, -std::sin(b.kappa), std::cos(b.kappa)};      // in-plane direction of π_κ (head)
         const Vec3d ch = uh * (d * std::cos(b.kappa));                  // circle centre (head)
         const double cr = std::sqrt(r0 * r0 + d * d * std::cos(b.kappa) * std::cos(b.kappa));
-        const Vec3d dir_p = cga::normalized(p1 - rcp);
+        // the line's direction predicted from (σ, κ) of P: polar angle σ from the axis toward LC
+        const Vec3d dir_p = rig.base_T_head().rotor().rotate(
+            Vec3d{-std::cos(b.sigma), -std::sin(b.sigma) * std::sin(b.kappa), std::sin(b.sigma) * std::cos(b.kappa)});
         for (int i = 0; i < 16; ++i) {
           const double t = 2 * std::numbers::pi * (i + 0.5) / 16;
           const Vec3d qh = ch + Vec3d{cr * std::cos(t), 0, 0} + uh * (cr * std::sin(t));
           const Vec3d q = rig.base_from_head(qh);
-          // near RC the direction from RC′ is ill-conditioned (q′ → RC′): keep 0.25·B away
-          if (dist(q, rig.left_centre()) < 0.25 * rig.baseline() || dist(q, rig.right_centre()) < 0.25 * rig.baseline())
+          // conditioning: near RC the direction from RC′ is ill-defined (q′ → RC′), and near LC the
+          // sandwich loses digits like (|q|/|q − LC|)² (e∞ coefficients ½|x|² cancel): keep 0.5·B away
+          if (dist(q, rig.left_centre()) < 0.5 * rig.baseline() || dist(q, rig.right_centre()) < 0.5 * rig.baseline())
             continue;
           const Vec3d q1 = cga::invert(inv, cga::point(q)).euclidean();
-          // sine of the angle between q′ − RC′ and P′ − RC′ (0 on the line through RC′ and P′)
+          // the direction from RC′ is ill-conditioned for images close to RC′: keep those at least
+          // a tenth of |RC′ − LC| = k²/B away
+          if (dist(q1, rcp) < 0.1 * k * k / rig.baseline()) continue;
+          // sine of the angle between q′ − RC′ and that direction (0 on the line through RC′ and P′)
           const double s = cga::norm(cga::cross(cga::normalized(q1 - rcp), dir_p));
           worst_collinear = std::fmax(worst_collinear, s);
           EXPECT_LT(s, 1e-12);
