@@ -472,8 +472,8 @@ struct MotorMatrix {
 
 namespace detail {
 #if defined(__GNUC__)
-/// 8 doubles in one register (GCC/Clang vector extension; portable code below).
-typedef double v8d __attribute__((vector_size(64)));
+/// 4 doubles in one register (GCC/Clang vector extension; portable code below).
+typedef double v4d __attribute__((vector_size(32)));
 #endif
 }  // namespace detail
 
@@ -481,30 +481,30 @@ typedef double v8d __attribute__((vector_size(64)));
 /// form: the motor is converted to a 3×4 matrix once). The e∞ coefficient
 /// uses that a rigid motion keeps lengths: ½|Rx + t|² = ½|x|² + x·(Rᵀt) +
 /// ½|t|², with ½|x|² the input's own e∞ coefficient (points have weight 1).
-/// So all five output coefficients [e1, e2, e3, e0, e∞] are one affine map
-/// of the input's (x, y, z, e∞): for double with GCC/Clang each point is
-/// four broadcast multiply-adds on one 8-wide register, the same count as
-/// Eigen's Isometry3d × Vector3d.
+/// So the output coefficients (e1, e2, e3, e∞) are one affine map of the
+/// input's (x, y, z, e∞), e0 = 1: for double with GCC/Clang each point is
+/// four broadcast multiply-adds on one 4-wide register, as many as Eigen's
+/// Isometry3d × Vector3d.
 template <class T>
 void transform_points(const Motor<T>& m, const Point<T>* in, Point<T>* out, std::size_t n) {
   const MotorMatrix<T> mm(m);
 #if defined(__GNUC__)
   if constexpr (std::is_same_v<T, double>) {
-    using detail::v8d;
+    using detail::v4d;
     static_assert(sizeof(Point<double>) == 5 * sizeof(double));
     const Vec3<double> u = transpose(mm.r) * mm.t;
-    const double half_t2 = 0.5 * dot(mm.t, mm.t);
-    const v8d c0{mm.r(0, 0), mm.r(1, 0), mm.r(2, 0), 0.0, u.x, 0.0, 0.0, 0.0};
-    const v8d c1{mm.r(0, 1), mm.r(1, 1), mm.r(2, 1), 0.0, u.y, 0.0, 0.0, 0.0};
-    const v8d c2{mm.r(0, 2), mm.r(1, 2), mm.r(2, 2), 0.0, u.z, 0.0, 0.0, 0.0};
-    const v8d c4{0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0};
-    const v8d t8{mm.t.x, mm.t.y, mm.t.z, 1.0, half_t2, 0.0, 0.0, 0.0};
+    const v4d c0{mm.r(0, 0), mm.r(1, 0), mm.r(2, 0), u.x};
+    const v4d c1{mm.r(0, 1), mm.r(1, 1), mm.r(2, 1), u.y};
+    const v4d c2{mm.r(0, 2), mm.r(1, 2), mm.r(2, 2), u.z};
+    const v4d c4{0.0, 0.0, 0.0, 1.0};
+    const v4d t4{mm.t.x, mm.t.y, mm.t.z, 0.5 * dot(mm.t, mm.t)};
     for (std::size_t i = 0; i < n; ++i) {
       const double* p = in[i].data();
-      const v8d y = c0 * p[0] + c1 * p[1] + c2 * p[2] + c4 * p[4] + t8;
+      const v4d y = c0 * p[0] + c1 * p[1] + c2 * p[2] + c4 * p[4] + t4;  // [x′, y′, z′, e∞′]
       double* o = out[i].data();
-      std::memcpy(o, &y, 4 * sizeof(double));
-      o[4] = y[4];
+      std::memcpy(o, &y, sizeof(y));  // o[3] holds e∞′ for a moment
+      o[4] = y[3];
+      o[3] = 1.0;
     }
     return;
   }
