@@ -65,7 +65,7 @@ TEST(Binocular, RoundTripAndJacobians) {
           const double num = (bp[i] - bm[i]) / (2 * h);
           const double err = std::fabs(num - Jf(i, j)) / std::fmax(1.0, std::fabs(num));
           worst_jf = std::fmax(worst_jf, err);
-          EXPECT_LT(err, 1e-5) << "forward J(" << i << "," << j << ")";
+          EXPECT_LT(err, 1e-7) << "forward J(" << i << "," << j << ")";
         }
         Binoculard cp = b, cm = b;
         const double hb = 1e-7;
@@ -76,7 +76,7 @@ TEST(Binocular, RoundTripAndJacobians) {
           const double num = (xp[i] - xm[i]) / (2 * hb);
           const double err = std::fabs(num - Ji(i, j)) / std::fmax(1.0, std::fabs(num));
           worst_ji = std::fmax(worst_ji, err);
-          EXPECT_LT(err, 1e-4) << "inverse J(" << i << "," << j << ")";
+          EXPECT_LT(err, 1e-6) << "inverse J(" << i << "," << j << ")";
         }
       }
       // the two Jacobians are inverse to each other
@@ -349,4 +349,32 @@ TEST(Binocular, BadInputReportedOrThrown) {
   EXPECT_EQ(grid.rejected(), 4u);
   EXPECT_THROW((void)inversion_sphere(rig, 0.0), InvalidArgument);
   EXPECT_THROW((void)inversion_sphere(rig, nan), InvalidArgument);
+}
+
+TEST(Binocular, CovariancePropagationMatchesMonteCarlo) {
+  // a point 1.2 m ahead with 5 mm isotropic noise: J Σ Jᵀ against the sample covariance of (σ, τ, κ)
+  const double a = 0.06;
+  const Vec3d p{0.2, -0.1, 1.2};
+  cga::Mat3<double> J, cov;
+  (void)binocular_from_head(p, a, &J);
+  for (int i = 0; i < 3; ++i) cov(i, i) = 0.005 * 0.005;
+  const auto pred = propagate_covariance(J, cov);
+  std::mt19937_64 g(99);
+  std::normal_distribution<double> n(0.0, 0.005);
+  const int N = 20000;
+  double mean[3] = {0, 0, 0}, m2[3][3] = {};
+  std::vector<Binoculard> s(N);
+  for (int k = 0; k < N; ++k) {
+    s[k] = binocular_from_head(Vec3d{p.x + n(g), p.y + n(g), p.z + n(g)}, a);
+    for (int i = 0; i < 3; ++i) mean[i] += s[k][i] / N;
+  }
+  for (int k = 0; k < N; ++k)
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) m2[i][j] += (s[k][i] - mean[i]) * (s[k][j] - mean[j]) / (N - 1);
+  for (int i = 0; i < 3; ++i) {
+    // sampling error of a variance with N = 20000 is about 1 %; nonlinearity adds a little
+    EXPECT_NEAR(m2[i][i], pred(i, i), 0.04 * pred(i, i)) << i;
+    for (int j = 0; j < i; ++j)
+      EXPECT_NEAR(m2[i][j], pred(i, j), 0.05 * std::sqrt(pred(i, i) * pred(j, j))) << i << "," << j;
+  }
 }

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <iostream>
 #include <numbers>
 #include <random>
@@ -92,6 +93,19 @@ TEST(StereoRig, FromCalibrationMatchesOpenCvConvention) {
   EXPECT_NEAR(dist(rig.right_centre(), rc), 0, 1e-15);
   EXPECT_NEAR(rig.baseline(), cga::norm(rc), 1e-15);
   EXPECT_GT(rig.vergence(), 0.0);
+  // the same through an extrinsics file written by cv::FileStorage
+  const std::string yml = (std::filesystem::temp_directory_path() / "horopter_binocular_extrinsics.yml").string();
+  {
+    cv::FileStorage fs(yml, cv::FileStorage::WRITE);
+    fs << "R" << R << "T" << T;
+  }
+  EXPECT_NEAR(dist(rig_from_extrinsics_file(yml).right_centre(), rc), 0, 1e-15);
+  {
+    cv::FileStorage fs(yml, cv::FileStorage::WRITE);
+    fs << "R" << R;
+  }
+  EXPECT_THROW(rig_from_extrinsics_file(yml), IoError);  // T missing
+  std::filesystem::remove(yml);
   // the same from a Rodrigues vector
   cv::Mat rvec;
   cv::Rodrigues(R, rvec);

@@ -101,7 +101,7 @@ Binocular<T> binocular_from_head(const cga::Vec3<T>& p, T a, cga::Mat3<T>* J_b_p
 /// Optional Jacobian J_p_b = ∂(x, y, z)/∂(σ, τ, κ).
 template <class T>
 cga::Vec3<T> head_from_binocular(const Binocular<T>& b, T a, cga::Mat3<T>* J_p_b = nullptr) {
-  const T ss = std::sin(b.sigma), cs = std::cos(b.sigma);
+  const T ss = std::sin(b.sigma);
   const T sh = std::sinh(b.tau), ch = std::cosh(b.tau);
   const T sk = std::sin(b.kappa), ck = std::cos(b.kappa);
   // D = cosh τ − cos σ without cancellation for distant points (σ, τ → 0)
@@ -111,8 +111,10 @@ cga::Vec3<T> head_from_binocular(const Binocular<T>& b, T a, cga::Mat3<T>* J_p_b
   if (J_p_b) {
     auto& J = *J_p_b;
     const T D2 = D * D;
-    const T dx_ds = a * sh * ss / D2, dx_dt = -a * (T(1) - ch * cs) / D2;
-    const T dr_ds = a * (cs * ch - T(1)) / D2, dr_dt = -a * ss * sh / D2;
+    // 1 − cosh τ cos σ = 2 cosh τ sin²(σ/2) − 2 sinh²(τ/2) (no cancellation for small σ, τ)
+    const T e = T(2) * (ch * ss2 * ss2 - sh2 * sh2);
+    const T dx_ds = a * sh * ss / D2, dx_dt = -a * e / D2;
+    const T dr_ds = -a * e / D2, dr_dt = -a * ss * sh / D2;
     J(0, 0) = dx_ds;
     J(0, 1) = dx_dt;
     J(0, 2) = T(0);
@@ -124,6 +126,13 @@ cga::Vec3<T> head_from_binocular(const Binocular<T>& b, T a, cga::Mat3<T>* J_p_b
     J(2, 2) = -rho * sk;
   }
   return {x, -rho * sk, rho * ck};
+}
+
+/// First-order error propagation: J Σ Jᵀ (e.g. the covariance of (σ, τ, κ)
+/// from that of a point with J = J_b_p, or back with J = J_p_b).
+template <class T>
+cga::Mat3<T> propagate_covariance(const cga::Mat3<T>& J, const cga::Mat3<T>& cov) {
+  return J * cov * cga::transpose(J);
 }
 
 /// Per-point outcome of a checked conversion.
