@@ -2,11 +2,15 @@
 //   sim/render_stereo_corridor        one stereo frame (left + right, 640x480) of
 //                                     examples/sim/scenes/corridor_loop.json, as the
 //                                     scene file sets it up (distortion, noise), no files
-//   sim/render_stereo_corridor_ss2    the same with 2x2 supersampling (anti-aliased edges)
+//   sim/render_stereo_corridor_ss1    the same without supersampling (the file sets 2)
 //   sim/write_stereo_frame_png16      writing one rendered stereo frame (2 PNG images +
 //                                     2 16-bit depth PNGs) with temp file + rename
 //   baseline/memcpy_stereo_frame      copying the bytes of one stereo frame (colour + float depth)
+// Counters: stereo_fps (wall clock) and process_cpu_ms = CPU time of all the
+// process's threads per stereo frame (llvmpipe renders in its own threads;
+// LP_NUM_THREADS sets how many), which depends less on what else runs.
 #include <benchmark/benchmark.h>
+#include <sys/resource.h>
 
 #include <cstring>
 #include <filesystem>
@@ -28,9 +32,20 @@ SimulationSpec corridor(int supersampling) {
   return s;
 }
 
+// CPU seconds of the whole process (all threads: llvmpipe rasterises in its own threads).
+double process_cpu_seconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
 void render_stereo(benchmark::State& state, int ss) {
   Simulator sim(corridor(ss));
   long frame = 0;
+  (void)sim.render_camera(sim.truth(0), 0);  // first use compiles llvmpipe's shaders
+  (void)sim.render_camera(sim.truth(0), 1);
+  const double cpu0 = process_cpu_seconds();
   for (auto _ : state) {
     const FrameTruth t = sim.truth(frame);
     View l = sim.render_camera(t, 0), r = sim.render_camera(t, 1);
@@ -39,10 +54,11 @@ void render_stereo(benchmark::State& state, int ss) {
     frame = (frame + 7) % sim.spec().frames;  // walk along the trajectory
   }
   state.counters["stereo_fps"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["process_cpu_ms"] = 1e3 * (process_cpu_seconds() - cpu0) / static_cast<double>(state.iterations());
 }
 
 void BM_render_stereo_corridor(benchmark::State& state) { render_stereo(state, 0); }
-void BM_render_stereo_corridor_ss2(benchmark::State& state) { render_stereo(state, 2); }
+void BM_render_stereo_corridor_ss1(benchmark::State& state) { render_stereo(state, 1); }
 
 void BM_write_stereo_frame(benchmark::State& state) {
   Simulator sim(corridor(0));
@@ -66,7 +82,7 @@ void BM_baseline_memcpy(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(BM_render_stereo_corridor)->Name("sim/render_stereo_corridor")->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_render_stereo_corridor_ss2)->Name("sim/render_stereo_corridor_ss2")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_render_stereo_corridor_ss1)->Name("sim/render_stereo_corridor_ss1")->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_write_stereo_frame)->Name("sim/write_stereo_frame_png16")->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_baseline_memcpy)->Name("baseline/memcpy_stereo_frame")->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_MAIN();

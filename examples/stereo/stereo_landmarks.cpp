@@ -134,9 +134,11 @@ int run_match(const MatchOptions& o) {
   zp.half_window = o.window / 2;
   zp.d_min = o.dmin;
   zp.d_max = o.dmax;
+  const cv::Rect roi = parse_roi(o.roi, *calib.image_size);
+  if (roi.width <= 0 || roi.height <= 0 || (roi & cv::Rect(cv::Point(), *calib.image_size)) != roi)
+    throw horopter::InvalidArgument("--roi is empty or not inside the image.", {}, o.roi);
   for (std::size_t k = 0; k < pairs.size(); ++k) {
     const auto [l, r] = rectify_pair(rect, images[k].first, images[k].second);
-    const cv::Rect roi = parse_roi(o.roi, l.size());
     const auto pts = o.points == "corners" ? shi_tomasi_corners(l, roi, {o.max_corners, 0.01, 5.0, 3}) : canny_points(l, roi);
     MatchStats st;
     const auto matches = ZnccMatcher(l, r, zp).match_rectified(pts, &st);

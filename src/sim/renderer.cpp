@@ -252,7 +252,8 @@ Renderer::Renderer(const Scene& scene, RenderOptions options) : impl_(std::make_
     glBindTexture(GL_TEXTURE_2D, impl_->textures[i]);
     glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, t.cols, t.rows, 0, GL_RGB, GL_UNSIGNED_BYTE, t.data);
     glGenerateMipmap(GL_TEXTURE_2D);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER,
+                    options.trilinear ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR_MIPMAP_NEAREST);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);

@@ -364,7 +364,11 @@ struct Reader {
     }
     if (root.has("render")) {
       const Node r = root.at("render");
-      r.object({"supersampling", "near", "far", "anisotropy"});
+      r.object({"supersampling", "near", "far", "anisotropy", "trilinear"});
+      if (r.has("trilinear")) {
+        if (!r.at("trilinear").raw().is_boolean()) r.at("trilinear").fail("must be true or false");
+        spec.render.trilinear = r.at("trilinear").raw().get<bool>();
+      }
       spec.render.supersampling = r.integer("supersampling", 1, 1, 4);
       spec.render.near = r.positive("near", spec.render.near);
       spec.render.far = r.positive("far", spec.render.far);

@@ -2,6 +2,7 @@
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 horopter_add_module(NAME slam
   SOURCES stereo_ekf.cpp
+  MODULES cga
   LIBS Eigen3::Eigen
   PACKAGES "Eigen3 3.4 NO_MODULE")
 # GCC 12 reports false positives inside its own AVX-512 intrinsics when Eigen

@@ -141,13 +141,46 @@ void StereoEkf::predict(double dt) {
   const VecX xn = head_predict(opt_.variant, head_, dt, &F, &G);
   const Eigen::Matrix<double, 6, 6> Qn = impulse_covariance(dt, opt_.sigma_accel, opt_.sigma_alpha);
   const MatX Phh = sym_block(0, nh_);
-  P_.topLeftCorner(nh_, nh_) = F * Phh * F.transpose() + G * Qn * G.transpose();
   if (n_ > nh_) {
-    // cross blocks P_{f,h} <- P_{f,h} F^T (stored below the head block)
-    auto C = P_.block(nh_, 0, n_ - nh_, nh_);
-    const MatX Cn = C * F.transpose();
-    C = Cn;
+    const int nf = n_ - nh_;
+    auto Pfh = P_.block(nh_, 0, nf, nh_);
+    if (opt_.variant == Variant::ErrorState) {
+      // Invariant error: an angular-velocity error dw (and impulse W) turns the
+      // rotation error by B (dw + W), which moves each Xyz feature's error by
+      // C_f (dw + W), C_f = [X_f]x B. f+ = f + C (dw + W):
+      //   P_fh+ = (P_fh + C P_wh) F^T + C Q_W G_W^T
+      //   P_ff+ = P_ff + C A^T + A C^T + C (P_ww + Q_W) C^T,  A = P_fw
+      // the last line as two symmetric rank-3 updates of the feature block.
+      const Mat3 B = rotation_error_rate(xn.segment<4>(3), head_.segment<3>(10), dt);
+      MatX C = MatX::Zero(nf, 3);
+      bool any = false;
+      for (const Feature& f : features_)
+        if (feature_is_invariant(opt_.variant, f.type)) {
+          C.middleRows<3>(f.offset - nh_) = skew(f.y.head<3>()) * B;
+          any = true;
+        }
+      if (any) {
+        const MatX A = Pfh.middleCols<3>(9);
+        const Mat3 Qw = Qn.bottomRightCorner<3, 3>();
+        const Mat3 M = Phh.block<3, 3>(9, 9) + Qw;
+        const MatX Pfh_new = (MatX(Pfh) + C * Phh.middleRows<3>(9)) * F.transpose() +
+                             C * Qw * G.middleCols<3>(3).transpose();
+        const MatX W = A + 0.5 * C * M;
+        auto Pff = P_.block(nh_, nh_, nf, nf).selfadjointView<Eigen::Lower>();
+        Pff.rankUpdate(C + W, 0.5);
+        Pff.rankUpdate(C - W, -0.5);
+        Pfh = Pfh_new;
+      } else {
+        const MatX Cn = Pfh * F.transpose();
+        Pfh = Cn;
+      }
+    } else {
+      // cross blocks P_{f,h} <- P_{f,h} F^T (stored below the head block)
+      const MatX Cn = Pfh * F.transpose();
+      Pfh = Cn;
+    }
   }
+  P_.topLeftCorner(nh_, nh_) = F * Phh * F.transpose() + G * Qn * G.transpose();
   head_ = xn;
   ++frame_;
   timings_ = StageTimings{};
@@ -401,7 +434,14 @@ UpdateReport StereoEkf::update(const std::vector<StereoObservation>& observation
     const auto t2 = Clock::now();
     MatX J;
     head_ = head_correct(opt_.variant, head_, dx.head(nh_), &J);
-    for (Feature& f : features_) f.y.head(feature_dim(f.type)) += dx.segment(f.offset, feature_dim(f.type));
+    const Vec3 th = opt_.variant == Variant::ErrorState ? Vec3(dx.segment<3>(3)) : Vec3::Zero();
+    const Mat3 E = so3_exp(th), Jl = so3_left_jacobian(th);
+    for (Feature& f : features_) {
+      if (feature_is_invariant(opt_.variant, f.type))  // X = Exp(theta) X + J_l(theta) xi_X
+        f.y.head<3>() = E * f.y.head<3>() + Jl * dx.segment<3>(f.offset);
+      else
+        f.y.head(feature_dim(f.type)) += dx.segment(f.offset, feature_dim(f.type));
+    }
     if (opt_.variant != Variant::ErrorState) {
       const MatX Ph = sym_block(0, nh_);
       P_.topLeftCorner(nh_, nh_) = J * Ph * J.transpose();
@@ -472,7 +512,13 @@ Mat3 StereoEkf::feature_covariance(int id) const {
   const Feature& f = features_[k];
   Mat3X J;
   horopter::slam::feature_position(f.type, f.y, &J);
-  return J * sym_block(f.offset, feature_dim(f.type)) * J.transpose();
+  const Mat3 Pyy = J * sym_block(f.offset, feature_dim(f.type)) * J.transpose();
+  if (!feature_is_invariant(opt_.variant, f.type)) return Pyy;
+  // X = Exp(theta) X_est + xi_X: dX = -[X]x theta + xi_X
+  const Mat3 K = -skew(f.y.head<3>());
+  const Mat3 Ptt = sym_block(3, 3);
+  const Mat3 Pxt = P_.block(f.offset, 3, 3, 3);
+  return Pyy + K * Ptt * K.transpose() + Pxt * K.transpose() + K * Pxt.transpose();
 }
 
 MatX StereoEkf::covariance() const { return sym_block(0, n_); }

@@ -33,13 +33,15 @@ VecX boxplus(Variant var, const VecX& x, const VecX& d) {
 }
 VecX boxminus(Variant var, const VecX& x1, const VecX& x0) {
   if (var != Variant::ErrorState) return x1 - x0;
+  // right-invariant error: R1 = Exp(th) R0, t1 = Exp(th) t0 + J_l xi_t, v likewise
   const HeadState a = params_to_head(var, x1), b = params_to_head(var, x0);
   VecX d(12);
   const Mat3 R0 = rotation_matrix(b.q), R1 = rotation_matrix(a.q);
-  const Vec3 th = so3_log(R0.transpose() * R1);
-  d.segment<3>(0) = so3_left_jacobian(th).inverse() * (R0.transpose() * (a.t - b.t));
+  const Vec3 th = so3_log(R1 * R0.transpose());
+  const Mat3 E = so3_exp(th), Jli = so3_left_jacobian(th).inverse();
+  d.segment<3>(0) = Jli * (a.t - E * b.t);
   d.segment<3>(3) = th;
-  d.segment<3>(6) = a.v - b.v;
+  d.segment<3>(6) = Jli * (a.v - E * b.v);
   d.segment<3>(9) = a.w - b.w;
   return d;
 }
@@ -141,6 +143,30 @@ TEST(SlamJacobians, MotionModelStateAndNoise) {
   }
 }
 
+TEST(SlamJacobians, InvariantFeatureCouplingInPrediction) {
+  // Error-state: f+ = f + [X]x B (dw + W); check d xi_X+ / d (head error, xi_X).
+  std::mt19937 g(8);
+  const Variant var = Variant::ErrorState;
+  for (int trial = 0; trial < 4; ++trial) {
+    const VecX x = head_to_params(var, sample_head(g));
+    const Vec3 X(1.0 + trial, -0.5, 2.0);
+    const double dt = 0.05;
+    const VecX xp = head_predict(var, x, dt);
+    const Mat3 B = rotation_error_rate(xp.segment<4>(3), x.segment<3>(10), dt);
+    MatX Jan = MatX::Zero(3, 15);
+    Jan.block<3, 3>(0, 9) = skew(X) * B;
+    Jan.block<3, 3>(0, 12).setIdentity();
+    const MatX Jnum = numdiff([&](const VecX& e) -> VecX {
+      const VecX xh = boxplus(var, x, e.head(12));
+      const Vec3 Xt = so3_exp(e.segment<3>(3)) * X + so3_left_jacobian(e.segment<3>(3)) * e.tail<3>();
+      const VecX xph = head_predict(var, xh, dt);
+      const Vec3 thp = boxminus(var, xph, xp).segment<3>(3);
+      return Xt - so3_exp(thp) * X;  // first order: J_l(thp) ~ I at e = 0
+    }, 15);
+    EXPECT_TRUE(jacobian_matches(Jan, Jnum));
+  }
+}
+
 TEST(SlamJacobians, MotorOrthogonalisationAndTranslation) {
   std::mt19937 g(4);
   std::normal_distribution<double> n(0, 1);
@@ -174,7 +200,9 @@ TEST(SlamJacobians, StereoMeasurementModel) {
         const StereoPrediction p = predict_stereo(var, x, rig, ft, y);
         ASSERT_TRUE(p.front[0] && p.front[1]);
         const MatX Hh = numdiff([&](const VecX& d) -> VecX {
-          return predict_stereo(var, boxplus(var, x, d), rig, ft, y, false).z;
+          Vec6 yy = y;  // invariant features are carried by the rotation error
+          if (feature_is_invariant(var, ft)) yy.head<3>() = so3_exp(d.segment<3>(3)) * y.head<3>();
+          return predict_stereo(var, boxplus(var, x, d), rig, ft, yy, false).z;
         }, head_dim(var));
         EXPECT_TRUE(jacobian_matches(p.H_head, Hh)) << to_string(var);
         const int fd = feature_dim(ft);
@@ -205,7 +233,11 @@ TEST(SlamJacobians, FeatureInitialisation) {
       const Vec6 y = feature_from_head_point(var, x, ph, ft, rig.head_T_left.t, &Jh, &Jp);
       const int fd = feature_dim(ft);
       const MatX Jhn = numdiff([&](const VecX& d) -> VecX {
-        return feature_from_head_point(var, boxplus(var, x, d), ph, ft, rig.head_T_left.t).head(fd);
+        Vec6 yn = feature_from_head_point(var, boxplus(var, x, d), ph, ft, rig.head_T_left.t);
+        // error coordinate of an invariant feature: X - Exp(theta) X_est
+        if (feature_is_invariant(var, ft)) yn.head<3>() -= so3_exp(d.segment<3>(3)) * y.head<3>();
+        else yn -= y;
+        return yn.head(fd);
       }, head_dim(var));
       EXPECT_TRUE(jacobian_matches(Jh.topRows(fd), Jhn)) << to_string(var);
       const MatX Jpn = numdiff([&](const VecX& d) -> VecX {

@@ -20,6 +20,10 @@ struct RenderOptions {
   int supersampling = 1;  ///< s: render at s x s the resolution and box-filter down (anti-aliasing); 1..4
   double near = 0.05;     ///< clip planes in metres
   double far = 200.0;
+  /// Mipmap filtering: trilinear (GL_LINEAR_MIPMAP_LINEAR) or, when false,
+  /// bilinear within the nearest level (GL_LINEAR_MIPMAP_NEAREST, about 20 %
+  /// faster in llvmpipe; with supersampling the level seams are hardly visible).
+  bool trilinear = true;
   int anisotropy = 1;     ///< texture anisotropic filtering (1 = off; 8 costs about 5x in llvmpipe)
 };
 

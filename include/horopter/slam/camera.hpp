@@ -54,8 +54,18 @@ struct Pose {
   Mat3 R = Mat3::Identity();
   Vec3 t = Vec3::Zero();
   [[nodiscard]] Vec3 apply(const Vec3& x) const { return R * x + t; }
-  [[nodiscard]] Pose inverse() const { return {R.transpose(), -(R.transpose() * t)}; }
-  [[nodiscard]] Pose operator*(const Pose& o) const { return {R * o.R, R * o.t + t}; }
+  [[nodiscard]] Pose inverse() const {
+    Pose p;
+    p.R = R.transpose();
+    p.t = -(p.R * t);
+    return p;
+  }
+  [[nodiscard]] Pose operator*(const Pose& o) const {
+    Pose p;
+    p.R = R * o.R;
+    p.t = R * o.t + t;
+    return p;
+  }
 };
 
 /// The stereo head: two cameras and their poses in the head frame.
@@ -85,7 +95,9 @@ struct StereoRig {
     rig.left = left;
     rig.right = right;
     rig.head_T_left = left_T_head.inverse();
-    const Pose right_T_left{R_rl, T_rl};
+    Pose right_T_left;
+    right_T_left.R = R_rl;
+    right_T_left.t = T_rl;
     rig.head_T_right = rig.head_T_left * right_T_left.inverse();
     return rig;
   }

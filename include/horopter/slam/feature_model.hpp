@@ -70,6 +70,14 @@ inline Vec3 feature_position(FeatureType type, const Vec6& y, Mat3X* J_X_y = nul
   return y.head<3>() + m / rho;
 }
 
+/// True when the feature's error is carried by the head's rotation error
+/// (Variant::ErrorState with an Xyz feature: X = Exp(theta) X_est + xi_X).
+inline bool feature_is_invariant(Variant var, FeatureType type) {
+  return var == Variant::ErrorState && type == FeatureType::Xyz;
+}
+/// d y / d theta at fixed feature error, -[X]x for invariant features (else 0).
+inline Mat3 feature_rotation_coupling(const Vec6& y) { return -skew(y.head<3>()); }
+
 /// Predicted stereo measurement of one feature: z = (u_l, v_l, u_r, v_r).
 struct StereoPrediction {
   Eigen::Vector4d z = Eigen::Vector4d::Zero();
@@ -97,6 +105,7 @@ inline StereoPrediction predict_stereo(Variant var, const VecX& head_x, const St
   if (jacobians) {
     head_pose(var, head_x, R, t);
     Jh_y = R.transpose() * (Jb - t * Js);
+    if (feature_is_invariant(var, type)) Jh_head.middleCols<3>(3) += Jh_y * feature_rotation_coupling(y);
     p.H_head.setZero(4, head_dim(var));
     p.H_feat.setZero(4, feature_dim(type));
   }
@@ -139,6 +148,7 @@ inline Vec6 feature_from_head_point(Variant var, const VecX& head_x, const Vec3&
       head_rotate_jacobian(var, head_x, p, Jr);
       J_y_head->setZero(6, nd);
       J_y_head->topRows<3>() = Jr + Jt;
+      if (feature_is_invariant(var, type)) J_y_head->block<3, 3>(0, 3) -= feature_rotation_coupling(y);
     }
     if (J_y_p) {
       J_y_p->setZero();

@@ -7,11 +7,21 @@
 /// Nominal parameters x (head_params) and covariance coordinates (head_dim):
 ///  - Variant::Quaternion  x = [t(3) q(4) v(3) w(3)], covariance on x (13);
 ///    q is renormalised after each update (MonoSLAM).
-///  - Variant::ErrorState  x = [t q v w] as nominal; covariance on the error
-///    d = [rho(3) theta(3) dv(3) dw(3)] (12) with the true pose
-///    M = M_est exp(rho, theta) (SE(3) = motor exponential, right/body
-///    perturbation: R = R_est Exp(theta), t = t_est + R_est J_l(theta) rho),
-///    v_true = v + dv, w_true = w + dw.
+///  - Variant::ErrorState  x = [t q v w] as nominal; covariance on the
+///    right-invariant error d = [xi_t(3) theta(3) xi_v(3) dw(3)] (12) of the
+///    group SE_{2+K}(3) that holds the motor (R, t), v and the K Xyz features
+///    (Barrau & Bonnabel's invariant EKF-SLAM): the truth is the estimate
+///    perturbed through the exponential from the left,
+///    R = Exp(theta) R_est, t = Exp(theta) t_est + J_l(theta) xi_t,
+///    v = Exp(theta) v_est + J_l(theta) xi_v, w = w_est + dw, and every Xyz
+///    feature X = Exp(theta) X_est + J_l(theta) xi_X. A global rotation or
+///    translation of the world is then the constant error direction
+///    (theta, 0, ...) / (xi_t = xi_X = tau), independent of the estimate,
+///    which is what keeps the filter consistent under its unobservable gauge
+///    (Julier & Uhlmann's counter-example breaks the other two variants).
+///    The price: the angular-velocity error moves theta and so every Xyz
+///    feature's error in the prediction (a rank-6 update of the feature
+///    block, see StereoEkf::predict).
 ///  - Variant::Motor       x = [M(8) v(3) w(3)] with M in the coefficient order
 ///    of motor.hpp, covariance on x (14); M is orthogonalised after each update
 ///    (Eqs. 10-12) and P projected through the correction's Jacobian.
@@ -93,6 +103,13 @@ inline HeadState params_to_head(Variant var, const VecX& x) {
   return s;
 }
 
+/// Variant::ErrorState: the rotation error moves by B (dw + W) in a step,
+/// B = R_est+ J_r(w dt) dt (world frame), so every Xyz feature's error moves by
+/// [X]x B (dw + W).
+inline Mat3 rotation_error_rate(const Vec4& q_next, const Vec3& w, double dt) {
+  return rotation_matrix(q_next) * so3_right_jacobian(w * dt) * dt;
+}
+
 /// Constant-velocity prediction of the nominal head parameters (Eq. 13 with
 /// zero impulses) and, optionally, the Jacobians of the covariance
 /// coordinates with respect to the head covariance coordinates (F) and to the
@@ -128,19 +145,20 @@ inline VecX head_predict(Variant var, const VecX& x, double dt, MatX* F = nullpt
     const Vec4 qn = qmul(q, qexp(phi));
     xn.segment<3>(0) = x.segment<3>(0) + v * dt;
     xn.segment<4>(3) = qn;
-    const Mat3 Et = so3_exp(phi).transpose();
-    const Mat3 Jr = so3_right_jacobian(phi);
-    const Mat3 RnT = rotation_matrix(qn).transpose();
+    const Mat3 B = rotation_error_rate(qn, w, dt);  // theta+ = theta + B (dw + W)
+    const Mat3 tB = skew(xn.segment<3>(0)) * B, vB = skew(v) * B;
     if (F) {
-      F->block<3, 3>(0, 0) = Et;
-      F->block<3, 3>(0, 6) = RnT * dt;
-      F->block<3, 3>(3, 3) = Et;
-      F->block<3, 3>(3, 9) = Jr * dt;
+      F->block<3, 3>(0, 6) = dt * Mat3::Identity();
+      F->block<3, 3>(0, 9) = tB;
+      F->block<3, 3>(3, 9) = B;
+      F->block<3, 3>(6, 9) = vB;
     }
     if (G) {
-      G->block<3, 3>(0, 0) = RnT * dt;
-      G->block<3, 3>(3, 3) = Jr * dt;
+      G->block<3, 3>(0, 0) = dt * Mat3::Identity();
+      G->block<3, 3>(0, 3) = tB;
+      G->block<3, 3>(3, 3) = B;
       G->block<3, 3>(6, 0).setIdentity();
+      G->block<3, 3>(6, 3) = vB;
       G->block<3, 3>(9, 3).setIdentity();
     }
   } else {
@@ -212,7 +230,7 @@ inline void head_rotate_jacobian(Variant var, const VecX& x, const Vec3& a, Eige
     J.block<3, 4>(0, 3) = jq;
   } else if (var == Variant::ErrorState) {
     const Mat3 R = rotation_matrix(x.segment<4>(3));
-    J.block<3, 3>(0, 3) = -R * skew(a);
+    J.block<3, 3>(0, 3) = -skew(R * a);  // Exp(theta) R a
   } else {
     Mat34 jq;
     rotate(motor_rotor_quat(x.head<8>()), a, &jq);
@@ -226,7 +244,8 @@ inline void head_translation_jacobian(Variant var, const VecX& x, Eigen::Matrix<
   if (var == Variant::Quaternion) {
     J.block<3, 3>(0, 0).setIdentity();
   } else if (var == Variant::ErrorState) {
-    J.block<3, 3>(0, 0) = rotation_matrix(x.segment<4>(3));
+    J.block<3, 3>(0, 0).setIdentity();                // Exp(theta) t + xi_t
+    J.block<3, 3>(0, 3) = -skew(x.segment<3>(0));
   } else {
     Eigen::Matrix<double, 3, 8> jt;
     motor_translation(x.head<8>(), &jt);
@@ -241,9 +260,10 @@ inline Vec3 head_inverse_map(Variant var, const VecX& x, const Vec3& b, double s
     const Vec4 q = x.segment<4>(3);
     const Vec3 h = rotate_inverse(q, b - s * x.segment<3>(0));
     if (J) {
+      const Mat3 RT = rotation_matrix(q).transpose();
       J->setZero(3, 12);
-      J->block<3, 3>(0, 0) = -s * Mat3::Identity();
-      J->block<3, 3>(0, 3) = skew(h);
+      J->block<3, 3>(0, 0) = -s * RT;
+      J->block<3, 3>(0, 3) = RT * skew(b);  // b held fixed (see feature_rotation_coupling)
     }
     return h;
   }
@@ -291,12 +311,13 @@ inline VecX head_correct(Variant var, const VecX& x, const VecX& dx, MatX* J_nor
     xn.segment<4>(3) = q / n;
     if (J_norm) J_norm->block<4, 4>(3, 3) = (Mat4::Identity() - q * q.transpose() / (n * n)) / n;
   } else if (var == Variant::ErrorState) {
-    const Vec3 rho = dx.segment<3>(0), th = dx.segment<3>(3);
-    const Vec4 q = x.segment<4>(3);
-    xn.segment<3>(0) = x.segment<3>(0) + rotate(q, so3_left_jacobian(th) * rho);
-    Vec4 qn = qmul(q, qexp(th));
+    const Vec3 th = dx.segment<3>(3);
+    const Mat3 E = so3_exp(th), Jl = so3_left_jacobian(th);
+    xn.segment<3>(0) = E * x.segment<3>(0) + Jl * dx.segment<3>(0);
+    const Vec4 qn = qmul(qexp(th), x.segment<4>(3));
     xn.segment<4>(3) = qn / qn.norm();
-    xn.segment<6>(7) += dx.segment<6>(6);
+    xn.segment<3>(7) = E * x.segment<3>(7) + Jl * dx.segment<3>(6);
+    xn.segment<3>(10) += dx.segment<3>(9);
   } else {
     xn += dx;
     Mat8 jo;
@@ -316,9 +337,10 @@ inline Eigen::Matrix<double, 6, Eigen::Dynamic> pose_error_jacobian(Variant var,
     J.block<3, 4>(0, 3) = rotation_error_jacobian(q);
     J.block<3, 3>(3, 0).setIdentity();
   } else if (var == Variant::ErrorState) {
-    // true = est [+] d  =>  e ~ -(theta, R rho): sign irrelevant for covariance.
-    J.block<3, 3>(0, 3) = -Mat3::Identity();
-    J.block<3, 3>(3, 0) = -rotation_matrix(x.segment<4>(3));
+    // true = est [+] d: e_theta = -R^T theta, e_t = [t]x theta - xi_t.
+    J.block<3, 3>(0, 3) = -rotation_matrix(x.segment<4>(3)).transpose();
+    J.block<3, 3>(3, 3) = skew(x.segment<3>(0));
+    J.block<3, 3>(3, 0) = -Mat3::Identity();
   } else {
     const Vec8 m = x.head<8>();
     const Vec4 r = motor_rotor_quat(m);
@@ -342,8 +364,12 @@ inline MatX head_perturbation_map(Variant var, const VecX& x) {
     T.block<3, 3>(0, 3).setIdentity();
     T.block<6, 6>(7, 6).setIdentity();
   } else if (var == Variant::ErrorState) {
-    T.block<3, 3>(3, 0).setIdentity();
-    T.block<3, 3>(0, 3) = rotation_matrix(x.segment<4>(3)).transpose();
+    // R_est Exp(theta_h) = Exp(R theta_h) R_est; xi = d - [R theta_h]x est
+    const Mat3 R = rotation_matrix(x.segment<4>(3));
+    T.block<3, 3>(3, 0) = R;
+    T.block<3, 3>(0, 0) = skew(x.segment<3>(0)) * R;
+    T.block<3, 3>(0, 3).setIdentity();
+    T.block<3, 3>(6, 0) = skew(x.segment<3>(7)) * R;
     T.block<6, 6>(6, 6).setIdentity();
   } else {
     const Vec8 m = x.head<8>();

@@ -13,13 +13,12 @@
 /// <R' R~>_3 = (o . r) e123, and
 /// M M~ = R R~ + e_inf (R' R~ - R R~') = |r|^2 + 2 (o . r) e_inf I3.
 ///
-/// LOCAL IMPLEMENTATION: the lead's core horopter::cga was not available
-/// when this was written (include/horopter/cga/READY absent); the functions
-/// below implement exactly the orthogonalisation rule of DESIGN.md
-/// (R <- R/|R|, R' <- R'/|R|, R' <- R' - <R' R~>_3 R) and its analytic
-/// Jacobian. tests/slam checks them against a dense G(4,1)-free numerical
-/// reference (finite differences and the constraint identities).
+/// The orthogonalisation, its Jacobian and |M M~ - 1| come from the algebra
+/// core (cga::orthogonalize, cga::Motor::unit_error); this file only converts
+/// coefficient orders (the core stores -R' in its e_i e_inf slots) and gives
+/// the filter the quaternion form of the bilinear products it differentiates.
 
+#include <horopter/cga/motor.hpp>
 #include <horopter/slam/rotation.hpp>
 
 namespace horopter::slam {
@@ -78,41 +77,34 @@ inline Vec3 motor_translation(const Vec8& m, Eigen::Matrix<double, 3, 8>* J_out_
   return 2.0 * p.tail<3>();
 }
 
-/// |M M~ - 1| as the largest absolute coefficient of M M~ - 1 (scalar |r|^2 - 1 and e_inf e123 part 2 o.r;
-/// all other coefficients of M M~ vanish identically for this parameterisation).
-inline double motor_constraint_error(const Vec8& m) {
-  const Vec4 r = motor_rotor_quat(m), o = motor_dual_quat(m);
-  return std::max(std::abs(r.squaredNorm() - 1.0), std::abs(2.0 * o.dot(r)));
+namespace detail {
+/// The core stores [1, e12, e13, e23, e1inf, e2inf, e3inf, e123inf] with the
+/// e_inf coefficients = -R' (cga/motor.hpp); ours are [R | R'].
+inline cga::Motor<double> to_core(const Vec8& m) {
+  return cga::Motor<double>(cga::Motor<double>::Base({m[0], m[1], m[2], m[3], -m[4], -m[5], -m[6], -m[7]}));
 }
+inline Vec8 from_core(const cga::Motor<double>& c) {
+  Vec8 m;
+  m << c[0], c[1], c[2], c[3], -c[4], -c[5], -c[6], -c[7];
+  return m;
+}
+}  // namespace detail
 
-/// DESIGN.md orthogonalisation: R <- R/|R|, R' <- R'/|R|, R' <- R' - <R'R~>_3 R.
-/// Optionally returns the 8x8 Jacobian of the correction (used to project P).
+/// |M M~ - 1| (largest absolute coefficient), computed by the core's G(4,1) product.
+inline double motor_constraint_error(const Vec8& m) { return detail::to_core(m).unit_error(); }
+
+/// DESIGN.md orthogonalisation (R <- R/|R|, R' <- R'/|R|, R' <- R' - <R'R~>_3 R)
+/// by the core's cga::orthogonalize; optionally its 8x8 Jacobian in our
+/// coefficient order (used to project P).
 inline Vec8 motor_orthogonalise(const Vec8& m, Mat8* J_out_m = nullptr) {
-  const Mat4 cr = detail::rotor_to_quat_matrix(), co = detail::dual_to_quat_matrix();
-  const Vec4 r = cr * m.head<4>(), o = co * m.tail<4>();
-  const double n = r.norm();
-  const Vec4 rh = r / n, oh = o / n;
-  const double c = oh.dot(rh);
-  const Vec4 o2 = oh - c * rh;
+  cga::Mat<double, 8, 8> Jc;
+  const cga::Motor<double> out = cga::orthogonalize(detail::to_core(m), J_out_m ? &Jc : nullptr);
   if (J_out_m) {
-    const Mat4 I = Mat4::Identity();
-    const Mat4 drh_dr = (I - rh * rh.transpose()) / n;
-    const Mat4 doh_dr = -o * rh.transpose() / (n * n);
-    const Mat4 doh_do = I / n;
-    // c = oh . rh
-    const Eigen::RowVector4d dc_dr = rh.transpose() * doh_dr + oh.transpose() * drh_dr;
-    const Eigen::RowVector4d dc_do = rh.transpose() * doh_do;
-    const Mat4 do2_dr = doh_dr - rh * dc_dr - c * drh_dr;
-    const Mat4 do2_do = doh_do - rh * dc_do;
-    J_out_m->topLeftCorner<4, 4>() = cr.transpose() * drh_dr * cr;
-    J_out_m->topRightCorner<4, 4>().setZero();
-    J_out_m->bottomLeftCorner<4, 4>() = co.transpose() * do2_dr * cr;
-    J_out_m->bottomRightCorner<4, 4>() = co.transpose() * do2_do * co;
+    // J = D Jc D with D = diag(1,1,1,1,-1,-1,-1,-1)
+    for (int i = 0; i < 8; ++i)
+      for (int j = 0; j < 8; ++j) (*J_out_m)(i, j) = ((i < 4) == (j < 4) ? 1.0 : -1.0) * Jc(i, j);
   }
-  Vec8 out;
-  out.head<4>() = cr.transpose() * rh;
-  out.tail<4>() = co.transpose() * o2;
-  return out;
+  return detail::from_core(out);
 }
 
 }  // namespace horopter::slam
