@@ -222,3 +222,52 @@ TEST(ZnccMatcher, UnrectifiedThroughFundamentalMatrix) {
   }
   EXPECT_GE(within, total * 9 / 10);
 }
+
+TEST(ZnccMatcher, WindowConsistencyRejectsDepthEdges) {
+  // Synthetic fronto-parallel scene: a textured foreground rectangle at
+  // disparity 15 in front of a textured background at disparity 5.
+  auto texture = [](int seed) {
+    cv::Mat t(240, 340, CV_32F);
+    cv::RNG rng(static_cast<std::uint64_t>(seed));
+    rng.fill(t, cv::RNG::UNIFORM, 0, 255);
+    cv::GaussianBlur(t, t, cv::Size(0, 0), 1.5);
+    cv::normalize(t, t, 0, 255, cv::NORM_MINMAX);
+    return t;
+  };
+  const cv::Mat B = texture(1), Fg = texture(2);
+  const cv::Rect fg(120, 60, 80, 120);
+  cv::Mat L(240, 320, CV_32F), R(240, 320, CV_32F);
+  for (int y = 0; y < 240; ++y)
+    for (int x = 0; x < 320; ++x) {
+      L.at<float>(y, x) = fg.contains({x, y}) ? Fg.at<float>(y, x) : B.at<float>(y, x);
+      R.at<float>(y, x) = fg.contains({x + 15, y}) ? Fg.at<float>(y, x + 15) : B.at<float>(y, x + 5);
+    }
+  std::vector<cv::Point2f> pts;
+  std::vector<float> truth;
+  for (int y = 70; y <= 170; y += 5)
+    for (int x = 90; x < 230; ++x) {
+      const bool in_fg = fg.contains({x, y});
+      if (!in_fg && fg.contains({x - 5 + 15, y})) continue;  // background occluded in the right image
+      pts.emplace_back(static_cast<float>(x), static_cast<float>(y));
+      truth.push_back(in_fg ? 15.f : 5.f);
+    }
+  ZnccParams p;
+  p.d_min = 0;
+  p.d_max = 24;
+  auto wrong = [&](const std::vector<Match>& m) {
+    int n = 0;
+    for (const auto& x : m) n += std::abs(x.disparity - truth[x.index]) > 1.f;
+    return n;
+  };
+  const auto plain = ZnccMatcher(L, R, p).match_rectified(pts);
+  p.shiftable_windows = 2;
+  p.window_consistency = true;
+  MatchStats st;
+  const auto checked = ZnccMatcher(L, R, p).match_rectified(pts, &st);
+  std::printf("[stereo] depth edge: %zu points; plain %zu matched, %d wrong by > 1 px; window consistency %zu matched, %d wrong, %zu rejected as depth edges\n",
+              pts.size(), plain.size(), wrong(plain), checked.size(), wrong(checked), st.depth_edge);
+  EXPECT_GT(wrong(plain), 10);     // the centred window fattens the foreground
+  EXPECT_LE(wrong(checked), 2);    // the shifted windows catch the edge
+  EXPECT_GT(st.depth_edge, 20u);
+  EXPECT_GE(checked.size(), pts.size() * 7 / 10);  // interior points are kept
+}
