@@ -2,7 +2,7 @@
 //   sim/render_stereo_corridor        one stereo frame (left + right, 640x480) of
 //                                     examples/sim/scenes/corridor_loop.json, as the
 //                                     scene file sets it up (distortion, noise), no files
-//   sim/render_stereo_corridor_ss1    the same without supersampling (the file sets 2)
+//   sim/render_stereo_corridor_ss2    the same with 2x2 supersampling (the file sets 1 + 0.5 px blur)
 //   sim/write_stereo_frame_png16      writing one rendered stereo frame (2 PNG images +
 //                                     2 16-bit depth PNGs) with temp file + rename
 //   baseline/memcpy_stereo_frame      copying the bytes of one stereo frame (colour + float depth)
@@ -58,7 +58,7 @@ void render_stereo(benchmark::State& state, int ss) {
 }
 
 void BM_render_stereo_corridor(benchmark::State& state) { render_stereo(state, 0); }
-void BM_render_stereo_corridor_ss1(benchmark::State& state) { render_stereo(state, 1); }
+void BM_render_stereo_corridor_ss2(benchmark::State& state) { render_stereo(state, 2); }
 
 void BM_write_stereo_frame(benchmark::State& state) {
   Simulator sim(corridor(0));
@@ -82,7 +82,7 @@ void BM_baseline_memcpy(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(BM_render_stereo_corridor)->Name("sim/render_stereo_corridor")->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_render_stereo_corridor_ss1)->Name("sim/render_stereo_corridor_ss1")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_render_stereo_corridor_ss2)->Name("sim/render_stereo_corridor_ss2")->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_write_stereo_frame)->Name("sim/write_stereo_frame_png16")->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_baseline_memcpy)->Name("baseline/memcpy_stereo_frame")->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_MAIN();
