@@ -62,6 +62,18 @@ FILES=(
   "opencv-doc|usr/share/doc/opencv-doc/examples/data/fruits.jpg|binocular/fruits.jpg"
   "opencv-doc|usr/share/doc/opencv-doc/examples/data/aloeL.jpg|binocular/aloe/aloeL.jpg"
   "opencv-doc|usr/share/doc/opencv-doc/examples/data/aloeGT.png|binocular/aloe/aloeGT.png"
+  "opencv-doc|usr/share/doc/opencv-doc/examples/data/left01.jpg|binocular/chessboard/left01.jpg"
+  "opencv-doc|usr/share/doc/opencv-doc/examples/data/right01.jpg|binocular/chessboard/right01.jpg"
+  "opencv-doc|usr/share/doc/opencv-doc/examples/data/left02.jpg|binocular/chessboard/left02.jpg"
+  "opencv-doc|usr/share/doc/opencv-doc/examples/data/right02.jpg|binocular/chessboard/right02.jpg"
+  "opencv-doc|usr/share/doc/opencv-doc/examples/data/left03.jpg|binocular/chessboard/left03.jpg"
+  "opencv-doc|usr/share/doc/opencv-doc/examples/data/right03.jpg|binocular/chessboard/right03.jpg"
+  "opencv-doc|usr/share/doc/opencv-doc/examples/data/left04.jpg|binocular/chessboard/left04.jpg"
+  "opencv-doc|usr/share/doc/opencv-doc/examples/data/right04.jpg|binocular/chessboard/right04.jpg"
+  "opencv-doc|usr/share/doc/opencv-doc/examples/data/left05.jpg|binocular/chessboard/left05.jpg"
+  "opencv-doc|usr/share/doc/opencv-doc/examples/data/right05.jpg|binocular/chessboard/right05.jpg"
+  "opencv-doc|usr/share/doc/opencv-doc/examples/data/left06.jpg|binocular/chessboard/left06.jpg"
+  "opencv-doc|usr/share/doc/opencv-doc/examples/data/right06.jpg|binocular/chessboard/right06.jpg"
   # --- end binocular ---
 )
 

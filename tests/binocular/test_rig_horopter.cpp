@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <numbers>
@@ -9,6 +10,8 @@
 
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "horopter/binocular.hpp"
 #include "random_rigs.hpp"
@@ -344,4 +347,61 @@ TEST(HoropterPencil, WorkedExampleNumbers) {
       EXPECT_NEAR(binocular_from_head(Vec3d{0, 0, zfar}, 0.5).sigma, std::atan(0.5 / d), 1e-14);
     }
   }
+}
+
+// Real data: cv::stereoCalibrate on six OpenCV sample chessboard pairs (9x6 inner
+// corners, 25 mm squares), then the rig. Independent truth: cv::stereoRectify puts
+// both centres on its rectified x axis, so that axis (row 0 of R1, in left camera
+// coordinates) must be the head frame's x axis.
+TEST(StereoRig, RealCalibrationAgreesWithStereoRectify) {
+  const std::string dir = std::string(HOROPTER_DATA_CACHE) + "/binocular/chessboard/";
+  if (!std::filesystem::exists(dir + "left01.jpg")) {
+    const char* ci = std::getenv("CI");
+    if (ci != nullptr && std::string(ci) == "true") FAIL() << "missing " << dir << " (run scripts/fetch-data.sh)";
+    GTEST_SKIP() << "missing " << dir << " (run scripts/fetch-data.sh)";
+  }
+  const cv::Size board(9, 6);
+  std::vector<cv::Point3f> grid;
+  for (int r = 0; r < board.height; ++r)
+    for (int c = 0; c < board.width; ++c) grid.emplace_back(0.025f * c, 0.025f * r, 0.0f);
+  std::vector<std::vector<cv::Point3f>> obj;
+  std::vector<std::vector<cv::Point2f>> pl, pr;
+  cv::Size size;
+  for (int i = 1; i <= 6; ++i) {
+    const cv::Mat l = cv::imread(dir + "left0" + std::to_string(i) + ".jpg", cv::IMREAD_GRAYSCALE);
+    const cv::Mat r = cv::imread(dir + "right0" + std::to_string(i) + ".jpg", cv::IMREAD_GRAYSCALE);
+    ASSERT_FALSE(l.empty() || r.empty());
+    size = l.size();
+    std::vector<cv::Point2f> cl, cr;
+    const int flags = cv::CALIB_CB_ADAPTIVE_THRESH | cv::CALIB_CB_NORMALIZE_IMAGE;
+    if (!cv::findChessboardCorners(l, board, cl, flags) || !cv::findChessboardCorners(r, board, cr, flags)) continue;
+    const auto crit = cv::TermCriteria(cv::TermCriteria::EPS | cv::TermCriteria::COUNT, 30, 0.01);
+    cv::cornerSubPix(l, cl, cv::Size(11, 11), cv::Size(-1, -1), crit);
+    cv::cornerSubPix(r, cr, cv::Size(11, 11), cv::Size(-1, -1), crit);
+    obj.push_back(grid);
+    pl.push_back(cl);
+    pr.push_back(cr);
+  }
+  ASSERT_GE(obj.size(), 4u);
+  cv::Mat K1 = cv::initCameraMatrix2D(obj, pl, size), K2 = cv::initCameraMatrix2D(obj, pr, size), D1, D2, R, T, E, F;
+  const double rms = cv::stereoCalibrate(obj, pl, pr, K1, D1, K2, D2, size, R, T, E, F,
+                                         cv::CALIB_USE_INTRINSIC_GUESS | cv::CALIB_FIX_K3 | cv::CALIB_ZERO_TANGENT_DIST);
+  const StereoRig rig = rig_from_stereo_calibration(R, T);
+  cv::Mat R1, R2, P1, P2, Q;
+  cv::stereoRectify(K1, D1, K2, D2, size, R, T, R1, R2, P1, P2, Q);
+  const Vec3d x_rect{R1.at<double>(0, 0), R1.at<double>(0, 1), R1.at<double>(0, 2)};
+  const Vec3d z_rect{R1.at<double>(2, 0), R1.at<double>(2, 1), R1.at<double>(2, 2)};
+  const double ex = cga::norm(rig.head_x() - x_rect);
+  const double ez = std::acos(std::fmin(1.0, cga::dot(rig.forward(), z_rect)));
+  std::cout << "[figures] real calibration (" << obj.size() << " pairs, rms " << rms << " px): baseline "
+            << rig.baseline() * 1000 << " mm, vergence " << rig.vergence() << " rad, version " << rig.version()
+            << " rad; |x_H - x_rect| " << ex << ", angle(z_H, z_rect) " << ez << " rad\n";
+  EXPECT_LT(rms, 1.0);
+  EXPECT_NEAR(rig.baseline(), cv::norm(T), 1e-12);
+  EXPECT_LT(ex, 1e-9);  // exact up to OpenCV's own rounding
+  // the rectified optical axis is a (minimal-rotation) compromise of the two axes, the head
+  // z the normalised orthogonal part of their sum: close, not identical
+  EXPECT_LT(ez, 1e-3);
+  // and P2 confirms the right centre at +B on that axis
+  EXPECT_NEAR(-P2.at<double>(0, 3) / P2.at<double>(0, 0), rig.baseline(), 1e-9);
 }
