@@ -1,0 +1,73 @@
+// Mesh readers: a binary PLY written here, ASCII OFF from tests/data, and the
+// real Stanford bunny from the data cache (opencv-doc, via scripts/fetch-data.sh).
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "horopter/sim.hpp"
+
+using namespace horopter::sim;
+
+TEST(SimMesh, BinaryLittleEndianPly) {
+  const auto p = std::filesystem::temp_directory_path() / ("horopter_sim_tet_" + std::to_string(::getpid()) + ".ply");
+  {
+    std::ofstream o(p, std::ios::binary);
+    o << "ply\nformat binary_little_endian 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+         "property float z\nproperty uchar red\nelement face 2\nproperty list uchar int vertex_indices\nend_header\n";
+    const float v[4][3] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+    for (const auto& x : v) {
+      o.write(reinterpret_cast<const char*>(x), sizeof x);
+      const unsigned char red = 200;
+      o.write(reinterpret_cast<const char*>(&red), 1);
+    }
+    const unsigned char n3 = 3, n4 = 4;
+    const std::int32_t f0[3] = {0, 1, 2}, f1[4] = {0, 1, 3, 2};
+    o.write(reinterpret_cast<const char*>(&n3), 1);
+    o.write(reinterpret_cast<const char*>(f0), sizeof f0);
+    o.write(reinterpret_cast<const char*>(&n4), 1);
+    o.write(reinterpret_cast<const char*>(f1), sizeof f1);
+  }
+  const TriangleMesh m = load_mesh(p.string());
+  ASSERT_EQ(m.vertices.size(), 4u);
+  EXPECT_EQ(m.vertices[3], Eigen::Vector3f(0, 0, 1));
+  ASSERT_EQ(m.faces.size(), 3u);  // a triangle + a quad split into two
+  EXPECT_EQ(m.faces[2], (std::array<int, 3>{0, 3, 2}));
+  std::filesystem::remove(p);
+}
+
+TEST(SimMesh, BadFilesAreIoErrors) {
+  EXPECT_THROW((void)load_mesh("/nonexistent/x.ply"), horopter::IoError);
+  EXPECT_THROW((void)load_mesh(std::string(HOROPTER_TEST_DATA_DIR) + "/sim/cube.stl"), horopter::IoError);
+  const auto p = std::filesystem::temp_directory_path() / ("horopter_sim_bad_" + std::to_string(::getpid()) + ".off");
+  {
+    std::ofstream o(p);
+    o << "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n";  // index 7 out of range
+  }
+  EXPECT_THROW((void)load_mesh(p.string()), horopter::IoError);
+  std::filesystem::remove(p);
+}
+
+TEST(SimMesh, StanfordBunnyFromTheDataCache) {
+  const std::string path = std::string(HOROPTER_DATA_CACHE) + "/sim/meshes/bunny.ply";
+  if (!std::filesystem::exists(path)) {
+    const char* ci = std::getenv("CI");
+    if (ci && std::string(ci) == "true") FAIL() << path << " is missing: run scripts/fetch-data.sh";
+    GTEST_SKIP() << path << " is missing: run scripts/fetch-data.sh";
+  }
+  const TriangleMesh m = load_mesh(path);
+  EXPECT_EQ(m.vertices.size(), 1889u);  // the header's element counts
+  EXPECT_EQ(m.faces.size(), 3851u);
+  // Its first vertex (from the file) and its size (about 15 cm).
+  EXPECT_NEAR(m.vertices[0].x(), -0.0369122f, 1e-7f);
+  Eigen::Vector3f lo = m.vertices[0], hi = m.vertices[0];
+  for (const auto& v : m.vertices) {
+    lo = lo.cwiseMin(v);
+    hi = hi.cwiseMax(v);
+  }
+  EXPECT_NEAR((hi - lo).maxCoeff(), 0.155f, 0.01f);
+}
