@@ -25,6 +25,43 @@ struct ProductTerm {
   double coef = 0;       ///< structure constant (±1, ±½, ±2, ...)
 };
 
+/// The non-zero results of one blade pair (at most 4 in the null basis).
+struct PairTerms {
+  int n = 0;
+  std::array<unsigned char, 4> blade{};
+  std::array<double, 4> coef{};
+};
+
+/// Product P of every pair of blades (a, b) of basis B, computed once per
+/// translation unit and shared by all the ProductTables (constexpr
+/// evaluation is what dominates the compile time of typed GA code).
+template <Product P, Basis B>
+inline constexpr auto kPairTable = [] {
+  std::array<PairTerms, 1024> t{};
+  for (unsigned a = 0; a < 32; ++a)
+    for (unsigned b = 0; b < 32; ++b) {
+      PairTerms& pt = t[a * 32 + b];
+      if constexpr (B == Basis::pm) {
+        const int s = pm_product(P, a, b);
+        if (s != 0) {
+          pt.n = 1;
+          pt.blade[0] = static_cast<unsigned char>(a ^ b);
+          pt.coef[0] = s;
+        }
+      } else {
+        const auto row = blade_product(P, B, a, b);
+        for (unsigned k = 0; k < 32; ++k)
+          if (row[k] != 0.0) {
+            if (pt.n == 4) throw "more than four terms per blade pair";  // not a constant expression: fails to compile
+            pt.blade[static_cast<std::size_t>(pt.n)] = static_cast<unsigned char>(k);
+            pt.coef[static_cast<std::size_t>(pt.n)] = row[k];
+            ++pt.n;
+          }
+      }
+    }
+  return t;
+}();
+
 template <Product P, Basis B, BladeSet SA, BladeSet SB>
 struct ProductTable {
   struct Stats {
@@ -35,12 +72,10 @@ struct ProductTable {
     Stats s{};
     for (int i = 0; i < set_size(SA); ++i) {
       for (int j = 0; j < set_size(SB); ++j) {
-        const auto row = blade_product(P, B, set_blade(SA, i), set_blade(SB, j));
-        for (unsigned k = 0; k < 32; ++k) {
-          if (row[k] != 0.0) {
-            s.set |= (BladeSet{1} << k);
-            ++s.n;
-          }
+        const PairTerms& pt = kPairTable<P, B>[set_blade(SA, i) * 32 + set_blade(SB, j)];
+        for (int k = 0; k < pt.n; ++k) {
+          s.set |= (BladeSet{1} << pt.blade[static_cast<std::size_t>(k)]);
+          ++s.n;
         }
       }
     }
@@ -56,45 +91,40 @@ struct ProductTable {
   };
   static constexpr Layout layout = [] {
     Layout l{};
+    std::array<int, 32> slot_of{};
+    for (int i = 0; i < n_slots; ++i) slot_of[set_blade(result_set, i)] = i;
     // counting sort of the terms by result slot
     std::array<int, n_slots + 1> count{};
     for (int i = 0; i < set_size(SA); ++i)
       for (int j = 0; j < set_size(SB); ++j) {
-        const auto row = blade_product(P, B, set_blade(SA, i), set_blade(SB, j));
-        for (unsigned k = 0; k < 32; ++k)
-          if (row[k] != 0.0) ++count[set_index(result_set, k) + 1];
+        const PairTerms& pt = kPairTable<P, B>[set_blade(SA, i) * 32 + set_blade(SB, j)];
+        for (int k = 0; k < pt.n; ++k) ++count[static_cast<std::size_t>(slot_of[pt.blade[static_cast<std::size_t>(k)]] + 1)];
       }
-    for (int s = 0; s < n_slots; ++s) count[s + 1] += count[s];
+    for (int s = 0; s < n_slots; ++s) count[static_cast<std::size_t>(s + 1)] += count[static_cast<std::size_t>(s)];
     l.offset = count;
     std::array<int, n_slots + 1> fill = count;
     for (int i = 0; i < set_size(SA); ++i)
       for (int j = 0; j < set_size(SB); ++j) {
-        const auto row = blade_product(P, B, set_blade(SA, i), set_blade(SB, j));
-        for (unsigned k = 0; k < 32; ++k)
-          if (row[k] != 0.0) {
-            const int slot = set_index(result_set, k);
-            l.terms[fill[slot]++] = ProductTerm{static_cast<unsigned char>(i), static_cast<unsigned char>(j), row[k]};
-          }
+        const PairTerms& pt = kPairTable<P, B>[set_blade(SA, i) * 32 + set_blade(SB, j)];
+        for (int k = 0; k < pt.n; ++k) {
+          const int slot = slot_of[pt.blade[static_cast<std::size_t>(k)]];
+          l.terms[static_cast<std::size_t>(fill[static_cast<std::size_t>(slot)]++)] =
+              ProductTerm{static_cast<unsigned char>(i), static_cast<unsigned char>(j), pt.coef[static_cast<std::size_t>(k)]};
+        }
       }
     return l;
   }();
 };
 
-template <class Tab, int K, class T>
-constexpr T product_term(const T* a, const T* b) {
-  constexpr ProductTerm t = Tab::layout.terms[K];
-  if constexpr (t.coef == 1.0) {
-    return a[t.ia] * b[t.ib];
-  } else if constexpr (t.coef == -1.0) {
-    return -(a[t.ia] * b[t.ib]);
-  } else {
-    return static_cast<T>(t.coef) * (a[t.ia] * b[t.ib]);
-  }
-}
-
+/// One result slot: Σ coef·a[ia]·b[ib] over the slot's terms. The terms are
+/// constants of a static constexpr table, so the optimiser folds the ±1
+/// coefficients away; indexing the table inside one fold (instead of one
+/// function template per term) keeps compile times low.
 template <class Tab, int Slot, class T, std::size_t... I>
 constexpr T product_slot(const T* a, const T* b, std::index_sequence<I...>) {
-  return (... + product_term<Tab, Tab::layout.offset[Slot] + static_cast<int>(I)>(a, b));
+  constexpr int off = Tab::layout.offset[Slot];
+  return (... + (static_cast<T>(Tab::layout.terms[off + static_cast<int>(I)].coef) *
+                 (a[Tab::layout.terms[off + static_cast<int>(I)].ia] * b[Tab::layout.terms[off + static_cast<int>(I)].ib])));
 }
 
 /// r[slot] = Σ terms of that slot, for every slot of the result.
