@@ -12,6 +12,7 @@ HOROPTER_DEB_PACKAGES=(
   libcli11-dev nlohmann-json3-dev             # command lines, JSON
   libgtest-dev libgmock-dev googletest        # unit tests
   libbenchmark-dev                            # microbenchmarks
+  zlib1g-dev                                  # tests: reading .npz ground truth
 )
 
 horopter_install_deps() {
