@@ -4,6 +4,7 @@
 #include <horopter/slam/camera.hpp>
 #include <horopter/slam/feature_model.hpp>
 #include <horopter/slam/head_model.hpp>
+#include <horopter/slam/io.hpp>
 #include <horopter/slam/motor.hpp>
 #include <horopter/slam/rotation.hpp>
 #include <horopter/slam/stereo_ekf.hpp>

@@ -1,10 +1,11 @@
 # slam: MonoSLAM-style stereo EKF with the motor correction (paper Sec. 4.1, 4.4).
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
 horopter_add_module(NAME slam
-  SOURCES stereo_ekf.cpp
+  SOURCES stereo_ekf.cpp io.cpp
   MODULES cga
-  LIBS Eigen3::Eigen
-  PACKAGES "Eigen3 3.4 NO_MODULE")
+  LIBS Eigen3::Eigen opencv_core opencv_imgproc opencv_imgcodecs
+  PACKAGES "Eigen3 3.4 NO_MODULE" "OpenCV 4 COMPONENTS core imgproc imgcodecs")
 # GCC 12 reports false positives inside its own AVX-512 intrinsics when Eigen
 # is compiled with -march=native (GCC bug 105593: "__Y may be used
 # uninitialized"; array-bounds on 6-vectors). Silence only those two, only for

@@ -1,0 +1,173 @@
+// Benchmarks of the slam module (issue 6).
+//   slam/frame/<N>           one predict + update of StereoEkf (quaternion
+//                            variant) with N map features, 20 of them measured
+//                            in both cameras (80 rows): block-wise P H^T,
+//                            Cholesky of S, one symmetric rank-80 update.
+//   slam/frame_error_state/<N>  the same for the invariant error-state variant
+//                            (its prediction adds a rank-6 update of the feature block).
+//   baseline/dense_frame/<N> the issue's baseline: the same block-wise
+//                            prediction, then a dense m x n H, PHt = P H^T as
+//                            one dense product, S = H PHt + R, K = PHt S^-1 by
+//                            a Cholesky solve, P <- P - (K S) K^T as full
+//                            (non-symmetric) matrix products.
+// Run: ./build-slam/bench/bench_slam --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ < 13
+// GCC 12 false positives inside its AVX-512 intrinsics under -march=native (bug 105593)
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#pragma GCC diagnostic ignored "-Wuninitialized"
+#pragma GCC diagnostic ignored "-Warray-bounds"
+#endif
+#include <horopter/slam.hpp>
+
+#include <benchmark/benchmark.h>
+
+#include <Eigen/Cholesky>
+#include <random>
+
+using namespace horopter::slam;
+
+namespace {
+
+constexpr int kObserved = 20;
+constexpr double kDt = 1.0 / 30.0;
+
+StereoRig bench_rig() {
+  CameraModel c;
+  c.fx = c.fy = 450;
+  c.cx = 320;
+  c.cy = 240;
+  c.k1 = -0.05;
+  c.k2 = 0.01;
+  return StereoRig::from_calibration(c, c, Mat3::Identity(), Vec3(-0.12, 0, 0));
+}
+
+struct Scene {
+  std::vector<Vec3> points_head;  // the first kObserved are the measured ones
+};
+
+Scene make_scene(int n) {
+  std::mt19937 g(42);
+  std::uniform_real_distribution<double> u(-1, 1);
+  Scene s;
+  for (int i = 0; i < n; ++i) {
+    if (i < kObserved)
+      s.points_head.emplace_back(1.0 * u(g), 0.7 * u(g), 3.0 + u(g));
+    else
+      s.points_head.emplace_back(3 * u(g), 3 * u(g), -2.0 - 2 * (u(g) + 1));  // behind: kept, not seen
+  }
+  return s;
+}
+
+Eigen::Matrix<double, 12, 12> init_cov() {
+  Eigen::Matrix<double, 12, 12> P = Eigen::Matrix<double, 12, 12>::Zero();
+  P.diagonal() << Vec3::Constant(4e-4), Vec3::Constant(4e-4), Vec3::Constant(2.5e-3), Vec3::Constant(2.5e-3);
+  return P;
+}
+
+StereoEkf make_filter(Variant var, const Scene& s) {
+  FilterOptions opt;
+  opt.variant = var;
+  opt.max_features = 100000;
+  opt.max_failures = 1 << 30;
+  StereoEkf ekf(bench_rig(), opt, HeadState{}, init_cov());
+  Mat3 S = Mat3::Identity() * 1e-3;
+  S(2, 2) = 3e-2;
+  // all features are initialised in front (add_feature refuses points behind
+  // the head); only the first kObserved are measured, the rest are unmatched.
+  for (const Vec3& p : s.points_head) (void)ekf.add_feature(Vec3(p.x(), p.y(), std::abs(p.z())), S, {}, FeatureType::Xyz);
+  return ekf;
+}
+
+// true stereo projections of the observed features (static head at the origin)
+std::vector<StereoObservation> observations(const StereoEkf& ekf) {
+  std::vector<StereoObservation> obs;
+  const StereoRig& rig = ekf.rig();
+  for (int i = 0; i < kObserved; ++i) {
+    const Feature& f = ekf.features()[i];
+    const Vec3 ph = feature_position(f.type, f.y);
+    StereoObservation o;
+    o.id = f.id;
+    o.has_left = o.has_right = true;
+    o.left = rig.left.project(rig.head_T_left.inverse().apply(ph)) + Vec2(0.3, -0.2);
+    o.right = rig.right.project(rig.head_T_right.inverse().apply(ph)) + Vec2(-0.1, 0.25);
+    obs.push_back(o);
+  }
+  return obs;
+}
+
+void run_frame(benchmark::State& state, Variant var) {
+  const int n = static_cast<int>(state.range(0));
+  const Scene s = make_scene(n);
+  StereoEkf ekf = make_filter(var, s);
+  const auto obs = observations(ekf);
+  int accepted = 0;
+  for (auto _ : state) {
+    ekf.predict(kDt);
+    const UpdateReport r = ekf.update(obs);
+    accepted = r.accepted;
+    benchmark::DoNotOptimize(ekf.head_parameters().data());
+  }
+  state.counters["state_dim"] = ekf.state_dim();
+  state.counters["rows"] = 4 * accepted;
+  if (accepted != kObserved) state.SkipWithError("not all features accepted");
+}
+
+void BM_frame(benchmark::State& state) { run_frame(state, Variant::Quaternion); }
+void BM_frame_error_state(benchmark::State& state) { run_frame(state, Variant::ErrorState); }
+
+void BM_dense_frame(benchmark::State& state) {
+  const Variant var = Variant::Quaternion;
+  const int n_feat = static_cast<int>(state.range(0));
+  const Scene s = make_scene(n_feat);
+  StereoEkf ekf = make_filter(var, s);
+  const auto obs = observations(ekf);
+  MatX P = ekf.covariance();  // full dense n x n
+  VecX x = ekf.head_parameters();
+  std::vector<Feature> feats = ekf.features();
+  const StereoRig rig = ekf.rig();
+  const int n = static_cast<int>(P.rows()), nh = head_dim(var), nf = n - nh, m = 4 * kObserved;
+  const FilterOptions opt;
+  const auto Qn = impulse_covariance(kDt, opt.sigma_accel, opt.sigma_alpha);
+  MatX H(m, n);
+  VecX nu(m);
+  for (auto _ : state) {
+    // same block-wise prediction: head block and head-feature cross blocks
+    MatX F, G;
+    x = head_predict(var, x, kDt, &F, &G);
+    const MatX Phh = P.topLeftCorner(nh, nh);
+    P.topLeftCorner(nh, nh) = F * Phh * F.transpose() + G * Qn * G.transpose();
+    const MatX Pfh = P.bottomLeftCorner(nf, nh) * F.transpose();
+    P.bottomLeftCorner(nf, nh) = Pfh;
+    P.topRightCorner(nh, nf) = Pfh.transpose();
+    // dense update
+    H.setZero();
+    for (int i = 0; i < kObserved; ++i) {
+      const Feature& f = feats[i];
+      const StereoPrediction p = predict_stereo(var, x, rig, f.type, f.y);
+      H.block(4 * i, 0, 4, nh) = p.H_head;
+      H.block(4 * i, f.offset, 4, 3) = p.H_feat;
+      nu.segment<2>(4 * i) = obs[i].left - p.z.head<2>();
+      nu.segment<2>(4 * i + 2) = obs[i].right - p.z.tail<2>();
+    }
+    const MatX PHt = P * H.transpose();
+    MatX S = H * PHt;
+    S.diagonal().array() += opt.sigma_pixel * opt.sigma_pixel;
+    const Eigen::LLT<MatX> llt(S);
+    const MatX K = llt.solve(PHt.transpose()).transpose();
+    P -= (K * S) * K.transpose();
+    const VecX dx = K * nu;
+    x = head_correct(var, x, dx.head(nh));
+    for (Feature& f : feats) f.y.head<3>() += dx.segment<3>(f.offset);
+    benchmark::DoNotOptimize(P.data());
+  }
+  state.counters["state_dim"] = n;
+  state.counters["rows"] = m;
+}
+
+}  // namespace
+
+BENCHMARK(BM_frame)->Name("slam/frame")->Arg(50)->Arg(100)->Arg(200)->Arg(400)->Arg(800)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_frame_error_state)->Name("slam/frame_error_state")->Arg(50)->Arg(100)->Arg(200)->Arg(400)->Arg(800)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_dense_frame)->Name("baseline/dense_frame")->Arg(50)->Arg(100)->Arg(200)->Arg(400)->Arg(800)->Unit(benchmark::kMillisecond);
+
+BENCHMARK_MAIN();

@@ -1,0 +1,142 @@
+// Outputs: map save/load round trip (features + covariance + patches), TUM,
+// PLY, CSV log, PNG plot; bad files.
+#include <horopter/slam.hpp>
+
+#include <gtest/gtest.h>
+#include <opencv2/imgcodecs.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <unistd.h>
+
+#include "point_sim.hpp"
+
+using namespace horopter::slam;
+namespace fs = std::filesystem;
+
+namespace {
+fs::path scratch(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("horopter_slam_test_" + std::to_string(::getpid()));
+  fs::create_directories(d);
+  return d / name;
+}
+StereoEkf small_filter(Variant var) {
+  slamtest::SimConfig cfg;
+  FilterOptions opt;
+  opt.variant = var;
+  HeadState h;
+  h.t = Vec3(0.3, -0.1, 0.5);
+  h.q = qexp(Vec3(0.1, -0.4, 0.05));
+  StereoEkf ekf(slamtest::sim_rig(), opt, h, slamtest::sim_initial_cov(cfg));
+  for (int i = 0; i < 6; ++i) {
+    Patch p;
+    p.size = 5;
+    for (int k = 0; k < 25; ++k) p.pixels.push_back(static_cast<std::uint8_t>(10 * i + k));
+    (void)ekf.add_feature(Vec3(0.2 * i - 0.5, 0.1, 2.0 + 0.5 * i), Mat3::Identity() * 1e-3, p,
+                          i == 5 ? FeatureType::InverseDepth : FeatureType::Xyz);
+  }
+  ekf.predict(0.05);
+  return ekf;
+}
+}  // namespace
+
+TEST(SlamIo, MapSaveLoadRoundTripResumesTheSameFilter) {
+  for (Variant var : {Variant::Quaternion, Variant::ErrorState, Variant::Motor}) {
+    StereoEkf ekf = small_filter(var);
+    const std::string path = scratch("map.bin").string();
+    save_map(path, ekf);
+    const FilterSnapshot s = load_map(path);
+    StereoEkf resumed(ekf.rig(), ekf.options(), s);
+    EXPECT_EQ(resumed.variant(), var);
+    EXPECT_EQ(resumed.feature_count(), ekf.feature_count());
+    EXPECT_EQ((resumed.covariance() - ekf.covariance()).cwiseAbs().maxCoeff(), 0.0);
+    EXPECT_EQ((resumed.head_parameters() - ekf.head_parameters()).cwiseAbs().maxCoeff(), 0.0);
+    for (int i = 0; i < ekf.feature_count(); ++i) {
+      EXPECT_EQ(resumed.features()[i].patch.pixels, ekf.features()[i].patch.pixels);
+      EXPECT_EQ(resumed.features()[i].type, ekf.features()[i].type);
+      EXPECT_EQ((resumed.features()[i].y - ekf.features()[i].y).norm(), 0.0);
+    }
+    // both continue identically
+    ekf.predict(0.03);
+    resumed.predict(0.03);
+    EXPECT_EQ((resumed.covariance() - ekf.covariance()).cwiseAbs().maxCoeff(), 0.0);
+    EXPECT_EQ(resumed.add_feature(Vec3(0, 0, 3), Mat3::Identity() * 1e-3), ekf.add_feature(Vec3(0, 0, 3), Mat3::Identity() * 1e-3));
+  }
+}
+
+TEST(SlamIo, BadMapFilesAreRejected) {
+  EXPECT_THROW(load_map(scratch("missing.bin").string()), horopter::IoError);
+  const std::string p = scratch("garbage.bin").string();
+  { std::ofstream(p) << "not a map"; }
+  EXPECT_THROW(load_map(p), horopter::IoError);
+  StereoEkf ekf = small_filter(Variant::Motor);
+  const std::string q = scratch("trunc.bin").string();
+  save_map(q, ekf);
+  fs::resize_file(q, fs::file_size(q) - 100);
+  EXPECT_THROW(load_map(q), horopter::IoError);
+  // a failed write leaves no file behind
+  EXPECT_THROW(save_map((scratch("no_such_dir") / "x" / "map.bin").string(), ekf), horopter::IoError);
+  EXPECT_FALSE(fs::exists(scratch("no_such_dir") / "x" / "map.bin"));
+}
+
+TEST(SlamIo, TumPlyCsvAndPng) {
+  slamtest::SimConfig cfg;
+  cfg.frames = 90;
+  // run a filter and record
+  std::vector<FrameRecord> recs;
+  std::vector<TimedPose> tum;
+  StereoEkf ekf = small_filter(Variant::ErrorState);
+  for (int k = 0; k < 30; ++k) {
+    ekf.predict(1.0 / 30);
+    const UpdateReport rep = ekf.update({});
+    recs.push_back(make_record(ekf, k / 30.0, rep));
+    tum.push_back({k / 30.0, ekf.world_T_head()});
+  }
+  const std::string t = scratch("traj.txt").string();
+  write_tum(t, tum);
+  std::ifstream is(t);
+  std::string line;
+  std::getline(is, line);
+  EXPECT_EQ(line[0], '#');
+  std::getline(is, line);
+  std::istringstream ls(line);
+  double v[8];
+  for (double& x : v) ls >> x;
+  EXPECT_NEAR(v[0], 0.0, 1e-12);
+  const Eigen::Quaterniond q(ekf.world_T_head().R);
+  (void)q;
+  EXPECT_NEAR(v[1], tum[0].world_T_head.t.x(), 1e-8);
+  const Eigen::Quaterniond q0(tum[0].world_T_head.R);
+  EXPECT_NEAR(std::abs(v[4] * q0.x() + v[5] * q0.y() + v[6] * q0.z() + v[7] * q0.w()), 1.0, 1e-8);
+  const std::string ply = scratch("map.ply").string();
+  write_map_ply(ply, ekf);
+  std::ifstream ps(ply);
+  std::string all((std::istreambuf_iterator<char>(ps)), {});
+  // 30 frames without matches: features in view failed 10 times and were deleted
+  EXPECT_LT(ekf.feature_count(), 6);
+  EXPECT_NE(all.find("element vertex " + std::to_string(ekf.feature_count()) + "\n"), std::string::npos);
+  int vertices = 0;
+  std::istringstream pl(all.substr(all.find("end_header\n") + 11));
+  while (std::getline(pl, line)) ++vertices;
+  EXPECT_EQ(vertices, ekf.feature_count());
+  const std::string csv = scratch("frames.csv").string();
+  write_frame_log(csv, recs);
+  std::ifstream cs(csv);
+  int lines = 0;
+  while (std::getline(cs, line)) ++lines;
+  EXPECT_EQ(lines, 31);
+  // ellipsoid axes: the covariance is recovered from them
+  const Mat3 P = recs.back().pose_covariance.bottomRightCorner<3, 3>();
+  const Mat3 A = ellipsoid_axes(P);
+  EXPECT_LT((A * A.transpose() - P).cwiseAbs().maxCoeff(), 1e-12 * (1 + P.cwiseAbs().maxCoeff()));
+  // without measurements the covariance trace grows every frame
+  for (std::size_t k = 1; k < recs.size(); ++k)
+    EXPECT_GT(recs[k].pose_covariance.trace(), recs[k - 1].pose_covariance.trace());
+  const std::string png = scratch("traj.png").string();
+  plot_trajectory_png(png, recs, {}, {}, 5, 400);
+  const cv::Mat img = cv::imread(png);
+  ASSERT_FALSE(img.empty());
+  EXPECT_EQ(img.cols, 400);
+}
