@@ -20,7 +20,7 @@ void report(const char* name, const McSummary& m) {
               m.max_motor_err, m.mean_update_us);
 }
 #if defined(__SANITIZE_ADDRESS__)
-constexpr int kOtherRuns = 10;  // keep the sanitizer build quick; the error-state runs stay 50
+constexpr int kOtherRuns = 3;  // keep the sanitizer build quick; the error-state runs stay 50 x 300
 #else
 constexpr int kOtherRuns = 50;
 #endif
