@@ -226,3 +226,30 @@ TEST(SimWriter, LandmarkBoxMatchesProjectedCorners) {
   }
   EXPECT_EQ(f.landmarks.size(), 2u);
 }
+
+TEST(SimWriter, SameSceneAndSeedWriteIdenticalFiles) {
+  auto write = [](const fs::path& dir) {
+    Simulator sim(parse_scene(sim_test::small_scene(), "t", "."));
+    SequenceWriter w(dir.string(), sim.spec(), {DepthFormat::Pfm});
+    for (long i = 0; i < 2; ++i) w.write(sim.render(i));
+    w.finish();
+  };
+  const fs::path a = scratch("det_a"), b = scratch("det_b");
+  write(a);
+  write(b);
+  auto bytes = [](const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  };
+  int files = 0;
+  for (const auto& e : fs::recursive_directory_iterator(a)) {
+    if (!e.is_regular_file()) continue;
+    const fs::path rel = fs::relative(e.path(), a);
+    ASSERT_TRUE(fs::exists(b / rel)) << rel;
+    EXPECT_EQ(bytes(e.path()), bytes(b / rel)) << rel;
+    ++files;
+  }
+  EXPECT_EQ(files, 2 * 2 * 2 + 7);  // 2 cameras x (image + depth) x 2 frames + calib, 2 TUM extrinsics, gt, joints, landmarks, info
+  fs::remove_all(a);
+  fs::remove_all(b);
+}
