@@ -2,9 +2,11 @@
 // ground truth. Example:
 //   sim_render --scene examples/sim/scenes/corridor_loop.json --out out/corridor
 #include <chrono>
+#include <future>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
+#include <memory>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -44,21 +46,26 @@ int main(int argc, char** argv) {
     horopter::sim::SequenceWriter writer(out, sim.spec(), wo);
     const long total = sim.spec().frames;
     const long last = count < 0 ? total : std::min(total, first + count * step);
-    double t_render = 0, t_write = 0;
+    // Frame i is written by a background task while frame i + step renders
+    // (one frame in flight; the GL context stays on this thread).
+    double t_render = 0;
     long n = 0;
+    std::future<void> pending;
+    const auto start = std::chrono::steady_clock::now();
     for (long i = first; i < last; i += step) {
       const auto a = std::chrono::steady_clock::now();
-      const horopter::sim::Frame f = sim.render(i);
-      const auto b = std::chrono::steady_clock::now();
-      writer.write(f);
-      const auto c = std::chrono::steady_clock::now();
-      t_render += std::chrono::duration<double>(b - a).count();
-      t_write += std::chrono::duration<double>(c - b).count();
+      auto f = std::make_shared<horopter::sim::Frame>(sim.render(i));
+      t_render += std::chrono::duration<double>(std::chrono::steady_clock::now() - a).count();
+      if (pending.valid()) pending.get();  // rethrows a write error
+      pending = std::async(std::launch::async, [&writer, f] { writer.write(*f); });
       ++n;
-      if (!quiet && (n % 50 == 0 || i + step >= last))
-        std::fprintf(stderr, "\rsim_render: frame %ld/%ld (render %.1f ms, write %.1f ms per frame)", i + 1, total,
-                     1e3 * t_render / n, 1e3 * t_write / n);
+      if (!quiet && (n % 50 == 0 || i + step >= last)) {
+        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        std::fprintf(stderr, "\rsim_render: frame %ld/%ld (render %.1f ms per frame, %.1f frames/s with writing)", i + 1,
+                     total, 1e3 * t_render / n, n / wall);
+      }
     }
+    if (pending.valid()) pending.get();
     writer.finish();
     if (!quiet) std::fprintf(stderr, "\nsim_render: %ld frames written to %s\n", n, out.c_str());
   } catch (const horopter::Error& e) {
