@@ -1,0 +1,111 @@
+#include <horopter/slam/active_search.hpp>
+
+#include <Eigen/Cholesky>
+#include <cmath>
+
+namespace horopter::slam {
+
+std::optional<Patch> extract_patch(const cv::Mat& grey, const Vec2& uv, int half) {
+  if (grey.empty() || grey.type() != CV_8UC1) throw InvalidArgument("extract_patch: needs an 8-bit single-channel image");
+  if (half < 1 || !uv.allFinite()) throw InvalidArgument("extract_patch: bad half size or position");
+  const int cx = static_cast<int>(std::lround(uv.x())), cy = static_cast<int>(std::lround(uv.y()));
+  if (cx - half < 0 || cy - half < 0 || cx + half >= grey.cols || cy + half >= grey.rows) return std::nullopt;
+  Patch p;
+  p.size = 2 * half + 1;
+  p.pixels.reserve(static_cast<std::size_t>(p.size) * p.size);
+  for (int y = cy - half; y <= cy + half; ++y)
+    for (int x = cx - half; x <= cx + half; ++x) p.pixels.push_back(grey.at<std::uint8_t>(y, x));
+  return p;
+}
+
+namespace {
+// ZNCC of the zero-mean unit-norm template t against the window at (cx, cy).
+double zncc_at(const cv::Mat& img, const std::vector<double>& t, int size, int cx, int cy) {
+  const int h = size / 2;
+  double s = 0, s2 = 0, st = 0;
+  int k = 0;
+  for (int y = cy - h; y <= cy + h; ++y) {
+    const std::uint8_t* row = img.ptr<std::uint8_t>(y);
+    for (int x = cx - h; x <= cx + h; ++x, ++k) {
+      const double v = row[x];
+      s += v;
+      s2 += v * v;
+      st += v * t[k];
+    }
+  }
+  const double n = static_cast<double>(size) * size;
+  const double var = s2 - s * s / n;
+  if (var <= 1e-9) return -1.0;
+  return st / std::sqrt(var);  // sum t = 0, |t| = 1
+}
+}  // namespace
+
+std::optional<SearchResult> active_search(const cv::Mat& grey, const Patch& patch, const Vec2& z,
+                                          const Eigen::Matrix2d& S, double n_sigma, double min_score, int max_radius) {
+  if (grey.empty() || grey.type() != CV_8UC1) throw InvalidArgument("active_search: needs an 8-bit single-channel image");
+  if (patch.size < 3 || patch.size % 2 == 0 || patch.pixels.size() != static_cast<std::size_t>(patch.size) * patch.size)
+    throw InvalidArgument("active_search: patch must be odd-sized and complete");
+  if (!z.allFinite() || !S.allFinite()) throw InvalidArgument("active_search: non-finite prediction");
+  const Eigen::LLT<Eigen::Matrix2d> llt(S);
+  if (llt.info() != Eigen::Success) throw InvalidArgument("active_search: innovation covariance is not positive definite");
+  const Eigen::Matrix2d Si = S.inverse();
+  // zero-mean, unit-norm template
+  std::vector<double> t(patch.pixels.begin(), patch.pixels.end());
+  double mean = 0;
+  for (double v : t) mean += v;
+  mean /= static_cast<double>(t.size());
+  double nrm = 0;
+  for (double& v : t) {
+    v -= mean;
+    nrm += v * v;
+  }
+  if (nrm <= 1e-9) return std::nullopt;  // flat patch: nothing to match
+  for (double& v : t) v /= std::sqrt(nrm);
+  const int h = patch.size / 2;
+  const double rx = std::min<double>(max_radius, n_sigma * std::sqrt(S(0, 0)));
+  const double ry = std::min<double>(max_radius, n_sigma * std::sqrt(S(1, 1)));
+  const int x0 = std::max(h, static_cast<int>(std::floor(z.x() - rx))), x1 = std::min(grey.cols - 1 - h, static_cast<int>(std::ceil(z.x() + rx)));
+  const int y0 = std::max(h, static_cast<int>(std::floor(z.y() - ry))), y1 = std::min(grey.rows - 1 - h, static_cast<int>(std::ceil(z.y() + ry)));
+  const double n2 = n_sigma * n_sigma;
+  double best = -2;
+  int bx = 0, by = 0;
+  for (int y = y0; y <= y1; ++y)
+    for (int x = x0; x <= x1; ++x) {
+      const Vec2 d(x - z.x(), y - z.y());
+      if (d.dot(Si * d) > n2 || d.norm() > max_radius) continue;
+      const double c = zncc_at(grey, t, patch.size, x, y);
+      if (c > best) {
+        best = c;
+        bx = x;
+        by = y;
+      }
+    }
+  if (best < min_score) return std::nullopt;
+  // sub-pixel: 1D parabolas through the neighbours (when they exist)
+  auto refine = [&](double cm, double c0, double cp) {
+    const double den = cm - 2 * c0 + cp;
+    return den < 0 ? std::clamp(0.5 * (cm - cp) / den, -0.5, 0.5) : 0.0;
+  };
+  double ox = 0, oy = 0;
+  if (bx - 1 >= h && bx + 1 < grey.cols - h)
+    ox = refine(zncc_at(grey, t, patch.size, bx - 1, by), best, zncc_at(grey, t, patch.size, bx + 1, by));
+  if (by - 1 >= h && by + 1 < grey.rows - h)
+    oy = refine(zncc_at(grey, t, patch.size, bx, by - 1), best, zncc_at(grey, t, patch.size, bx, by + 1));
+  return SearchResult{Vec2(bx + ox, by + oy), best};
+}
+
+void check_stereo_frame(const StereoRig& rig, const cv::Mat& left, const cv::Mat& right) {
+  for (int c = 0; c < 2; ++c) {
+    const cv::Mat& im = c == 0 ? left : right;
+    const CameraModel& cam = c == 0 ? rig.left : rig.right;
+    const char* name = c == 0 ? "left" : "right";
+    if (im.empty() || im.type() != CV_8UC1)
+      throw InvalidArgument(std::string("stereo frame: the ") + name + " image must be 8-bit single-channel");
+    if (im.cols != cam.width || im.rows != cam.height)
+      throw InvalidArgument(std::string("stereo frame: the ") + name + " image does not match the calibration", {},
+                            std::to_string(im.cols) + "x" + std::to_string(im.rows) + " vs " + std::to_string(cam.width) +
+                                "x" + std::to_string(cam.height));
+  }
+}
+
+}  // namespace horopter::slam
