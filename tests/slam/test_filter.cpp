@@ -273,3 +273,23 @@ TEST(SlamFilter, BlackoutKeepsPredictingAndRecovers) {
   EXPECT_LT(st[119].nees, 30.0);
   EXPECT_LT(st[119].cov_trace, st[69].cov_trace);
 }
+
+TEST(SlamFilter, ReobservingOldFeaturesAtTheLoopShrinksThePoseCovariance) {
+  // The head turns a full circle (0.7 rad/s, ~270 frames); the features of the
+  // start stay in the map out of view (Sec. 4.4) and, when matched again, pull
+  // the pose covariance back down. Initial pose known (gauge fixed by frame 0).
+  slamtest::SimConfig cfg;
+  cfg.frames = 330;
+  cfg.w0 = Vec3(0, 0.7, 0);
+  cfg.v0 = Vec3(0.02, 0, 0.02);
+  cfg.max_map = 120;
+  cfg.sigma_accel = cfg.sigma_alpha = 0.1;
+  cfg.sig_theta0 = cfg.sig_t0 = 1e-6;
+  for (unsigned seed : {77u, 78u}) {
+    const auto st = slamtest::run_point_sim(Variant::ErrorState, cfg, seed);
+    double before = 0, after = 1e9;
+    for (int k = 150; k <= 200; ++k) before = std::max(before, st[k].cov_trace);
+    for (int k = 260; k <= 320; ++k) after = std::min(after, st[k].cov_trace);
+    EXPECT_GT(before, 3.0 * after) << "seed " << seed;  // measured ~7x and ~6x
+  }
+}
