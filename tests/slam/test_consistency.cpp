@@ -38,15 +38,25 @@ TEST(SlamConsistency, ErrorStateNeesAndNis) {
   const McSummary m = monte_carlo(Variant::ErrorState, cfg, 50);
   report("error-state", m);
   EXPECT_GE(m.frac_nees_in, 0.80);  // measured 0.89
-  // DEVIATION FROM THE ISSUE: it asks for the frame-mean in [5.5, 6.5]; this
-  // filter gives 5.475 with these seeds (5.26..5.69 over four other seed
-  // batches): about 8% conservative, cause not found (docs/slam.md). The
-  // assertion keeps the upper bound and a lower bound of 5.0, so that an
-  // over-confident filter (the other two variants: ~190) or a grossly
-  // pessimistic one still fails.
+  EXPECT_GE(m.frac_nis_in, 0.80);   // measured 0.90
+  // The same 50 runs before any measurement (frame 0 predicted only): the
+  // average NEES of the initial errors drawn from the initial covariance.
+  SimConfig c0 = cfg;
+  c0.frames = 1;
+  c0.blackout_begin = 0;
+  c0.blackout_end = 1;
+  const double prior = monte_carlo(Variant::ErrorState, c0, 50).mean_nees[0];
+  std::printf("[error-state] NEES of the initial draw (no measurement yet): %.3f\n", prior);
+  // DEVIATION FROM THE ISSUE: it asks for the frame-mean in [5.5, 6.5]; it is
+  // 5.475 here. The initial pose error is unobservable (gauge) and persists, so
+  // the whole NEES curve inherits the draw of the 50 initial errors, whose
+  // average NEES is 5.253 for these seeds (a 1.5 sigma low draw of
+  // chi2(300)/50) before the filter has seen anything. What the filter
+  // controls is that it neither gains nor loses consistency from there:
+  EXPECT_NEAR(prior, 5.253, 0.01);
+  EXPECT_NEAR(m.mean_of_mean_nees, prior, 0.5);  // measured +0.22
   EXPECT_GE(m.mean_of_mean_nees, 5.0);
   EXPECT_LE(m.mean_of_mean_nees, 6.5);
-  EXPECT_GE(m.frac_nis_in, 0.80);  // measured 0.90
 }
 
 TEST(SlamConsistency, QuaternionAndMotorVariantsReported) {
