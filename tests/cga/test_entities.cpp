@@ -119,6 +119,13 @@ TEST(Meets, PlaneSphereCircleSphereLineSphere) {
   const auto tp = tangent.points(1e-12);
   ASSERT_TRUE(tp.has_value());
   EXPECT_LE(max_diff(tp->first.euclidean(), Vec3d{std::sqrt(3.0), 0, 1}), 1e-6);
+  // the circle x² + y² = 3, z = 1 meets the plane x = 1 at (1, ±√2, 1)
+  const auto cp = meet(z, plane(Vec3d{1, 0, 0}, 1.0)).points();
+  ASSERT_TRUE(cp.has_value());
+  EXPECT_NEAR(std::fabs(cp->first.euclidean().y), std::sqrt(2.0), 1e-12);
+  EXPECT_NEAR(cp->first.euclidean().y + cp->second.euclidean().y, 0.0, 1e-12);
+  EXPECT_NEAR(cp->first.euclidean().x, 1.0, 1e-12);
+  EXPECT_NEAR(cp->second.euclidean().z, 1.0, 1e-12);
   // line through the origin along x meets the radius-2 sphere at ±2
   const auto lp = meet(line(Vec3d{0, 0, 0}, Vec3d{1, 0, 0}), s).points();
   ASSERT_TRUE(lp.has_value());

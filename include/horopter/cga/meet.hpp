@@ -8,7 +8,9 @@
 ///     meet(A, B) = undual(dual(A) ∧ dual(B))      (general, through duals)
 ///
 /// The scale (and orientation) of a meet is whatever the wedge gives; the
-/// extractors of the entities divide it out. An empty intersection comes
+/// extractors of the entities divide it out. Typed overloads: sphere∩sphere,
+/// plane∩sphere → Circle; circle∩sphere, circle∩plane, line∩sphere, three
+/// spheres → PointPair; plane∩plane → Line; line∩plane → FlatPoint. An empty intersection comes
 /// back imaginary (radius_squared() < 0, points() == nullopt); tangent
 /// spheres give a zero-radius circle or a degenerate (tangent) point pair.
 
@@ -48,6 +50,11 @@ constexpr Circle<T> meet(const Sphere<T>& s, const Plane<T>& p) { return meet(p,
 template <class T>
 constexpr PointPair<T> meet(const Circle<T>& c, const Sphere<T>& s) {
   return PointPair<T>(undual(dual(detail::base(c)) ^ detail::base(s)).template project<blades::bivector>());
+}
+/// Point pair where a circle meets a plane: undual(dual(C)∧π).
+template <class T>
+constexpr PointPair<T> meet(const Circle<T>& c, const Plane<T>& p) {
+  return PointPair<T>(undual(dual(detail::base(c)) ^ detail::base(p)).template project<blades::bivector>());
 }
 /// Point pair where a line meets a sphere: undual(dual(L)∧s).
 template <class T>
