@@ -10,7 +10,9 @@ bash "$HOROPTER_ROOT/scripts/fetch-data.sh"
 
 if [ "${1:-}" = "--sanitize" ]; then
   dir="$HOROPTER_ROOT/build-asan"
-  horopter_build "$dir" -DHOROPTER_SANITIZE=ON -DCMAKE_BUILD_TYPE=Debug \
+  # Sanitized builds use the default -march: g++ 12 reports false -Wmaybe-uninitialized
+  # inside the AVX-512 intrinsics headers (GCC PR 105593) at -O1, and -Werror is on in CI.
+  horopter_build "$dir" -DHOROPTER_SANITIZE=ON -DHOROPTER_NATIVE_ARCH=OFF -DCMAKE_BUILD_TYPE=Debug \
     -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g" -DHOROPTER_BUILD_BENCH=OFF -DHOROPTER_BUILD_EXAMPLES=OFF
   export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1"
   export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
