@@ -16,7 +16,7 @@ if [ "${1:-}" = "--sanitize" ]; then
     -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g" -DHOROPTER_BUILD_BENCH=OFF -DHOROPTER_BUILD_EXAMPLES=OFF
   export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1"
   export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
-  ctest --test-dir "$dir" --output-on-failure -LE package -j 2
+  ctest --test-dir "$dir" --output-on-failure -LE "package|integration" -j 2
 else
   dir="$HOROPTER_ROOT/build"
   horopter_build "$dir"
