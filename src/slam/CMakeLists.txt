@@ -1,11 +1,11 @@
 # slam: MonoSLAM-style stereo EKF with the motor correction (paper Sec. 4.1, 4.4).
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc calib3d imgcodecs)
 horopter_add_module(NAME slam
-  SOURCES stereo_ekf.cpp io.cpp active_search.cpp
-  MODULES cga
-  LIBS Eigen3::Eigen opencv_core opencv_imgproc opencv_imgcodecs
-  PACKAGES "Eigen3 3.4 NO_MODULE" "OpenCV 4 COMPONENTS core imgproc imgcodecs")
+  SOURCES stereo_ekf.cpp io.cpp active_search.cpp stereo_slam.cpp
+  MODULES cga stereo
+  LIBS Eigen3::Eigen opencv_core opencv_imgproc opencv_calib3d opencv_imgcodecs
+  PACKAGES "Eigen3 3.4 NO_MODULE" "OpenCV 4 COMPONENTS core imgproc calib3d imgcodecs")
 # GCC 12 reports false positives inside its own AVX-512 intrinsics when Eigen
 # is compiled with -march=native (GCC bug 105593: "__Y may be used
 # uninitialized"; array-bounds on 6-vectors). Silence only those two, only for

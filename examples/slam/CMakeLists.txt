@@ -1,0 +1,5 @@
+find_package(CLI11 CONFIG REQUIRED)
+add_executable(slam_run slam_run.cpp)
+target_link_libraries(slam_run PRIVATE horopter::slam CLI11::CLI11)
+horopter_target_warnings(slam_run)
+target_compile_options(slam_run PRIVATE ${HOROPTER_SLAM_GCC12_WORKAROUND})

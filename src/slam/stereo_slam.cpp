@@ -1,0 +1,256 @@
+#include <horopter/slam/stereo_slam.hpp>
+
+#include <horopter/stereo/features.hpp>
+#include <horopter/stereo/triangulation.hpp>
+#include <horopter/stereo/zncc.hpp>
+
+#include <opencv2/calib3d.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <string>
+
+namespace horopter::slam {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double us_since(Clock::time_point t0) {
+  return std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
+}
+
+Mat3 mat3_of(const cv::Mat& m) {
+  Mat3 r;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) r(i, j) = m.at<double>(i, j);
+  return r;
+}
+
+CameraModel camera_of(const cv::Mat& K, const cv::Mat& D, cv::Size size, const char* name) {
+  if (K.rows != 3 || K.cols != 3 || K.type() != CV_64F)
+    throw InvalidArgument(std::string("StereoSlam: camera matrix ") + name + " must be 3x3 CV_64F");
+  CameraModel c;
+  c.fx = K.at<double>(0, 0);
+  c.fy = K.at<double>(1, 1);
+  c.cx = K.at<double>(0, 2);
+  c.cy = K.at<double>(1, 2);
+  if (std::abs(K.at<double>(0, 1)) > 1e-12)
+    throw InvalidArgument(std::string("StereoSlam: skewed camera matrix ") + name + " is not supported");
+  const cv::Mat d = D.reshape(1, 1);
+  const int n = d.cols;
+  double k[5] = {0, 0, 0, 0, 0};
+  for (int i = 0; i < n; ++i) {
+    const double v = d.at<double>(0, i);
+    if (i < 5)
+      k[i] = v;
+    else if (v != 0.0)
+      throw InvalidArgument(std::string("StereoSlam: distortion ") + name +
+                            " has rational/thin-prism terms; only k1 k2 p1 p2 k3 are modelled");
+  }
+  c.k1 = k[0];
+  c.k2 = k[1];
+  c.p1 = k[2];
+  c.p2 = k[3];
+  c.k3 = k[4];
+  c.width = size.width;
+  c.height = size.height;
+  if (!(c.fx > 0 && c.fy > 0) || c.cx < 0 || c.cy < 0 || c.cx > size.width - 1 || c.cy > size.height - 1)
+    throw InvalidArgument(std::string("StereoSlam: the calibration does not match the image size (principal point of ") +
+                              name + " outside the image or non-positive focal length)",
+                          {}, std::to_string(size.width) + "x" + std::to_string(size.height));
+  return c;
+}
+
+cv::Mat as_grey(const cv::Mat& im) {
+  if (im.type() == CV_8UC3) {
+    cv::Mat g;
+    cv::cvtColor(im, g, cv::COLOR_BGR2GRAY);
+    return g;
+  }
+  return im;
+}
+
+}  // namespace
+
+StereoRig rig_from_calibration(const stereo::StereoCalibration& cal) {
+  stereo::validate(cal);
+  if (!cal.image_size || cal.image_size->width <= 0 || cal.image_size->height <= 0)
+    throw InvalidArgument("StereoSlam: the calibration's image size is unknown (stereo::resolve_image_size)");
+  const CameraModel l = camera_of(cal.M1, cal.D1, *cal.image_size, "M1/D1");
+  const CameraModel r = camera_of(cal.M2, cal.D2, *cal.image_size, "M2/D2");
+  const Mat3 R = mat3_of(cal.R);
+  const Vec3 T(cal.T.at<double>(0), cal.T.at<double>(1), cal.T.at<double>(2));
+  return StereoRig::from_calibration(l, r, R, T);
+}
+
+StereoSlam::StereoSlam(const stereo::StereoCalibration& calibration, const FilterOptions& filter_options,
+                       const FrontEndOptions& options, const HeadState& initial,
+                       const Eigen::Matrix<double, 12, 12>& initial_covariance)
+    : cal_(calibration),
+      fixed_rig_(rig_from_calibration(calibration)),
+      opt_(options),
+      ekf_(fixed_rig_, filter_options, initial, initial_covariance) {
+  D1_ = cal_.D1.reshape(1, 1).clone();
+  D2_ = cal_.D2.reshape(1, 1).clone();
+  if (opt_.patch_half < 1 || opt_.search_sigma <= 0 || opt_.target_in_view < 0 || opt_.d_max <= opt_.d_min)
+    throw InvalidArgument("StereoSlam: bad front-end options");
+}
+
+FrontEndReport StereoSlam::process(const cv::Mat& left_in, const cv::Mat& right_in, double dt,
+                                   const std::optional<Pose>& head_T_left, const std::optional<Pose>& head_T_right) {
+  const auto t_start = Clock::now();
+  // ---- validation: nothing changes before this passes ----
+  const cv::Mat left = as_grey(left_in), right = as_grey(right_in);
+  check_stereo_frame(fixed_rig_, left, right);
+  if (!std::isfinite(dt) || dt < 0) throw InvalidArgument("StereoSlam::process: dt must be finite and >= 0");
+  if (head_T_left.has_value() != head_T_right.has_value())
+    throw InvalidArgument("StereoSlam::process: give both head_T_left and head_T_right or neither");
+  StereoRig rig = fixed_rig_;
+  if (head_T_left) {
+    rig.head_T_left = *head_T_left;
+    rig.head_T_right = *head_T_right;
+  }
+  ekf_.set_rig(rig);  // validates rigidity; throws before changing anything
+
+  FrontEndReport rep;
+  // ---- 1. predict ----
+  auto t0 = Clock::now();
+  if (frames_ > 0 && dt > 0) ekf_.predict(dt);
+  rep.predict_us = us_since(t0);
+
+  // ---- 2. active search ----
+  t0 = Clock::now();
+  std::vector<StereoObservation> obs;
+  std::vector<Vec2> tracked;  // left positions of the features found this frame (for the new-corner mask)
+  for (int id : ekf_.features_in_view()) {
+    const Feature* f = ekf_.find_feature(id);
+    const auto pred = ekf_.predict_measurement(id);
+    if (!f || !pred || f->patch.size == 0) continue;
+    ++rep.searched;
+    StereoObservation o;
+    o.id = id;
+    for (int c = 0; c < 2; ++c) {
+      if (!pred->in_view[c]) continue;
+      const Vec2 z = pred->z.segment<2>(2 * c);
+      const Eigen::Matrix2d S = pred->S.block<2, 2>(2 * c, 2 * c);
+      const auto m = active_search(c == 0 ? left : right, f->patch, z, S, opt_.search_sigma, opt_.min_score,
+                                   opt_.max_search_radius);
+      if (!m) continue;
+      if (c == 0) {
+        o.has_left = true;
+        o.left = m->uv;
+      } else {
+        o.has_right = true;
+        o.right = m->uv;
+      }
+    }
+    if (o.has_left || o.has_right) {
+      ++rep.found;
+      tracked.push_back(o.has_left ? o.left : Vec2(pred->z.head<2>()));
+      obs.push_back(o);
+    }
+  }
+  rep.search_us = us_since(t0);
+
+  // ---- 3. update ----
+  t0 = Clock::now();
+  rep.update = ekf_.update(obs);
+  rep.update_us = us_since(t0);
+
+  // ---- 4. feature management: poor features out, new features from stereo ----
+  t0 = Clock::now();
+  std::vector<int> poor;
+  for (const Feature& f : ekf_.features())
+    if (f.failures >= opt_.delete_after_failures && f.times_matched < opt_.keep_if_matched) poor.push_back(f.id);
+  for (int id : poor) ekf_.remove_feature(id);
+  rep.removed = static_cast<int>(poor.size());
+  if (rep.update.accepted < opt_.target_in_view) {
+    rep.initialised = initialise_features(left, right, tracked);
+  }
+  rep.init_us = us_since(t0);
+  ++frames_;
+  rep.total_us = us_since(t_start);
+  return rep;
+}
+
+int StereoSlam::initialise_features(const cv::Mat& left, const cv::Mat& right, const std::vector<Vec2>& tracked) {
+  const StereoRig& rig = ekf_.rig();
+  const Pose right_T_left = rig.head_T_right.inverse() * rig.head_T_left;
+  cv::Mat K1 = cal_.M1, K2 = cal_.M2;
+  cv::Mat uL, uR;
+  cv::undistort(left, uL, K1, D1_, K1);
+  cv::undistort(right, uR, K2, D2_, K2);
+  const Mat3 K1e = mat3_of(K1), K2e = mat3_of(K2);
+
+  // Corners away from the tracked features (their positions undistorted like the image).
+  cv::Mat mask(left.size(), CV_8U, cv::Scalar(0));
+  const int b = std::max(opt_.border, opt_.patch_half + 2);
+  mask(cv::Rect(b, b, left.cols - 2 * b, left.rows - 2 * b)).setTo(255);
+  if (!tracked.empty()) {
+    std::vector<cv::Point2f> tz, tu;
+    for (const Vec2& z : tracked) tz.emplace_back(float(z.x()), float(z.y()));
+    cv::undistortPoints(tz, tu, K1, D1_, cv::noArray(), K1);
+    for (const auto& p : tu)
+      cv::circle(mask, cv::Point(int(std::lround(p.x)), int(std::lround(p.y))), int(opt_.corner_min_distance),
+                 cv::Scalar(0), -1);
+  }
+  std::vector<cv::Point2f> corners;
+  cv::goodFeaturesToTrack(uL, corners, opt_.corner_candidates, 0.01, opt_.corner_min_distance, mask, 3);
+  if (corners.empty()) return 0;
+  // Integer positions (the stereo matcher's fast path).
+  for (auto& p : corners) p = cv::Point2f(std::round(p.x), std::round(p.y));
+
+  // F of the current rig (verging eyes included): x_r^T F x_l = 0 in undistorted pixels.
+  const Mat3& R = right_T_left.R;
+  const Vec3& t = right_T_left.t;
+  Mat3 tx;
+  tx << 0, -t.z(), t.y(), t.z(), 0, -t.x(), -t.y(), t.x(), 0;
+  const Mat3 F = K2e.inverse().transpose() * tx * R * K1e.inverse();
+  cv::Matx33d Fcv;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) Fcv(i, j) = F(i, j);
+
+  stereo::ZnccParams zp;
+  zp.half_window = opt_.patch_half;
+  zp.d_min = opt_.d_min;
+  zp.d_max = opt_.d_max;
+  zp.min_score = 0.9;
+  zp.uniqueness = 0.2;
+  stereo::ZnccMatcher matcher(uL, uR, zp);
+  std::vector<stereo::Match> matches = matcher.match_epipolar(corners, Fcv);
+  std::sort(matches.begin(), matches.end(), [](const auto& a, const auto& c) { return a.score > c.score; });
+
+  Eigen::Matrix<double, 3, 4> P1, P2;
+  P1 << K1e, Vec3::Zero();
+  P2 << K2e * R, K2e * t;
+  int added = 0;
+  for (const stereo::Match& m : matches) {
+    if (added >= opt_.max_new_per_frame) break;
+    const auto X = stereo::triangulate_dlt(P1, P2, Vec2(double(m.left.x), double(m.left.y)), Vec2(double(m.right.x), double(m.right.y)),
+                                           opt_.sigma_triangulation_px);
+    if (!X || !X->X.allFinite() || X->X.z() < opt_.min_depth || X->X.z() > opt_.max_depth) continue;
+    const Vec3 Xr = R * X->X + t;
+    if (Xr.z() < opt_.min_depth) continue;
+    // Patch from the raw (distorted) left image at the point's predicted pixel,
+    // which is what the measurement model predicts.
+    const Vec2 uv = rig.left.project(X->X);
+    if (!rig.left.in_image(uv, b)) continue;
+    auto patch = extract_patch(left, uv, opt_.patch_half);
+    if (!patch) continue;
+    const Vec3 p_head = rig.head_T_left.apply(X->X);
+    const Mat3 cov_head = rig.head_T_left.R * X->cov * rig.head_T_left.R.transpose();
+    std::optional<int> id;
+    try {
+      id = ekf_.add_feature(p_head, cov_head, std::move(*patch));
+    } catch (const InvalidArgument&) {
+      continue;  // e.g. a degenerate covariance: skip this point, the filter is unchanged
+    }
+    if (!id) break;  // map full
+    ++added;
+  }
+  return added;
+}
+
+}  // namespace horopter::slam

@@ -1,0 +1,152 @@
+// Image front end (StereoSlam): a synthetic stereo sequence with exact truth
+// (a textured fronto-parallel plane seen by a translating parallel rig: every
+// image is an exact sub-pixel shift of one texture) and bad input.
+#include <horopter/slam.hpp>
+
+#include <gtest/gtest.h>
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+using namespace horopter::slam;
+
+namespace {
+
+constexpr double kF = 500, kCx = 319.5, kCy = 239.5, kB = 0.12, kZ = 2.5;
+
+horopter::stereo::StereoCalibration parallel_calibration(int w = 640, int h = 480) {
+  horopter::stereo::StereoCalibration c;
+  c.M1 = (cv::Mat_<double>(3, 3) << kF, 0, kCx, 0, kF, kCy, 0, 0, 1);
+  c.M2 = c.M1.clone();
+  c.D1 = cv::Mat::zeros(1, 5, CV_64F);
+  c.D2 = cv::Mat::zeros(1, 5, CV_64F);
+  c.R = cv::Mat::eye(3, 3, CV_64F);
+  c.T = (cv::Mat_<double>(3, 1) << -kB, 0, 0);
+  const cv::Mat Tx = (cv::Mat_<double>(3, 3) << 0, 0, 0, 0, 0, kB, 0, -kB, 0);
+  c.E = Tx * c.R;
+  c.F = c.M2.inv().t() * c.E * c.M1.inv();
+  c.image_size = cv::Size(w, h);
+  return c;
+}
+
+cv::Mat texture() {
+  cv::Mat img(700, 1600, CV_8UC1);
+  cv::RNG rng(7);
+  rng.fill(img, cv::RNG::UNIFORM, 0, 256);
+  cv::GaussianBlur(img, img, cv::Size(0, 0), 2.0);
+  cv::normalize(img, img, 0, 255, cv::NORM_MINMAX);
+  return img;
+}
+
+/// Image of the plane Z = kZ (head frame = camera axes, identity rotation) by a
+/// camera whose centre is at x = cam_x: u = f (X - cam_x) / Z + cx, and the
+/// texture column of X is a = f X / Z + cx + 60.
+cv::Mat view(const cv::Mat& tex, double cam_x) {
+  const cv::Mat M = (cv::Mat_<double>(2, 3) << 1, 0, kF * cam_x / kZ + 60, 0, 1, 60);
+  cv::Mat out;
+  cv::warpAffine(tex, out, M, cv::Size(640, 480), cv::INTER_LINEAR | cv::WARP_INVERSE_MAP);
+  return out;
+}
+
+Eigen::Matrix<double, 12, 12> initial_cov() {
+  Eigen::Matrix<double, 12, 12> P = Eigen::Matrix<double, 12, 12>::Zero();
+  P.diagonal() << Vec3::Constant(1e-8), Vec3::Constant(1e-8), Vec3::Constant(0.05 * 0.05), Vec3::Constant(0.05 * 0.05);
+  return P;
+}
+
+}  // namespace
+
+TEST(SlamStereoFrontEnd, TracksATranslatingHeadOverATexturedPlane) {
+  const cv::Mat tex = texture();
+  for (Variant var : {Variant::ErrorState, Variant::Quaternion, Variant::Motor}) {
+    FilterOptions fo;
+    fo.variant = var;
+    fo.sigma_accel = 0.5;
+    fo.sigma_alpha = 0.5;
+    HeadState h0;
+    h0.v = Vec3(0.3, 0, 0);  // true velocity 0.3 m/s along x
+    StereoSlam slam(parallel_calibration(), fo, FrontEndOptions{}, h0, initial_cov());
+    const double dt = 0.05;
+    int initialised_later = 0, accepted = 0;
+    double max_err = 0;
+    const int frames = 60;  // 0.9 m: the image moves 2.5 px per frame, 150 px in all
+    for (int k = 0; k < frames; ++k) {
+      const double tx = 0.3 * dt * k;
+      const FrontEndReport r = slam.process(view(tex, tx - kB / 2), view(tex, tx + kB / 2), dt);
+      if (k == 0) {
+        EXPECT_GE(r.initialised, 10);
+      }
+      if (k > 0) initialised_later += r.initialised;
+      accepted += r.update.accepted;
+      if (k > 0) {
+        EXPECT_FALSE(r.update.too_few_features) << "frame " << k;
+      }
+      const Pose p = slam.filter().world_T_head();
+      max_err = std::max(max_err, (p.t - Vec3(tx, 0, 0)).norm());
+      EXPECT_GT(r.total_us, 0.0);
+    }
+    const Pose p = slam.filter().world_T_head();
+    const Eigen::AngleAxisd rot(p.R);
+    std::printf("variant %d: final position error %.4f m (max %.4f), rotation %.4f deg, accepted %d, new later %d\n",
+                static_cast<int>(var), (p.t - Vec3(0.3 * dt * (frames - 1), 0, 0)).norm(), max_err,
+                rot.angle() * 180 / M_PI, accepted, initialised_later);
+    // 0.885 m travelled; the scale comes from the 20 px disparity (0.5 px noise).
+    EXPECT_LT(max_err, 0.03);
+    EXPECT_LT(rot.angle(), 0.5 * M_PI / 180);
+    EXPECT_GT(accepted, 15 * frames);
+    EXPECT_GT(initialised_later, 0);  // features leaving the view were replaced from stereo
+  }
+}
+
+TEST(SlamStereoFrontEnd, BadInputThrowsAndLeavesTheFilterUnchanged) {
+  const cv::Mat tex = texture();
+  StereoSlam slam(parallel_calibration(), FilterOptions{}, FrontEndOptions{}, HeadState{}, initial_cov());
+  slam.process(view(tex, -kB / 2), view(tex, kB / 2), 0.05);
+  ASSERT_GT(slam.filter().feature_count(), 0);
+  const MatX P = slam.filter().covariance();
+  const VecX h = slam.filter().head_parameters();
+  const long frame = slam.filter().frame();
+  auto unchanged = [&] {
+    EXPECT_EQ(slam.filter().frame(), frame);
+    EXPECT_EQ((slam.filter().covariance() - P).cwiseAbs().maxCoeff(), 0.0);
+    EXPECT_EQ((slam.filter().head_parameters() - h).cwiseAbs().maxCoeff(), 0.0);
+  };
+  cv::Mat small;
+  cv::resize(view(tex, -kB / 2), small, cv::Size(320, 240));
+  EXPECT_THROW(slam.process(small, view(tex, kB / 2), 0.05), horopter::InvalidArgument);
+  unchanged();
+  EXPECT_THROW(slam.process(view(tex, -kB / 2), cv::Mat(), 0.05), horopter::InvalidArgument);
+  unchanged();
+  cv::Mat f32;
+  view(tex, -kB / 2).convertTo(f32, CV_32F);
+  EXPECT_THROW(slam.process(f32, view(tex, kB / 2), 0.05), horopter::InvalidArgument);
+  unchanged();
+  EXPECT_THROW(slam.process(view(tex, -kB / 2), view(tex, kB / 2), std::nan("")), horopter::InvalidArgument);
+  unchanged();
+  Pose bad;
+  bad.R(0, 0) = 2.0;  // not a rotation
+  EXPECT_THROW(slam.process(view(tex, -kB / 2), view(tex, kB / 2), 0.05, bad, slam.filter().rig().head_T_right),
+               horopter::InvalidArgument);
+  unchanged();
+  EXPECT_THROW(slam.process(view(tex, -kB / 2), view(tex, kB / 2), 0.05, slam.filter().rig().head_T_left),
+               horopter::InvalidArgument);  // only one of the two
+  unchanged();
+  // still works afterwards
+  EXPECT_NO_THROW(slam.process(view(tex, -kB / 2), view(tex, kB / 2), 0.05));
+
+  // A calibration that does not match the images.
+  StereoSlam big(parallel_calibration(800, 600), FilterOptions{}, FrontEndOptions{}, HeadState{}, initial_cov());
+  EXPECT_THROW(big.process(view(tex, -kB / 2), view(tex, kB / 2), 0.05), horopter::InvalidArgument);
+  EXPECT_EQ(big.filter().feature_count(), 0);
+  EXPECT_EQ(big.frames_processed(), 0);
+  // principal point outside the image / unknown size: refused at construction
+  EXPECT_THROW(
+      { StereoSlam s(parallel_calibration(320, 240), FilterOptions{}, FrontEndOptions{}, HeadState{}, initial_cov()); },
+      horopter::InvalidArgument);
+  auto nosize = parallel_calibration();
+  nosize.image_size.reset();
+  EXPECT_THROW({ StereoSlam s(nosize, FilterOptions{}, FrontEndOptions{}, HeadState{}, initial_cov()); },
+               horopter::InvalidArgument);
+}
