@@ -89,11 +89,13 @@ int main(int argc, char** argv) {
   std::string seq, out, variant = "error_state";
   long max_frames = -1;
   double sigma_accel = 2.0, sigma_alpha = 2.0;
+  int max_features = 400;
   app.add_option("--sequence", seq, "sequence folder (left/, right/, calib.yml, ...)")->required();
   app.add_option("--out", out, "output folder")->required();
   app.add_option("--variant", variant, "error_state | quaternion | motor")
       ->check(CLI::IsMember({"error_state", "quaternion", "motor"}));
   app.add_option("--frames", max_frames, "process at most N frames");
+  app.add_option("--max-features", max_features, "bounded map size");
   app.add_option("--sigma-accel", sigma_accel, "linear acceleration noise (m/s^2)");
   app.add_option("--sigma-alpha", sigma_alpha, "angular acceleration noise (rad/s^2)");
   CLI11_PARSE(app, argc, argv);
@@ -124,7 +126,7 @@ int main(int argc, char** argv) {
     fo.sigma_accel = sigma_accel;
     fo.sigma_alpha = sigma_alpha;
     fo.sigma_pixel = 1.0;
-    fo.max_features = 400;
+    fo.max_features = max_features;
     fo.max_failures = 1000000;  // the front end's policy decides (FrontEndOptions)
     fo.image_border = 6;
     FrontEndOptions feo;
