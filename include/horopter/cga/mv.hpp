@@ -36,11 +36,6 @@ template <class T, BladeSet S>
 class Mv;
 
 namespace detail {
-template <class X>
-struct is_mv : std::false_type {};
-template <class T, BladeSet S>
-struct is_mv<Mv<T, S>> : std::true_type {};
-
 /// For each blade of set To, its storage index in set From (−1 when absent):
 /// a compile-time table, so that projections and sums cost no blade search.
 template <BladeSet From, BladeSet To>
@@ -61,9 +56,6 @@ inline constexpr auto kGradeSigns = [] {
   return m;
 }();
 
-/// The Mv base of a type (entities derive from Mv).
-template <class T, BladeSet S>
-constexpr const Mv<T, S>& as_mv(const Mv<T, S>& m) { return m; }
 }  // namespace detail
 
 template <class T, BladeSet S>

@@ -137,16 +137,4 @@ constexpr void expand_product(const T* a, const T* b, T* r) {
   }(std::make_index_sequence<static_cast<std::size_t>(Tab::n_slots)>{});
 }
 
-/// Change of basis for a blade set: the blades of the other basis that the
-/// blades of S expand into.
-constexpr BladeSet null_set_to_pm(BladeSet s) {
-  BladeSet r = 0;
-  for (unsigned b = 0; b < 32; ++b)
-    if (set_has(s, b)) {
-      const Expansion e = null_to_pm(b);
-      for (int k = 0; k < e.n; ++k) r |= BladeSet{1} << e.t[k].blade;
-    }
-  return r;
-}
-
 }  // namespace horopter::cga::detail
