@@ -1,6 +1,7 @@
 #include <horopter/slam/active_search.hpp>
 
 #include <Eigen/Cholesky>
+#include <opencv2/imgproc.hpp>
 #include <cmath>
 
 namespace horopter::slam {
@@ -15,6 +16,57 @@ std::optional<Patch> extract_patch(const cv::Mat& grey, const Vec2& uv, int half
   p.pixels.reserve(static_cast<std::size_t>(p.size) * p.size);
   for (int y = cy - half; y <= cy + half; ++y)
     for (int x = cx - half; x <= cx + half; ++x) p.pixels.push_back(grey.at<std::uint8_t>(y, x));
+  p.centre = Vec2(uv.x() - (cx - half), uv.y() - (cy - half));
+  return p;
+}
+
+Eigen::Matrix2d patch_warp_jacobian(const CameraModel& source_camera, const Pose& world_T_source,
+                                    const CameraModel& camera, const Pose& world_T_camera, const Vec3& point_world) {
+  if (!point_world.allFinite()) throw InvalidArgument("patch_warp_jacobian: non-finite point");
+  const Vec3 ray = point_world - world_T_source.t;
+  if (ray.norm() <= 0) throw InvalidArgument("patch_warp_jacobian: point at the source camera centre");
+  // Basis of the plane through the point facing the source camera.
+  const Vec3 n = ray.normalized();
+  const Vec3 a = std::abs(n.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
+  Eigen::Matrix<double, 3, 2> E;
+  E.col(0) = n.cross(a).normalized();
+  E.col(1) = n.cross(E.col(0));
+  const Vec3 Xs = world_T_source.inverse().apply(point_world);
+  const Vec3 Xc = world_T_camera.inverse().apply(point_world);
+  if (Xs.z() <= 0 || Xc.z() <= 0) throw InvalidArgument("patch_warp_jacobian: point behind a camera");
+  Mat23 Js, Jc;
+  (void)source_camera.project(Xs, &Js);
+  (void)camera.project(Xc, &Jc);
+  const Eigen::Matrix2d Us = Js * world_T_source.R.transpose() * E;  // d u_source / d(plane coords)
+  const Eigen::Matrix2d Uc = Jc * world_T_camera.R.transpose() * E;  // d u_now / d(plane coords)
+  if (std::abs(Uc.determinant()) < 1e-12 * Uc.squaredNorm())
+    throw InvalidArgument("patch_warp_jacobian: the plane is seen edge-on");
+  return Us * Uc.inverse();
+}
+
+std::optional<Patch> warp_patch(const Patch& source, const Eigen::Matrix2d& A_source_now, int half) {
+  if (half < 1 || source.size < 1 || source.pixels.size() != static_cast<std::size_t>(source.size) * source.size ||
+      !A_source_now.allFinite())
+    throw InvalidArgument("warp_patch: bad patch, half size or warp");
+  // Template pixel (x, y) samples the source at centre + A (x - h, y - h); all
+  // four template corners (and with them every sample) must lie inside.
+  const double lim = source.size - 1;
+  for (int sx = -1; sx <= 1; sx += 2)
+    for (int sy = -1; sy <= 1; sy += 2) {
+      const Vec2 q = source.centre + A_source_now * Vec2(sx * half, sy * half);
+      if (q.x() < 0 || q.y() < 0 || q.x() > lim || q.y() > lim) return std::nullopt;
+    }
+  const cv::Mat src(source.size, source.size, CV_8UC1, const_cast<std::uint8_t*>(source.pixels.data()));
+  const Vec2 o = source.centre - A_source_now * Vec2(half, half);
+  const cv::Matx23d M(A_source_now(0, 0), A_source_now(0, 1), o.x(), A_source_now(1, 0), A_source_now(1, 1), o.y());
+  cv::Mat dst;
+  cv::warpAffine(src, dst, M, cv::Size(2 * half + 1, 2 * half + 1), cv::INTER_LINEAR | cv::WARP_INVERSE_MAP,
+                 cv::BORDER_REPLICATE);
+  Patch p;
+  p.size = 2 * half + 1;
+  p.pixels.assign(dst.begin<std::uint8_t>(), dst.end<std::uint8_t>());
+  p.centre = Vec2(half, half);
+  p.world_T_camera = source.world_T_camera;
   return p;
 }
 

@@ -51,7 +51,9 @@ T get(std::istream& is, const std::string& path) {
   return v;
 }
 constexpr char kMagic[] = "HOROPTER-SLAM-MAP";
-constexpr std::uint32_t kVersion = 1;
+// Version 2 adds each patch's camera pose (Patch::world_T_camera); version 1
+// files still load (no pose).
+constexpr std::uint32_t kVersion = 2;
 
 Vec4 quat_of(const Mat3& R) {
   Eigen::Quaterniond q(R);
@@ -147,6 +149,14 @@ void save_map(const std::string& path, const StereoEkf& ekf) {
       put(os, static_cast<std::int64_t>(f.last_matched));
       put(os, static_cast<std::int32_t>(f.patch.size));
       os.write(reinterpret_cast<const char*>(f.patch.pixels.data()), static_cast<std::streamsize>(f.patch.pixels.size()));
+      put(os, f.patch.centre.x());
+      put(os, f.patch.centre.y());
+      put(os, static_cast<std::int32_t>(f.patch.world_T_camera.has_value()));
+      if (f.patch.world_T_camera) {
+        for (int i = 0; i < 3; ++i)
+          for (int j = 0; j < 3; ++j) put(os, f.patch.world_T_camera->R(i, j));
+        for (int i = 0; i < 3; ++i) put(os, f.patch.world_T_camera->t[i]);
+      }
     }
     const auto n = static_cast<std::int32_t>(s.covariance.rows());
     put(os, n);
@@ -160,7 +170,8 @@ FilterSnapshot load_map(const std::string& path) {
   char magic[sizeof(kMagic)];
   is.read(magic, sizeof(magic));
   if (!is || std::string(magic, sizeof(magic) - 1) != std::string(kMagic)) throw IoError("not a horopter slam map file", path);
-  if (get<std::uint32_t>(is, path) != kVersion) throw IoError("unsupported map file version", path);
+  const auto version = get<std::uint32_t>(is, path);
+  if (version < 1 || version > kVersion) throw IoError("unsupported map file version", path, std::to_string(version));
   FilterSnapshot s;
   const auto var = get<std::int32_t>(is, path);
   if (var < 0 || var > 2) throw IoError("bad variant in the map file", path, std::to_string(var));
@@ -189,6 +200,25 @@ FilterSnapshot load_map(const std::string& path) {
     f.patch.pixels.resize(static_cast<std::size_t>(f.patch.size) * f.patch.size);
     is.read(reinterpret_cast<char*>(f.patch.pixels.data()), static_cast<std::streamsize>(f.patch.pixels.size()));
     if (!is) throw IoError("map file is truncated", path);
+    if (version >= 2) {
+      f.patch.centre.x() = get<double>(is, path);
+      f.patch.centre.y() = get<double>(is, path);
+      if (!f.patch.centre.allFinite() || f.patch.centre.minCoeff() < 0 || f.patch.centre.maxCoeff() > f.patch.size - 1)
+        throw IoError("bad patch centre in the map file", path);
+      const auto has_pose = get<std::int32_t>(is, path);
+      if (has_pose != 0 && has_pose != 1) throw IoError("bad patch pose flag in the map file", path);
+      if (has_pose == 1) {
+        Pose c;
+        for (int i = 0; i < 3; ++i)
+          for (int j = 0; j < 3; ++j) c.R(i, j) = get<double>(is, path);
+        for (int i = 0; i < 3; ++i) c.t[i] = get<double>(is, path);
+        if (!c.R.allFinite() || !c.t.allFinite() || (c.R.transpose() * c.R - Mat3::Identity()).norm() > 1e-6)
+          throw IoError("bad patch pose in the map file", path);
+        f.patch.world_T_camera = c;
+      }
+    } else {
+      f.patch.centre = Vec2::Constant(f.patch.size / 2);  // version 1: the centre pixel
+    }
     s.features.push_back(std::move(f));
   }
   const auto n = get<std::int32_t>(is, path);

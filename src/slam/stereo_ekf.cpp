@@ -294,7 +294,7 @@ std::vector<int> StereoEkf::features_in_view() const {
   return ids;
 }
 
-UpdateReport StereoEkf::update(const std::vector<StereoObservation>& observations) {
+UpdateReport StereoEkf::update(const std::vector<StereoObservation>& observations, const std::vector<int>& not_searched) {
   // ---- validation: nothing is changed before this passes ----
   std::vector<int> idx(observations.size());
   {
@@ -473,6 +473,7 @@ UpdateReport StereoEkf::update(const std::vector<StereoObservation>& observation
                          (p.front[1] && rig_.right.in_image(p.z.tail<2>(), opt_.image_border));
     if (!in_view) continue;  // out of view: kept in the state (Sec. 4.4)
     ++rep.predicted_in_view;
+    if (std::find(not_searched.begin(), not_searched.end(), f.id) != not_searched.end()) continue;  // not a failure
     if (++f.failures >= opt_.max_failures) to_delete.push_back(f.id);
   }
   for (int id : to_delete) remove_feature(id);

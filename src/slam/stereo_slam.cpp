@@ -94,7 +94,8 @@ StereoSlam::StereoSlam(const stereo::StereoCalibration& calibration, const Filte
       ekf_(fixed_rig_, filter_options, initial, initial_covariance) {
   D1_ = cal_.D1.reshape(1, 1).clone();
   D2_ = cal_.D2.reshape(1, 1).clone();
-  if (opt_.patch_half < 1 || opt_.search_sigma <= 0 || opt_.target_in_view < 0 || opt_.d_max <= opt_.d_min)
+  if (opt_.patch_half < 1 || opt_.patch_source_half < 0 || !(opt_.max_scale_change >= 1.0) ||
+      !(opt_.max_view_angle_deg > 0 && opt_.max_view_angle_deg <= 180) || opt_.search_sigma <= 0 || opt_.target_in_view < 0 || opt_.d_max <= opt_.d_min)
     throw InvalidArgument("StereoSlam: bad front-end options");
 }
 
@@ -123,19 +124,54 @@ FrontEndReport StereoSlam::process(const cv::Mat& left_in, const cv::Mat& right_
   // ---- 2. active search ----
   t0 = Clock::now();
   std::vector<StereoObservation> obs;
+  std::vector<int> not_searched;
   std::vector<Vec2> tracked;  // left positions of the features found this frame (for the new-corner mask)
+  const Pose world_T_head = ekf_.world_T_head();
+  const Pose world_T_cam[2] = {world_T_head * rig.head_T_left, world_T_head * rig.head_T_right};
+  const CameraModel* cams[2] = {&rig.left, &rig.right};
+  const double cos_max = std::cos(opt_.max_view_angle_deg * 3.14159265358979323846 / 180.0);
   for (int id : ekf_.features_in_view()) {
     const Feature* f = ekf_.find_feature(id);
     const auto pred = ekf_.predict_measurement(id);
     if (!f || !pred || f->patch.size == 0) continue;
+    // Template per camera: the stored patch warped into the predicted view.
+    std::optional<Patch> tmpl[2];
+    bool any = false;
+    const Vec3 X = ekf_.feature_position(id);
+    for (int c = 0; c < 2; ++c) {
+      if (!pred->in_view[c]) continue;
+      if (!f->patch.world_T_camera || f->patch.size == 2 * opt_.patch_half + 1) {
+        tmpl[c] = f->patch;  // stored unwarped (or loaded from an old map)
+        any = true;
+        continue;
+      }
+      const Pose& src = *f->patch.world_T_camera;
+      const Vec3 r0 = (X - src.t).normalized(), r1 = (X - world_T_cam[c].t).normalized();
+      if (r0.dot(r1) < cos_max) continue;
+      Eigen::Matrix2d A;
+      try {
+        A = patch_warp_jacobian(rig.left, src, *cams[c], world_T_cam[c], X);
+      } catch (const InvalidArgument&) {
+        continue;  // behind a camera or seen edge-on: no prediction of the appearance
+      }
+      const double scale = std::sqrt(std::abs(A.determinant()));
+      if (!(scale <= opt_.max_scale_change && scale * opt_.max_scale_change >= 1.0)) continue;
+      tmpl[c] = warp_patch(f->patch, A, opt_.patch_half);
+      any = any || tmpl[c].has_value();
+    }
+    if (!any) {
+      not_searched.push_back(id);
+      ++rep.not_searched;
+      continue;
+    }
     ++rep.searched;
     StereoObservation o;
     o.id = id;
     for (int c = 0; c < 2; ++c) {
-      if (!pred->in_view[c]) continue;
+      if (!pred->in_view[c] || !tmpl[c]) continue;
       const Vec2 z = pred->z.segment<2>(2 * c);
       const Eigen::Matrix2d S = pred->S.block<2, 2>(2 * c, 2 * c);
-      const auto m = active_search(c == 0 ? left : right, f->patch, z, S, opt_.search_sigma, opt_.min_score,
+      const auto m = active_search(c == 0 ? left : right, *tmpl[c], z, S, opt_.search_sigma, opt_.min_score,
                                    opt_.max_search_radius);
       if (!m) continue;
       if (c == 0) {
@@ -156,8 +192,9 @@ FrontEndReport StereoSlam::process(const cv::Mat& left_in, const cv::Mat& right_
 
   // ---- 3. update ----
   t0 = Clock::now();
-  rep.update = ekf_.update(obs);
+  rep.update = ekf_.update(obs, not_searched);
   rep.update_us = us_since(t0);
+  rep.observations = std::move(obs);
 
   // ---- 4. feature management: poor features out, new features from stereo ----
   t0 = Clock::now();
@@ -167,6 +204,26 @@ FrontEndReport StereoSlam::process(const cv::Mat& left_in, const cv::Mat& right_
   for (int id : poor) ekf_.remove_feature(id);
   rep.removed = static_cast<int>(poor.size());
   if (rep.update.accepted < opt_.target_in_view) {
+    // Bounded map full: make room by evicting the least established features
+    // that are not in view now (fewest accepted measurements, then the longest
+    // unseen), so that the ones the loop needs stay (Sec. 4.4).
+    const int room = ekf_.options().max_features - ekf_.feature_count();
+    if (room < opt_.max_new_per_frame) {
+      std::vector<int> in_view = ekf_.features_in_view();
+      std::sort(in_view.begin(), in_view.end());
+      std::vector<const Feature*> cand;
+      for (const Feature& f : ekf_.features())
+        if (!std::binary_search(in_view.begin(), in_view.end(), f.id)) cand.push_back(&f);
+      std::sort(cand.begin(), cand.end(), [](const Feature* a, const Feature* b) {
+        return a->times_matched != b->times_matched ? a->times_matched < b->times_matched
+                                                    : a->last_matched < b->last_matched;
+      });
+      std::vector<int> evict;
+      for (std::size_t k = 0; k < cand.size() && static_cast<int>(evict.size()) < opt_.max_new_per_frame - room; ++k)
+        evict.push_back(cand[k]->id);
+      for (int id : evict) ekf_.remove_feature(id);
+      rep.removed += static_cast<int>(evict.size());
+    }
     rep.initialised = initialise_features(left, right, tracked);
   }
   rep.init_us = us_since(t0);
@@ -186,7 +243,7 @@ int StereoSlam::initialise_features(const cv::Mat& left, const cv::Mat& right, c
 
   // Corners away from the tracked features (their positions undistorted like the image).
   cv::Mat mask(left.size(), CV_8U, cv::Scalar(0));
-  const int b = std::max(opt_.border, opt_.patch_half + 2);
+  const int b = std::max(opt_.border, std::max(opt_.patch_half, opt_.patch_source_half) + 2);
   mask(cv::Rect(b, b, left.cols - 2 * b, left.rows - 2 * b)).setTo(255);
   if (!tracked.empty()) {
     std::vector<cv::Point2f> tz, tu;
@@ -237,8 +294,9 @@ int StereoSlam::initialise_features(const cv::Mat& left, const cv::Mat& right, c
     // which is what the measurement model predicts.
     const Vec2 uv = rig.left.project(X->X);
     if (!rig.left.in_image(uv, b)) continue;
-    auto patch = extract_patch(left, uv, opt_.patch_half);
+    auto patch = extract_patch(left, uv, std::max(opt_.patch_half, opt_.patch_source_half));
     if (!patch) continue;
+    patch->world_T_camera = ekf_.world_T_head() * rig.head_T_left;
     const Vec3 p_head = rig.head_T_left.apply(X->X);
     const Mat3 cov_head = rig.head_T_left.R * X->cov * rig.head_T_left.R.transpose();
     std::optional<int> id;

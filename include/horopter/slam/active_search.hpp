@@ -16,7 +16,24 @@ namespace horopter::slam {
 
 /// (2h+1)^2 patch of an 8-bit grey image centred at the pixel nearest to uv;
 /// nullopt when it does not fit inside the image.
+/// Patch::centre is set to uv in patch coordinates.
 std::optional<Patch> extract_patch(const cv::Mat& grey, const Vec2& uv, int half);
+
+/// Local affine map A = d u_source / d u_now between the image a patch was
+/// cut from and the image it is searched in, for the plane through the
+/// feature's point facing the source camera (MonoSLAM's patch warping with
+/// the normal along the viewing ray, Davison et al. 2007, Sec. 3.5):
+/// A = U_s U_c^-1 with U = J_proj R^T E, E a basis of the plane and J_proj
+/// the projection Jacobian including distortion. sqrt|det A| is the scale
+/// change (> 1: the point is now farther away than when the patch was cut).
+/// @throws horopter::InvalidArgument point behind a camera or plane edge-on.
+Eigen::Matrix2d patch_warp_jacobian(const CameraModel& source_camera, const Pose& world_T_source,
+                                    const CameraModel& camera, const Pose& world_T_camera, const Vec3& point_world);
+
+/// The (2h+1)^2 template predicted for the current view: template pixel
+/// (x, y) samples `source` bilinearly at source.centre + A (x - h, y - h).
+/// nullopt when the warped template would reach outside the source patch.
+std::optional<Patch> warp_patch(const Patch& source, const Eigen::Matrix2d& A_source_now, int half);
 
 struct SearchResult {
   Vec2 uv;       ///< sub-pixel position (parabola fit of the ZNCC peak)

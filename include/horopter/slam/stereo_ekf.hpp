@@ -31,6 +31,14 @@ namespace horopter::slam {
 struct Patch {
   int size = 0;  ///< side length in pixels (0 = none)
   std::vector<std::uint8_t> pixels;
+  /// Pose of the camera the patch was cut from (world_T_camera, as estimated
+  /// then). The front end compares it with the predicted camera to warp the
+  /// patch and to skip features seen from too different a viewpoint
+  /// (MonoSLAM, Davison et al. 2007, Sec. 3.5). Absent: no such checks.
+  std::optional<Pose> world_T_camera;
+  /// Where the feature's point lies in the patch (pixel coordinates, column x
+  /// row y); extract_patch() sets it to the sub-pixel position it was cut at.
+  Vec2 centre = Vec2::Zero();
 };
 
 /// One map feature. y holds feature_dim(type) parameters.
@@ -133,10 +141,12 @@ class StereoEkf {
   [[nodiscard]] std::vector<int> features_in_view() const;
 
   /// EKF update with the matched observations. Features predicted in view but
-  /// absent or gated out count a failure. Throws InvalidArgument (filter
-  /// unchanged) for an unknown or repeated id, a non-finite coordinate or an
-  /// observation with no camera.
-  UpdateReport update(const std::vector<StereoObservation>& observations);
+  /// absent or gated out count a failure, except those listed in
+  /// `not_searched` (the caller did not look for them, e.g. because their
+  /// appearance from the current viewpoint is not predictable). Throws
+  /// InvalidArgument (filter unchanged) for an unknown or repeated id, a
+  /// non-finite coordinate or an observation with no camera.
+  UpdateReport update(const std::vector<StereoObservation>& observations, const std::vector<int>& not_searched = {});
 
   // ---- state access ----
   [[nodiscard]] Variant variant() const { return opt_.variant; }

@@ -30,7 +30,17 @@
 namespace horopter::slam {
 
 struct FrontEndOptions {
-  int patch_half = 5;            ///< stored patch is (2h+1)^2
+  int patch_half = 5;            ///< searched template is (2h+1)^2
+  /// The patch stored at initialisation is (2s+1)^2 (s >= patch_half) and
+  /// is warped into the predicted view before each search
+  /// (patch_warp_jacobian); s = patch_half stores the template unwarped.
+  int patch_source_half = 15;
+  /// Features whose predicted appearance changed too much since their patch
+  /// was cut are not searched (and not counted as failures): scale change
+  /// beyond this factor either way, or a viewing direction more than
+  /// max_view_angle_deg away (MonoSLAM's limits for a planar patch).
+  double max_scale_change = 2.0;
+  double max_view_angle_deg = 45.0;
   double search_sigma = 3.0;     ///< active search inside the n-sigma ellipse
   double min_score = 0.8;        ///< ZNCC acceptance of the active search
   int max_search_radius = 60;    ///< px cap of the search region
@@ -56,9 +66,13 @@ struct FrontEndOptions {
 struct FrontEndReport {
   UpdateReport update;
   int searched = 0;     ///< features predicted in view and searched
+  int not_searched = 0; ///< predicted in view but outside the appearance limits
   int found = 0;        ///< with a ZNCC match in at least one image
   int initialised = 0;  ///< new features added this frame
   int removed = 0;      ///< features removed by the front-end policy
+  /// The matches given to the update (raw pixels), e.g. for drawing; the
+  /// update's rejected_ids say which of them the chi^2 gate refused.
+  std::vector<StereoObservation> observations;
   double predict_us = 0, search_us = 0, update_us = 0, init_us = 0, total_us = 0;
 };
 
