@@ -217,17 +217,23 @@ int main(int argc, char** argv) {
       // Camera (head) angles: base_R_head = Ry(pan) Rx(tilt) (docs/sim.md); the
       // base is taken as fixed at its first-frame pose (the Fig. 9 sequence).
       const Mat3 world_R_base = gt[0].pose.R * (Ry(joints[0].pan) * Rx(joints[0].tilt)).transpose();
-      double sp = 0, st = 0;
-      std::size_t m = std::min(n, joints.size());
+      double sp = 0, st = 0, base_turn = 0;
+      std::size_t m = std::min({n, joints.size(), gt.size()});
       for (std::size_t i = 0; i < m; ++i) {
+        const Mat3 wRb = gt[i].pose.R * (Ry(joints[i].pan) * Rx(joints[i].tilt)).transpose();
+        base_turn = std::max(base_turn, Eigen::AngleAxisd(world_R_base.transpose() * wRb).angle());
         const Mat3 B = world_R_base.transpose() * traj[i].world_T_head.R;
         const double tilt = std::atan2(-B(1, 2), B(1, 1));
         const double pan = std::atan2(-B(2, 0), B(0, 0));
         sp += std::pow(pan - joints[i].pan, 2);
         st += std::pow(tilt - joints[i].tilt, 2);
       }
-      std::printf("camera angles vs encoders (base fixed at frame 0): pan RMS %.3f deg, tilt RMS %.3f deg\n",
-                  std::sqrt(sp / static_cast<double>(m)) * 180 / M_PI, std::sqrt(st / static_cast<double>(m)) * 180 / M_PI);
+      if (base_turn > 1e-6)  // e.g. the corridor walk: the body turns, the comparison is meaningless
+        std::printf("camera angles vs encoders: not reported, the head's base turns (by up to %.1f deg)\n",
+                    base_turn * 180 / M_PI);
+      else
+        std::printf("camera angles vs encoders (base fixed): pan RMS %.3f deg, tilt RMS %.3f deg\n",
+                    std::sqrt(sp / static_cast<double>(m)) * 180 / M_PI, std::sqrt(st / static_cast<double>(m)) * 180 / M_PI);
     }
     if (ekf.variant() == Variant::Motor) {
       double me = 0;

@@ -93,7 +93,8 @@ double zncc_at(const cv::Mat& img, const std::vector<double>& t, int size, int c
 }  // namespace
 
 std::optional<SearchResult> active_search(const cv::Mat& grey, const Patch& patch, const Vec2& z,
-                                          const Eigen::Matrix2d& S, double n_sigma, double min_score, int max_radius) {
+                                          const Eigen::Matrix2d& S, double n_sigma, double min_score, int max_radius,
+                                          double min_margin) {
   if (grey.empty() || grey.type() != CV_8UC1) throw InvalidArgument("active_search: needs an 8-bit single-channel image");
   if (patch.size < 3 || patch.size % 2 == 0 || patch.pixels.size() != static_cast<std::size_t>(patch.size) * patch.size)
     throw InvalidArgument("active_search: patch must be odd-sized and complete");
@@ -121,11 +122,15 @@ std::optional<SearchResult> active_search(const cv::Mat& grey, const Patch& patc
   const double n2 = n_sigma * n_sigma;
   double best = -2;
   int bx = 0, by = 0;
+  if (x1 < x0 || y1 < y0) return std::nullopt;
+  const int W = x1 - x0 + 1;
+  std::vector<double> score(static_cast<std::size_t>(W) * (y1 - y0 + 1), -2.0);  // -2: outside the ellipse
   for (int y = y0; y <= y1; ++y)
     for (int x = x0; x <= x1; ++x) {
       const Vec2 d(x - z.x(), y - z.y());
       if (d.dot(Si * d) > n2 || d.norm() > max_radius) continue;
       const double c = zncc_at(grey, t, patch.size, x, y);
+      score[static_cast<std::size_t>(y - y0) * W + (x - x0)] = c;
       if (c > best) {
         best = c;
         bx = x;
@@ -133,6 +138,27 @@ std::optional<SearchResult> active_search(const cv::Mat& grey, const Patch& patc
       }
     }
   if (best < min_score) return std::nullopt;
+  if (min_margin > 0) {
+    // Ambiguity (repeated texture): the best other local maximum, more than
+    // 2 px away from the peak, must score at least min_margin lower.
+    auto at = [&](int x, int y) {
+      return x < x0 || x > x1 || y < y0 || y > y1 ? -2.0 : score[static_cast<std::size_t>(y - y0) * W + (x - x0)];
+    };
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x <= x1; ++x) {
+        if (std::abs(x - bx) <= 2 && std::abs(y - by) <= 2) continue;
+        const double c = at(x, y);
+        if (c <= best - min_margin) continue;
+        bool peak = true;
+        for (int dy = -1; dy <= 1 && peak; ++dy)
+          for (int dx = -1; dx <= 1; ++dx)
+            if ((dx || dy) && at(x + dx, y + dy) > c) {
+              peak = false;
+              break;
+            }
+        if (peak) return std::nullopt;
+      }
+  }
   // sub-pixel: 1D parabolas through the neighbours (when they exist)
   auto refine = [&](double cm, double c0, double cp) {
     const double den = cm - 2 * c0 + cp;

@@ -172,7 +172,7 @@ FrontEndReport StereoSlam::process(const cv::Mat& left_in, const cv::Mat& right_
       const Vec2 z = pred->z.segment<2>(2 * c);
       const Eigen::Matrix2d S = pred->S.block<2, 2>(2 * c, 2 * c);
       const auto m = active_search(c == 0 ? left : right, *tmpl[c], z, S, opt_.search_sigma, opt_.min_score,
-                                   opt_.max_search_radius);
+                                   opt_.max_search_radius, opt_.search_margin);
       if (!m) continue;
       if (c == 0) {
         o.has_left = true;

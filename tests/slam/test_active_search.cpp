@@ -69,3 +69,99 @@ TEST(SlamActiveSearch, BadFramesAndInputs) {
   bad.pixels.pop_back();
   EXPECT_THROW(active_search(img, bad, Vec2(50, 50), Eigen::Matrix2d::Identity()), horopter::InvalidArgument);
 }
+
+TEST(SlamPatchWarp, JacobianOfThePlaneMapping) {
+  CameraModel cam;  // f = 500, (320, 240), no distortion
+  Pose src;         // source camera at the origin looking along z
+  const Vec3 X(0.0, 0.0, 4.0);
+  // 1. moving halfway to the point along the ray: the patch now appears twice as large
+  Pose now;
+  now.t = Vec3(0, 0, 2.0);
+  Eigen::Matrix2d A = patch_warp_jacobian(cam, src, cam, now, X);
+  EXPECT_NEAR((A - 0.5 * Eigen::Matrix2d::Identity()).cwiseAbs().maxCoeff(), 0.0, 1e-12);
+  // 2. rolled by 30 deg about the optical axis: u_source = R(30 deg) u_now
+  const double th = 30.0 * M_PI / 180.0;
+  now = Pose{};
+  now.R = Eigen::AngleAxisd(th, Vec3::UnitZ()).toRotationMatrix();
+  A = patch_warp_jacobian(cam, src, cam, now, X);
+  Eigen::Matrix2d Rz;
+  Rz << std::cos(th), -std::sin(th), std::sin(th), std::cos(th);
+  EXPECT_NEAR((A - Rz).cwiseAbs().maxCoeff(), 0.0, 1e-12);
+  // 3. general case with distortion: central differences of the two projections
+  //    of points on the plane through X facing the source camera.
+  CameraModel c2;
+  c2.fx = 480;
+  c2.fy = 470;
+  c2.cx = 300;
+  c2.cy = 250;
+  c2.k1 = -0.2;
+  c2.k2 = 0.05;
+  c2.p1 = 0.001;
+  c2.p2 = -0.002;
+  src.R = Eigen::AngleAxisd(0.2, Vec3(0.3, 1, 0).normalized()).toRotationMatrix();
+  src.t = Vec3(0.1, -0.2, 0.0);
+  now.R = Eigen::AngleAxisd(-0.3, Vec3(0.1, 0.2, 1).normalized()).toRotationMatrix() * src.R;
+  now.t = Vec3(0.8, 0.1, 1.2);
+  const Vec3 P = src.apply(Vec3(0.4, -0.3, 3.5));
+  A = patch_warp_jacobian(cam, src, c2, now, P);
+  const Vec3 n = (P - src.t).normalized();
+  const Vec3 e1 = n.cross(Vec3::UnitY()).normalized(), e2 = n.cross(e1);
+  auto uv = [&](const CameraModel& c, const Pose& T, double a, double b) {
+    return c.project(T.inverse().apply(P + a * e1 + b * e2));
+  };
+  const double h = 1e-5;
+  Eigen::Matrix2d Us, Uc;
+  Us.col(0) = (uv(cam, src, h, 0) - uv(cam, src, -h, 0)) / (2 * h);
+  Us.col(1) = (uv(cam, src, 0, h) - uv(cam, src, 0, -h)) / (2 * h);
+  Uc.col(0) = (uv(c2, now, h, 0) - uv(c2, now, -h, 0)) / (2 * h);
+  Uc.col(1) = (uv(c2, now, 0, h) - uv(c2, now, 0, -h)) / (2 * h);
+  const Eigen::Matrix2d A_num = Us * Uc.inverse();  // independent of the basis chosen in the plane
+  EXPECT_LE((A - A_num).cwiseAbs().maxCoeff(), 1e-6 * std::max(1.0, A.cwiseAbs().maxCoeff()));
+  // behind the current camera: error
+  now = Pose{};
+  now.t = Vec3(0, 0, 5.0);
+  EXPECT_THROW(patch_warp_jacobian(cam, src, cam, now, X), horopter::InvalidArgument);
+}
+
+TEST(SlamPatchWarp, WarpedPatchMatchesTheScaledView) {
+  const cv::Mat img = texture(320, 240, 6);
+  const Vec2 c(160.3, 119.6);
+  const auto source = extract_patch(img, c, 15);
+  ASSERT_TRUE(source);
+  EXPECT_NEAR(source->centre.x(), 15.3, 1e-12);
+  EXPECT_NEAR(source->centre.y(), 14.6, 1e-12);
+  // The view now: the image magnified 1.8x about c (the point came closer).
+  const double s = 1.8;
+  cv::Mat now;
+  const cv::Mat M = (cv::Mat_<double>(2, 3) << s, 0, (1 - s) * c.x(), 0, s, (1 - s) * c.y());
+  cv::warpAffine(img, now, M, img.size(), cv::INTER_CUBIC);
+  const auto warped = warp_patch(*source, Eigen::Matrix2d::Identity() / s, 5);
+  ASSERT_TRUE(warped);
+  EXPECT_EQ(warped->size, 11);
+  const auto plain = extract_patch(img, c, 5);  // the unwarped template
+  ASSERT_TRUE(plain);
+  const Eigen::Matrix2d S = Eigen::Matrix2d::Identity() * 4.0;
+  const auto rw = active_search(now, *warped, c + Vec2(1.2, -0.8), S, 3.0, 0.5);
+  ASSERT_TRUE(rw);
+  EXPECT_GT(rw->score, 0.97);
+  EXPECT_NEAR(rw->uv.x(), c.x(), 0.2);
+  EXPECT_NEAR(rw->uv.y(), c.y(), 0.2);
+  const auto rp = active_search(now, *plain, c + Vec2(1.2, -0.8), S, 3.0, -1.0);
+  ASSERT_TRUE(rp);
+  EXPECT_LT(rp->score, rw->score - 0.05);  // without the warp the match is clearly worse (0.897 vs 0.992)
+  // A warp reaching outside the stored patch cannot be predicted.
+  EXPECT_FALSE(warp_patch(*source, Eigen::Matrix2d::Identity() * 3.5, 5));
+  EXPECT_THROW(warp_patch(*source, Eigen::Matrix2d::Constant(std::nan("")), 5), horopter::InvalidArgument);
+}
+
+TEST(SlamFilterUpdate, NotSearchedFeaturesDoNotCountAsFailures) {
+  const StereoRig rig = StereoRig::from_calibration(CameraModel{}, CameraModel{}, Mat3::Identity(), Vec3(-0.1, 0, 0));
+  StereoEkf ekf(rig, FilterOptions{}, HeadState{}, Eigen::Matrix<double, 12, 12>::Identity() * 1e-6);
+  const auto id = ekf.add_feature(Vec3(0.1, 0.0, 2.0), Mat3::Identity() * 1e-4);
+  ASSERT_TRUE(id);
+  UpdateReport r = ekf.update({}, {*id});
+  EXPECT_EQ(r.predicted_in_view, 1);
+  EXPECT_EQ(ekf.find_feature(*id)->failures, 0);
+  r = ekf.update({});
+  EXPECT_EQ(ekf.find_feature(*id)->failures, 1);
+}

@@ -34,6 +34,13 @@ StereoEkf small_filter(Variant var) {
     Patch p;
     p.size = 5;
     for (int k = 0; k < 25; ++k) p.pixels.push_back(static_cast<std::uint8_t>(10 * i + k));
+    p.centre = Vec2(2.0 + 0.1 * i, 1.75);
+    if (i % 2 == 0) {  // half of them with the camera pose they were cut from
+      Pose c;
+      c.R = rotation_matrix(qexp(Vec3(0.1 * i, -0.2, 0.3)));
+      c.t = Vec3(0.5, -0.25 * i, 1.0);
+      p.world_T_camera = c;
+    }
     (void)ekf.add_feature(Vec3(0.2 * i - 0.5, 0.1, 2.0 + 0.5 * i), Mat3::Identity() * 1e-3, p,
                           i == 5 ? FeatureType::InverseDepth : FeatureType::Xyz);
   }
@@ -55,6 +62,12 @@ TEST(SlamIo, MapSaveLoadRoundTripResumesTheSameFilter) {
     EXPECT_EQ((resumed.head_parameters() - ekf.head_parameters()).cwiseAbs().maxCoeff(), 0.0);
     for (int i = 0; i < ekf.feature_count(); ++i) {
       EXPECT_EQ(resumed.features()[i].patch.pixels, ekf.features()[i].patch.pixels);
+      EXPECT_EQ(resumed.features()[i].patch.centre, ekf.features()[i].patch.centre);
+      ASSERT_EQ(resumed.features()[i].patch.world_T_camera.has_value(), i % 2 == 0);
+      if (i % 2 == 0) {
+        EXPECT_EQ(resumed.features()[i].patch.world_T_camera->R, ekf.features()[i].patch.world_T_camera->R);
+        EXPECT_EQ(resumed.features()[i].patch.world_T_camera->t, ekf.features()[i].patch.world_T_camera->t);
+      }
       EXPECT_EQ(resumed.features()[i].type, ekf.features()[i].type);
       EXPECT_EQ((resumed.features()[i].y - ekf.features()[i].y).norm(), 0.0);
     }

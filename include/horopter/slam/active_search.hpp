@@ -42,11 +42,14 @@ struct SearchResult {
 
 /// Best ZNCC match of `patch` among the integer pixels inside the ellipse
 /// (x - z)^T S^-1 (x - z) <= n_sigma^2 (never more than max_radius px from z);
-/// nullopt when no candidate reaches min_score. Throws InvalidArgument for a
-/// non-8-bit-grey image, an empty patch, or an S that is not positive definite.
+/// nullopt when no candidate reaches min_score, or (min_margin > 0) when
+/// another local maximum more than 2 px from the best scores within
+/// min_margin of it (an ambiguous match, e.g. on a repeated texture).
+/// Throws InvalidArgument for a non-8-bit-grey image, an empty patch, or an S
+/// that is not positive definite.
 std::optional<SearchResult> active_search(const cv::Mat& grey, const Patch& patch, const Vec2& z,
                                           const Eigen::Matrix2d& S, double n_sigma = 3.0, double min_score = 0.8,
-                                          int max_radius = 80);
+                                          int max_radius = 80, double min_margin = 0.0);
 
 /// Throws InvalidArgument unless both frames are 8-bit single-channel images
 /// of the sizes of the rig's calibration.

@@ -43,6 +43,10 @@ struct FrontEndOptions {
   double max_view_angle_deg = 45.0;
   double search_sigma = 3.0;     ///< active search inside the n-sigma ellipse
   double min_score = 0.8;        ///< ZNCC acceptance of the active search
+  /// Ambiguity test of the active search: a second ZNCC peak within this
+  /// margin of the best rejects the match (repeated textures; matters most
+  /// when the search regions are large, e.g. at a loop closure). 0 = off.
+  double search_margin = 0.05;
   int max_search_radius = 60;    ///< px cap of the search region
   int target_in_view = 24;       ///< initialise new features when fewer are matched
   int max_new_per_frame = 12;    ///< features added per initialisation
