@@ -483,6 +483,102 @@ UpdateReport StereoEkf::update(const std::vector<StereoObservation>& observation
   return rep;
 }
 
+std::vector<int> StereoEkf::consensus(const std::vector<StereoObservation>& observations,
+                                     const std::vector<int>& hypotheses, double threshold_px) const {
+  if (!(threshold_px > 0)) throw InvalidArgument("StereoEkf::consensus: threshold must be > 0");
+  std::vector<int> idx(observations.size());
+  for (std::size_t i = 0; i < observations.size(); ++i) {
+    const StereoObservation& o = observations[i];
+    idx[i] = index_of(o.id);
+    if (idx[i] < 0) throw InvalidArgument("StereoEkf::consensus: unknown feature id", {}, std::to_string(o.id));
+    if ((o.has_left && !o.left.allFinite()) || (o.has_right && !o.right.allFinite()))
+      throw InvalidArgument("StereoEkf::consensus: non-finite measurement", {}, std::to_string(o.id));
+  }
+  for (int h : hypotheses)
+    if (h < 0 || h >= static_cast<int>(observations.size()))
+      throw InvalidArgument("StereoEkf::consensus: hypothesis index out of range", {}, std::to_string(h));
+  const double r2 = opt_.sigma_pixel * opt_.sigma_pixel;
+  const MatX Phh = sym_block(0, nh_);
+  auto within = [&](const StereoObservation& o, const StereoPrediction& p) {
+    if (o.has_left && p.front[0] && (o.left - p.z.head<2>()).norm() > threshold_px) return false;
+    if (o.has_right && p.front[1] && (o.right - p.z.tail<2>()).norm() > threshold_px) return false;
+    return (o.has_left && p.front[0]) || (o.has_right && p.front[1]);
+  };
+  std::vector<int> best;
+  int best_h = -1;
+  const std::vector<int> hyp_sorted = [&] {
+    std::vector<int> v = hypotheses;
+    std::sort(v.begin(), v.end());
+    return v;
+  }();
+  for (int h : hypotheses) {
+    const StereoObservation& o = observations[static_cast<std::size_t>(h)];
+    const Feature& f = features_[static_cast<std::size_t>(idx[static_cast<std::size_t>(h)])];
+    const StereoPrediction p = predict_stereo(opt_.variant, head_, rig_, f.type, f.y);
+    int rows[4], m = 0;
+    Eigen::Vector4d nu;
+    const Vec2 meas[2] = {o.left, o.right};
+    const bool use[2] = {o.has_left && p.front[0], o.has_right && p.front[1]};
+    for (int c = 0; c < 2; ++c)
+      if (use[c]) {
+        rows[m] = 2 * c;
+        rows[m + 1] = 2 * c + 1;
+        nu.segment<2>(m) = meas[c] - p.z.segment<2>(2 * c);
+        m += 2;
+      }
+    if (m == 0) continue;
+    const int d = feature_dim(f.type), off = f.offset;
+    MatX Hh(m, nh_), Hf(m, d);
+    for (int j = 0; j < m; ++j) {
+      Hh.row(j) = p.H_head.row(rows[j]);
+      Hf.row(j) = p.H_feat.row(rows[j]);
+    }
+    // P H^T (n x m) from the head and feature block columns, as in update().
+    MatX PHt(n_, m);
+    PHt.topRows(nh_).noalias() = Phh * Hh.transpose();
+    if (n_ > nh_) PHt.bottomRows(n_ - nh_).noalias() = P_.block(nh_, 0, n_ - nh_, nh_) * Hh.transpose();
+    const MatX HfT = Hf.transpose();
+    PHt.topRows(off).noalias() += P_.block(off, 0, d, off).transpose() * HfT;
+    PHt.middleRows(off, d).noalias() += sym_block(off, d) * HfT;
+    const int below = n_ - off - d;
+    if (below > 0) PHt.bottomRows(below).noalias() += P_.block(off + d, off, below, d) * HfT;
+    MatX S = Hh * PHt.topRows(nh_) + Hf * PHt.middleRows(off, d);
+    S = 0.5 * (S + S.transpose()).eval();
+    S.diagonal().array() += r2;
+    const Eigen::LDLT<MatX> ldlt(S);
+    if (ldlt.info() != Eigen::Success) continue;
+    const Eigen::VectorXd dx = PHt * ldlt.solve(Eigen::VectorXd(nu.head(m)));
+    // The hypothesised state (same correction rule as update()).
+    const VecX head = head_correct(opt_.variant, head_, dx.head(nh_));
+    const Vec3 th = opt_.variant == Variant::ErrorState ? Vec3(dx.segment<3>(3)) : Vec3::Zero();
+    const Mat3 E = so3_exp(th), Jl = so3_left_jacobian(th);
+    std::vector<int> support;
+    int nh_support = 0;
+    for (std::size_t i = 0; i < observations.size(); ++i) {
+      const Feature& g = features_[static_cast<std::size_t>(idx[i])];
+      Vec6 y = g.y;
+      if (feature_is_invariant(opt_.variant, g.type))
+        y.head<3>() = E * g.y.head<3>() + Jl * dx.segment<3>(g.offset);
+      else
+        y.head(feature_dim(g.type)) += dx.segment(g.offset, feature_dim(g.type));
+      const StereoPrediction q = predict_stereo(opt_.variant, head, rig_, g.type, y, false);
+      if (!within(observations[i], q)) continue;
+      support.push_back(static_cast<int>(i));
+      if (std::binary_search(hyp_sorted.begin(), hyp_sorted.end(), static_cast<int>(i))) ++nh_support;
+    }
+    const int best_nh = best_h < 0 ? -1 : [&] {
+      int c = 0;
+      for (int i : best) c += std::binary_search(hyp_sorted.begin(), hyp_sorted.end(), i) ? 1 : 0;
+      return c;
+    }();
+    if (nh_support > best_nh || (nh_support == best_nh && support.size() > best.size())) {
+      best = std::move(support);
+      best_h = h;
+    }
+  }
+  return best;
+}
+
 Pose StereoEkf::world_T_head() const {
   const HeadState h = head();
   Pose p;

@@ -126,6 +126,7 @@ FrontEndReport StereoSlam::process(const cv::Mat& left_in, const cv::Mat& right_
   std::vector<StereoObservation> obs;
   std::vector<int> not_searched;
   std::vector<Vec2> tracked;  // left positions of the features found this frame (for the new-corner mask)
+  std::vector<double> search_sigma;  // per observation: largest search-region sigma (px)
   const Pose world_T_head = ekf_.world_T_head();
   const Pose world_T_cam[2] = {world_T_head * rig.head_T_left, world_T_head * rig.head_T_right};
   const CameraModel* cams[2] = {&rig.left, &rig.right};
@@ -183,9 +184,48 @@ FrontEndReport StereoSlam::process(const cv::Mat& left_in, const cv::Mat& right_
       }
     }
     if (o.has_left || o.has_right) {
+      double sig = 0;
+      for (int c = 0; c < 2; ++c)
+        if ((c == 0 ? o.has_left : o.has_right))
+          sig = std::max(sig, std::sqrt(std::max(pred->S(2 * c, 2 * c), pred->S(2 * c + 1, 2 * c + 1))));
+      search_sigma.push_back(sig);
       ++rep.found;
       tracked.push_back(o.has_left ? o.left : Vec2(pred->z.head<2>()));
       obs.push_back(o);
+    }
+  }
+  // Uncertain predictions: only a consensus of them is used (see FrontEndOptions).
+  if (opt_.uncertain_sigma_px > 0) {
+    std::vector<int> uncertain;
+    for (std::size_t i = 0; i < obs.size(); ++i)
+      if (search_sigma[i] > opt_.uncertain_sigma_px) uncertain.push_back(static_cast<int>(i));
+    if (!uncertain.empty()) {
+      std::vector<char> keep(obs.size(), 1);
+      for (int i : uncertain) keep[static_cast<std::size_t>(i)] = 0;
+      if (static_cast<int>(uncertain.size()) >= opt_.min_consensus) {
+        const std::vector<int> support = ekf_.consensus(obs, uncertain, opt_.consensus_px);
+        int n_unc = 0;
+        for (int i : support) n_unc += search_sigma[static_cast<std::size_t>(i)] > opt_.uncertain_sigma_px ? 1 : 0;
+        if (n_unc >= opt_.min_consensus)
+          for (int i : support) keep[static_cast<std::size_t>(i)] = 1;
+        for (int i : uncertain) keep[static_cast<std::size_t>(i)] = keep[static_cast<std::size_t>(i)] && n_unc >= opt_.min_consensus;
+      }
+      std::vector<StereoObservation> kept;
+      std::vector<Vec2> kept_tracked;
+      for (std::size_t i = 0; i < obs.size(); ++i) {
+        if (keep[i]) {
+          kept.push_back(obs[i]);
+          kept_tracked.push_back(tracked[i]);
+        } else if (search_sigma[i] > opt_.uncertain_sigma_px) {
+          not_searched.push_back(obs[i].id);  // held back: not a failure
+          ++rep.deferred;
+        } else {
+          kept.push_back(obs[i]);  // a certain match outside the support: the chi^2 gate decides
+          kept_tracked.push_back(tracked[i]);
+        }
+      }
+      obs = std::move(kept);
+      tracked = std::move(kept_tracked);
     }
   }
   rep.search_us = us_since(t0);

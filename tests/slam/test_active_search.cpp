@@ -165,3 +165,54 @@ TEST(SlamFilterUpdate, NotSearchedFeaturesDoNotCountAsFailures) {
   r = ekf.update({});
   EXPECT_EQ(ekf.find_feature(*id)->failures, 1);
 }
+
+TEST(SlamConsensus, OneObservationHypothesesSeparateAWrongMatch) {
+  // A map known in the world while the head was certain; then the head
+  // drifts (prediction only: sigma 0.22 m, 1.3 deg) and comes back to see it,
+  // 4 cm off its estimate: five correct stereo matches and one 15 px off.
+  const StereoRig rig = StereoRig::from_calibration(CameraModel{}, CameraModel{}, Mat3::Identity(), Vec3(-0.1, 0, 0));
+  const Eigen::Matrix<double, 12, 12> P0 = Eigen::Matrix<double, 12, 12>::Identity() * 1e-10;
+  FilterOptions fo;
+  fo.sigma_pixel = 0.5;
+  fo.sigma_accel = 0.1;
+  fo.sigma_alpha = 0.01;
+  StereoEkf ekf(rig, fo, HeadState{}, P0);
+  const std::vector<Vec3> pts = {{-0.6, -0.3, 3.0}, {0.5, -0.2, 2.5}, {0.1, 0.4, 4.0},
+                                 {-0.3, 0.2, 2.0}, {0.7, 0.3, 3.5}, {0.0, -0.5, 3.0}};
+  std::vector<int> ids;
+  for (const Vec3& p : pts) ids.push_back(*ekf.add_feature(p, Mat3::Identity() * 1e-8));
+  ekf.predict(1.0);
+  ekf.predict(1.0);
+  ASSERT_NEAR(ekf.pose_covariance()(3, 3), 0.05, 1e-3);
+  Pose world_T_head_true;
+  world_T_head_true.t = Vec3(0.04, -0.01, 0.02);
+  std::vector<StereoObservation> obs;
+  for (std::size_t k = 0; k < pts.size(); ++k) {
+    const Vec3 Xh = world_T_head_true.inverse().apply(pts[k]);
+    StereoObservation o;
+    o.id = ids[k];
+    o.has_left = o.has_right = true;
+    o.left = rig.left.project(rig.head_T_left.inverse().apply(Xh));
+    o.right = rig.right.project(rig.head_T_right.inverse().apply(Xh));
+    if (k == 2) {  // the wrong match (e.g. a repeated texture), in both images
+      o.left.x() += 15;
+      o.right.x() += 15;
+    }
+    obs.push_back(o);
+  }
+  // The prediction error of the correct matches (5-11 px) exceeds the threshold
+  // before any hypothesis: the support really comes from the one-observation updates.
+  const auto pred0 = ekf.predict_measurement(ids[0]);
+  ASSERT_TRUE(pred0);
+  EXPECT_GT((obs[0].left - pred0->z.head<2>()).norm(), 7.0);
+  const VecX head_before = ekf.head_parameters();
+  const std::vector<int> all = {0, 1, 2, 3, 4, 5};
+  const std::vector<int> support = ekf.consensus(obs, all, 2.0);
+  EXPECT_EQ(support, (std::vector<int>{0, 1, 3, 4, 5}));
+  // Only the wrong match as hypothesis: it explains nothing but itself.
+  EXPECT_EQ(ekf.consensus(obs, {2}, 2.0), (std::vector<int>{2}));
+  // The filter is unchanged; bad arguments throw.
+  EXPECT_EQ(ekf.head_parameters(), head_before);
+  EXPECT_THROW((void)ekf.consensus(obs, {7}, 2.0), horopter::InvalidArgument);
+  EXPECT_THROW((void)ekf.consensus(obs, all, 0.0), horopter::InvalidArgument);
+}

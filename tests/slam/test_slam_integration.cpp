@@ -147,10 +147,9 @@ TEST(SlamIntegration, CorridorLoopAteAndLoopClosure) {
       std::max_element(es.pos_cov_trace.begin(), es.pos_cov_trace.end()) - es.pos_cov_trace.begin());
   EXPECT_GT(imax, s.truth.size() / 2);
   EXPECT_LT(es.pos_cov_trace.back(), 0.1 * es.pos_cov_trace[imax]);
-  // Not asserted: the final position error. The first re-observed features
-  // at the loop can be matched wrongly inside their large search regions
-  // (per-feature chi^2 gating only; no 1-point RANSAC / JCBB yet), and then the
-  // filter locks onto that pose: 4 mm to 0.34 m in our runs (docs/results.md).
+  // The loop closure is right, not only confident (before the consensus on
+  // wide search regions, a wrong first match there ended runs 0.26 m off).
+  EXPECT_LT((es.estimate.back().t - s.truth.back().world_T_head.translation()).norm(), 0.05);
   // Motor variant: constraint every frame, ATE within 10 % of the quaternion variant's or better.
   EXPECT_LE(s.runs[2].max_motor_error, 1e-12);
   EXPECT_LE(ate[2], 1.10 * ate[1]);

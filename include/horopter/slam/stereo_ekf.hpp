@@ -148,6 +148,18 @@ class StereoEkf {
   /// non-finite coordinate or an observation with no camera.
   UpdateReport update(const std::vector<StereoObservation>& observations, const std::vector<int>& not_searched = {});
 
+  /// One-observation consensus (the hypothesis step of 1-point RANSAC,
+  /// Civera et al. 2010): for each observation listed in `hypotheses`
+  /// (indices into `observations`), the state after an EKF update with that
+  /// observation alone (x + K_j nu_j, covariance untouched) predicts every
+  /// observation; those within `threshold_px` of their measurement in every
+  /// camera they were measured in are its support. Returns the support
+  /// (indices, ascending) of the hypothesis with the most supporting
+  /// observations among `hypotheses`, ties broken by total support. Const:
+  /// the filter is not changed. Throws like update() for bad observations.
+  [[nodiscard]] std::vector<int> consensus(const std::vector<StereoObservation>& observations,
+                                           const std::vector<int>& hypotheses, double threshold_px) const;
+
   // ---- state access ----
   [[nodiscard]] Variant variant() const { return opt_.variant; }
   [[nodiscard]] const FilterOptions& options() const { return opt_; }

@@ -47,6 +47,16 @@ struct FrontEndOptions {
   /// margin of the best rejects the match (repeated textures; matters most
   /// when the search regions are large, e.g. at a loop closure). 0 = off.
   double search_margin = 0.05;
+  /// Association of uncertain predictions (e.g. the start's features when the
+  /// head comes back at the end of a loop): matches whose search region has a
+  /// standard deviation above `uncertain_sigma_px` (larger axis) are used only
+  /// when at least `min_consensus` of them support one another in the
+  /// one-observation consensus of StereoEkf::consensus (1-point RANSAC's
+  /// hypothesis step, threshold `consensus_px`); otherwise they wait for a
+  /// later frame (not counted as failures). 0 = off.
+  double uncertain_sigma_px = 6.0;
+  int min_consensus = 3;
+  double consensus_px = 3.0;
   int max_search_radius = 60;    ///< px cap of the search region
   int target_in_view = 24;       ///< initialise new features when fewer are matched
   int max_new_per_frame = 12;    ///< features added per initialisation
@@ -71,6 +81,7 @@ struct FrontEndReport {
   UpdateReport update;
   int searched = 0;     ///< features predicted in view and searched
   int not_searched = 0; ///< predicted in view but outside the appearance limits
+  int deferred = 0;     ///< uncertain matches held back for lack of consensus
   int found = 0;        ///< with a ZNCC match in at least one image
   int initialised = 0;  ///< new features added this frame
   int removed = 0;      ///< features removed by the front-end policy
