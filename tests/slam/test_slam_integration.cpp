@@ -177,3 +177,38 @@ TEST(SlamIntegration, Fig9CameraAnglesFollowTheEncoders) {
   EXPECT_LE(pan_rms, 1.0);
   EXPECT_LE(tilt_rms, 1.0);
 }
+
+// The frame-mean criterion (mean over 300 frames of the 50-run NEES
+// average within [5.5, 6.5]) for six blocks of 50 fixed seeds. The initial
+// pose error is unobservable (gauge) and persists, so each block's frame mean
+// inherits the average NEES of its 50 initial draws, whose spread is
+// sqrt(2*6/50) = 0.49 around 6 for ANY filter: a consistent filter misses
+// [5.5, 6.5] for about 30 % of seed blocks. What is asserted: in every block
+// the filter stays within 0.5 of its initial draw (neither gains nor loses
+// consistency), and over all 300 runs the frame mean is within [5.5, 6.5].
+// (Simulated points, no images; here because it takes ~25 s in Release.)
+#include "point_sim.hpp"
+
+TEST(SlamIntegration, ErrorStateNeesOverSixSeedBlocks) {
+  slamtest::SimConfig cfg;
+  slamtest::SimConfig c0 = cfg;
+  c0.frames = 1;
+  c0.blackout_begin = 0;
+  c0.blackout_end = 1;
+  double pooled = 0, pooled_prior = 0;
+  const unsigned blocks[] = {1000u, 2000u, 3000u, 4000u, 5000u, 6000u};
+  for (unsigned s0 : blocks) {
+    const slamtest::McSummary m = slamtest::monte_carlo(Variant::ErrorState, cfg, 50, s0);
+    const double prior = slamtest::monte_carlo(Variant::ErrorState, c0, 50, s0).mean_nees[0];
+    std::printf("[slam] NEES seeds %u-%u: frame mean %.3f, initial draw %.3f (%+.3f), frames in [%.2f, %.2f] %.1f %%\n",
+                s0, s0 + 49, m.mean_of_mean_nees, prior, m.mean_of_mean_nees - prior, m.nees_lo, m.nees_hi,
+                100 * m.frac_nees_in);
+    EXPECT_NEAR(m.mean_of_mean_nees, prior, 0.5);
+    EXPECT_GE(m.frac_nees_in, 0.80);
+    pooled += m.mean_of_mean_nees / 6;
+    pooled_prior += prior / 6;
+  }
+  std::printf("[slam] NEES over 300 runs: frame mean %.3f (initial draw %.3f)\n", pooled, pooled_prior);
+  EXPECT_GE(pooled, 5.5);
+  EXPECT_LE(pooled, 6.5);
+}
