@@ -18,6 +18,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "horopter/binocular.hpp"
+#include "horopter/detail/atomic_file.hpp"
 
 using namespace horopter;
 using namespace horopter::binocular;
@@ -25,14 +26,7 @@ using namespace horopter::binocular;
 namespace {
 
 void write_text_atomic(const std::filesystem::path& path, const std::string& text) {
-  const auto tmp = path.string() + ".tmp";
-  {
-    std::ofstream f(tmp, std::ios::binary);
-    if (!f) throw IoError("cannot write", tmp);
-    f << text;
-    if (!f) throw IoError("cannot write", tmp);
-  }
-  std::filesystem::rename(tmp, path);
+  horopter::detail::write_stream_atomically(path, [&](std::ostream& f) { f << text; }, true);
 }
 
 cv::Mat read_image(const std::string& path, int flags) {

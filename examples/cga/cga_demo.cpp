@@ -17,6 +17,7 @@
 #include <string>
 
 #include "horopter/cga.hpp"
+#include "horopter/detail/atomic_file.hpp"
 
 using namespace horopter::cga;
 
@@ -32,14 +33,7 @@ void check(const std::string& what, double got, double want) {
 
 // Writes text to path through a temporary file and a rename (no partial output).
 void write_atomically(const std::filesystem::path& path, const std::string& text) {
-  const auto tmp = path.string() + ".tmp";
-  {
-    std::ofstream f(tmp);
-    if (!f) throw std::runtime_error("cannot write " + tmp);
-    f << text;
-    if (!f) throw std::runtime_error("error while writing " + tmp);
-  }
-  std::filesystem::rename(tmp, path);
+  horopter::detail::write_stream_atomically(path, [&](std::ostream& f) { f << text; });
 }
 }  // namespace
 

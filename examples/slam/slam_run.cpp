@@ -9,6 +9,7 @@
 // counts), OUT/map.ply, OUT/map.bin (resumable map), OUT/trajectory.png.
 // With groundtruth.txt the filter starts at the first ground-truth pose (the
 // sim's world frame; no alignment afterwards) and the ATE RMSE is printed.
+#include <horopter/detail/atomic_file.hpp>
 #include <horopter/error.hpp>
 #include <horopter/slam.hpp>
 #include <horopter/stereo/calibration.hpp>
@@ -143,8 +144,9 @@ int main(int argc, char** argv) {
     std::vector<TimedPose> traj;
     fs::create_directories(out);
     const fs::path o(out);
-    std::ofstream fe(o / ".frontend.tmp.csv");
-    fe << "frame,time,searched,found,accepted,rejected,initialised,features,predict_us,search_us,update_us,init_us,total_us\n";
+    std::ostringstream fe;  // frontend.csv, written at the end (complete or absent)
+    fe << "frame,time,searched,not_searched,found,deferred,accepted,rejected,initialised,features,predict_us,search_us,"
+          "update_us,init_us,total_us\n";
     double prev_t = 0;
     double sum_total = 0, max_total = 0;
     for (std::size_t i = 0; i < lefts.size(); ++i) {
@@ -168,14 +170,13 @@ int main(int argc, char** argv) {
       traj.push_back({t, slam->filter().world_T_head()});
       sum_total += rep.total_us;
       max_total = std::max(max_total, rep.total_us);
-      fe << i << ',' << t << ',' << rep.searched << ',' << rep.found << ',' << rep.update.accepted << ','
+      fe << i << ',' << t << ',' << rep.searched << ',' << rep.not_searched << ',' << rep.found << ',' << rep.deferred
+         << ',' << rep.update.accepted << ','
          << rep.update.rejected << ',' << rep.initialised << ',' << slam->filter().feature_count() << ','
          << rep.predict_us << ',' << rep.search_us << ',' << rep.update_us << ',' << rep.init_us << ','
          << rep.total_us << '\n';
     }
-    fe.close();
-    if (!fe) throw horopter::IoError("cannot write", (o / "frontend.csv").string());
-    fs::rename(o / ".frontend.tmp.csv", o / "frontend.csv");
+    horopter::detail::write_stream_atomically(o / "frontend.csv", [&](std::ostream& os) { os << fe.str(); });
     const StereoEkf& ekf = slam->filter();
     write_tum((o / "trajectory.tum").string(), traj);
     write_frame_log((o / "frames.csv").string(), records);

@@ -1,5 +1,7 @@
 #include "horopter/binocular/cyclopean.hpp"
 
+#include <horopter/detail/atomic_file.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -124,27 +126,13 @@ CyclopeanView render_cyclopean(const StereoRig& rig, std::span<const Vec3d> poin
 
 void write_image_atomic(const std::string& path, const cv::Mat& image) {
   if (image.empty()) throw InvalidArgument("write_image_atomic: empty image", path);
-  const std::filesystem::path p(path);
-  const std::filesystem::path tmp = p.parent_path() / (p.stem().string() + ".tmp" + p.extension().string());
-  bool ok = false;
-  try {
-    ok = cv::imwrite(tmp.string(), image);
-  } catch (const cv::Exception& e) {
-    std::error_code ec;
-    std::filesystem::remove(tmp, ec);
-    throw IoError("write_image_atomic: cannot encode the image", path, e.what());
-  }
-  if (!ok) {
-    std::error_code ec;
-    std::filesystem::remove(tmp, ec);
-    throw IoError("write_image_atomic: cannot write the image", path);
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, p, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    throw IoError("write_image_atomic: cannot rename the temporary file", path);
-  }
+  horopter::detail::write_atomically(path, [&](const std::filesystem::path& tmp) {
+    try {
+      return cv::imwrite(tmp.string(), image);
+    } catch (const cv::Exception& e) {
+      throw IoError("write_image_atomic: cannot encode the image", path, e.what());
+    }
+  });
 }
 
 }  // namespace horopter::binocular

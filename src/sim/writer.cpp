@@ -1,5 +1,7 @@
 #include "horopter/sim/writer.hpp"
 
+#include "horopter/detail/atomic_file.hpp"
+
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -16,21 +18,6 @@
 namespace horopter::sim {
 namespace fs = std::filesystem;
 namespace {
-
-std::string temp_name(const std::string& path) {
-  const fs::path p(path);
-  // Keep the extension last (cv::FileStorage and cv::imencode pick the format from it).
-  return (p.parent_path() / ("." + p.stem().string() + ".tmp" + p.extension().string())).string();
-}
-
-void commit(const std::string& tmp, const std::string& path) {
-  std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    throw IoError("cannot rename the temporary file into place", path);
-  }
-}
 
 // TUM line; the quaternion's sign is chosen on the hemisphere of the previous
 // one of the same stream (q and -q are the same rotation), so plots stay continuous.
@@ -53,20 +40,8 @@ std::string frame_name(long i) {
 }  // namespace
 
 void write_file_atomic(const std::string& path, const std::string& bytes) {
-  const std::string tmp = temp_name(path);
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw IoError("cannot create the file", tmp);
-    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    out.flush();
-    if (!out) {
-      out.close();
-      std::error_code ec;
-      fs::remove(tmp, ec);
-      throw IoError("cannot write the file", tmp);
-    }
-  }
-  commit(tmp, path);
+  horopter::detail::write_stream_atomically(
+      path, [&](std::ostream& out) { out.write(bytes.data(), static_cast<std::streamsize>(bytes.size())); }, true);
 }
 
 void write_image_atomic(const std::string& path, const cv::Mat& image) {
@@ -104,10 +79,9 @@ cv::Mat read_pfm(const std::string& path) {
 }
 
 void write_stereo_calibration(const std::string& path, const StereoCalibration& c) {
-  const std::string tmp = temp_name(path);
-  {
-    cv::FileStorage fsw(tmp, cv::FileStorage::WRITE);
-    if (!fsw.isOpened()) throw IoError("cannot create the calibration file", tmp);
+  horopter::detail::write_atomically(path, [&](const fs::path& tmp) {
+    cv::FileStorage fsw(tmp.string(), cv::FileStorage::WRITE);
+    if (!fsw.isOpened()) throw IoError("cannot create the calibration file", path);
     auto mat = [](const Eigen::MatrixXd& m) {
       cv::Mat o;
       cv::eigen2cv(m, o);
@@ -122,8 +96,9 @@ void write_stereo_calibration(const std::string& path, const StereoCalibration& 
     fsw << "R" << mat(c.R) << "T" << mat(c.T) << "E" << mat(c.E) << "F" << mat(c.F);
     if (c.right.width != c.left.width || c.right.height != c.left.height)
       fsw << "image_width_2" << c.right.width << "image_height_2" << c.right.height;
-  }
-  commit(tmp, path);
+    fsw.release();
+    return true;
+  });
 }
 
 SequenceWriter::SequenceWriter(std::string dir, const SimulationSpec& spec, WriterOptions options)

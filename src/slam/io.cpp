@@ -1,5 +1,7 @@
 #include <horopter/slam/io.hpp>
 
+#include <horopter/detail/atomic_file.hpp>
+
 #include <Eigen/Eigenvalues>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -16,27 +18,10 @@ namespace horopter::slam {
 
 namespace {
 
-// Writes via a temporary file in the same folder and renames it into place.
+// Complete-or-absent writing (horopter/detail/atomic_file.hpp).
 template <class Fn>
 void atomic_write(const std::string& path, bool binary, Fn&& fill) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream os(tmp, binary ? std::ios::binary : std::ios::out);
-    if (!os) throw IoError("cannot open the output file for writing", tmp);
-    fill(os);
-    os.flush();
-    if (!os) {
-      std::error_code ec;
-      std::filesystem::remove(tmp, ec);
-      throw IoError("writing the output file failed", tmp);
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    throw IoError("cannot move the temporary file into place", path);
-  }
+  horopter::detail::write_stream_atomically(path, std::forward<Fn>(fill), binary);
 }
 
 template <class T>

@@ -1,5 +1,7 @@
 #include "horopter/stereo/calibration.hpp"
 
+#include <horopter/detail/atomic_file.hpp>
+
 #include <cmath>
 #include <system_error>
 
@@ -148,40 +150,23 @@ void write_calibration(const fs::path& file, const StereoCalibration& calib) {
   if (ext != ".xml" && ext != ".yml" && ext != ".yaml")
     throw InvalidArgument("Stereo calibration file must end in .xml, .yml or .yaml.",
                           file.string());
-  fs::path tmp = file;
-  std::string tmp_name = file.filename().string();
-  tmp_name.insert(tmp_name.begin(), '.');
-  tmp_name.append(".tmp");
-  tmp_name.append(ext);
-  tmp.replace_filename(tmp_name);
-  try {
-    cv::FileStorage out(tmp.string(), cv::FileStorage::WRITE);
-    if (!out.isOpened())
-      throw IoError("Stereo calibration file cannot be written.", file.string());
-    out << "image_width" << calib.image_size->width;
-    out << "image_height" << calib.image_size->height;
-    auto& c = const_cast<StereoCalibration&>(calib);
-    for (const char* n : {"M1", "D1", "M2", "D2", "R", "T", "E", "F", "R1", "R2", "P1", "P2", "Q"}) {
-      const cv::Mat& m = *member(c, n);
-      if (!m.empty()) out << n << m;
+  horopter::detail::write_atomically(file, [&](const fs::path& tmp) {
+    try {
+      cv::FileStorage out(tmp.string(), cv::FileStorage::WRITE);
+      if (!out.isOpened()) throw IoError("Stereo calibration file cannot be written.", file.string());
+      out << "image_width" << calib.image_size->width;
+      out << "image_height" << calib.image_size->height;
+      auto& c = const_cast<StereoCalibration&>(calib);
+      for (const char* n : {"M1", "D1", "M2", "D2", "R", "T", "E", "F", "R1", "R2", "P1", "P2", "Q"}) {
+        const cv::Mat& m = *member(c, n);
+        if (!m.empty()) out << n << m;
+      }
+      out.release();
+    } catch (const cv::Exception& e) {
+      throw IoError("Stereo calibration file cannot be written: " + std::string(e.what()), file.string());
     }
-    out.release();
-  } catch (const cv::Exception& e) {
-    std::error_code ec;
-    fs::remove(tmp, ec);
-    throw IoError("Stereo calibration file cannot be written: " + std::string(e.what()),
-                  file.string());
-  } catch (...) {
-    std::error_code ec;
-    fs::remove(tmp, ec);
-    throw;
-  }
-  std::error_code ec;
-  fs::rename(tmp, file, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    throw IoError("Stereo calibration file cannot be renamed into place.", file.string());
-  }
+    return true;
+  });
 }
 
 cv::Size resolve_image_size(StereoCalibration& calib, cv::Size first_image) {
