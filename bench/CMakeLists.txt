@@ -10,6 +10,10 @@ foreach(m IN LISTS HOROPTER_MODULES)
     horopter_target_warnings(bench_${m})
   endif()
 endforeach()
+# bench_slam shares the simulated rig of the slam tests (tests/slam/point_sim.hpp).
+if(TARGET bench_slam)
+  target_include_directories(bench_slam PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+endif()
 
 # The compile-time probe of the algebra core (docs/benchmarks.md): one TU that
 # uses every operation. Time it with

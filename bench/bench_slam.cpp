@@ -24,22 +24,14 @@
 #include <Eigen/Cholesky>
 #include <random>
 
+#include "slam/point_sim.hpp"  // the rig of the consistency tests (tests/slam)
+
 using namespace horopter::slam;
 
 namespace {
 
 constexpr int kObserved = 20;
 constexpr double kDt = 1.0 / 30.0;
-
-StereoRig bench_rig() {
-  CameraModel c;
-  c.fx = c.fy = 450;
-  c.cx = 320;
-  c.cy = 240;
-  c.k1 = -0.05;
-  c.k2 = 0.01;
-  return StereoRig::from_calibration(c, c, Mat3::Identity(), Vec3(-0.12, 0, 0));
-}
 
 struct Scene {
   std::vector<Vec3> points_head;  // the first kObserved are the measured ones
@@ -69,7 +61,7 @@ StereoEkf make_filter(Variant var, const Scene& s) {
   opt.variant = var;
   opt.max_features = 100000;
   opt.max_failures = 1 << 30;
-  StereoEkf ekf(bench_rig(), opt, HeadState{}, init_cov());
+  StereoEkf ekf(slamtest::sim_rig(), opt, HeadState{}, init_cov());
   Mat3 S = Mat3::Identity() * 1e-3;
   S(2, 2) = 3e-2;
   // all features are initialised in front (add_feature refuses points behind
