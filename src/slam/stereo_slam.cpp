@@ -95,7 +95,9 @@ StereoSlam::StereoSlam(const stereo::StereoCalibration& calibration, const Filte
   D1_ = cal_.D1.reshape(1, 1).clone();
   D2_ = cal_.D2.reshape(1, 1).clone();
   if (opt_.patch_half < 1 || opt_.patch_source_half < 0 || !(opt_.max_scale_change >= 1.0) ||
-      !(opt_.max_view_angle_deg > 0 && opt_.max_view_angle_deg <= 180) || opt_.search_sigma <= 0 || opt_.target_in_view < 0 || opt_.d_max <= opt_.d_min)
+      !(opt_.max_view_angle_deg > 0 && opt_.max_view_angle_deg <= 180) || opt_.search_sigma <= 0 ||
+      opt_.target_in_view < 0 || opt_.d_max <= opt_.d_min || opt_.min_consensus < 1 || !(opt_.consensus_px > 0) ||
+      !(opt_.search_margin >= 0) || !(opt_.uncertain_sigma_px >= 0))
     throw InvalidArgument("StereoSlam: bad front-end options");
 }
 
@@ -125,7 +127,7 @@ FrontEndReport StereoSlam::process(const cv::Mat& left_in, const cv::Mat& right_
   t0 = Clock::now();
   std::vector<StereoObservation> obs;
   std::vector<int> not_searched;
-  std::vector<Vec2> tracked;  // left positions of the features found this frame (for the new-corner mask)
+  std::vector<Vec2> tracked;  // left positions of the features found this frame (new corners keep away from them)
   std::vector<double> search_sigma;  // per observation: largest search-region sigma (px)
   const Pose world_T_head = ekf_.world_T_head();
   const Pose world_T_cam[2] = {world_T_head * rig.head_T_left, world_T_head * rig.head_T_right};
@@ -210,22 +212,17 @@ FrontEndReport StereoSlam::process(const cv::Mat& left_in, const cv::Mat& right_
           for (int i : support) keep[static_cast<std::size_t>(i)] = 1;
         for (int i : uncertain) keep[static_cast<std::size_t>(i)] = keep[static_cast<std::size_t>(i)] && n_unc >= opt_.min_consensus;
       }
+      // Held-back matches stay in `tracked`: the features are there, new corners keep away.
       std::vector<StereoObservation> kept;
-      std::vector<Vec2> kept_tracked;
       for (std::size_t i = 0; i < obs.size(); ++i) {
-        if (keep[i]) {
-          kept.push_back(obs[i]);
-          kept_tracked.push_back(tracked[i]);
-        } else if (search_sigma[i] > opt_.uncertain_sigma_px) {
+        if (keep[i] || search_sigma[i] <= opt_.uncertain_sigma_px) {
+          kept.push_back(obs[i]);  // (a certain match outside the support: the chi^2 gate decides)
+        } else {
           not_searched.push_back(obs[i].id);  // held back: not a failure
           ++rep.deferred;
-        } else {
-          kept.push_back(obs[i]);  // a certain match outside the support: the chi^2 gate decides
-          kept_tracked.push_back(tracked[i]);
         }
       }
       obs = std::move(kept);
-      tracked = std::move(kept_tracked);
     }
   }
   rep.search_us = us_since(t0);
