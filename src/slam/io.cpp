@@ -18,12 +18,6 @@ namespace horopter::slam {
 
 namespace {
 
-// Complete-or-absent writing (horopter/detail/atomic_file.hpp).
-template <class Fn>
-void atomic_write(const std::string& path, bool binary, Fn&& fill) {
-  horopter::detail::write_stream_atomically(path, std::forward<Fn>(fill), binary);
-}
-
 template <class T>
 void put(std::ostream& os, const T& v) {
   os.write(reinterpret_cast<const char*>(&v), sizeof(T));
@@ -71,7 +65,7 @@ void write_tum(const std::string& path, const std::vector<TimedPose>& poses) {
   for (const TimedPose& p : poses)
     if (!std::isfinite(p.time) || !p.world_T_head.t.allFinite() || !p.world_T_head.R.allFinite())
       throw InvalidArgument("write_tum: non-finite pose", path);
-  atomic_write(path, false, [&](std::ostream& os) {
+  horopter::detail::write_stream_atomically(path, [&](std::ostream& os) {
     os << "# timestamp tx ty tz qx qy qz qw (world_T_head)\n" << std::setprecision(9);
     for (const TimedPose& p : poses) {
       const Vec4 q = quat_of(p.world_T_head.R);
@@ -82,7 +76,7 @@ void write_tum(const std::string& path, const std::vector<TimedPose>& poses) {
 }
 
 void write_frame_log(const std::string& path, const std::vector<FrameRecord>& records) {
-  atomic_write(path, false, [&](std::ostream& os) {
+  horopter::detail::write_stream_atomically(path, [&](std::ostream& os) {
     os << "frame,time,tx,ty,tz,cov_trace_t,axis1_m,axis2_m,axis3_m,sigma_rot_max_rad,accepted,rejected,too_few,"
           "predict_us,linearise_us,gate_us,update_us,correct_us,manage_us,motor_error\n";
     os << std::setprecision(9);
@@ -101,7 +95,7 @@ void write_frame_log(const std::string& path, const std::vector<FrameRecord>& re
 }
 
 void write_map_ply(const std::string& path, const StereoEkf& ekf) {
-  atomic_write(path, false, [&](std::ostream& os) {
+  horopter::detail::write_stream_atomically(path, [&](std::ostream& os) {
     os << "ply\nformat ascii 1.0\ncomment horopter slam map (world frame)\nelement vertex " << ekf.feature_count()
        << "\nproperty float x\nproperty float y\nproperty float z\nproperty uchar red\nproperty uchar green\n"
           "property uchar blue\nend_header\n";
@@ -115,7 +109,7 @@ void write_map_ply(const std::string& path, const StereoEkf& ekf) {
 
 void save_map(const std::string& path, const StereoEkf& ekf) {
   const FilterSnapshot s = ekf.snapshot();
-  atomic_write(path, true, [&](std::ostream& os) {
+  horopter::detail::write_stream_atomically(path, [&](std::ostream& os) {
     os.write(kMagic, sizeof(kMagic));
     put(os, kVersion);
     put(os, static_cast<std::int32_t>(s.variant));
@@ -146,7 +140,7 @@ void save_map(const std::string& path, const StereoEkf& ekf) {
     const auto n = static_cast<std::int32_t>(s.covariance.rows());
     put(os, n);
     os.write(reinterpret_cast<const char*>(s.covariance.data()), static_cast<std::streamsize>(sizeof(double)) * n * n);
-  });
+  }, true);
 }
 
 FilterSnapshot load_map(const std::string& path) {
@@ -264,7 +258,7 @@ void plot_trajectory_png(const std::string& path, const std::vector<FrameRecord>
   cv::putText(img, legend.str(), cv::Point(10, 20), cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
   std::vector<uchar> buf;
   if (!cv::imencode(".png", img, buf)) throw IoError("PNG encoding failed", path);
-  atomic_write(path, true, [&](std::ostream& os) { os.write(reinterpret_cast<const char*>(buf.data()), static_cast<std::streamsize>(buf.size())); });
+  horopter::detail::write_stream_atomically(path, [&](std::ostream& os) { os.write(reinterpret_cast<const char*>(buf.data()), static_cast<std::streamsize>(buf.size())); }, true);
 }
 
 }  // namespace horopter::slam

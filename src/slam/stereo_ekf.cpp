@@ -294,6 +294,49 @@ std::vector<int> StereoEkf::features_in_view() const {
   return ids;
 }
 
+StereoEkf::Linearisation StereoEkf::linearise(const StereoObservation& o, int k) const {
+  const Feature& f = features_[static_cast<std::size_t>(k)];
+  const StereoPrediction p = predict_stereo(opt_.variant, head_, rig_, f.type, f.y);
+  Linearisation r;
+  r.k = k;
+  int rows[4];  // which of (ul, vl, ur, vr)
+  const bool use[2] = {o.has_left && p.front[0], o.has_right && p.front[1]};
+  const Vec2 meas[2] = {o.left, o.right};
+  for (int c = 0; c < 2; ++c)
+    if (use[c]) {
+      rows[r.m] = 2 * c;
+      rows[r.m + 1] = 2 * c + 1;
+      r.nu.segment<2>(r.m) = meas[c] - p.z.segment<2>(2 * c);
+      r.m += 2;
+    }
+  if (r.m == 0) return r;
+  r.Hh.resize(r.m, nh_);
+  r.Hf.resize(r.m, feature_dim(f.type));
+  for (int j = 0; j < r.m; ++j) {
+    r.Hh.row(j) = p.H_head.row(rows[j]);
+    r.Hf.row(j) = p.H_feat.row(rows[j]);
+  }
+  return r;
+}
+
+void StereoEkf::add_feature_columns(Eigen::Ref<MatX> cols, const Feature& f, const MatX& HfT) const {
+  const int off = f.offset, d = feature_dim(f.type);
+  // rows above the feature: P[off.., 0..off]^T
+  cols.topRows(off).noalias() += P_.block(off, 0, d, off).transpose() * HfT;
+  cols.middleRows(off, d).noalias() += sym_block(off, d) * HfT;
+  const int below = n_ - off - d;
+  if (below > 0) cols.bottomRows(below).noalias() += P_.block(off + d, off, below, d) * HfT;
+}
+
+Vec6 StereoEkf::corrected_feature(const Feature& f, const Eigen::VectorXd& dx, const Mat3& E, const Mat3& Jl) const {
+  Vec6 y = f.y;
+  if (feature_is_invariant(opt_.variant, f.type))  // X = Exp(theta) X + J_l(theta) xi_X
+    y.head<3>() = E * f.y.head<3>() + Jl * dx.segment<3>(f.offset);
+  else
+    y.head(feature_dim(f.type)) += dx.segment(f.offset, feature_dim(f.type));
+  return y;
+}
+
 UpdateReport StereoEkf::update(const std::vector<StereoObservation>& observations, const std::vector<int>& not_searched) {
   // ---- validation: nothing is changed before this passes ----
   std::vector<int> idx(observations.size());
@@ -316,13 +359,7 @@ UpdateReport StereoEkf::update(const std::vector<StereoObservation>& observation
   const MatX Phh = sym_block(0, nh_);
 
   // ---- linearise + gate each observation on its own (head + feature blocks only) ----
-  struct Row {
-    int k;           // feature index
-    int rows[4];     // which of (ul, vl, ur, vr)
-    int m;           // number of rows
-    Eigen::Vector4d nu;
-    MatX Hh, Hf;
-  };
+  using Row = Linearisation;
   std::vector<Row> acc;
   acc.reserve(observations.size());
   std::vector<char> matched(features_.size(), 0);
@@ -331,29 +368,12 @@ UpdateReport StereoEkf::update(const std::vector<StereoObservation>& observation
     const auto tl = Clock::now();
     const StereoObservation& o = observations[i];
     const Feature& f = features_[idx[i]];
-    const StereoPrediction p = predict_stereo(opt_.variant, head_, rig_, f.type, f.y);
+    Row r = linearise(o, idx[i]);
     lin_us += us_since(tl);
-    Row r;
-    r.k = idx[i];
-    r.m = 0;
-    const bool use[2] = {o.has_left && p.front[0], o.has_right && p.front[1]};
-    const Vec2 meas[2] = {o.left, o.right};
-    for (int c = 0; c < 2; ++c)
-      if (use[c]) {
-        r.rows[r.m] = 2 * c;
-        r.rows[r.m + 1] = 2 * c + 1;
-        r.nu.segment<2>(r.m) = meas[c] - p.z.segment<2>(2 * c);
-        r.m += 2;
-      }
     if (r.m == 0) continue;
-    r.Hh.resize(r.m, nh_);
-    r.Hf.resize(r.m, feature_dim(f.type));
-    for (int j = 0; j < r.m; ++j) {
-      r.Hh.row(j) = p.H_head.row(r.rows[j]);
-      r.Hf.row(j) = p.H_feat.row(r.rows[j]);
-    }
     const int d = feature_dim(f.type);
-    const MatX Hh = r.Hh.topRows(r.m), Hf = r.Hf.topRows(r.m);
+    const MatX& Hh = r.Hh;
+    const MatX& Hf = r.Hf;
     const MatX HfPfh = Hf * P_.block(f.offset, 0, d, nh_);
     MatX S = Hh * Phh * Hh.transpose() + Hf * sym_block(f.offset, d) * Hf.transpose();
     const MatX X = HfPfh * Hh.transpose();
@@ -385,7 +405,7 @@ UpdateReport StereoEkf::update(const std::vector<StereoObservation>& observation
     {
       int row = 0;
       for (const Row& r : acc) {
-        Hh.middleRows(row, r.m) = r.Hh.topRows(r.m);
+        Hh.middleRows(row, r.m) = r.Hh;
         row += r.m;
       }
     }
@@ -395,15 +415,7 @@ UpdateReport StereoEkf::update(const std::vector<StereoObservation>& observation
     Eigen::VectorXd nu(m);
     int row = 0;
     for (const Row& r : acc) {
-      const Feature& f = features_[r.k];
-      const int off = f.offset, d = feature_dim(f.type);
-      const MatX HfT = r.Hf.topRows(r.m).transpose();  // d x rm
-      auto cols = PHt.middleCols(row, r.m);
-      // rows above the feature: P[off.., 0..off]^T
-      cols.topRows(off).noalias() += P_.block(off, 0, d, off).transpose() * HfT;
-      cols.middleRows(off, d).noalias() += sym_block(off, d) * HfT;
-      const int below = n_ - off - d;
-      if (below > 0) cols.bottomRows(below).noalias() += P_.block(off + d, off, below, d) * HfT;
+      add_feature_columns(PHt.middleCols(row, r.m), features_[r.k], r.Hf.transpose());
       nu.segment(row, r.m) = r.nu.head(r.m);
       row += r.m;
     }
@@ -412,7 +424,7 @@ UpdateReport StereoEkf::update(const std::vector<StereoObservation>& observation
     row = 0;
     for (const Row& r : acc) {
       const Feature& f = features_[r.k];
-      S.middleRows(row, r.m).noalias() += r.Hf.topRows(r.m) * PHt.middleRows(f.offset, feature_dim(f.type));
+      S.middleRows(row, r.m).noalias() += r.Hf * PHt.middleRows(f.offset, feature_dim(f.type));
       row += r.m;
     }
     S = 0.5 * (S + S.transpose()).eval();
@@ -436,12 +448,7 @@ UpdateReport StereoEkf::update(const std::vector<StereoObservation>& observation
     head_ = head_correct(opt_.variant, head_, dx.head(nh_), &J);
     const Vec3 th = opt_.variant == Variant::ErrorState ? Vec3(dx.segment<3>(3)) : Vec3::Zero();
     const Mat3 E = so3_exp(th), Jl = so3_left_jacobian(th);
-    for (Feature& f : features_) {
-      if (feature_is_invariant(opt_.variant, f.type))  // X = Exp(theta) X + J_l(theta) xi_X
-        f.y.head<3>() = E * f.y.head<3>() + Jl * dx.segment<3>(f.offset);
-      else
-        f.y.head(feature_dim(f.type)) += dx.segment(f.offset, feature_dim(f.type));
-    }
+    for (Feature& f : features_) f.y = corrected_feature(f, dx, E, Jl);
     if (opt_.variant != Variant::ErrorState) {
       const MatX Ph = sym_block(0, nh_);
       P_.topLeftCorner(nh_, nh_) = J * Ph * J.transpose();
@@ -505,49 +512,30 @@ std::vector<int> StereoEkf::consensus(const std::vector<StereoObservation>& obse
     return (o.has_left && p.front[0]) || (o.has_right && p.front[1]);
   };
   std::vector<int> best;
-  int best_h = -1;
+  int best_nh = -1;  // hypotheses among `best`
   const std::vector<int> hyp_sorted = [&] {
     std::vector<int> v = hypotheses;
     std::sort(v.begin(), v.end());
     return v;
   }();
   for (int h : hypotheses) {
-    const StereoObservation& o = observations[static_cast<std::size_t>(h)];
-    const Feature& f = features_[static_cast<std::size_t>(idx[static_cast<std::size_t>(h)])];
-    const StereoPrediction p = predict_stereo(opt_.variant, head_, rig_, f.type, f.y);
-    int rows[4], m = 0;
-    Eigen::Vector4d nu;
-    const Vec2 meas[2] = {o.left, o.right};
-    const bool use[2] = {o.has_left && p.front[0], o.has_right && p.front[1]};
-    for (int c = 0; c < 2; ++c)
-      if (use[c]) {
-        rows[m] = 2 * c;
-        rows[m + 1] = 2 * c + 1;
-        nu.segment<2>(m) = meas[c] - p.z.segment<2>(2 * c);
-        m += 2;
-      }
-    if (m == 0) continue;
-    const int d = feature_dim(f.type), off = f.offset;
-    MatX Hh(m, nh_), Hf(m, d);
-    for (int j = 0; j < m; ++j) {
-      Hh.row(j) = p.H_head.row(rows[j]);
-      Hf.row(j) = p.H_feat.row(rows[j]);
-    }
+    const Linearisation r = linearise(observations[static_cast<std::size_t>(h)], idx[static_cast<std::size_t>(h)]);
+    if (r.m == 0) continue;
+    const Feature& f = features_[static_cast<std::size_t>(r.k)];
+    const int d = feature_dim(f.type);
+    const MatX& Hh = r.Hh;
+    const MatX& Hf = r.Hf;
     // P H^T (n x m) from the head and feature block columns, as in update().
-    MatX PHt(n_, m);
+    MatX PHt(n_, r.m);
     PHt.topRows(nh_).noalias() = Phh * Hh.transpose();
     if (n_ > nh_) PHt.bottomRows(n_ - nh_).noalias() = P_.block(nh_, 0, n_ - nh_, nh_) * Hh.transpose();
-    const MatX HfT = Hf.transpose();
-    PHt.topRows(off).noalias() += P_.block(off, 0, d, off).transpose() * HfT;
-    PHt.middleRows(off, d).noalias() += sym_block(off, d) * HfT;
-    const int below = n_ - off - d;
-    if (below > 0) PHt.bottomRows(below).noalias() += P_.block(off + d, off, below, d) * HfT;
-    MatX S = Hh * PHt.topRows(nh_) + Hf * PHt.middleRows(off, d);
+    add_feature_columns(PHt, f, Hf.transpose());
+    MatX S = Hh * PHt.topRows(nh_) + Hf * PHt.middleRows(f.offset, d);
     S = 0.5 * (S + S.transpose()).eval();
     S.diagonal().array() += r2;
     const Eigen::LDLT<MatX> ldlt(S);
     if (ldlt.info() != Eigen::Success) continue;
-    const Eigen::VectorXd dx = PHt * ldlt.solve(Eigen::VectorXd(nu.head(m)));
+    const Eigen::VectorXd dx = PHt * ldlt.solve(Eigen::VectorXd(r.nu.head(r.m)));
     // The hypothesised state (same correction rule as update()).
     const VecX head = head_correct(opt_.variant, head_, dx.head(nh_));
     const Vec3 th = opt_.variant == Variant::ErrorState ? Vec3(dx.segment<3>(3)) : Vec3::Zero();
@@ -556,24 +544,15 @@ std::vector<int> StereoEkf::consensus(const std::vector<StereoObservation>& obse
     int nh_support = 0;
     for (std::size_t i = 0; i < observations.size(); ++i) {
       const Feature& g = features_[static_cast<std::size_t>(idx[i])];
-      Vec6 y = g.y;
-      if (feature_is_invariant(opt_.variant, g.type))
-        y.head<3>() = E * g.y.head<3>() + Jl * dx.segment<3>(g.offset);
-      else
-        y.head(feature_dim(g.type)) += dx.segment(g.offset, feature_dim(g.type));
+      const Vec6 y = corrected_feature(g, dx, E, Jl);
       const StereoPrediction q = predict_stereo(opt_.variant, head, rig_, g.type, y, false);
       if (!within(observations[i], q)) continue;
       support.push_back(static_cast<int>(i));
       if (std::binary_search(hyp_sorted.begin(), hyp_sorted.end(), static_cast<int>(i))) ++nh_support;
     }
-    const int best_nh = best_h < 0 ? -1 : [&] {
-      int c = 0;
-      for (int i : best) c += std::binary_search(hyp_sorted.begin(), hyp_sorted.end(), i) ? 1 : 0;
-      return c;
-    }();
     if (nh_support > best_nh || (nh_support == best_nh && support.size() > best.size())) {
       best = std::move(support);
-      best_h = h;
+      best_nh = nh_support;
     }
   }
   return best;

@@ -316,6 +316,7 @@ int StereoSlam::initialise_features(const cv::Mat& left, const cv::Mat& right, c
   std::vector<stereo::Match> matches = matcher.match_epipolar(corners, Fcv);
   std::sort(matches.begin(), matches.end(), [](const auto& a, const auto& c) { return a.score > c.score; });
 
+  const Pose world_T_left = ekf_.world_T_head() * rig.head_T_left;  // adding features does not move the head
   Eigen::Matrix<double, 3, 4> P1, P2;
   P1 << K1e, Vec3::Zero();
   P2 << K2e * R, K2e * t;
@@ -333,7 +334,7 @@ int StereoSlam::initialise_features(const cv::Mat& left, const cv::Mat& right, c
     if (!rig.left.in_image(uv, b)) continue;
     auto patch = extract_patch(left, uv, std::max(opt_.patch_half, opt_.patch_source_half));
     if (!patch) continue;
-    patch->world_T_camera = ekf_.world_T_head() * rig.head_T_left;
+    patch->world_T_camera = world_T_left;
     const Vec3 p_head = rig.head_T_left.apply(X->X);
     const Mat3 cov_head = rig.head_T_left.R * X->cov * rig.head_T_left.R.transpose();
     std::optional<int> id;

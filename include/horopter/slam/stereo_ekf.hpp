@@ -184,6 +184,22 @@ class StereoEkf {
   [[nodiscard]] FilterSnapshot snapshot() const;
 
  private:
+  /// The measured rows of one observation of feature index k: innovation nu
+  /// (first m entries) and the matching rows of H_head and H_feat. m = 0 when
+  /// no measured camera sees the point in front.
+  struct Linearisation {
+    int k = -1;
+    int m = 0;
+    Eigen::Vector4d nu = Eigen::Vector4d::Zero();
+    MatX Hh, Hf;
+  };
+  Linearisation linearise(const StereoObservation& o, int k) const;
+  /// cols (n x m) += P(:, feature block of f) HfT, from the stored lower triangle.
+  void add_feature_columns(Eigen::Ref<MatX> cols, const Feature& f, const MatX& HfT) const;
+  /// Feature parameters after the state correction dx (E = Exp(theta), Jl =
+  /// J_l(theta) of the head's rotation correction for invariant features).
+  Vec6 corrected_feature(const Feature& f, const Eigen::VectorXd& dx, const Mat3& E, const Mat3& Jl) const;
+
   int index_of(int id) const;
   MatX sym_block(int off, int size) const;
   void reserve(int n);
