@@ -47,12 +47,20 @@ endif()
 # CMakeLists.txt defines the target with horopter_add_module) and its headers
 # in include/horopter/<module>/. A module whose folder does not exist yet is
 # simply not built.
-set(HOROPTER_ALL_MODULES cga binocular stereo sim slam recognition foveation)
+set(HOROPTER_ALL_MODULES cga camera binocular stereo sim slam recognition foveation)
 set(HOROPTER_ENABLE_MODULES "${HOROPTER_ALL_MODULES}" CACHE STRING
   "Modules to build (a subset of: ${HOROPTER_ALL_MODULES}); e.g. -DHOROPTER_ENABLE_MODULES=cga for the algebra alone")
+# camera (the camera model and rig) lies below every module but cga: it is
+# built whenever one of them is, also with a module list cached before it existed.
+set(_horopter_enabled ${HOROPTER_ENABLE_MODULES})
+foreach(m IN LISTS _horopter_enabled)
+  if(NOT m STREQUAL "cga" AND NOT m STREQUAL "camera" AND NOT "camera" IN_LIST _horopter_enabled)
+    list(APPEND _horopter_enabled camera)
+  endif()
+endforeach()
 set(HOROPTER_MODULES "")
 foreach(m IN LISTS HOROPTER_ALL_MODULES)
-  if(m IN_LIST HOROPTER_ENABLE_MODULES AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/src/${m}/CMakeLists.txt")
+  if(m IN_LIST _horopter_enabled AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/src/${m}/CMakeLists.txt")
     add_subdirectory(src/${m})
     list(APPEND HOROPTER_MODULES ${m})
   endif()
