@@ -4,6 +4,7 @@
 #include <functional>
 #include <limits>
 #include <random>
+#include <string>
 
 #include <Eigen/Core>
 #include <gtest/gtest.h>
@@ -11,6 +12,7 @@
 #include "horopter/camera/pinhole.hpp"
 #include "horopter/cga/motor.hpp"
 #include "horopter/cga/rotor.hpp"
+#include "horopter/error.hpp"
 
 namespace horopter::camera::test {
 
@@ -84,6 +86,17 @@ inline ::testing::AssertionResult jacobian_matches(const Eigen::MatrixXd& analyt
   if (d <= rel * scale) return ::testing::AssertionSuccess();
   return ::testing::AssertionFailure() << "max |analytic - numeric| = " << d << " > " << rel * scale << "\nanalytic\n"
                                        << analytic << "\nnumeric\n" << numeric;
+}
+
+/// what() of the exception of type E that f throws, or "(no <E>)".
+template <class E = InvalidArgument, class F>
+std::string message_of(F&& f) {
+  try {
+    (void)f();
+  } catch (const E& e) {
+    return e.what();
+  }
+  return "(no exception)";
 }
 
 struct Rng {

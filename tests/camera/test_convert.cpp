@@ -17,17 +17,6 @@ using namespace horopter::camera::test;
 using cga::Motord;
 using cga::Vec3d;
 
-namespace {
-std::string message_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InvalidArgument& e) {
-    return e.what();
-  }
-  return "(no exception)";
-}
-}  // namespace
-
 TEST(CameraConvert, IntrinsicsToAndFromOpenCv) {
   const PinholeCamerad cam(1280, 720, {910.5, 905.25, 641.3, 359.8}, {-0.21, 0.05, 0.001, -0.0007, -0.004});
   cv::Mat K, D;

@@ -44,15 +44,6 @@ double dist(const Vec3d& a, const Vec3d& b) { return cga::norm(a - b); }
 
 const PinholeCamerad kCam(640, 480, {500, 500, 319.5, 239.5}, {-0.1, 0.02, 0, 0, 0});
 
-std::string message_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InvalidArgument& e) {
-    return e.what();
-  }
-  return "(no exception)";
-}
-
 }  // namespace
 
 // The construction against its definition on 40 random stereoCalibrate-like rigs, also

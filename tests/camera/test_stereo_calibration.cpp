@@ -30,15 +30,6 @@ Rigd verged_rig() {
                           Motord(cga::rotor(Vec3d{0, 1, 0}, -0.05), Vec3d{0.06, 0.001, 0}));
 }
 
-std::string io_message(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const IoError& e) {
-    return e.what();
-  }
-  return "(no IoError)";
-}
-
 void write_text(const fs::path& p, const std::string& s) { std::ofstream(p) << s; }
 
 }  // namespace
@@ -121,9 +112,9 @@ TEST(CameraStereoCalibration, ReadsWhatTheCallerRequires) {
   EXPECT_FALSE(back.image_size.has_value());
   ASSERT_EQ(notes.size(), 1u);
   EXPECT_NE(notes[0].find("lacks image_width/image_height"), std::string::npos);
-  EXPECT_EQ(io_message([&] { (void)read_stereo_calibration(p, {"R", "T", "M1"}); }),
+  EXPECT_EQ(message_of<IoError>([&] { (void)read_stereo_calibration(p, {"R", "T", "M1"}); }),
             "camera::read_stereo_calibration: a required entry is missing [file: " + p.string() + "] [value: M1]");
-  EXPECT_EQ(io_message([&] { (void)read_stereo_calibration(p, {"image_size"}); }),
+  EXPECT_EQ(message_of<IoError>([&] { (void)read_stereo_calibration(p, {"image_size"}); }),
             "camera::read_stereo_calibration: a required entry is missing [file: " + p.string() +
                 "] [value: image_size]");
   EXPECT_THROW((void)rig_from_calibration(back), InvalidArgument);
@@ -133,17 +124,17 @@ TEST(CameraStereoCalibration, ReadsWhatTheCallerRequires) {
 
 TEST(CameraStereoCalibration, BadFilesAndCalibrationsThrow) {
   const fs::path missing = temp("does_not_exist.yml");
-  EXPECT_EQ(io_message([&] { (void)read_stereo_calibration(missing); }),
+  EXPECT_EQ(message_of<IoError>([&] { (void)read_stereo_calibration(missing); }),
             "camera::read_stereo_calibration: the calibration file does not exist [file: " + missing.string() + "]");
   const fs::path p = temp("bad.yml");
   write_text(p, "%YAML:1.0\n---\nR: [1, 2\n");
-  EXPECT_NE(io_message([&] { (void)read_stereo_calibration(p); }).find("cannot be parsed"), std::string::npos);
+  EXPECT_NE(message_of<IoError>([&] { (void)read_stereo_calibration(p); }).find("cannot be parsed"), std::string::npos);
   write_text(p, "%YAML:1.0\n---\nR: 3\n");
-  EXPECT_EQ(io_message([&] { (void)read_stereo_calibration(p); }),
+  EXPECT_EQ(message_of<IoError>([&] { (void)read_stereo_calibration(p); }),
             "camera::read_stereo_calibration: the entry is not a one-channel matrix [file: " + p.string() +
                 "] [value: R]");
   write_text(p, "%YAML:1.0\n---\nimage_width: 640\n");
-  EXPECT_NE(io_message([&] { (void)read_stereo_calibration(p); }).find("only one of image_width/image_height"),
+  EXPECT_NE(message_of<IoError>([&] { (void)read_stereo_calibration(p); }).find("only one of image_width/image_height"),
             std::string::npos);
   // a 3-coefficient distortion vector, a 2x2 R, a partial rectification: malformed
   StereoCalibration c = stereo_calibration(verged_rig());
@@ -153,7 +144,7 @@ TEST(CameraStereoCalibration, BadFilesAndCalibrationsThrow) {
     cv::FileStorage fs(p.string(), cv::FileStorage::WRITE);
     fs << "D1" << c.D1 << "R" << cv::Mat::eye(2, 2, CV_64F);
   }
-  EXPECT_NE(io_message([&] { (void)read_stereo_calibration(p); }).find("the calibration file is malformed"),
+  EXPECT_NE(message_of<IoError>([&] { (void)read_stereo_calibration(p); }).find("the calibration file is malformed"),
             std::string::npos);
   c = stereo_calibration(verged_rig());
   c.Q = cv::Mat::eye(3, 4, CV_64F);
