@@ -31,11 +31,17 @@ foreach(m IN LISTS HOROPTER_MODULES)
 endforeach()
 
 # Package test: install this build into a scratch prefix, then configure,
-# build and run a small consumer project that uses only
-# find_package(horopter CONFIG REQUIRED COMPONENTS cga).
+# build and run a small consumer project that uses
+# find_package(horopter CONFIG REQUIRED COMPONENTS cga) (program consumer)
+# and then COMPONENTS camera (program consumer_camera).
 if(NOT HOROPTER_SANITIZE)
   set(_prefix ${PROJECT_BINARY_DIR}/consumer-test/prefix)
   set(_cbuild ${PROJECT_BINARY_DIR}/consumer-test/build)
+  # code that links the compiled components must use their -march
+  set(_consumer_flags "")
+  if(HOROPTER_NATIVE_ARCH)
+    set(_consumer_flags -DCMAKE_CXX_FLAGS=-march=native)
+  endif()
   add_test(NAME package.install
     COMMAND ${CMAKE_COMMAND} --install ${PROJECT_BINARY_DIR} --prefix ${_prefix})
   add_test(NAME package.consumer
@@ -44,8 +50,12 @@ if(NOT HOROPTER_SANITIZE)
         ${CMAKE_CURRENT_SOURCE_DIR}/consumer ${_cbuild}
         --build-generator ${CMAKE_GENERATOR}
         --build-options -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH=${_prefix}
-          -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}
+          -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER} ${_consumer_flags}
         --test-command ${_cbuild}/consumer)
+  add_test(NAME package.consumer_camera COMMAND ${_cbuild}/consumer_camera)
   set_tests_properties(package.install PROPERTIES LABELS package FIXTURES_SETUP horopter_installed)
-  set_tests_properties(package.consumer PROPERTIES LABELS package FIXTURES_REQUIRED horopter_installed)
+  set_tests_properties(package.consumer PROPERTIES LABELS package FIXTURES_REQUIRED horopter_installed
+    FIXTURES_SETUP horopter_consumer_built)
+  set_tests_properties(package.consumer_camera PROPERTIES LABELS package
+    FIXTURES_REQUIRED "horopter_installed;horopter_consumer_built")
 endif()

@@ -1,5 +1,6 @@
-# A user's project: it links the algebra core only, so it must configure
-# without OpenCV or Eigen being looked up.
+# A user's project. `consumer` links the algebra core only, so that component
+# must configure without OpenCV or Eigen being looked up; `consumer_camera`
+# then asks for the camera component, which brings Eigen and OpenCV.
 cmake_minimum_required(VERSION 3.25)
 project(horopter_consumer LANGUAGES CXX)
 find_package(horopter CONFIG REQUIRED COMPONENTS cga)
@@ -8,3 +9,10 @@ if(TARGET opencv_core OR DEFINED Eigen3_FOUND)
 endif()
 add_executable(consumer main.cpp)
 target_link_libraries(consumer PRIVATE horopter::cga)
+
+find_package(horopter CONFIG REQUIRED COMPONENTS camera)
+if(NOT TARGET horopter::camera OR NOT TARGET opencv_core)
+  message(FATAL_ERROR "the camera component must define horopter::camera and bring OpenCV")
+endif()
+add_executable(consumer_camera main_camera.cpp)
+target_link_libraries(consumer_camera PRIVATE horopter::camera)
