@@ -18,6 +18,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "horopter/binocular.hpp"
+#include "horopter/camera/stereo_calibration.hpp"
 #include "horopter/detail/atomic_file.hpp"
 
 using namespace horopter;
@@ -72,12 +73,9 @@ int main(int argc, char** argv) {
   try {
     const cv::Mat img = read_image(left, cv::IMREAD_GRAYSCALE);
     if (!calib.empty()) {
-      cv::FileStorage fs(calib, cv::FileStorage::READ);
-      cv::Mat q;
-      fs["Q"] >> q;
-      if (q.empty() || q.rows != 4 || q.cols != 4) throw IoError("no 4x4 matrix Q in the calibration file", calib, "Q");
+      const horopter::camera::StereoCalibration c = horopter::camera::read_stereo_calibration(calib, {"Q"});
       cv::Matx44d Q;
-      q.convertTo(cv::Mat(4, 4, CV_64F, Q.val), CV_64F);
+      c.Q.copyTo(cv::Mat(4, 4, CV_64F, Q.val));
       cam = RectifiedCamera::from_Q(Q);
     } else {
       if (!(cam.focal > 0 && cam.baseline > 0)) throw InvalidArgument("give --calib, or --focal and --baseline (> 0)");

@@ -1,7 +1,8 @@
 # horopter::binocular: stereo rig, horopter spheres, Vieth–Müller circles,
 # binocular (bispherical) coordinates = 3D log-polar visual space, 2D
-# retinotopic maps (paper Sec. 3; issue 7; docs/binocular.md).
-# The geometry is header-only (include/horopter/binocular/, on horopter::cga +
+# retinotopic maps (paper Sec. 3; docs/binocular.md).
+# The geometry is header-only (include/horopter/binocular/, on horopter::cga,
+# horopter::camera (head frame, camera model) +
 # Eigen); the image parts (remap tables, disparity maps, cyclopean PNG) are
 # compiled here with OpenCV.
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -12,6 +13,6 @@ horopter_add_module(NAME binocular
     retinotopic_remap.cpp
     disparity.cpp
     cyclopean.cpp
-  MODULES cga
+  MODULES cga camera
   LIBS Eigen3::Eigen opencv_core opencv_imgproc opencv_calib3d opencv_imgcodecs
   PACKAGES "Eigen3 3.4 NO_MODULE" "OpenCV 4 COMPONENTS core imgproc calib3d imgcodecs")

@@ -30,6 +30,10 @@ StereoRig RectifiedCamera::rig() const {
   return StereoRig::from_poses(Motord(), Motord(cga::Rotor<double>(), Vec3d{baseline, 0, 0}));
 }
 
+camera::PinholeCamerad RectifiedCamera::left_camera(cv::Size size) const {
+  return camera::PinholeCamerad(size.width, size.height, {focal, focal, cx, cy});
+}
+
 double disparity_at(const cv::Mat& d, int r, int c) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   double v = nan;
@@ -115,11 +119,12 @@ std::size_t accumulate_disparity(LogPolarGrid& grid, const cv::Mat& disparity, c
 cv::Mat disparity_from_grid(const LogPolarGrid& grid, const RectifiedCamera& camera, cv::Size size) {
   if (size.width <= 0 || size.height <= 0) throw InvalidArgument("disparity_from_grid: empty size");
   const BinocularFrame frame(camera.rig());
+  const camera::PinholeCamerad left = camera.left_camera(size);
   cv::Mat out(size, CV_32F, cv::Scalar(std::numeric_limits<float>::quiet_NaN()));
   for (const Vec3d& p : grid.occupied_centres(frame)) {
     if (!(p.z > 0)) continue;
-    const double u = camera.focal * p.x / p.z + camera.cx, v = camera.focal * p.y / p.z + camera.cy;
-    const int c = static_cast<int>(std::lround(u)), r = static_cast<int>(std::lround(v));
+    const Eigen::Vector2d uv = left.project(cga::to_eigen(p));
+    const int c = static_cast<int>(std::lround(uv.x())), r = static_cast<int>(std::lround(uv.y()));
     if (c < 0 || r < 0 || c >= size.width || r >= size.height) continue;
     const float d = static_cast<float>(camera.focal * camera.baseline / p.z - camera.doffs);
     float& o = out.at<float>(r, c);

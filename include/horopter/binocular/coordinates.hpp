@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// Binocular (bispherical) coordinates (σ, τ, κ) — the paper's 3D log-polar
-/// model of visual space (Sec. 3.2, Fig. 4) as DESIGN.md makes it precise.
+/// model of visual space (Sec. 3.2, Fig. 4), made precise (docs/binocular.md).
 ///
 /// Head frame H (rig.hpp), foci LC = (−a, 0, 0), RC = (a, 0, 0), a = ρ0 = B/2.
 /// For a point P = (x, y, z), ρ = √(y² + z²) its distance to the baseline axis:
@@ -229,7 +229,7 @@ class BinocularFrame {
     const PointStatus st = classify_head_point(h, a_);
     if (st != PointStatus::ok)
       throw InvalidArgument("BinocularFrame::to_binocular: point has no binocular coordinates", {},
-                            std::string(to_string(st)) + " " + detail::vec_text(p_base));
+                            std::string(to_string(st)) + " " + camera::detail::vec_text(p_base));
     cga::Mat3<double> Jh;
     const Binoculard b = binocular_from_head(h, a_, J_b_p ? &Jh : nullptr);
     if (J_b_p) *J_b_p = Jh * head_R_base();

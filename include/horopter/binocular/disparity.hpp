@@ -21,6 +21,7 @@
 #include "horopter/binocular/coordinates.hpp"
 #include "horopter/binocular/rig.hpp"
 #include "horopter/binocular/voxel_grid.hpp"
+#include "horopter/camera/pinhole.hpp"
 
 namespace horopter::binocular {
 
@@ -36,6 +37,9 @@ struct RectifiedCamera {
   static RectifiedCamera from_Q(const cv::Matx44d& Q);
   /// The rectified rig (base = rectified left camera frame).
   [[nodiscard]] StereoRig rig() const;
+  /// The rectified left camera as the shared camera model (no distortion)
+  /// for images of the given size; throws InvalidArgument when it is not valid.
+  [[nodiscard]] camera::PinholeCamerad left_camera(cv::Size size) const;
 };
 
 /// Disparity in pixels at (row, col) (NaN when not finite / unknown).

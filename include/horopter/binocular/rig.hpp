@@ -1,15 +1,17 @@
 #pragma once
 /// @file
 /// StereoRig: the two camera centres LC, RC and the head frame H of a
-/// binocular head (paper Sec. 3.2, Fig. 3; DESIGN.md "Frames and angles of the
-/// binocular head").
+/// binocular head (paper Sec. 3.2, Fig. 3), with the binocular quantities
+/// built on them: egocentre, optical axes, vergence, version, fixation point.
+/// The head frame is the camera module's one construction
+/// (camera::HeadFrame, docs/camera.md "Frames").
 ///
 /// Frames (poses are named by the frames they map between, `a_T_b` maps
 /// b-coordinates to a-coordinates):
 /// - `base`: the frame the rig was given in. from_calibration(): the left
 ///   camera frame of cv::stereoCalibrate; from_angles(): the neck frame before
 ///   the tilt (x along the baseline, y down, z forward); from_poses(): the
-///   frame of the two poses.
+///   frame of the two poses; from_rig(): the rig's head frame.
 /// - `head` (H): origin at the egocentre (midpoint of LC and RC), x from LC
 ///   toward RC, z = the part of (z_left + z_right) orthogonal to x,
 ///   normalised, y = z × x (down): the OpenCV camera convention.
@@ -22,17 +24,20 @@
 /// vergence angle LC–F–RC at the fixation point F equals `vergence`.
 ///
 /// Errors: coincident camera centres, optical axes whose sum is parallel to
-/// the baseline, and non-finite input throw horopter::InvalidArgument.
+/// the baseline, poses that are not rigid motions, R that is not a rotation
+/// and non-finite input throw horopter::InvalidArgument.
 
 #include <cmath>
 #include <numbers>
 #include <optional>
-#include <sstream>
 #include <string>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "horopter/camera/convert.hpp"
+#include "horopter/camera/head_frame.hpp"
+#include "horopter/camera/rig.hpp"
 #include "horopter/cga/eigen.hpp"
 #include "horopter/cga/motor.hpp"
 #include "horopter/cga/rotor.hpp"
@@ -45,17 +50,6 @@ using cga::Vec3d;
 using Motord = cga::Motor<double>;
 
 namespace detail {
-inline std::string vec_text(const Vec3d& v) {
-  std::ostringstream s;
-  s.precision(17);
-  s << "(" << v.x << ", " << v.y << ", " << v.z << ")";
-  return s.str();
-}
-inline bool finite_motor(const Motord& m) {
-  for (double c : m.coeffs())
-    if (!std::isfinite(c)) return false;
-  return true;
-}
 /// Rotation about the head's y axis (down) by ψ: turns z toward +x.
 inline cga::Rotor<double> yaw(double psi) { return cga::rotor(Vec3d{0, 1, 0}, psi); }
 /// Rotation about x by θ: turns z toward −y (up, in the y-down convention).
@@ -65,43 +59,17 @@ inline cga::Rotor<double> pitch(double theta) { return cga::rotor(Vec3d{1, 0, 0}
 /// A binocular head: two pinhole camera frames and the head frame built from them.
 class StereoRig {
  public:
-  /// The general constructor: the two camera poses in a common `base` frame.
-  /// Throws InvalidArgument for non-finite poses, coincident centres
-  /// (|RC − LC| ≤ 1e-12 · max(1, |LC|, |RC|)) or optical axes whose sum has no
+  /// The general constructor: the two camera poses in a common `base` frame
+  /// (camera::HeadFrame::from_poses). Throws InvalidArgument for non-finite
+  /// or non-rigid poses, coincident centres or optical axes whose sum has no
   /// part orthogonal to the baseline.
   static StereoRig from_poses(const Motord& base_T_left, const Motord& base_T_right) {
-    if (!detail::finite_motor(base_T_left) || !detail::finite_motor(base_T_right))
-      throw InvalidArgument("StereoRig: camera pose is not finite");
-    StereoRig r;
-    r.base_T_left_ = base_T_left;
-    r.base_T_right_ = base_T_right;
-    const Vec3d lc = base_T_left.translation(), rc = base_T_right.translation();
-    const double b = cga::norm(rc - lc);
-    const double scale = std::fmax(1.0, std::fmax(cga::norm(lc), cga::norm(rc)));
-    if (!(b > 1e-12 * scale))
-      throw InvalidArgument("StereoRig: coincident camera centres (baseline is zero)", {},
-                            detail::vec_text(lc) + " " + detail::vec_text(rc));
-    const Vec3d x = (rc - lc) / b;
-    const Vec3d zl = base_T_left.rotor().rotate(Vec3d{0, 0, 1});
-    const Vec3d zr = base_T_right.rotor().rotate(Vec3d{0, 0, 1});
-    const Vec3d s = zl + zr;
-    const Vec3d zs = s - x * cga::dot(s, x);
-    const double nz = cga::norm(zs);
-    if (!(nz > 1e-9))
-      throw InvalidArgument("StereoRig: optical axes give no forward direction (their sum is along the baseline)");
-    const Vec3d z = zs / nz;
-    const Vec3d y = cga::cross(z, x);
-    cga::Mat3<double> m;
-    for (int i = 0; i < 3; ++i) {
-      m(i, 0) = x[i];
-      m(i, 1) = y[i];
-      m(i, 2) = z[i];
-    }
-    r.baseline_ = b;
-    r.base_T_head_ = Motord::from_matrix(m, (lc + rc) * 0.5);
-    r.head_T_left_ = r.base_T_head_.inverse() * base_T_left;
-    r.head_T_right_ = r.base_T_head_.inverse() * base_T_right;
-    return r;
+    return StereoRig(camera::HeadFramed::from_poses(base_T_left, base_T_right), base_T_left, base_T_right);
+  }
+
+  /// The primary pair of a camera rig; base = the rig's head frame.
+  static StereoRig from_rig(const camera::Rigd& rig) {
+    return from_poses(rig.left().head_T_camera, rig.right().head_T_camera);
   }
 
   /// From baseline B > 0 and eye angles (radians): in the head frame LC =
@@ -123,56 +91,53 @@ class StereoRig {
   }
 
   /// From cv::stereoCalibrate's R, T (X_r = R X_l + T); base = left camera
-  /// frame, so RC = −Rᵀ T there. R must be a rotation (checked to 1e-6).
+  /// frame, so RC = −Rᵀ T there (R must be a rotation to 1e-6:
+  /// camera::motor_from_rotation).
   static StereoRig from_calibration(const Eigen::Matrix3d& R, const Eigen::Vector3d& T) {
-    if (!R.allFinite() || !T.allFinite()) throw InvalidArgument("StereoRig::from_calibration: R or T is not finite");
-    if (!((R * R.transpose() - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() < 1e-6 && R.determinant() > 0))
-      throw InvalidArgument("StereoRig::from_calibration: R is not a rotation matrix");
-    const Eigen::Matrix3d Rt = R.transpose();
-    const Eigen::Vector3d rc = -Rt * T;
-    const Motord left;  // identity
-    const Motord right = cga::motor(Eigen::Quaterniond(Rt), rc);
-    return from_poses(left, right);
+    const Motord right_T_left = camera::motor_from_rotation<double>(R, T);
+    return StereoRig(camera::HeadFramed::from_right_T_left(right_T_left), Motord(), right_T_left.inverse());
   }
 
   // --- frames ---------------------------------------------------------------
-  [[nodiscard]] const Motord& base_T_head() const { return base_T_head_; }
-  [[nodiscard]] Motord head_T_base() const { return base_T_head_.inverse(); }
-  [[nodiscard]] const Motord& head_T_left() const { return head_T_left_; }
-  [[nodiscard]] const Motord& head_T_right() const { return head_T_right_; }
+  [[nodiscard]] const Motord& base_T_head() const { return frame_.base_T_head(); }
+  [[nodiscard]] Motord head_T_base() const { return frame_.base_T_head().inverse(); }
+  [[nodiscard]] const Motord& head_T_left() const { return frame_.head_T_left(); }
+  [[nodiscard]] const Motord& head_T_right() const { return frame_.head_T_right(); }
+  /// The head frame (camera::HeadFrame) the rig was built on.
+  [[nodiscard]] const camera::HeadFramed& head_frame() const { return frame_; }
   [[nodiscard]] const Motord& base_T_left() const { return base_T_left_; }
   [[nodiscard]] const Motord& base_T_right() const { return base_T_right_; }
   /// Eigen forms of the same poses.
-  [[nodiscard]] Eigen::Isometry3d base_T_head_iso() const { return cga::to_isometry(base_T_head_); }
-  [[nodiscard]] Eigen::Isometry3d head_T_left_iso() const { return cga::to_isometry(head_T_left_); }
-  [[nodiscard]] Eigen::Isometry3d head_T_right_iso() const { return cga::to_isometry(head_T_right_); }
+  [[nodiscard]] Eigen::Isometry3d base_T_head_iso() const { return cga::to_isometry(base_T_head()); }
+  [[nodiscard]] Eigen::Isometry3d head_T_left_iso() const { return cga::to_isometry(head_T_left()); }
+  [[nodiscard]] Eigen::Isometry3d head_T_right_iso() const { return cga::to_isometry(head_T_right()); }
 
   /// A point given in base coordinates, in head coordinates, and back.
   [[nodiscard]] Vec3d head_from_base(const Vec3d& p_base) const {
     // inverse rigid motion: Rᵀ (p − t)
-    return base_T_head_.rotor().inverse().rotate(p_base - base_T_head_.translation());
+    return base_T_head().rotor().inverse().rotate(p_base - base_T_head().translation());
   }
-  [[nodiscard]] Vec3d base_from_head(const Vec3d& p_head) const { return base_T_head_.transform(p_head); }
+  [[nodiscard]] Vec3d base_from_head(const Vec3d& p_head) const { return base_T_head().transform(p_head); }
 
   // --- geometry (base frame) -------------------------------------------------
   [[nodiscard]] Vec3d left_centre() const { return base_T_left_.translation(); }
   [[nodiscard]] Vec3d right_centre() const { return base_T_right_.translation(); }
   /// The egocentre: midpoint of LC and RC (origin of H).
-  [[nodiscard]] Vec3d egocentre() const { return base_T_head_.translation(); }
-  [[nodiscard]] double baseline() const { return baseline_; }
+  [[nodiscard]] Vec3d egocentre() const { return base_T_head().translation(); }
+  [[nodiscard]] double baseline() const { return frame_.baseline(); }
   /// ρ0 = B/2, the radius of the unit horopter sphere s0.
-  [[nodiscard]] double half_baseline() const { return 0.5 * baseline_; }
+  [[nodiscard]] double half_baseline() const { return 0.5 * frame_.baseline(); }
   /// Head axes in base coordinates.
-  [[nodiscard]] Vec3d head_x() const { return base_T_head_.rotor().rotate(Vec3d{1, 0, 0}); }
-  [[nodiscard]] Vec3d head_y() const { return base_T_head_.rotor().rotate(Vec3d{0, 1, 0}); }
-  [[nodiscard]] Vec3d forward() const { return base_T_head_.rotor().rotate(Vec3d{0, 0, 1}); }
+  [[nodiscard]] Vec3d head_x() const { return base_T_head().rotor().rotate(Vec3d{1, 0, 0}); }
+  [[nodiscard]] Vec3d head_y() const { return base_T_head().rotor().rotate(Vec3d{0, 1, 0}); }
+  [[nodiscard]] Vec3d forward() const { return base_T_head().rotor().rotate(Vec3d{0, 0, 1}); }
   /// Optical axes (unit) in base coordinates.
   [[nodiscard]] Vec3d left_axis() const { return base_T_left_.rotor().rotate(Vec3d{0, 0, 1}); }
   [[nodiscard]] Vec3d right_axis() const { return base_T_right_.rotor().rotate(Vec3d{0, 0, 1}); }
 
   /// Azimuths ψ of the optical axes in the head frame (see the file comment).
-  [[nodiscard]] double left_azimuth() const { return azimuth(head_T_left_); }
-  [[nodiscard]] double right_azimuth() const { return azimuth(head_T_right_); }
+  [[nodiscard]] double left_azimuth() const { return azimuth(head_T_left()); }
+  [[nodiscard]] double right_azimuth() const { return azimuth(head_T_right()); }
   [[nodiscard]] double vergence() const { return left_azimuth() - right_azimuth(); }
   [[nodiscard]] double version() const { return 0.5 * (left_azimuth() + right_azimuth()); }
 
@@ -195,9 +160,10 @@ class StereoRig {
     const Vec3d a = head_T_eye.rotor().rotate(Vec3d{0, 0, 1});
     return std::atan2(a.x, a.z);
   }
-  StereoRig() = default;
-  double baseline_ = 0;
-  Motord base_T_head_, head_T_left_, head_T_right_, base_T_left_, base_T_right_;
+  StereoRig(const camera::HeadFramed& frame, const Motord& base_T_left, const Motord& base_T_right)
+      : frame_(frame), base_T_left_(base_T_left), base_T_right_(base_T_right) {}
+  camera::HeadFramed frame_;
+  Motord base_T_left_, base_T_right_;  ///< as given (not recomposed from frame_)
 };
 
 }  // namespace horopter::binocular
