@@ -1,5 +1,5 @@
 # horopter::sim: synthetic binocular world rendered off-screen with Mesa's
-# OSMesa (llvmpipe), with exact ground truth (issue 5, docs/sim.md).
+# OSMesa (llvmpipe), with exact ground truth (docs/sim.md).
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc calib3d imgcodecs)
 find_package(nlohmann_json 3 REQUIRED)
@@ -36,6 +36,7 @@ horopter_add_module(NAME sim
     scene_file.cpp
     simulator.cpp
     writer.cpp
+  MODULES camera
   LIBS Eigen3::Eigen opencv_core opencv_imgproc opencv_calib3d opencv_imgcodecs
   PACKAGES "Eigen3 3.4 NO_MODULE" "OpenCV 4 COMPONENTS core imgproc calib3d imgcodecs" "nlohmann_json 3")
 # Private dependencies: OSMesa and nlohmann-json never appear in the public headers.

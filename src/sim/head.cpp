@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "horopter/camera/convert.hpp"
+
 namespace horopter::sim {
 
 Eigen::Matrix3d rot_x(double a) { return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitX()).toRotationMatrix(); }
@@ -40,6 +42,15 @@ Eigen::Isometry3d head_T_eye(const HeadGeometry& g, Eye e, const JointAngles& q)
 
 Eigen::Isometry3d head_T_camera(const HeadGeometry& g, const EyeCamera& c, const JointAngles& q) {
   return head_T_eye(g, c.eye, q) * c.eye_T_cam;
+}
+
+camera::Rigd head_rig(const HeadGeometry& g, const std::vector<EyeCamera>& cameras, const JointAngles& q,
+                      std::optional<std::size_t> left, std::optional<std::size_t> right) {
+  std::vector<camera::RigCamera<double>> rc;
+  rc.reserve(cameras.size());
+  for (const EyeCamera& c : cameras)
+    rc.push_back({c.name, c.eye, c.camera, camera::motor_from_isometry(head_T_camera(g, c, q))});
+  return camera::Rigd(std::move(rc), left, right);
 }
 
 double vergence_for_distance(const HeadGeometry& g, double distance) {

@@ -26,82 +26,57 @@ constexpr float kMaxInvDepthSpread = 0.01f;
 
 struct CameraKey {
   int w, h;
-  std::array<double, 9> k;
-  std::array<double, 5> d;
-  bool operator<(const CameraKey& o) const { return std::tie(w, h, k, d) < std::tie(o.w, o.h, o.k, o.d); }
+  std::array<double, PinholeCamera::kParameters> p;
+  bool operator<(const CameraKey& o) const { return std::tie(w, h, p) < std::tie(o.w, o.h, o.p); }
 };
 
 CameraKey key_of(const PinholeCamera& c) {
-  CameraKey key{c.width, c.height, {}, c.dist};
-  for (int i = 0; i < 9; ++i) key.k[static_cast<std::size_t>(i)] = c.K(i / 3, i % 3);
+  CameraKey key{c.width(), c.height(), {}};
+  const PinholeCamera::Parameters p = c.parameters();
+  for (int i = 0; i < PinholeCamera::kParameters; ++i) key.p[static_cast<std::size_t>(i)] = p[i];
   return key;
 }
 
 // How a distorted camera is rendered: an undistorted camera (same focal
-// lengths, a size and principal point that cover the distorted field of view)
-// and, per output pixel, where it lies in that undistorted image.
+// lengths and skew, a size and principal point that cover the distorted field
+// of view) and, per output pixel, where it lies in that undistorted image.
 struct Undistortion {
   PinholeCamera render;  // undistorted camera that is rendered
   cv::Mat map_x, map_y;  // CV_32F, output pixel -> render pixel (-1e6 where undefined)
 };
 
-// Undistorted normalised coordinates of distorted ones by Newton's method on
-// the forward model (numeric 2x2 Jacobian); nullopt if it does not converge.
-std::optional<Eigen::Vector2d> undistort(const PinholeCamera& c, const Eigen::Vector2d& xd) {
-  Eigen::Vector2d x = xd;
-  for (int it = 0; it < 50; ++it) {
-    const Eigen::Vector2d r = c.distort_normalised(x) - xd;
-    if (r.norm() < 1e-13) return x;
-    const double h = 1e-7;
-    Eigen::Matrix2d J;
-    J.col(0) = (c.distort_normalised(x + Eigen::Vector2d(h, 0)) - c.distort_normalised(x - Eigen::Vector2d(h, 0))) / (2 * h);
-    J.col(1) = (c.distort_normalised(x + Eigen::Vector2d(0, h)) - c.distort_normalised(x - Eigen::Vector2d(0, h))) / (2 * h);
-    if (std::abs(J.determinant()) < 1e-9) return std::nullopt;
-    x -= J.inverse() * r;
-    if (!x.allFinite() || x.norm() > 10) return std::nullopt;
-  }
-  if ((c.distort_normalised(x) - xd).norm() < 1e-10) return x;
-  return std::nullopt;
-}
-
 Undistortion make_undistortion(const PinholeCamera& c) {
-  Undistortion u;
-  const Eigen::Matrix3d Kinv = c.K.inverse();
-  std::vector<Eigen::Vector2d> und(static_cast<std::size_t>(c.width) * static_cast<std::size_t>(c.height));
+  std::vector<Eigen::Vector2d> und(static_cast<std::size_t>(c.width()) * static_cast<std::size_t>(c.height()));
   std::vector<char> ok(und.size(), 0);
   double umin = 1e300, umax = -1e300, vmin = 1e300, vmax = -1e300;
-  for (int v = 0; v < c.height; ++v)
-    for (int x = 0; x < c.width; ++x) {
-      const Eigen::Vector3d n = Kinv * Eigen::Vector3d(x, v, 1);
-      const auto r = undistort(c, {n.x(), n.y()});
-      const std::size_t i = static_cast<std::size_t>(v) * static_cast<std::size_t>(c.width) + static_cast<std::size_t>(x);
+  for (int v = 0; v < c.height(); ++v)
+    for (int x = 0; x < c.width(); ++x) {
+      // the ideal pixel of the same A: the camera model's undistortion (Newton, analytic Jacobian)
+      const auto r = c.undistort_pixel(Eigen::Vector2d(x, v));
+      const std::size_t i = static_cast<std::size_t>(v) * static_cast<std::size_t>(c.width()) + static_cast<std::size_t>(x);
       if (!r) continue;
       ok[i] = 1;
-      und[i] = {c.K(0, 0) * r->x() + c.K(0, 1) * r->y() + c.K(0, 2), c.K(1, 1) * r->y() + c.K(1, 2)};
+      und[i] = *r;
       umin = std::min(umin, und[i].x());
       umax = std::max(umax, und[i].x());
       vmin = std::min(vmin, und[i].y());
       vmax = std::max(vmax, und[i].y());
     }
   // Cover [umin, umax] x [vmin, vmax] with a 2-pixel margin, at most 3x the size.
-  umin = std::max(umin, -1.0 * c.width);
-  vmin = std::max(vmin, -1.0 * c.height);
-  umax = std::min(umax, 2.0 * c.width);
-  vmax = std::min(vmax, 2.0 * c.height);
+  umin = std::max(umin, -1.0 * c.width());
+  vmin = std::max(vmin, -1.0 * c.height());
+  umax = std::min(umax, 2.0 * c.width());
+  vmax = std::min(vmax, 2.0 * c.height());
   const double ox = std::floor(umin) - 2, oy = std::floor(vmin) - 2;
-  u.render = c;
-  u.render.dist = {0, 0, 0, 0, 0};
-  u.render.width = static_cast<int>(std::ceil(umax) - ox) + 3;
-  u.render.height = static_cast<int>(std::ceil(vmax) - oy) + 3;
-  u.render.K(0, 2) = c.K(0, 2) - ox;
-  u.render.K(1, 2) = c.K(1, 2) - oy;
-  u.map_x.create(c.height, c.width, CV_32F);
-  u.map_y.create(c.height, c.width, CV_32F);
-  for (int v = 0; v < c.height; ++v)
-    for (int x = 0; x < c.width; ++x) {
-      const std::size_t i = static_cast<std::size_t>(v) * static_cast<std::size_t>(c.width) + static_cast<std::size_t>(x);
-      const bool in = ok[i] && und[i].x() - ox >= 0 && und[i].x() - ox <= u.render.width - 1 &&
-                      und[i].y() - oy >= 0 && und[i].y() - oy <= u.render.height - 1;
+  const int rw = static_cast<int>(std::ceil(umax) - ox) + 3, rh = static_cast<int>(std::ceil(vmax) - oy) + 3;
+  Undistortion u{PinholeCamera(rw, rh, {c.fx(), c.fy(), c.cx() - ox, c.cy() - oy, c.skew()}), {}, {}};
+  u.map_x.create(c.height(), c.width(), CV_32F);
+  u.map_y.create(c.height(), c.width(), CV_32F);
+  for (int v = 0; v < c.height(); ++v)
+    for (int x = 0; x < c.width(); ++x) {
+      const std::size_t i = static_cast<std::size_t>(v) * static_cast<std::size_t>(c.width()) + static_cast<std::size_t>(x);
+      const bool in = ok[i] && und[i].x() - ox >= 0 && und[i].x() - ox <= rw - 1 && und[i].y() - oy >= 0 &&
+                      und[i].y() - oy <= rh - 1;
       u.map_x.at<float>(v, x) = in ? static_cast<float>(und[i].x() - ox) : -1e6f;
       u.map_y.at<float>(v, x) = in ? static_cast<float>(und[i].y() - oy) : -1e6f;
     }
@@ -183,10 +158,11 @@ struct Renderer::Impl {
 
   // Renders an undistorted camera at its own size; returns RGB(A) and inverse depth.
   void draw(const PinholeCamera& cam, const Eigen::Isometry3d& world_T_cam, cv::Mat& rgba, cv::Mat& inv) {
-    make_current(cam.width, cam.height);
-    glViewport(0, 0, cam.width, cam.height);
+    const int cw = cam.width(), ch = cam.height();
+    make_current(cw, ch);
+    glViewport(0, 0, cw, ch);
     glEnable(GL_SCISSOR_TEST);
-    glScissor(0, 0, cam.width, cam.height);
+    glScissor(0, 0, cw, ch);
     glClearColor(background.x(), background.y(), background.z(), 1.f);
     glClearDepth(1.0);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -197,7 +173,7 @@ struct Renderer::Impl {
     glDisable(GL_DITHER);
     glShadeModel(GL_SMOOTH);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    const Eigen::Matrix4d P = gl_projection(cam.K, cam.width, cam.height, opt.near, opt.far);
+    const Eigen::Matrix4d P = gl_projection(cam, opt.near, opt.far);
     glMatrixMode(GL_PROJECTION);
     glLoadMatrixd(P.data());  // Eigen is column-major, as OpenGL expects
     const Eigen::Matrix4d V = world_T_cam.inverse(Eigen::Isometry).matrix();
@@ -215,18 +191,18 @@ struct Renderer::Impl {
     }
     glFinish();
     // Row v of the drawable is image row v (see gl_projection); rows are bw pixels apart.
-    rgba = cv::Mat(cam.height, cam.width, CV_8UC4, buffer.data(), static_cast<std::size_t>(bw) * 4);
-    depth.resize(static_cast<std::size_t>(cam.width) * static_cast<std::size_t>(cam.height));
-    glReadPixels(0, 0, cam.width, cam.height, GL_DEPTH_COMPONENT, GL_FLOAT, depth.data());
-    inv.create(cam.height, cam.width, CV_32F);
+    rgba = cv::Mat(ch, cw, CV_8UC4, buffer.data(), static_cast<std::size_t>(bw) * 4);
+    depth.resize(static_cast<std::size_t>(cw) * static_cast<std::size_t>(ch));
+    glReadPixels(0, 0, cw, ch, GL_DEPTH_COMPONENT, GL_FLOAT, depth.data());
+    inv.create(ch, cw, CV_32F);
     // 1/z is affine in the window depth d (inverse of linearise_depth):
     // 1/z = ((f + n) - (2d - 1)(f - n)) / (2 f n) = a + b d.
     const double n = opt.near, f = opt.far;
     const double a = 1.0 / n, b = -(f - n) / (f * n);  // in double: a + b d cancels for far points
-    for (int y = 0; y < cam.height; ++y) {
-      const float* d = depth.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(cam.width);
+    for (int y = 0; y < ch; ++y) {
+      const float* d = depth.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(cw);
       float* o = inv.ptr<float>(y);
-      for (int x = 0; x < cam.width; ++x) o[x] = d[x] >= 1.f ? 0.f : static_cast<float>(a + b * d[x]);
+      for (int x = 0; x < cw; ++x) o[x] = d[x] >= 1.f ? 0.f : static_cast<float>(a + b * d[x]);
     }
   }
 };
@@ -289,7 +265,6 @@ Renderer::~Renderer() {
 const RenderOptions& Renderer::options() const noexcept { return impl_->opt; }
 
 View Renderer::render(const PinholeCamera& camera, const Eigen::Isometry3d& world_T_cam) {
-  camera.validate();
   const Undistortion* und = nullptr;
   PinholeCamera target = camera;
   if (camera.has_distortion()) {
@@ -300,16 +275,11 @@ View Renderer::render(const PinholeCamera& camera, const Eigen::Isometry3d& worl
     target = und->render;
   }
   // Supersampled camera: high-resolution pixel i has its centre at low-res
-  // coordinate (i + 1/2)/s - 1/2, so K_s = [s fx, s skew, s (cx + 1/2) - 1/2; ...].
+  // coordinate (i + 1/2)/s - 1/2, so A_s = [s fx, s γ, s (cx + 1/2) - 1/2; 0, s fy, s (cy + 1/2) - 1/2; 0 0 1].
   const int s = impl_->opt.supersampling;
-  PinholeCamera hi = target;
-  hi.width = target.width * s;
-  hi.height = target.height * s;
-  hi.K(0, 0) *= s;
-  hi.K(0, 1) *= s;
-  hi.K(1, 1) *= s;
-  hi.K(0, 2) = s * (target.K(0, 2) + 0.5) - 0.5;
-  hi.K(1, 2) = s * (target.K(1, 2) + 0.5) - 0.5;
+  const PinholeCamera hi(target.width() * s, target.height() * s,
+                         {s * target.fx(), s * target.fy(), s * (target.cx() + 0.5) - 0.5,
+                          s * (target.cy() + 0.5) - 0.5, s * target.skew()});
   cv::Mat& rgba = impl_->rgba_hi;
   cv::Mat inv;
   impl_->draw(hi, world_T_cam, rgba, impl_->inv_hi);
@@ -318,7 +288,7 @@ View Renderer::render(const PinholeCamera& camera, const Eigen::Isometry3d& worl
   cv::cvtColor(rgba, bgr, cv::COLOR_RGBA2BGR);
   if (s > 1) {
     cv::Mat small;
-    cv::resize(bgr, small, cv::Size(target.width, target.height), 0, 0, cv::INTER_AREA);
+    cv::resize(bgr, small, cv::Size(target.width(), target.height()), 0, 0, cv::INTER_AREA);
     bgr = small;
     inv = downsample_inv_depth(inv, s);
   }

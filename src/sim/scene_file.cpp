@@ -266,7 +266,7 @@ struct Reader {
   }
 
   EyeCamera camera(const Node& n) {
-    n.object({"name", "eye", "width", "height", "fx", "fy", "cx", "cy", "dist", "eye_T_cam"});
+    n.object({"name", "eye", "width", "height", "fx", "fy", "cx", "cy", "skew", "dist", "eye_T_cam"});
     EyeCamera c;
     c.name = n.at("name").string();
     if (c.name.empty() || c.name.find_first_of("/\\. ") != std::string::npos)
@@ -275,17 +275,22 @@ struct Reader {
     if (eye == "left") c.eye = Eye::Left;
     else if (eye == "right") c.eye = Eye::Right;
     else n.at("eye").fail("must be \"left\" or \"right\"");
-    auto& k = c.camera;
-    k.width = n.integer("width", 640, 1, 16384);
-    k.height = n.integer("height", 480, 1, 16384);
-    k.K = Eigen::Matrix3d::Identity();
-    k.K(0, 0) = n.positive("fx", 500);
-    k.K(1, 1) = n.positive("fy", k.K(0, 0));
-    k.K(0, 2) = n.number("cx", (k.width - 1) / 2.0);
-    k.K(1, 2) = n.number("cy", (k.height - 1) / 2.0);
+    const int width = n.integer("width", 640, 1, 16384), height = n.integer("height", 480, 1, 16384);
+    camera::Intrinsics<double> k;
+    k.fx = n.positive("fx", 500);
+    k.fy = n.positive("fy", k.fx);
+    k.cx = n.number("cx", (width - 1) / 2.0);
+    k.cy = n.number("cy", (height - 1) / 2.0);
+    k.skew = n.number("skew", 0);
+    camera::Distortion<double> d;
     if (n.has("dist")) {
-      const Eigen::VectorXd d = n.at("dist").vec(5);
-      for (int i = 0; i < 5; ++i) k.dist[static_cast<std::size_t>(i)] = d(i);
+      const Eigen::VectorXd v = n.at("dist").vec(5);
+      d = {v(0), v(1), v(2), v(3), v(4)};
+    }
+    try {
+      c.camera = PinholeCamera(width, height, k, d);
+    } catch (const InvalidArgument& e) {
+      n.fail(std::string("is not a valid camera: ") + e.what());
     }
     if (n.has("eye_T_cam")) {
       const Node t = n.at("eye_T_cam");

@@ -8,24 +8,17 @@
 
 namespace horopter::sim {
 
-StereoCalibration stereo_calibration(const SimulationSpec& spec, int l, int r, const JointAngles& q) {
+camera::Rigd rig(const SimulationSpec& spec, const JointAngles& q) {
+  return head_rig(spec.head, spec.cameras, q, static_cast<std::size_t>(spec.stereo_pair[0]),
+                  static_cast<std::size_t>(spec.stereo_pair[1]));
+}
+
+camera::StereoCalibration stereo_calibration(const SimulationSpec& spec, int l, int r, const JointAngles& q) {
   const int n = static_cast<int>(spec.cameras.size());
-  if (l < 0 || l >= n || r < 0 || r >= n) throw InvalidArgument("stereo_calibration: camera index out of range");
-  const EyeCamera& cl = spec.cameras[static_cast<std::size_t>(l)];
-  const EyeCamera& cr = spec.cameras[static_cast<std::size_t>(r)];
-  const Eigen::Isometry3d head_T_l = head_T_camera(spec.head, cl, q), head_T_r = head_T_camera(spec.head, cr, q);
-  const Eigen::Isometry3d r_T_l = head_T_r.inverse(Eigen::Isometry) * head_T_l;  // X_r = R X_l + T
-  StereoCalibration c;
-  c.left = cl.camera;
-  c.right = cr.camera;
-  c.R = r_T_l.linear();
-  c.T = r_T_l.translation();
-  Eigen::Matrix3d Tx;
-  Tx << 0, -c.T.z(), c.T.y(), c.T.z(), 0, -c.T.x(), -c.T.y(), c.T.x(), 0;
-  c.E = Tx * c.R;
-  c.F = c.right.K.inverse().transpose() * c.E * c.left.K.inverse();
-  if (std::abs(c.F(2, 2)) > 1e-12) c.F /= c.F(2, 2);
-  return c;
+  if (l < 0 || l >= n || r < 0 || r >= n)
+    throw InvalidArgument("sim::stereo_calibration: camera index out of range", {},
+                          std::to_string(l) + ", " + std::to_string(r) + " of " + std::to_string(n));
+  return camera::stereo_calibration(rig(spec, q), static_cast<std::size_t>(l), static_cast<std::size_t>(r));
 }
 
 Simulator::Simulator(SimulationSpec spec) : spec_(std::move(spec)), renderer_(spec_.scene, spec_.render) {}
@@ -37,7 +30,7 @@ FrameTruth Simulator::truth(long frame) const {
   f.index = frame;
   const double t0 = spec_.trajectory.keys().empty() ? 0 : spec_.trajectory.keys().front().t;
   f.t = t0 + static_cast<double>(frame) / spec_.fps;
-  const HeadState s = spec_.trajectory.at(f.t);
+  const TrajectorySample s = spec_.trajectory.at(f.t);
   f.world_T_base = s.world_T_base;
   f.joints = s.joints;
   f.world_T_head = s.world_T_base * base_T_head(spec_.head, s.joints);
@@ -79,7 +72,7 @@ std::vector<LandmarkBox> Simulator::landmark_boxes(const FrameTruth& truth, cons
           if (X.z() <= near) continue;
           const Eigen::Vector2d p = cam.project(X);
           const long u = std::lround(p.x()), v = std::lround(p.y());
-          if (u < 0 || v < 0 || u >= cam.width || v >= cam.height) continue;
+          if (u < 0 || v < 0 || u >= cam.width() || v >= cam.height()) continue;
           const float d = depth.empty() ? static_cast<float>(X.z()) : depth.at<float>(static_cast<int>(v), static_cast<int>(u));
           if (d > 0 && std::abs(d - X.z()) <= 0.01 * X.z()) ++seen;
         }
@@ -102,10 +95,10 @@ std::vector<LandmarkBox> Simulator::landmark_boxes(const FrameTruth& truth, cons
           b.x_max = std::max(b.x_max, p.x());
           b.y_max = std::max(b.y_max, p.y());
         }
-      b.x_min = std::clamp(b.x_min, -0.5, cam.width - 0.5);
-      b.x_max = std::clamp(b.x_max, -0.5, cam.width - 0.5);
-      b.y_min = std::clamp(b.y_min, -0.5, cam.height - 0.5);
-      b.y_max = std::clamp(b.y_max, -0.5, cam.height - 0.5);
+      b.x_min = std::clamp(b.x_min, -0.5, cam.width() - 0.5);
+      b.x_max = std::clamp(b.x_max, -0.5, cam.width() - 0.5);
+      b.y_min = std::clamp(b.y_min, -0.5, cam.height() - 0.5);
+      b.y_max = std::clamp(b.y_max, -0.5, cam.height() - 0.5);
       out.push_back(b);
     }
   }

@@ -34,7 +34,7 @@ Trajectory::Trajectory(std::vector<Keyframe> keys, Interpolation interp, Shake s
     for (double& p : ch) p = 6.283185307179586 * g.uniform();
 }
 
-HeadState Trajectory::at(double t) const {
+TrajectorySample Trajectory::at(double t) const {
   std::array<double, kChannels> v{};
   if (keys_.size() == 1 || t <= keys_.front().t) {
     v = channels(keys_.front());
@@ -78,7 +78,7 @@ HeadState Trajectory::at(double t) const {
       v[c] += env * d;
     }
   }
-  HeadState st;
+  TrajectorySample st;
   st.t = t;
   st.world_T_base = world_T_base({v[0], v[1], v[2]}, v[3], v[4], v[5]);
   st.joints = {v[6], v[7], v[8], v[9]};

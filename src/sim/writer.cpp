@@ -78,29 +78,6 @@ cv::Mat read_pfm(const std::string& path) {
   return m;
 }
 
-void write_stereo_calibration(const std::string& path, const StereoCalibration& c) {
-  horopter::detail::write_atomically(path, [&](const fs::path& tmp) {
-    cv::FileStorage fsw(tmp.string(), cv::FileStorage::WRITE);
-    if (!fsw.isOpened()) throw IoError("cannot create the calibration file", path);
-    auto mat = [](const Eigen::MatrixXd& m) {
-      cv::Mat o;
-      cv::eigen2cv(m, o);
-      return o;
-    };
-    auto dist = [](const std::array<double, 5>& d) { cv::Mat_<double> m(1, 5);
-      for (int i = 0; i < 5; ++i) m(0, i) = d[static_cast<std::size_t>(i)];
-      return cv::Mat(m); };
-    fsw << "image_width" << c.left.width << "image_height" << c.left.height;
-    fsw << "M1" << mat(c.left.K) << "D1" << dist(c.left.dist);
-    fsw << "M2" << mat(c.right.K) << "D2" << dist(c.right.dist);
-    fsw << "R" << mat(c.R) << "T" << mat(c.T) << "E" << mat(c.E) << "F" << mat(c.F);
-    if (c.right.width != c.left.width || c.right.height != c.left.height)
-      fsw << "image_width_2" << c.right.width << "image_height_2" << c.right.height;
-    fsw.release();
-    return true;
-  });
-}
-
 SequenceWriter::SequenceWriter(std::string dir, const SimulationSpec& spec, WriterOptions options)
     : dir_(std::move(dir)), spec_(spec), opt_(options), extr_(spec.cameras.size()),
       q_prev_(spec.cameras.size() + 1, Eigen::Quaterniond::Identity()) {

@@ -1,21 +1,32 @@
 // Camera model, OpenGL projection, head kinematics and trajectories against
 // independent truth (cv::projectPoints, analytic geometry).
+#include <algorithm>
 #include <cmath>
+#include <random>
 #include <vector>
 
 #include <gtest/gtest.h>
 #include <opencv2/calib3d.hpp>
 
+#include "horopter/camera/convert.hpp"
 #include "horopter/sim.hpp"
 
 using namespace horopter::sim;
 
 namespace {
 PinholeCamera distorted_camera() {
-  PinholeCamera c;
-  c.K << 510.0, 0.0, 322.25, 0, 505.0, 236.75, 0, 0, 1;
-  c.dist = {-0.12, 0.035, 0.0011, -0.0007, -0.004};
-  return c;
+  return PinholeCamera(640, 480, {510.0, 505.0, 322.25, 236.75}, {-0.12, 0.035, 0.0011, -0.0007, -0.004});
+}
+/// max |a − b| over the 3x4 entries (a NaN gives +inf).
+double pose_error(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
+  double m = 0;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 4; ++j) {
+      const double d = std::abs(a.matrix()(i, j) - b.matrix()(i, j));
+      m = std::isnan(d) ? INFINITY : std::max(m, d);
+      if (std::isinf(m)) return m;
+    }
+  return m;
 }
 }  // namespace
 
@@ -24,10 +35,8 @@ TEST(SimCamera, ProjectMatchesOpenCvProjectPoints) {
   std::vector<cv::Point3d> X;
   for (int i = -3; i <= 3; ++i)
     for (int j = -2; j <= 2; ++j) X.emplace_back(0.21 * i, 0.17 * j, 1.3 + 0.05 * (i + j));
-  cv::Mat K(3, 3, CV_64F), D(1, 5, CV_64F);
-  for (int r = 0; r < 3; ++r)
-    for (int k = 0; k < 3; ++k) K.at<double>(r, k) = c.K(r, k);
-  for (int k = 0; k < 5; ++k) D.at<double>(0, k) = c.dist[static_cast<std::size_t>(k)];
+  cv::Mat K, D;
+  horopter::camera::to_opencv(c, K, D);
   std::vector<cv::Point2d> p;
   cv::projectPoints(X, cv::Vec3d(0, 0, 0), cv::Vec3d(0, 0, 0), K, D, p);
   for (std::size_t i = 0; i < X.size(); ++i) {
@@ -38,23 +47,24 @@ TEST(SimCamera, ProjectMatchesOpenCvProjectPoints) {
 }
 
 TEST(SimCamera, GlProjectionPutsPixelCentresAtHalfIntegerWindowCoordinates) {
-  const PinholeCamera c = distorted_camera();
   const double n = 0.1, f = 50;
-  const Eigen::Matrix4d P = gl_projection(c.K, c.width, c.height, n, f);
-  for (const Eigen::Vector3d& X : {Eigen::Vector3d(0.3, -0.2, 2.0), Eigen::Vector3d(-1.0, 0.7, 7.5)}) {
-    const Eigen::Vector4d clip = P * X.homogeneous();
-    const Eigen::Vector3d ndc = clip.head<3>() / clip.w();
-    const double wx = (ndc.x() + 1) * c.width / 2, wy = (ndc.y() + 1) * c.height / 2, d = (ndc.z() + 1) / 2;
-    const double u = c.K(0, 0) * X.x() / X.z() + c.K(0, 2);
-    const double v = c.K(1, 1) * X.y() / X.z() + c.K(1, 2);
-    EXPECT_NEAR(wx, u + 0.5, 1e-9);  // OpenGL samples pixel i at window coordinate i + 1/2
-    EXPECT_NEAR(wy, v + 0.5, 1e-9);  // and buffer row v is image row v (no flip)
-    EXPECT_NEAR(linearise_depth(d, n, f), X.z(), 1e-9 * X.z());
+  // with and without skew (the skew is linear in the camera coordinates, like the rest of A)
+  for (const double skew : {0.0, 3.5}) {
+    const PinholeCamera d = distorted_camera();
+    const PinholeCamera c(d.width(), d.height(), {d.fx(), d.fy(), d.cx(), d.cy(), skew}, d.distortion());
+    const Eigen::Matrix4d P = gl_projection(c, n, f);
+    for (const Eigen::Vector3d& X : {Eigen::Vector3d(0.3, -0.2, 2.0), Eigen::Vector3d(-1.0, 0.7, 7.5)}) {
+      const Eigen::Vector4d clip = P * X.homogeneous();
+      const Eigen::Vector3d ndc = clip.head<3>() / clip.w();
+      const double wx = (ndc.x() + 1) * c.width() / 2, wy = (ndc.y() + 1) * c.height() / 2, d = (ndc.z() + 1) / 2;
+      const double u = c.fx() * X.x() / X.z() + skew * X.y() / X.z() + c.cx();
+      const double v = c.fy() * X.y() / X.z() + c.cy();
+      EXPECT_NEAR(wx, u + 0.5, 1e-9);  // OpenGL samples pixel i at window coordinate i + 1/2
+      EXPECT_NEAR(wy, v + 0.5, 1e-9);  // and buffer row v is image row v (no flip)
+      EXPECT_NEAR(linearise_depth(d, n, f), X.z(), 1e-9 * X.z());
+    }
   }
   EXPECT_NEAR(linearise_depth(0.0, n, f), n, 1e-12);
-  PinholeCamera skewed = c;
-  skewed.K(0, 1) = 0.5;
-  EXPECT_THROW(skewed.validate(), horopter::InvalidArgument);
   EXPECT_NEAR(linearise_depth(1.0, n, f), f, 1e-9);
 }
 
@@ -91,6 +101,47 @@ TEST(SimHead, FramesFollowDesignConventions) {
   EXPECT_NEAR((B.linear().col(1) + Eigen::Vector3d::UnitZ()).norm(), 0, 1e-15);
   // Yaw +90 deg (counter-clockwise seen from above) looks along world +y.
   EXPECT_NEAR((world_T_base({0, 0, 0}, M_PI / 2, 0, 0).linear().col(2) - Eigen::Vector3d::UnitY()).norm(), 0, 1e-15);
+}
+
+// The sim's kinematic head frame is the camera module's head frame of the primary pair,
+// for any pan, tilt and vergence (each eye verges about its own y axis), also with a neck
+// offset; the rig keeps the scene's camera order (a wide and a narrow camera per eye).
+TEST(SimHead, RigIsTheCameraModulesHeadFrame) {
+  HeadGeometry g;
+  g.baseline = 0.11;
+  g.neck_offset = Eigen::Vector3d(0.01, -0.08, 0.03);
+  std::vector<EyeCamera> cams(4);
+  const char* names[] = {"left_narrow", "left", "right", "right_narrow"};
+  const Eye eyes[] = {Eye::Left, Eye::Left, Eye::Right, Eye::Right};
+  for (int i = 0; i < 4; ++i) {
+    cams[static_cast<std::size_t>(i)].name = names[i];
+    cams[static_cast<std::size_t>(i)].eye = eyes[i];
+  }
+  cams[0].eye_T_cam.translation() = Eigen::Vector3d(0, -0.03, 0);
+  cams[3].eye_T_cam.translation() = Eigen::Vector3d(0, -0.03, 0);
+  std::mt19937_64 gen(3);
+  std::uniform_real_distribution<double> u(-0.5, 0.5);
+  for (int k = 0; k < 50; ++k) {
+    JointAngles q;
+    q.pan = u(gen);
+    q.tilt = u(gen);
+    q.vergence_left = 0.2 * (u(gen) + 0.5);
+    q.vergence_right = 0.2 * (u(gen) + 0.5);
+    const horopter::camera::Rigd rig = head_rig(g, cams, q, 1, 2);
+    EXPECT_EQ(rig.size(), 4u);
+    EXPECT_EQ(rig.left().name, "left");
+    EXPECT_EQ(rig.camera(0).name, "left_narrow");
+    EXPECT_NEAR(rig.baseline(), 0.11, 1e-15);
+    // canonical H in the sim's H: the identity
+    EXPECT_LT(pose_error(Eigen::Isometry3d::Identity(), horopter::cga::to_isometry(rig.head_frame().base_T_head())),
+              1e-15);
+    // each camera's pose is the kinematics'
+    for (std::size_t i = 0; i < 4; ++i)
+      EXPECT_LT(pose_error(head_T_camera(g, cams[i], q), horopter::cga::to_isometry(rig.camera(i).head_T_camera)),
+                1e-15);
+  }
+  // the first camera of each eye is the default primary pair
+  EXPECT_EQ(head_rig(g, cams, {}).left().name, "left_narrow");
 }
 
 TEST(SimTrajectory, CubicInterpolatesKeyframesAndShakeIsSeeded) {

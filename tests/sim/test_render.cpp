@@ -9,17 +9,17 @@
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "horopter/camera/convert.hpp"
 #include "horopter/sim.hpp"
 
 using namespace horopter::sim;
 
 namespace {
 
-PinholeCamera test_camera(bool distorted) {
-  PinholeCamera c;
-  c.K << 505.0, 0, 318.3, 0, 503.0, 241.6, 0, 0, 1;
-  if (distorted) c.dist = {-0.11, 0.03, 0.0008, -0.0005, 0};
-  return c;
+PinholeCamera test_camera(bool distorted, double skew = 0) {
+  horopter::camera::Distortion<double> d;
+  if (distorted) d = {-0.11, 0.03, 0.0008, -0.0005, 0};
+  return PinholeCamera(640, 480, {505.0, 503.0, 318.3, 241.6, skew}, d);
 }
 
 // A 0.8 m checkerboard quad (4 x 4 cells of 0.2 m, ~50 px) with corners c0..c3.
@@ -54,8 +54,8 @@ struct CornerStats {
 
 // cornerSubPix (window 19 x 19 px) started 1.06 px off the prediction at each
 // of the 9 inner corners; errors against cam.project of the known 3D corner.
-CornerStats corner_errors(bool distorted, int supersampling, double blur_sigma = 0) {
-  const PinholeCamera cam = test_camera(distorted);
+CornerStats corner_errors(bool distorted, int supersampling, double blur_sigma = 0, double skew = 0) {
+  const PinholeCamera cam = test_camera(distorted, skew);
   const Eigen::Isometry3d world_T_cam = some_pose();
   const Board b = board_in_front(world_T_cam);
   Scene scene;
@@ -131,6 +131,22 @@ TEST(SimRender, CheckerCornersMatchPinholeDistortionModel) {
   }
 }
 
+// A camera with skew γ (Ude & Asfour's Eq. 1; OpenCV has none): the renderer's GL
+// projection carries γ, the supersampling and the distortion remap keep it, and the
+// corners land where the shared model projects them, within the same 0.1 px.
+TEST(SimRender, SkewedCameraCornersMatchTheModel) {
+  for (const bool distorted : {false, true})
+    for (const int ss : {1, 3}) {
+      const CornerStats s = corner_errors(distorted, ss, 0.7, 4.0);
+      std::printf("corners with skew 4 px (distorted=%d, supersampling %d, blur 0.7): max %.4f px, mean (%.4f, %.4f)\n",
+                  distorted, ss, s.max_err, s.mean_x, s.mean_y);
+      EXPECT_EQ(s.n, 9);
+      EXPECT_LT(s.max_err, 0.1) << "distorted=" << distorted << " ss=" << ss;
+      EXPECT_LT(std::abs(s.mean_x), 0.02);
+      EXPECT_LT(std::abs(s.mean_y), 0.02);
+    }
+}
+
 namespace {
 
 // Fraction of pixels whose rendered depth is within rel of the analytic
@@ -165,23 +181,21 @@ DepthStats plane_depth(bool distorted, int supersampling) {
   Renderer r(scene, ro);
   const View v = r.render(cam, world_T_cam);
   EXPECT_EQ(v.depth.type(), CV_32F);
-  EXPECT_EQ(v.depth.cols, cam.width);
-  EXPECT_EQ(v.depth.rows, cam.height);
+  EXPECT_EQ(v.depth.cols, cam.width());
+  EXPECT_EQ(v.depth.rows, cam.height());
   // Undistorted rays of every pixel with OpenCV's own iterative undistortion.
   std::vector<cv::Point2d> px, und;
-  for (int y = 0; y < cam.height; ++y)
-    for (int x = 0; x < cam.width; ++x) px.emplace_back(x, y);
-  cv::Mat K(3, 3, CV_64F), D(1, 5, CV_64F);
-  for (int i = 0; i < 3; ++i)
-    for (int k = 0; k < 3; ++k) K.at<double>(i, k) = cam.K(i, k);
-  for (int k = 0; k < 5; ++k) D.at<double>(0, k) = cam.dist[static_cast<std::size_t>(k)];
+  for (int y = 0; y < cam.height(); ++y)
+    for (int x = 0; x < cam.width(); ++x) px.emplace_back(x, y);
+  cv::Mat K, D;
+  horopter::camera::to_opencv(cam, K, D);
   cv::undistortPoints(px, und, K, D, cv::noArray(), cv::noArray(),
                       cv::TermCriteria(cv::TermCriteria::COUNT + cv::TermCriteria::EPS, 100, 1e-14));
   DepthStats s;
   long ok = 0;
-  for (int y = 0; y < cam.height; ++y)
-    for (int x = 0; x < cam.width; ++x) {
-      const cv::Point2d q = und[static_cast<std::size_t>(y * cam.width + x)];
+  for (int y = 0; y < cam.height(); ++y)
+    for (int x = 0; x < cam.width(); ++x) {
+      const cv::Point2d q = und[static_cast<std::size_t>(y * cam.width() + x)];
       const Eigen::Vector3d ray(q.x, q.y, 1);
       const double z = n_c.dot(p_c) / n_c.dot(ray);  // ray-plane: n.(z ray) = n.p
       const float d = v.depth.at<float>(y, x);
@@ -189,7 +203,7 @@ DepthStats plane_depth(bool distorted, int supersampling) {
       ++ok;
       s.max_rel = std::max(s.max_rel, std::abs(d - z) / z);
     }
-  s.valid = static_cast<double>(ok) / (cam.width * cam.height);
+  s.valid = static_cast<double>(ok) / (cam.width() * cam.height());
   return s;
 }
 
@@ -233,7 +247,7 @@ TEST(SimRender, BoxAndMeshDepthAtCentre) {
   Renderer r(scene);
   const PinholeCamera cam = test_camera(false);
   const View v = r.render(cam, Eigen::Isometry3d::Identity());
-  const int u = static_cast<int>(std::lround(cam.K(0, 2))), w = static_cast<int>(std::lround(cam.K(1, 2)));
+  const int u = static_cast<int>(std::lround(cam.cx())), w = static_cast<int>(std::lround(cam.cy()));
   EXPECT_NEAR(v.depth.at<float>(w, u), 3.5, 3.5e-4);
   const Eigen::Vector2d pb = cam.project({2.0, 0, 5.5});
   EXPECT_NEAR(v.depth.at<float>(static_cast<int>(std::lround(pb.y())), static_cast<int>(std::lround(pb.x()))), 5.5, 5.5e-4);

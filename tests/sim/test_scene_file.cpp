@@ -42,8 +42,8 @@ TEST(SimSceneFile, SmallSceneParses) {
   EXPECT_EQ(s.cameras.size(), 2u);
   EXPECT_EQ(s.frames, 11);  // 1 s at 10 fps, both ends
   EXPECT_EQ(s.scene.landmarks().size(), 1u);
-  EXPECT_EQ(s.cameras[1].camera.K(0, 2), 80.5);
-  EXPECT_EQ(s.cameras[0].camera.K(0, 2), 79.5);  // default (w - 1) / 2
+  EXPECT_EQ(s.cameras[1].camera.cx(), 80.5);
+  EXPECT_EQ(s.cameras[0].camera.cx(), 79.5);  // default (w - 1) / 2
   // fixation_distance 3 m -> symmetric vergence atan(B/2 / 3).
   EXPECT_NEAR(s.trajectory.keys()[1].joints.vergence_left, std::atan2(0.06, 3.0), 1e-15);
   EXPECT_NEAR(s.trajectory.keys()[1].joints.pan, 5 * M_PI / 180, 1e-15);
@@ -94,6 +94,7 @@ TEST(SimSceneFile, ContentErrorsNameTheKey) {
        "objects[0].walls.tile"},
       {"\"noise_sigma\": 2.0", "\"noise_sigma\": -2.0", "sensor.noise_sigma"},
       {"\"fps\": 10", "\"fps\": 0", "trajectory.fps"},
+      {"\"cx\": 80.5", "\"cx\": 80.5, \"skew\": \"x\"", "cameras[1].skew"},
   };
   for (const auto& c : cases) {
     const auto [what, value] = error_of<horopter::InvalidArgument>(replace(s, c.from, c.to));
@@ -104,6 +105,21 @@ TEST(SimSceneFile, ContentErrorsNameTheKey) {
   const auto [what, value] = error_of<horopter::InvalidArgument>(replace(s, "\"name\": \"P\", ", ""));
   EXPECT_EQ(value, "objects[1].name") << what;
   EXPECT_NE(what.find("missing"), std::string::npos) << what;
+}
+
+// A camera's skew (Ude & Asfour's γ) is read; a skewed stereo pair renders but has no
+// OpenCV calibration (the sequence writer's calib.yml refuses it with the camera module's message).
+TEST(SimSceneFile, CameraSkew) {
+  const std::string s = replace(sim_test::small_scene(), "\"cx\": 80.5", "\"cx\": 80.5, \"skew\": 1.5");
+  const SimulationSpec spec = parse_scene(s, "test.json", ".");
+  EXPECT_EQ(spec.cameras[1].camera.skew(), 1.5);
+  EXPECT_EQ(spec.cameras[0].camera.skew(), 0.0);
+  try {
+    (void)stereo_calibration(spec, 0, 1);
+    ADD_FAILURE() << "no exception";
+  } catch (const horopter::InvalidArgument& e) {
+    EXPECT_NE(std::string(e.what()).find("a camera with skew has no OpenCV form"), std::string::npos) << e.what();
+  }
 }
 
 TEST(SimSceneFile, MissingImageWithoutFallbackIsAnError) {

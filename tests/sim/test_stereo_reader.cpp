@@ -14,7 +14,7 @@ TEST(SimStereo, CalibrationLoadsInStereoModule) {
   std::filesystem::create_directories(dir);
   JointAngles q;
   q.vergence_left = q.vergence_right = 0.02;
-  const StereoCalibration c = stereo_calibration(spec, 0, 1, q);
+  const horopter::camera::StereoCalibration c = stereo_calibration(spec, 0, 1, q);
   write_stereo_calibration((dir / "calib.yml").string(), c);
   const horopter::stereo::StereoCalibration s = horopter::stereo::read_calibration(dir / "calib.yml");
   horopter::stereo::validate(s);
@@ -24,8 +24,8 @@ TEST(SimStereo, CalibrationLoadsInStereoModule) {
   EXPECT_NEAR(s.M2.at<double>(0, 2), 80.5, 1e-12);
   EXPECT_NEAR(s.D1.at<double>(0, 0), -0.05, 1e-15);
   for (int i = 0; i < 3; ++i) {
-    EXPECT_NEAR(s.T.at<double>(i), c.T(i), 1e-15);
-    for (int j = 0; j < 3; ++j) EXPECT_NEAR(s.R.at<double>(i, j), c.R(i, j), 1e-15);
+    EXPECT_NEAR(s.T.at<double>(i), c.T.at<double>(i), 1e-15);
+    for (int j = 0; j < 3; ++j) EXPECT_NEAR(s.R.at<double>(i, j), c.R.at<double>(i, j), 1e-15);
   }
   std::filesystem::remove_all(dir);
 }

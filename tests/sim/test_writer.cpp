@@ -41,6 +41,13 @@ cv::Mat to_cv(const Eigen::MatrixXd& m) {
   return o;
 }
 
+Eigen::Matrix3d to_eigen3(const cv::Mat& m) {
+  Eigen::Matrix3d o;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) o(r, c) = m.at<double>(r, c);
+  return o;
+}
+
 }  // namespace
 
 TEST(SimDeterminism, SameSeedIdenticalDifferentSeedDiffers) {
@@ -82,7 +89,7 @@ TEST(SimWriter, CalibrationReadsBackWithOpenCvNames) {
   const SimulationSpec spec = parse_scene(sim_test::small_scene(), "t", ".");
   const fs::path dir = scratch("calib");
   fs::create_directories(dir);
-  const StereoCalibration c = stereo_calibration(spec, 0, 1);
+  const horopter::camera::StereoCalibration c = stereo_calibration(spec, 0, 1);
   write_stereo_calibration((dir / "calib.yml").string(), c);
   cv::FileStorage fsr((dir / "calib.yml").string(), cv::FileStorage::READ);
   ASSERT_TRUE(fsr.isOpened());
@@ -102,8 +109,8 @@ TEST(SimWriter, CalibrationReadsBackWithOpenCvNames) {
   EXPECT_EQ(h, 120);
   ASSERT_EQ(M1.size(), cv::Size(3, 3));
   ASSERT_EQ(D1.total(), 5u);
-  EXPECT_EQ(cv::norm(M1, to_cv(spec.cameras[0].camera.K), cv::NORM_INF), 0);
-  EXPECT_EQ(cv::norm(M2, to_cv(spec.cameras[1].camera.K), cv::NORM_INF), 0);
+  EXPECT_EQ(cv::norm(M1, to_cv(spec.cameras[0].camera.K()), cv::NORM_INF), 0);
+  EXPECT_EQ(cv::norm(M2, to_cv(spec.cameras[1].camera.K()), cv::NORM_INF), 0);
   EXPECT_DOUBLE_EQ(D1.at<double>(0), -0.05);
   EXPECT_DOUBLE_EQ(D1.at<double>(1), 0.01);
   EXPECT_EQ(cv::norm(D2), 0);
@@ -130,12 +137,14 @@ TEST(SimWriter, CalibrationReadsBackWithOpenCvNames) {
   JointAngles q;
   q.vergence_left = 0.05;
   q.vergence_right = 0.03;
-  const StereoCalibration cv_ = stereo_calibration(spec, 0, 1, q);
-  EXPECT_NEAR(Eigen::AngleAxisd(cv_.R).angle(), 0.08, 1e-12);
-  EXPECT_NEAR(Eigen::AngleAxisd(cv_.R).axis().y(), 1, 1e-12);
+  const horopter::camera::StereoCalibration cv_ = stereo_calibration(spec, 0, 1, q);
+  const Eigen::Matrix3d Rv = to_eigen3(cv_.R);
+  const Eigen::Vector3d Tv(cv_.T.at<double>(0), cv_.T.at<double>(1), cv_.T.at<double>(2));
+  EXPECT_NEAR(Eigen::AngleAxisd(Rv).angle(), 0.08, 1e-12);
+  EXPECT_NEAR(Eigen::AngleAxisd(Rv).axis().y(), 1, 1e-12);
   // The axes cross at the fixation point; a point 100 m out on the left axis
   // lies beyond it, hence to the right (x > 0) of the right camera's axis.
-  const Eigen::Vector3d far_r = cv_.R * Eigen::Vector3d(0, 0, 100) + cv_.T;
+  const Eigen::Vector3d far_r = Rv * Eigen::Vector3d(0, 0, 100) + Tv;
   EXPECT_GT(far_r.x(), 0);
   fs::remove_all(dir);
 }

@@ -1,9 +1,10 @@
 #pragma once
 /// @file
 /// Kinematics of the simulated binocular head: base (body) -> pan -> tilt ->
-/// head frame H -> per-eye vergence -> cameras rigidly mounted on each eye.
+/// head frame H -> per-eye vergence -> cameras rigidly mounted on each eye,
+/// and the cameras at given joint angles as the shared camera::Rig.
 ///
-/// Frames (DESIGN.md, "Frames and angles of the binocular head"; docs/sim.md):
+/// Frames (docs/camera.md "Frames", docs/sim.md):
 ///  - world W: z up, floor at z = 0 (scene files are written in it).
 ///  - base B: the body carrying the neck, OpenCV-like axes (x right, y down,
 ///    z forward); at yaw = pitch = roll = 0 it looks along world +x.
@@ -12,9 +13,9 @@
 ///  - head H = base_T_head(pan, tilt): base_R_head = Ry(pan) * Rx(tilt), origin
 ///    = R * neck_offset (the egocentre relative to the pan/tilt axes, default 0).
 ///    pan > 0 turns right (Ry about y down), tilt > 0 looks up (Rx about x).
-///    H is the frame of DESIGN.md: origin the egocentre, x from LC to RC, y down,
-///    z forward; with vergence about each eye's own y axis, z is independent of
-///    the vergence angles, so H is the frame after pan and tilt.
+///    H is the head frame of camera::HeadFrame: origin the egocentre, x from LC
+///    to RC, y down, z forward; with vergence about each eye's own y axis, z is
+///    independent of the vergence angles, so H is the frame after pan and tilt.
 ///  - eyes: LC = (-B/2, 0, 0), RC = (+B/2, 0, 0) in H; head_R_lefteye =
 ///    Ry(+vergence_left), head_R_righteye = Ry(-vergence_right): vergence > 0
 ///    turns each eye inward (toward the nose); symmetric vergence v fixates the
@@ -22,11 +23,15 @@
 ///  - camera c on eye e: head_T_cam = head_T_eye * eye_T_cam (rigid mount; the
 ///    identity for the primary camera; offsets for wide/narrow pairs).
 
+#include <cstddef>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "horopter/camera/rig.hpp"
 #include "horopter/sim/camera.hpp"
 
 namespace horopter::sim {
@@ -39,7 +44,7 @@ struct JointAngles {
   double vergence_right = 0;
 };
 
-enum class Eye { Left, Right };
+using camera::Eye;
 
 struct HeadGeometry {
   double baseline = 0.12;                               ///< B = |RC - LC| in metres
@@ -50,7 +55,7 @@ struct HeadGeometry {
 struct EyeCamera {
   std::string name;  ///< output folder name ("left", "right", "left_wide", ...)
   Eye eye = Eye::Left;
-  PinholeCamera camera;
+  PinholeCamera camera = default_camera();
   Eigen::Isometry3d eye_T_cam = Eigen::Isometry3d::Identity();
 };
 
@@ -65,6 +70,15 @@ struct EyeCamera {
 [[nodiscard]] Eigen::Isometry3d base_T_head(const HeadGeometry& g, const JointAngles& q);
 [[nodiscard]] Eigen::Isometry3d head_T_eye(const HeadGeometry& g, Eye e, const JointAngles& q);
 [[nodiscard]] Eigen::Isometry3d head_T_camera(const HeadGeometry& g, const EyeCamera& c, const JointAngles& q);
+
+/// The cameras at joint angles q as the shared rig: index i is cameras[i]
+/// (name, eye, model) at head_T_camera(g, cameras[i], q), in the kinematic head
+/// frame H; the primary pair is `left`, `right` (default: the first camera of
+/// each eye). Throws InvalidArgument when the cameras do not make a rig
+/// (camera::Rig's checks).
+[[nodiscard]] camera::Rigd head_rig(const HeadGeometry& g, const std::vector<EyeCamera>& cameras, const JointAngles& q,
+                                    std::optional<std::size_t> left = std::nullopt,
+                                    std::optional<std::size_t> right = std::nullopt);
 
 /// Symmetric vergence angle that fixates a point at distance d on the head's z axis.
 [[nodiscard]] double vergence_for_distance(const HeadGeometry& g, double distance);

@@ -9,6 +9,8 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "horopter/camera/rig.hpp"
+#include "horopter/camera/stereo_calibration.hpp"
 #include "horopter/sim/renderer.hpp"
 #include "horopter/sim/scene_file.hpp"
 
@@ -42,16 +44,17 @@ struct Frame {
   std::vector<LandmarkBox> landmarks;
 };
 
+/// The head's cameras at joint angles q as the shared rig (head_rig), the
+/// spec's stereo_pair as its primary pair; for a frame, rig(spec, truth.joints).
+[[nodiscard]] camera::Rigd rig(const SimulationSpec& spec, const JointAngles& q = {});
+
 /// Calibration of a stereo pair at given joint angles, in cv::stereoCalibrate's
-/// convention: X_r = R X_l + T, E = [T]x R, F = K_r^-T E K_l^-1 scaled to F(2,2) = 1.
-struct StereoCalibration {
-  PinholeCamera left, right;
-  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
-  Eigen::Vector3d T = Eigen::Vector3d::Zero();
-  Eigen::Matrix3d E = Eigen::Matrix3d::Zero(), F = Eigen::Matrix3d::Zero();
-};
-[[nodiscard]] StereoCalibration stereo_calibration(const SimulationSpec& spec, int left_camera, int right_camera,
-                                                   const JointAngles& q = {});
+/// convention: camera::stereo_calibration(rig(spec, q), left_camera,
+/// right_camera) (X_r = R X_l + T, E = [T]x R, F = K_r^-T E K_l^-1 scaled to
+/// F(2,2) = 1). Throws InvalidArgument for an index out of range or a camera
+/// with skew (no OpenCV form).
+[[nodiscard]] camera::StereoCalibration stereo_calibration(const SimulationSpec& spec, int left_camera,
+                                                           int right_camera, const JointAngles& q = {});
 
 class Simulator {
  public:

@@ -38,8 +38,9 @@ struct Shake {
 
 enum class Interpolation { Linear, Cubic };
 
-/// The state of the head at one instant.
-struct HeadState {
+/// What the trajectory gives at one instant: the base pose and the joint angles
+/// (the head pose is world_T_base * base_T_head(joints)).
+struct TrajectorySample {
   double t = 0;
   Eigen::Isometry3d world_T_base = Eigen::Isometry3d::Identity();
   JointAngles joints;
@@ -54,7 +55,7 @@ class Trajectory {
   /// Cubic = piecewise cubic Hermite with Catmull–Rom tangents (non-uniform
   /// times), zero tangent at the first and last keyframe; outside the key
   /// range the end keyframes are held.
-  [[nodiscard]] HeadState at(double t) const;
+  [[nodiscard]] TrajectorySample at(double t) const;
   [[nodiscard]] const std::vector<Keyframe>& keys() const noexcept { return keys_; }
   [[nodiscard]] double duration() const noexcept { return keys_.empty() ? 0 : keys_.back().t - keys_.front().t; }
 

@@ -37,8 +37,9 @@ void write_image_atomic(const std::string& path, const cv::Mat& image);
 /// Float PFM ("Pf", one channel, little-endian, rows bottom to top) of a CV_32F image.
 void write_pfm(const std::string& path, const cv::Mat& image);
 [[nodiscard]] cv::Mat read_pfm(const std::string& path);
-/// The calibration as cv::FileStorage YAML with cv::stereoCalibrate's names.
-void write_stereo_calibration(const std::string& path, const StereoCalibration& c);
+/// The calibration as cv::FileStorage YAML with cv::stereoCalibrate's names:
+/// the camera module's one writer.
+using camera::write_stereo_calibration;
 
 class SequenceWriter {
  public:
