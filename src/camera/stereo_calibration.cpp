@@ -169,6 +169,8 @@ Rigd rig_from_calibration(const StereoCalibration& c) {
 }
 
 StereoCalibration stereo_calibration(const Rigd& rig, std::size_t left, std::size_t right) {
+  if (left == right)
+    throw InvalidArgument("camera::stereo_calibration: the two cameras must differ", {}, std::to_string(left));
   const auto& l = rig.camera(left);
   const auto& r = rig.camera(right);
   StereoCalibration c;

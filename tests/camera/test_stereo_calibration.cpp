@@ -165,4 +165,6 @@ TEST(CameraStereoCalibration, BadFilesAndCalibrationsThrow) {
   const Rigd rig = Rigd::from_right_T_left(skewed, skewed, Motord(cga::Rotor<double>(), Vec3d{-0.1, 0, 0}));
   EXPECT_THROW((void)stereo_calibration(rig), InvalidArgument);
   EXPECT_THROW((void)stereo_calibration(verged_rig(), 0, 5), InvalidArgument);
+  EXPECT_EQ(message_of([&] { (void)stereo_calibration(verged_rig(), 1, 1); }),
+            "camera::stereo_calibration: the two cameras must differ [value: 1]");
 }

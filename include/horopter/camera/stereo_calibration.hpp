@@ -61,7 +61,9 @@ void validate(const StereoCalibration& calib);
 /// in `required` must be present. When the image size is missing, a sentence
 /// saying so is appended to *notes (if given).
 /// @throws horopter::IoError missing/unreadable file, a required key missing,
-///         an entry that is not a matrix, or a malformed matrix (naming the key).
+///         an entry that is not a matrix, or a malformed matrix (naming the key);
+///         horopter::InvalidArgument a key in `required` that is not one of
+///         kStereoCalibrationKeys or "image_size".
 [[nodiscard]] StereoCalibration read_stereo_calibration(const std::filesystem::path& file,
                                                         std::initializer_list<std::string_view> required = {},
                                                         std::vector<std::string>* notes = nullptr);
@@ -80,7 +82,8 @@ void write_stereo_calibration(const std::filesystem::path& file, const StereoCal
 /// The calibration of cameras `left`, `right` of a rig: M1 D1 M2 D2, R T of
 /// right_T_left, E and F (F scaled to F(2,2) = 1 when |F(2,2)| > 1e-12, as
 /// OpenCV writes it), the image size(s).
-/// @throws horopter::InvalidArgument for a camera with skew (no OpenCV form) or a bad index.
+/// @throws horopter::InvalidArgument for a camera with skew (no OpenCV form), a bad
+///         index or left == right.
 [[nodiscard]] StereoCalibration stereo_calibration(const Rigd& rig, std::size_t left = 0, std::size_t right = 1);
 
 }  // namespace horopter::camera
