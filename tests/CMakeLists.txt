@@ -42,6 +42,9 @@ if(NOT HOROPTER_SANITIZE)
   if(HOROPTER_NATIVE_ARCH)
     set(_consumer_flags -DCMAKE_CXX_FLAGS=-march=native)
   endif()
+  if("camera" IN_LIST HOROPTER_MODULES)
+    list(APPEND _consumer_flags -DHOROPTER_CONSUMER_CAMERA=ON)
+  endif()
   add_test(NAME package.install
     COMMAND ${CMAKE_COMMAND} --install ${PROJECT_BINARY_DIR} --prefix ${_prefix})
   add_test(NAME package.consumer
@@ -52,10 +55,12 @@ if(NOT HOROPTER_SANITIZE)
         --build-options -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH=${_prefix}
           -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER} ${_consumer_flags}
         --test-command ${_cbuild}/consumer)
-  add_test(NAME package.consumer_camera COMMAND ${_cbuild}/consumer_camera)
   set_tests_properties(package.install PROPERTIES LABELS package FIXTURES_SETUP horopter_installed)
   set_tests_properties(package.consumer PROPERTIES LABELS package FIXTURES_REQUIRED horopter_installed
     FIXTURES_SETUP horopter_consumer_built)
-  set_tests_properties(package.consumer_camera PROPERTIES LABELS package
-    FIXTURES_REQUIRED "horopter_installed;horopter_consumer_built")
+  if("camera" IN_LIST HOROPTER_MODULES)
+    add_test(NAME package.consumer_camera COMMAND ${_cbuild}/consumer_camera)
+    set_tests_properties(package.consumer_camera PROPERTIES LABELS package
+      FIXTURES_REQUIRED "horopter_installed;horopter_consumer_built")
+  endif()
 endif()

@@ -1,6 +1,7 @@
 # A user's project. `consumer` links the algebra core only, so that component
 # must configure without OpenCV or Eigen being looked up; `consumer_camera`
-# then asks for the camera component, which brings Eigen and OpenCV.
+# (HOROPTER_CONSUMER_CAMERA) then asks for the camera component, which brings
+# Eigen and OpenCV.
 cmake_minimum_required(VERSION 3.25)
 project(horopter_consumer LANGUAGES CXX)
 find_package(horopter CONFIG REQUIRED COMPONENTS cga)
@@ -10,9 +11,14 @@ endif()
 add_executable(consumer main.cpp)
 target_link_libraries(consumer PRIVATE horopter::cga)
 
-find_package(horopter CONFIG REQUIRED COMPONENTS camera)
-if(NOT TARGET horopter::camera OR NOT TARGET opencv_core)
-  message(FATAL_ERROR "the camera component must define horopter::camera and bring OpenCV")
+# Only when the build that was installed has the camera module (not with
+# HOROPTER_ENABLE_MODULES=cga).
+option(HOROPTER_CONSUMER_CAMERA "also build against the camera component" OFF)
+if(HOROPTER_CONSUMER_CAMERA)
+  find_package(horopter CONFIG REQUIRED COMPONENTS camera)
+  if(NOT TARGET horopter::camera OR NOT TARGET opencv_core)
+    message(FATAL_ERROR "the camera component must define horopter::camera and bring OpenCV")
+  endif()
+  add_executable(consumer_camera main_camera.cpp)
+  target_link_libraries(consumer_camera PRIVATE horopter::camera)
 endif()
-add_executable(consumer_camera main_camera.cpp)
-target_link_libraries(consumer_camera PRIVATE horopter::camera)
