@@ -201,11 +201,17 @@ class PinholeCamera {
     Matrix2 J_xd_x;
     const Vector2 xd = distort(xn, J_uv_X != nullptr ? &J_xd_x : nullptr);
     if (J_uv_X != nullptr) {
-      Matrix2 A;  // ∂(u,v)/∂(x_d,y_d)
-      A << k_.fx, k_.skew, T(0), k_.fy;
-      Matrix23 B;  // ∂(x,y)/∂X
-      B << iz, T(0), -xn.x() * iz, T(0), iz, -xn.y() * iz;
-      *J_uv_X = A * J_xd_x * B;
+      // M = ∂(u,v)/∂(x,y) = [fx γ; 0 fy] J_xd_x, then J = M ∂(x,y)/∂X with
+      // ∂(x,y)/∂X = [1/z 0 −x/z; 0 1/z −y/z], written out (the Eigen product chain took twice as long)
+      const T m00 = k_.fx * J_xd_x(0, 0) + k_.skew * J_xd_x(1, 0), m01 = k_.fx * J_xd_x(0, 1) + k_.skew * J_xd_x(1, 1);
+      const T m10 = k_.fy * J_xd_x(1, 0), m11 = k_.fy * J_xd_x(1, 1);
+      Matrix23& J = *J_uv_X;
+      J(0, 0) = m00 * iz;
+      J(0, 1) = m01 * iz;
+      J(0, 2) = -(m00 * xn.x() + m01 * xn.y()) * iz;
+      J(1, 0) = m10 * iz;
+      J(1, 1) = m11 * iz;
+      J(1, 2) = -(m10 * xn.x() + m11 * xn.y()) * iz;
     }
     if (J_uv_params != nullptr) {
       const T x = xn.x(), y = xn.y(), r2 = x * x + y * y, r4 = r2 * r2, r6 = r4 * r2;
