@@ -3,6 +3,7 @@
 // hand-derived formula for the skew, central differences for every Jacobian.
 #include <cmath>
 #include <iostream>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -47,22 +48,22 @@ bool monotone_over_image(const PinholeCamerad& c) {
 
 // cv::projectPoints of points with random poses (rvec, tvec) against project() of the
 // point moved by motor_from_opencv(rvec, tvec): 300 cameras x 50 points, depths 0.05..1000 m;
-// the first 100 with the identity pose, the next 100 with |t| ≤ 1 m, the last 100 with
-// |t| ≤ 500 m and depths ≥ 1 m (nearer points 500 m from the object origin lose digits in
-// the transformation itself: 500 m · 1e-16 / 0.05 m · 2000 px ≈ 2e-9 px, in OpenCV too).
+// the first 100 with the identity pose, the next 100 with |t| ≤ 1 m: the model itself, bar
+// 1e-9 px. The last 100 with |t| ≤ 500 m and depths ≥ 1 m (far from the origin): there both
+// implementations round the pose transformation itself (≈ eps |t| in the camera point, fx/z
+// times that in pixels), so the bar is 1e-9 px + 16 eps fx |t| / z (≤ 6e-9 px).
 TEST(CameraPinhole, ProjectionEqualsOpenCvProjectPoints) {
   Rng rng(11);
-  double worst = 0;
+  double worst_model = 0, worst_far = 0;
   for (int c = 0; c < 300; ++c) {
     const PinholeCamerad cam = rng.camera(c % 4 != 0);
     const cga::Motord camera_T_object = c < 100 ? cga::Motord() : rng.motor(c < 200 ? 1.0 : 500.0);
+    const double t = cga::norm(camera_T_object.translation());
     std::vector<cv::Point3d> obj;
-    std::vector<Eigen::Vector3d> in_camera;
     for (int i = 0; i < 50; ++i) {
       const Eigen::Vector3d Xc = rng.point(0.7, i < 25 && c < 200 ? 0.05 : 1.0, i < 25 ? 3.0 : 1000.0);
       const cga::Vec3d Xo = camera_T_object.inverse().transform(cga::to_vec3(Xc));
       obj.emplace_back(Xo.x, Xo.y, Xo.z);
-      in_camera.push_back(Xc);
     }
     const OpenCvPose p = to_opencv(camera_T_object);
     cv::Vec3d rvec;
@@ -74,11 +75,14 @@ TEST(CameraPinhole, ProjectionEqualsOpenCvProjectPoints) {
       const Eigen::Vector3d Xc = cga::to_eigen(m.transform(cga::Vec3d{obj[i].x, obj[i].y, obj[i].z}));
       const Eigen::Vector2d uv = cam.project(Xc);
       const double e = max_abs_diff(uv, Eigen::Vector2d(px[i].x, px[i].y));
-      worst = std::fmax(worst, std::isnan(e) ? 1e300 : e);
-      ASSERT_LE(e, 1e-9) << "camera " << c << " point " << i;
+      const bool far = c >= 200;
+      const double bar = 1e-9 + (far ? 16 * std::numeric_limits<double>::epsilon() * cam.fx() * t / Xc.z() : 0.0);
+      (far ? worst_far : worst_model) = std::fmax(far ? worst_far : worst_model, e);
+      ASSERT_LE(e, bar) << "camera " << c << " point " << i;
     }
   }
-  std::cout << "[figures] project vs cv::projectPoints: max " << worst << " px over 15000 points\n";
+  std::cout << "[figures] project vs cv::projectPoints: max " << worst_model << " px over 10000 points (|t| <= 1 m), "
+            << worst_far << " px over 5000 points with |t| <= 500 m\n";
 }
 
 // The same model in float: within 2e-3 px of double (float carries ~7 digits of a ~1000 px value).

@@ -175,9 +175,9 @@ TEST(CameraRig, FactoriesAgree) {
     const Rigd b = Rigd::from_right_T_left(kCam, kCam, r_T_l);
     const Motord world_T_left = rng.motor(5.0);
     const Rigd c = Rigd::from_poses(kCam, world_T_left, kCam, world_T_left * r_T_l.inverse());
-    for (const Rigd* r : {&b, &c}) {
-      EXPECT_LT(pose_diff(r->left().head_T_camera, a.left().head_T_camera), 1e-14);
-      EXPECT_LT(pose_diff(r->right().head_T_camera, a.right().head_T_camera), 1e-14);
+    for (const Rigd* r : {&b, &c}) {  // c went through a base frame up to 5 m away: 1e-13 = 2e-14 relative
+      EXPECT_LT(pose_diff(r->left().head_T_camera, a.left().head_T_camera), 1e-13);
+      EXPECT_LT(pose_diff(r->right().head_T_camera, a.right().head_T_camera), 1e-13);
     }
     EXPECT_LT(pose_diff(a.right_T_left(), r_T_l) , 1e-14);
     // float rig: the same construction in float
