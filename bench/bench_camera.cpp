@@ -50,24 +50,21 @@ const std::vector<Eigen::Vector2d>& pixels() {
   return p;
 }
 
-void BM_camera_project(benchmark::State& state) {
-  const PinholeCamerad& c = cam();
-  for (auto _ : state)
-    for (const auto& X : points()) benchmark::DoNotOptimize(c.project(X));
-  state.SetItemsProcessed(state.iterations() * kPoints);
-}
-BENCHMARK(BM_camera_project)->Name("camera/project");
-
-void BM_camera_project_jacobian(benchmark::State& state) {
+// One loop for both, with or without the 2x3 Jacobian (a compile-time choice, as at the call sites).
+template <bool kJacobian>
+void project_points(benchmark::State& state) {
   const PinholeCamerad& c = cam();
   PinholeCamerad::Matrix23 J;
   for (auto _ : state)
     for (const auto& X : points()) {
-      benchmark::DoNotOptimize(c.project(X, &J));
-      benchmark::DoNotOptimize(J.data());
+      benchmark::DoNotOptimize(c.project(X, kJacobian ? &J : nullptr));
+      if constexpr (kJacobian) benchmark::DoNotOptimize(J.data());
     }
   state.SetItemsProcessed(state.iterations() * kPoints);
 }
+void BM_camera_project(benchmark::State& state) { project_points<false>(state); }
+BENCHMARK(BM_camera_project)->Name("camera/project");
+void BM_camera_project_jacobian(benchmark::State& state) { project_points<true>(state); }
 BENCHMARK(BM_camera_project_jacobian)->Name("camera/project_jacobian");
 
 void BM_baseline_cv_project_points(benchmark::State& state) {
