@@ -89,15 +89,20 @@ TEST(Meets, SphereSphereIsTheAnalyticCircle) {
     const double r1 = rng.uniform(1, 2), r2 = rng.uniform(1, 2), dist = rng.uniform(0.2, 0.9) * (r1 + r2);
     if (dist < std::fabs(r1 - r2)) continue;
     const Vec3d c2 = c1 + u * dist;
-    const auto z = meet(sphere(c1, r1), sphere(c2, r2));
+    const auto zo = meet(sphere(c1, r1), sphere(c2, r2));
+    ASSERT_TRUE(zo.has_value());
+    const Circle<double>& z = *zo;
     // analytic circle: centre along u at h from c1, radius √(r1² − h²)
     const double h = (dist * dist + r1 * r1 - r2 * r2) / (2 * dist);
     EXPECT_LE(max_diff(z.centre(), c1 + u * h), 1e-10);
     EXPECT_NEAR(z.radius(), std::sqrt(r1 * r1 - h * h), 1e-10);
-    EXPECT_NEAR(std::fabs(dot(z.normal(), u)), 1.0, 1e-10);
+    EXPECT_NEAR(dot(z.normal(), u), 1.0, 1e-10);  // from the first centre to the second
   }
   // disjoint spheres: an imaginary circle
-  EXPECT_TRUE(meet(sphere(Vec3d{0, 0, 0}, 1.0), sphere(Vec3d{3, 0, 0}, 1.0)).is_imaginary());
+  EXPECT_TRUE(meet(sphere(Vec3d{0, 0, 0}, 1.0), sphere(Vec3d{3, 0, 0}, 1.0))->is_imaginary());
+  // concentric spheres meet in no circle
+  EXPECT_FALSE(meet(sphere(Vec3d{1, 2, 3}, 1.0), sphere(Vec3d{1, 2, 3}, 2.0)).has_value());
+  EXPECT_FALSE(meet(sphere(Vec3d{1, 2, 3}, 1.0), sphere(Vec3d{1, 2, 3}, 1.0)).has_value());
 }
 
 TEST(Meets, PlaneSphereCircleSphereLineSphere) {
@@ -147,8 +152,9 @@ TEST(Meets, TangentSpheresGiveADegeneratePointPair) {
   // two spheres touching at (1,0,0) and a line through the touching point
   const auto s1 = sphere(Vec3d{0, 0, 0}, 1.0), s2 = sphere(Vec3d{2, 0, 0}, 1.0);
   const auto z = meet(s1, s2);
-  EXPECT_NEAR(z.radius_squared(), 0.0, 1e-15);
-  EXPECT_LE(max_diff(z.centre(), Vec3d{1, 0, 0}), 1e-15);
+  ASSERT_TRUE(z.has_value());
+  EXPECT_NEAR(z->radius_squared(), 0.0, 1e-15);
+  EXPECT_LE(max_diff(z->centre(), Vec3d{1, 0, 0}), 1e-15);
   // tangent line: the meet is a point pair with P² = 0, points() gives the touching point twice
   const auto pp = meet(line(Vec3d{1, -1, 0}, Vec3d{0, 1, 0}), s1);
   EXPECT_NEAR(pp.square(), 0.0, 1e-14);
@@ -164,8 +170,10 @@ TEST(Meets, PlanePlaneAndLinePlane) {
   for (int k = 0; k < 50; ++k) {
     const Vec3d n1 = rng.unit3(), n2 = rng.unit3();
     const double d1 = rng.uniform(-2, 2), d2 = rng.uniform(-2, 2);
-    const auto l = meet(plane(n1, d1), plane(n2, d2));
-    EXPECT_NEAR(std::fabs(dot(l.direction(), normalized(cross(n1, n2)))), 1.0, 1e-10);
+    const auto lo = meet(plane(n1, d1), plane(n2, d2));
+    ASSERT_TRUE(lo.has_value());
+    const Line<double>& l = *lo;
+    EXPECT_NEAR(dot(l.direction(), normalized(cross(n1, n2))), 1.0, 1e-10);
     const Vec3d p = l.closest_point_to_origin();
     EXPECT_NEAR(dot(n1, p), d1, 1e-9);
     EXPECT_NEAR(dot(n2, p), d2, 1e-9);
@@ -173,18 +181,22 @@ TEST(Meets, PlanePlaneAndLinePlane) {
     const Vec3d n3 = rng.unit3();
     const double d3 = rng.uniform(-2, 2);
     const auto f = meet(l, plane(n3, d3));
-    const Vec3d x = f.euclidean();
+    ASSERT_TRUE(f.has_value());
+    const Vec3d x = f->euclidean();
     EXPECT_NEAR(dot(n1, x), d1, 1e-8);
     EXPECT_NEAR(dot(n2, x), d2, 1e-8);
     EXPECT_NEAR(dot(n3, x), d3, 1e-8);
   }
-  // parallel line and plane: flat point of zero weight
-  EXPECT_NEAR(meet(line(Vec3d{0, 0, 1}, Vec3d{1, 0, 0}), plane(Vec3d{0, 0, 1}, 0.0)).weight(), 0.0, 1e-15);
+  // parallel line and plane, parallel planes: no point, no line (the plain wedge: weight 0)
+  EXPECT_FALSE(meet(line(Vec3d{0, 0, 1}, Vec3d{1, 0, 0}), plane(Vec3d{0, 0, 1}, 0.0)).has_value());
+  EXPECT_EQ(fast::meet(line(Vec3d{0, 0, 1}, Vec3d{1, 0, 0}), plane(Vec3d{0, 0, 1}, 0.0)).weight(), 0.0);
+  EXPECT_FALSE(meet(plane(Vec3d{0, 0, 1}, 0.0), plane(Vec3d{0, 0, 2}, 3.0)).has_value());
+  EXPECT_FALSE(meet(plane(Vec3d{0, 0, 1}, 0.0), plane(Vec3d{0, 0, -1}, 3.0)).has_value());
 }
 
 TEST(Meets, GeneralMeetThroughDualsAgreesWithTheTypedOnes) {
   const auto s1 = sphere(Vec3d{0, 0, 0}, 1.0), s2 = sphere(Vec3d{1, 0.5, 0}, 1.2);
-  const auto z = meet(s1, s2);
+  const auto z = *meet(s1, s2);
   // OPNS spheres (undual of IPNS) through the general meet give the same circle up to scale
   const auto g = meet(undual(static_cast<const Sphere<double>::Base&>(s1)), undual(static_cast<const Sphere<double>::Base&>(s2)));
   const Circle<double> zg(g.project<blades::trivector>());
@@ -199,8 +211,9 @@ TEST(Versors, InversionSendsDistanceRToOneOverR) {
     const Vec3d u = rng.unit3();
     const double r = rng.uniform(0.1, 5);
     const auto q = invert(unit, point(u * r));
-    EXPECT_NEAR(q.weight(), 1.0, 1e-15);
-    EXPECT_LE(max_diff(q.euclidean(), u * (1.0 / r)), 1e-12);
+    ASSERT_TRUE(q.has_value());
+    EXPECT_NEAR(q->weight(), 1.0, 1e-15);
+    EXPECT_LE(max_diff(q->euclidean(), u * (1.0 / r)), 1e-12);
     // e+ is that reflection: e+ = −(unit sphere at the origin)
     const auto q2 = apply(eplus<double>(), point(u * r));
     EXPECT_LE(max_diff(q2.euclidean(), u * (1.0 / r)), 1e-12);
@@ -208,7 +221,7 @@ TEST(Versors, InversionSendsDistanceRToOneOverR) {
     const Vec3d c = rng.vec3(2);
     const double kk = rng.uniform(0.5, 3);
     const auto q3 = invert(sphere(c, kk), point(c + u * r));
-    EXPECT_LE(max_diff(q3.euclidean(), c + u * (kk * kk / r)), 1e-11);
+    EXPECT_LE(max_diff(q3->euclidean(), c + u * (kk * kk / r)), 1e-11);
   }
 }
 
@@ -246,6 +259,9 @@ TEST(Versors, DilationAndProjection) {
   const Vec3d f{0.3, -0.2, 0.1}, x{0.5, 0.7, -0.4};
   const auto k = apply(transversor(f), point(x));
   const auto unit = sphere(Vec3d{0, 0, 0}, 1.0);
-  const auto ref = invert(unit, apply(Translator<double>(-f), invert(unit, point(x))));
-  EXPECT_LE(max_diff(k.euclidean(), ref.euclidean()), 1e-12);
+  const auto ref = invert(unit, apply(Translator<double>(-f), *invert(unit, point(x))));
+  EXPECT_LE(max_diff(k.euclidean(), ref->euclidean()), 1e-12);
+  // the centre goes to infinity: reported, not NaN
+  EXPECT_FALSE(invert(unit, point(0.0, 0.0, 0.0)).has_value());
+  EXPECT_FALSE(invert(sphere(Vec3d{1, 2, 3}, 2.0), point(1.0, 2.0, 3.0)).has_value());
 }

@@ -417,8 +417,10 @@ TYPED_TEST(FarFromOrigin, MeetOfTwoSpheres) {
       const V3L want_c = a1 + du * (h / dd);
       const LD want_r2 = q1 - h * h;
       const double c = static_cast<double>(norml(want_c)), r = std::sqrt(static_cast<double>(want_r2));
-      const auto z = meet(s1, s2);
-      if (r * r <= eps<T>() * c * c) continue;  // the stored spheres do not hold the radius either
+      const auto zo = meet(s1, s2);
+      ASSERT_TRUE(zo.has_value());
+      const Circle<T>& z = *zo;
+      if (!(r * r > eps<T>() * c * c)) continue;  // the stored spheres do not hold the radius either
       const double cerr = static_cast<double>(distl(z.centre(), want_c));
       EXPECT_LE(cerr, kBound * eps<T>() * (c + r)) << dist;
       EXPECT_LE(std::fabs(static_cast<double>(z.radius()) - r), kBound * eps<T>() * (r + c * c / r)) << dist;
@@ -483,11 +485,11 @@ TEST(Orientation, SignsOfEveryOrientedEntityAndMeet) {
   EXPECT_LE(max_diff(meet(plane(ez, 0.5), sphere(Vec3d{0, 0, 0}, 1.0)).normal(), ez), 1e-15);
   EXPECT_LE(max_diff(meet(plane(-ez, 0.5), sphere(Vec3d{0, 0, 0}, 1.0)).normal(), -ez), 1e-15);
   // plane ∩ plane: the line's direction is n1 × n2
-  EXPECT_LE(max_diff(meet(plane(ex, 0.0), plane(ey, 0.0)).direction(), ez), 1e-15);
-  EXPECT_LE(max_diff(meet(plane(ey, 1.0), plane(ex, 2.0)).direction(), -ez), 1e-15);
+  EXPECT_LE(max_diff(meet(plane(ex, 0.0), plane(ey, 0.0))->direction(), ez), 1e-15);
+  EXPECT_LE(max_diff(meet(plane(ey, 1.0), plane(ex, 2.0))->direction(), -ez), 1e-15);
   // sphere ∩ sphere: the circle's normal points from the first centre to the second
-  EXPECT_LE(max_diff(meet(sphere(Vec3d{0, 0, 0}, 1.0), sphere(Vec3d{1, 0, 0}, 1.0)).normal(), ex), 1e-15);
-  EXPECT_LE(max_diff(meet(sphere(Vec3d{1, 0, 0}, 1.0), sphere(Vec3d{0, 0, 0}, 1.0)).normal(), -ex), 1e-15);
+  EXPECT_LE(max_diff(meet(sphere(Vec3d{0, 0, 0}, 1.0), sphere(Vec3d{1, 0, 0}, 1.0))->normal(), ex), 1e-15);
+  EXPECT_LE(max_diff(meet(sphere(Vec3d{1, 0, 0}, 1.0), sphere(Vec3d{0, 0, 0}, 1.0))->normal(), -ex), 1e-15);
   // line ∩ sphere: the entry point first, along the line's direction
   for (const Vec3d& dir : {ex, -ex, ey}) {
     const auto pts = meet(line(Vec3d{0, 0, 0.5}, dir), sphere(Vec3d{0, 0, 0}, 1.0)).points();

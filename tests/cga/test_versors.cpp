@@ -9,6 +9,7 @@
 
 using namespace horopter::cga;
 using horopter::cga::test::max_diff;
+using horopter::cga::test::motion_diff;
 using horopter::cga::test::Rng;
 
 TEST(Motors, ApplicationEqualsEigenIsometry) {
@@ -79,7 +80,7 @@ TEST(Motors, SplitMatchesTheGenericProduct) {
 }
 
 TEST(Motors, PaperPlusFormOfEq12IsTheTranslationNotZero) {
-  // DESIGN.md: with our signs R R̃′ + R′ R̃ = 2⟨R′R̃⟩₁ = t, while R R̃′ − R′ R̃ = −2⟨R′R̃⟩₃ = 0.
+  // With our signs R R̃′ + R′ R̃ = 2⟨R′R̃⟩₁ = t, while R R̃′ − R′ R̃ = −2⟨R′R̃⟩₃ = 0.
   const Motor<double> m(rotor(Vec3d{1, 2, 3}, 0.9), Vec3d{0.5, -1, 2});
   const auto r = static_cast<const Rotor<double>::Base&>(m.rotor());
   const auto d = m.dual_rotor();
@@ -98,10 +99,14 @@ TEST(Motors, PaperPlusFormOfEq12IsTheTranslationNotZero) {
 
 TEST(Motors, ExpLogRoundTripIncludingEdgeCases) {
   Rng<double> rng(33);
+  // exp(log(M)) = ±M: the same motion (log takes the shortest twist, θ <= π)
   auto check = [](const Motor<double>& m, double tol) {
     const auto xi = log(m);
     EXPECT_FALSE(std::isnan(xi.rho.x) || std::isnan(xi.omega.x));
-    EXPECT_LE(max_diff(exp(xi), m), tol);
+    EXPECT_LE(norm(xi.omega), std::numbers::pi);
+    EXPECT_LE(motion_diff(exp(xi), m), tol);
+    const auto e = exp(xi);
+    EXPECT_LE(std::fmin(max_diff(e, m), max_diff(e, Motor<double>(-static_cast<const Motor<double>::Base&>(m)))), tol);
   };
   for (int k = 0; k < 100; ++k) check(rng.motor_(3), 1e-12);
   // pure translator (klein#14: NaN in log of a translator)
@@ -113,13 +118,14 @@ TEST(Motors, ExpLogRoundTripIncludingEdgeCases) {
   // rotation angle near π and exactly π
   check(Motor<double>(rotor(Vec3d{1, 1, 0}, std::numbers::pi - 1e-9), Vec3d{1, 2, 3}), 1e-9);
   check(Motor<double>(rotor(Vec3d{1, 1, 0}, std::numbers::pi), Vec3d{1, 2, 3}), 1e-12);
-  // rotor near −1 (θ → 2π): the principal log of the rotor, not of the rotation
+  // rotor near −1 (θ → 2π): the same rotation as −ε, so log gives −ε and exp(log R) = −R
   for (double eps : {1e-3, 1e-6}) {
     const auto r = rotor(Vec3d{0, 0, 1}, 2 * std::numbers::pi - eps);
-    EXPECT_LE(max_diff(exp_rotor(log(r)), r), 1e-12);
-    check(Motor<double>(r, Vec3d{0, 0, 1}), 1e-9);  // translation along the axis
+    EXPECT_NEAR(log(r).z, -eps, 1e-15);
+    EXPECT_LE(max_diff(exp_rotor(log(r)), Rotor<double>(-static_cast<const Rotor<double>::Base&>(r))), 1e-15);
+    check(Motor<double>(r, Vec3d{0, 0, 1}), 1e-12);  // translation along the axis
   }
-  // rotor exactly −1, with a translation: the axis is taken along t
+  // rotor exactly −1, with a translation: the identity rotation, a pure translation
   const Motor<double> minus_one(Motor<double>::Base({-1, 0, 0, 0, 0, 0, 0, 0}));
   check(minus_one, 1e-12);
   const Motor<double> minus_t(Rotor<double>(Rotor<double>::Base({-1, 0, 0, 0})), Vec3d{0.3, 0.4, 0});
@@ -161,7 +167,7 @@ TEST(Motors, InterpolationFollowsTheScrew) {
   const Motor<double> m0(rotor(Vec3d{0, 0, 1}, 0.2), Vec3d{1, 0, 0});
   const Motor<double> m1(rotor(Vec3d{0, 0, 1}, 1.4), Vec3d{1, 2, 0.5});
   EXPECT_LE(max_diff(interpolate(m0, m1, 0.0), m0), 1e-15);
-  EXPECT_LE(max_diff(interpolate(m0, m1, 1.0), m1), 1e-12);
+  EXPECT_LE(motion_diff(interpolate(m0, m1, 1.0), m1), 1e-12);
   const auto half = interpolate(m0, m1, 0.5);
   EXPECT_NEAR(2 * std::atan2(-half[1], half[0]), 0.8, 1e-12);  // angle midway about z
   EXPECT_NEAR(half.translation().z, 0.25, 1e-12);               // screw: axial part linear
@@ -207,9 +213,10 @@ TEST(Float, MotorsAndMeetsInSinglePrecision) {
     const Vec3f x = rng.vec3(2.0f);
     const Vec3f a = apply(m, point(x)).euclidean(), b = m.transform(x);
     EXPECT_LE(max_diff(a, b), 1e-5f);
-    EXPECT_LE(max_diff(exp(log(m)), m), 1e-5f);
+    EXPECT_LE(motion_diff(exp(log(m)), m), 1e-5f);
     EXPECT_LE(orthogonalize(m).unit_error(), 1e-6f);
   }
   const auto z = meet(sphere(Vec3f{0, 0, 0}, 1.0f), sphere(Vec3f{1, 0, 0}, 1.0f));
-  EXPECT_NEAR(z.radius(), std::sqrt(0.75f), 1e-6f);
+  ASSERT_TRUE(z.has_value());
+  EXPECT_NEAR(z->radius(), std::sqrt(0.75f), 1e-6f);
 }

@@ -2,11 +2,30 @@
 /// @file
 /// Circle<T>: the OPNS circle C = a∧b∧c (Table 1, z* = a∧b∧c), a
 /// trivector; the meet of two spheres or of a plane and a sphere is one.
+/// Circles are defined up to a positive scale.
 ///
-/// Extractors: centre = C e∞ C (normalised; Table 1's s_z = (e∞·z)z is the
-/// same idea for the IPNS form), ρ² = −C² / (e∞⌋C)² (negative for imaginary
-/// circles), carrier plane C∧e∞ (OPNS) whose dual is the IPNS plane.
+/// Extractors, from the IPNS form K = dual(C) = s∧π (s a sphere through the
+/// circle with its centre in the carrier plane π = n + d e∞; see
+/// docs/conventions.md):
+///
+///     K = c∧n + (d c − σ n)∧e∞ + e0∧n + d e0∧e∞,   σ = ½(|c|² − ρ²),
+///
+/// so with N = λn (the e0∧e_i part), D = λd, m = λ c×n (the Euclidean part)
+/// and M = λ(d c − σ n) (the e∞ part): centre c = (D N + N × m)/|N|²,
+/// ρ² = |c|² − 2d² + 2 M·N/|N|², normal N/|N|. Euclidean formulas: the
+/// centre has no |c|² term (error ~ε|c|); ρ² carries the stored form's ε|c|².
+///
+/// Orientation (the one right-hand rule): normal() of circle_through(a, b, c)
+/// is ∝ (b − a) × (c − a), the normal of plane_through(a, b, c); the meets
+/// follow meet.hpp.
+///
+/// Round or flat: a trivector with N = 0 is a line (a circle through
+/// infinity), what an inversion makes of a circle through its centre;
+/// is_line() says so, and the round extractors require a round circle
+/// (asserted in debug builds).
 
+#include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -24,43 +43,106 @@ class Circle : public Mv<T, blades::trivector> {
   constexpr Circle() = default;
   constexpr explicit Circle(const Base& m) : Base(m) {}
 
-  [[nodiscard]] constexpr Vec3<T> centre() const {
-    return Point<T>(((base() * einf<T>()) * base()).template project<blades::vector>()).euclidean();
+  /// The circle of centre c, unit normal n (its orientation) and radius² r2
+  /// (< 0: imaginary), given σ = ½(|c|² − r2) too when the caller has it
+  /// more accurately than from |c|² − r2.
+  static constexpr Circle from_centre_normal(const Vec3<T>& c, const Vec3<T>& n, T r2) {
+    return from_parts(c, n, T(0.5) * (dot(c, c) - r2));
   }
-  /// ρ² = −C²/(e∞⌋C)² (< 0 for an imaginary circle).
+  static constexpr Circle from_parts(const Vec3<T>& c, const Vec3<T>& n, T sigma) {
+    const T d = dot(c, n);
+    const Vec3<T> m = c * d - n * sigma, cn = cross(c, n);
+    // K = dual(C) in the null basis, slots [e12, e13, e23, e10, e20, e30, e1∞, e2∞, e3∞, e0∞]
+    const Mv<T, blades::bivector> k({cn.z, -cn.y, cn.x, -n.x, -n.y, -n.z, m.x, m.y, m.z, d});
+    return Circle(undual(k).template project<blades::trivector>());
+  }
+
+  /// The IPNS form K = dual(C) (a bivector).
+  [[nodiscard]] constexpr Mv<T, blades::bivector> ipns() const { return dual(base()).template project<blades::bivector>(); }
+
+  /// True when the trivector is a line: |N| <= 64 ε |(m, D)| = 64 ε λ|c| (a
+  /// circle centred beyond |c| ≈ 1/(64ε) is a line to the precision of T).
+  [[nodiscard]] constexpr bool is_line() const {
+    const Parts p = parts();
+    const T k = T(64) * std::numeric_limits<T>::epsilon();
+    return dot(p.N, p.N) <= k * k * (dot(p.m, p.m) + p.D * p.D);
+  }
+  [[nodiscard]] constexpr Vec3<T> centre() const {
+    const Parts p = parts();
+    assert(!is_line() && "Circle::centre: a flat circle (line) has no centre");
+    return (p.N * p.D + cross(p.N, p.m)) * (T(1) / dot(p.N, p.N));
+  }
+  /// ρ² = |c|² − 2d² + 2 M·N/|N|² (< 0 for an imaginary circle).
   [[nodiscard]] constexpr T radius_squared() const {
-    const auto c = einf<T>() | base();
-    return -scalar_product(base(), base()) / scalar_product(c, c);
+    const Parts p = parts();
+    assert(!is_line() && "Circle::radius_squared: a flat circle (line) has no radius");
+    const T inv = T(1) / dot(p.N, p.N);
+    const Vec3<T> c = (p.N * p.D + cross(p.N, p.m)) * inv;
+    const T d2 = p.D * p.D * inv;
+    return dot(c, c) - T(2) * d2 + T(2) * dot(p.M, p.N) * inv;
   }
   [[nodiscard]] T radius() const {
     const T r2 = radius_squared();
     return r2 >= T(0) ? std::sqrt(r2) : -std::sqrt(-r2);
   }
   [[nodiscard]] constexpr bool is_imaginary() const { return radius_squared() < T(0); }
-  /// The plane of the circle (IPNS, unit normal; orientation follows C).
+  /// The plane of the circle (IPNS, unit normal = normal()).
   [[nodiscard]] Plane<T> carrier_plane() const {
-    return Plane<T>(dual(base() ^ einf<T>()).template project<blades::plane>()).normalized_plane();
+    const Parts p = parts();
+    const T s = T(1) / norm(p.N);
+    return Plane<T>(typename Plane<T>::Base({p.N.x * s, p.N.y * s, p.N.z * s, p.D * s}));
   }
-  [[nodiscard]] Vec3<T> normal() const { return carrier_plane().normal(); }
+  /// The unit normal: the circle runs counter-clockwise seen from its tip.
+  [[nodiscard]] Vec3<T> normal() const { return normalized(parts().N); }
   /// The IPNS sphere with the same centre and radius.
   [[nodiscard]] Sphere<T> sphere() const { return sphere_r2(centre(), radius_squared()); }
 
  private:
+  struct Parts {
+    Vec3<T> N, m, M;
+    T D;
+  };
+  constexpr Parts parts() const {
+    const auto k = ipns();
+    return {{-k[3], -k[4], -k[5]}, {k[2], -k[1], k[0]}, {k[6], k[7], k[8]}, k[9]};
+  }
   constexpr const Base& base() const { return *this; }
 };
 
-/// C = a∧b∧c. std::nullopt for collinear points (then it is a line).
+/// The circle through three points, oriented a → b → c (normal ∝ (b − a) ×
+/// (c − a)). Built about a (circumcentre of the differences, then moved
+/// back): centre error <= 32 ε (|c| + ρ), radius error <= 32 ε (ρ + |c|²/ρ).
+/// std::nullopt for collinear or coincident points (the degeneracy rule of
+/// sphere.hpp), or when the stored form cannot hold the radius (ρ² <= ε|c|²).
 template <class T>
 std::optional<Circle<T>> circle_through(const Point<T>& a, const Point<T>& b, const Point<T>& c) {
-  using B = typename Point<T>::Base;
-  const Circle<T> z(((static_cast<const B&>(a) ^ static_cast<const B&>(b)) ^ static_cast<const B&>(c)));
-  // collinear points: a∧b∧c is then a line, which contains e∞ (C∧e∞ = 0)
-  const auto flat = static_cast<const typename Circle<T>::Base&>(z) ^ einf<T>();
-  const T scale = std::fmax(max_abs(z), T(1));
-  if (!(max_abs(flat) > T(64) * std::numeric_limits<T>::epsilon() * scale)) return std::nullopt;
-  return z;
+  const Vec3<T> o = detail::position(a);
+  const Vec3<T> p = detail::position(b) - o, q = detail::position(c) - o;
+  const Vec3<T> n = cross(p, q);
+  const T nn = dot(n, n), pp = dot(p, p), qq = dot(q, q);
+  const Vec3<T> pq = p - q;
+  const T l2 = std::max(pp, std::max(qq, dot(pq, pq))), o2 = dot(o, o);
+  constexpr T k = detail::kDegenerateK<T>;
+  if (!(nn > T(2) * k * k * (l2 + o2) * l2)) return std::nullopt;
+  const T inv = T(1) / nn;
+  const Vec3<T> x = (cross(n, p) * qq + cross(q, n) * pp) * (T(0.5) * inv);  // centre about a
+  const T rho2 = dot(x, x);
+  const Vec3<T> centre = o + x;
+  if (!(rho2 > std::numeric_limits<T>::epsilon() * dot(centre, centre))) return std::nullopt;
+  return Circle<T>::from_parts(centre, n * (T(1) / std::sqrt(nn)), T(0.5) * o2 + dot(o, x));
 }
 
+namespace fast {
+/// The plain construction a∧b∧c (not normalised, not checked: collinear
+/// points give a line).
+template <class T>
+constexpr Circle<T> circle_through(const Point<T>& a, const Point<T>& b, const Point<T>& c) {
+  using B = typename Point<T>::Base;
+  return Circle<T>((static_cast<const B&>(a) ^ static_cast<const B&>(b)) ^ static_cast<const B&>(c));
+}
+}  // namespace fast
+
 using Circled = Circle<double>;
+using Circlef = Circle<float>;
 
 }  // namespace horopter::cga

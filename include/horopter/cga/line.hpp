@@ -26,7 +26,13 @@ class Line : public Mv<T, blades::line> {
     return {-this->template get<blades::e1 | blades::e0inf>(), -this->template get<blades::e2 | blades::e0inf>(),
             -this->template get<blades::e3 | blades::e0inf>()};
   }
-  /// Unit direction.
+  /// The line with direction u (its orientation and weight) and moment
+  /// m = p × u (Plücker coordinates).
+  static constexpr Line from_plucker(const Vec3<T>& u, const Vec3<T>& m) {
+    // slots [e12∞, e13∞, e23∞, e10∞, e20∞, e30∞]
+    return Line(Base({m.z, -m.y, m.x, -u.x, -u.y, -u.z}));
+  }
+  /// Unit direction (orientation: line_through(a, b) runs from a to b).
   [[nodiscard]] Vec3<T> direction() const { return normalized(direction_raw()); }
   /// Moment m = p × û for any point p on the line (unit direction).
   [[nodiscard]] Vec3<T> moment() const {

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Motor<T>: a rigid motion M = T R (DESIGN.md), 8 coefficients in the null
+/// Motor<T>: a rigid motion M = T R, 8 coefficients in the null
 /// basis [1, e12, e13, e23, e1∞, e2∞, e3∞, e123∞].
 ///
 /// Motor split (the paper's Eqs. 9–12 in our signs): M = R + e∞R′ with the
@@ -18,7 +18,16 @@
 /// SE(3) exponential. Jacobians follow manif's right convention:
 /// M ⊕ δ = M exp(δ), J_out_in = ∂(out ⊖ out₀)/∂δ_in.
 ///
+/// Double cover: M and −M are the same rigid motion. log() returns the
+/// shortest twist (θ = |ω| ∈ [0, π], from the representative with a
+/// non-negative scalar part, canonical()), the same for M and −M, as manif
+/// and Sophus do; so exp(log(M)) = ±M, the same motion. rminus, interpolate
+/// and the log Jacobian follow that representative.
+///
 /// Invariant of motors made here: M M̃ = 1 (orthogonalize() restores it).
+/// The rigid-motion formulas (transform, rotation_matrix, translation_unit,
+/// inverse, adjoint, MotorMatrix) assume it; debug builds assert it
+/// (|M M̃ − 1| <= unit_tolerance<T>()).
 
 #include <cassert>
 #include <cstring>
@@ -34,6 +43,12 @@
 #include "horopter/cga/vec3.hpp"
 
 namespace horopter::cga {
+
+/// Largest |M M̃ − 1| (or |R R̃ − 1|) that the debug assertions of the unit
+/// formulas accept: √ε, loose enough for a motor carried through a filter
+/// between orthogonalisations, tight enough to catch a scaled one (2M).
+template <class T>
+constexpr T unit_tolerance() { return T(std::is_same_v<T, float> ? 3.5e-4 : 1.5e-8); }
 
 /// Twist ξ = (ρ, ω): translation-like part ρ, rotation vector ω.
 template <class T = double>
@@ -107,27 +122,65 @@ class Motor : public Mv<T, blades::motor> {
   /// two-cross-product form x + 2w(v×x) + 2v×(v×x) of the quaternion
   /// (w, v) = (s, −b23, b13, −b12) and t = 2⟨R′R̃⟩₁.
   [[nodiscard]] constexpr Vec3<T> transform(const Vec3<T>& p) const {
+    assert_unit();
     const T w = (*this)[0];
     const Vec3<T> v{-(*this)[3], (*this)[2], -(*this)[1]};
     const Vec3<T> uv = cross(v, p) * T(2);
     return p + uv * w + cross(v, uv) + translation_unit();
   }
-  /// M X M̃ for a normalised conformal point, as a normalised point.
+  /// M X M̃ for a conformal point of any weight w (unit motor): the same
+  /// weight, Euclidean part R X_E R̃ + w t, and the e∞ coefficient from
+  /// rigidity, ½ w |y|² = X∞ + (R X_E)·t + ½ w |t|² (no division).
   [[nodiscard]] constexpr Point<T> transform(const Point<T>& x) const {
-    const Vec3<T> y = transform(Vec3<T>{x[0], x[1], x[2]});
-    return Point<T>(y);
+    assert_unit();
+    const T w = (*this)[0];
+    const Vec3<T> v{-(*this)[3], (*this)[2], -(*this)[1]};
+    const Vec3<T> p{x[0], x[1], x[2]};
+    const Vec3<T> uv = cross(v, p) * T(2);
+    const Vec3<T> rp = p + uv * w + cross(v, uv);
+    const Vec3<T> t = translation_unit();
+    const T wx = x.weight();
+    const Vec3<T> y = rp + t * wx;
+    return Point<T>(typename Point<T>::Base(
+        std::array<T, 5>{y.x, y.y, y.z, wx, x[4] + dot(rp, t) + T(0.5) * wx * dot(t, t)}));
+  }
+
+  /// The representative of the same motion with a non-negative scalar part
+  /// (rotation angle θ ∈ [0, π]); at θ = π exactly (scalar 0) the one whose
+  /// first non-zero quaternion component (x, y, z) is positive, so that M
+  /// and −M always give the same one.
+  [[nodiscard]] constexpr Motor canonical() const {
+    const T s = (*this)[0];
+    bool flip = s < T(0);
+    if (s == T(0)) {
+      const T q[3] = {-(*this)[3], (*this)[2], -(*this)[1]};
+      for (T c : q)
+        if (c != T(0)) {
+          flip = c < T(0);
+          break;
+        }
+    }
+    return flip ? Motor(-static_cast<const Base&>(*this)) : *this;
+  }
+
+  /// Debug check of the unit invariant the rigid-motion formulas assume.
+  constexpr void assert_unit() const {
+    assert(unit_error() <= unit_tolerance<T>() && "Motor: not a unit motor (M M~ != 1); call orthogonalize()");
   }
 
   friend constexpr Motor operator*(const Motor& a, const Motor& b) {
     return Motor(static_cast<const Base&>(a) * static_cast<const Base&>(b));
   }
   /// M⁻¹ = M̃ (unit motor).
-  [[nodiscard]] constexpr Motor inverse() const { return Motor(~static_cast<const Base&>(*this)); }
-  /// max |M M̃ − 1| over the coefficients.
-  [[nodiscard]] T unit_error() const {
+  [[nodiscard]] constexpr Motor inverse() const {
+    assert_unit();
+    return Motor(~static_cast<const Base&>(*this));
+  }
+  /// max |M M̃ − 1| over the coefficients (NaN if any coefficient is NaN).
+  [[nodiscard]] constexpr T unit_error() const {
     const auto mm = static_cast<const Base&>(*this) * ~static_cast<const Base&>(*this);
-    T e = std::fabs(mm.template get<0>() - T(1));
-    for (int i = 1; i < decltype(mm)::size; ++i) e = std::fmax(e, std::fabs(mm[i]));
+    T e = detail::nan_max_abs(T(0), mm.template get<0>() - T(1));
+    for (int i = 1; i < decltype(mm)::size; ++i) e = detail::nan_max_abs(e, mm[i]);
     return e;
   }
 };
@@ -136,7 +189,7 @@ using Motord = Motor<double>;
 using Motorf = Motor<float>;
 
 // ---------------------------------------------------------------------------
-// Orthogonalisation (Eqs. 10–12, DESIGN.md)
+// Orthogonalisation (Eqs. 10–12)
 
 /// Makes a perturbed motor a motor again: R ← R/‖R‖, R′ ← R′/‖R‖, then
 /// R′ ← R′ − ⟨R′R̃⟩₃ R (removes the Eq. 12 defect); afterwards M M̃ = 1 up to
@@ -208,41 +261,87 @@ Motor<T> orthogonalize(const Motor<T>& m, Mat<T, 8, 8>* J_out_in = nullptr) {
 }
 
 // ---------------------------------------------------------------------------
-// SO(3) helpers (closed forms with series near 0)
+// SO(3) helpers: closed forms, and Taylor series below a threshold that
+// depends on the scalar type.
+//
+// Each coefficient function f(θ) below is evaluated by its closed form
+// (written with the half angle h = θ/2 where that removes a cancellation:
+// 1 − cos θ = 2 sin²h, sin θ = 2 sin h cos h) for θ >= kSeriesThreshold<T>,
+// and by its Taylor series to θ⁸ below it. The threshold is (10⁸ ε)^(1/10)
+// (0.17 in double, 1.28 in float): there the first dropped series term,
+// at most 6.3e-9 θ¹⁰ relative (the θ¹⁰ coefficient over the constant term,
+// largest for Jl⁻¹), is below ε, while the cancellation left in the closed
+// forms of b, c1 and c2 costs at most ~24 ε/θ² relative, so ~ε |ρ| absolute
+// in V ρ and Q (their multipliers carry θ²); only c3's 360 ε/θ⁴ needs the
+// high threshold.
 
 namespace detail {
 
-/// Coefficients of V(ω) = I + a ω^ + b ω^², a = (1−cosθ)/θ², b = (θ−sinθ)/θ³.
-template <class T>
-constexpr void so3_v_coeffs(T theta, T& a, T& b) {
-  const T t2 = theta * theta;
-  if (theta < T(1e-4)) {
-    a = T(0.5) - t2 / T(24) + t2 * t2 / T(720);
-    b = T(1) / T(6) - t2 / T(120) + t2 * t2 / T(5040);
-  } else {
-    a = (T(1) - std::cos(theta)) / t2;
-    b = (theta - std::sin(theta)) / (t2 * theta);
+/// x^(1/n) for x > 0 in a constant expression (Newton from 1, decreasing).
+constexpr double constexpr_root(double x, int n) {
+  double y = 1;
+  for (int it = 0; it < 400; ++it) {
+    double p = 1;
+    for (int k = 0; k < n - 1; ++k) p *= y;
+    const double next = ((n - 1) * y + x / p) / n;
+    if (next >= y) break;
+    y = next;
   }
+  return y;
+}
+
+/// Below this |θ| the coefficient functions use their series to θ⁸.
+template <class T>
+inline constexpr T kSeriesThreshold =
+    static_cast<T>(constexpr_root(1e8 * static_cast<double>(std::numeric_limits<T>::epsilon()), 10));
+
+/// sin(h)/h.
+template <class T>
+constexpr T sinc_series(T h2) {
+  return T(1) - h2 / T(6) * (T(1) - h2 / T(20) * (T(1) - h2 / T(42) * (T(1) - h2 / T(72))));
+}
+
+/// Coefficients of V(ω) = I + a ω^ + b ω^², a = (1−cosθ)/θ² = ½ (sin h / h)²,
+/// b = (θ−sinθ)/θ³; also returns cos h and sin(h)/θ for the rotor.
+template <class T>
+struct So3Coeffs {
+  T a, b, cos_h, sin_h_over_theta;
+};
+template <class T>
+So3Coeffs<T> so3_coeffs(T theta) {
+  const T t2 = theta * theta;
+  const T h = theta / 2;
+  if (theta < kSeriesThreshold<T>) {
+    const T sc = sinc_series(h * h);
+    const T b = T(1) / T(6) - t2 / T(120) * (T(1) - t2 / T(42) * (T(1) - t2 / T(72) * (T(1) - t2 / T(110))));
+    return {T(0.5) * sc * sc, b, std::cos(h), T(0.5) * sc};
+  }
+  const T sh = std::sin(h), ch = std::cos(h);
+  const T sc = sh / h;
+  return {T(0.5) * sc * sc, (theta - T(2) * sh * ch) / (t2 * theta), ch, sh / theta};
+}
+
+/// The coefficient c of Jl(ω)⁻¹ = I − ½ω^ + c ω^², c = (1 − h cot h)/θ², from
+/// θ and cos h, sin h (any common positive scale).
+template <class T>
+T so3_jl_inverse_coeff(T theta, T cos_h, T sin_h) {
+  const T t2 = theta * theta;
+  if (theta < kSeriesThreshold<T>)
+    return T(1) / T(12) + t2 / T(720) * (T(1) + t2 / T(42) * (T(1) + t2 / T(40) * (T(1) + t2 * T(0.025252525252525252))));
+  return (T(1) - (theta / 2) * cos_h / sin_h) / t2;
 }
 
 template <class T>
 Mat3<T> so3_left_jacobian(const Vec3<T>& w) {
-  T a, b;
-  so3_v_coeffs(norm(w), a, b);
+  const So3Coeffs<T> k = so3_coeffs(norm(w));
   const Mat3<T> W = hat(w);
-  return Mat3<T>::identity() + W * a + (W * W) * b;
+  return Mat3<T>::identity() + W * k.a + (W * W) * k.b;
 }
 
 template <class T>
 Mat3<T> so3_left_jacobian_inverse(const Vec3<T>& w) {
   const T theta = norm(w);
-  T c;
-  if (theta < T(1e-4)) {
-    const T t2 = theta * theta;
-    c = T(1) / T(12) + t2 / T(720) + t2 * t2 / T(30240);
-  } else {
-    c = (T(1) - theta * std::sin(theta) / (T(2) * (T(1) - std::cos(theta)))) / (theta * theta);
-  }
+  const T c = so3_jl_inverse_coeff(theta, std::cos(theta / 2), std::sin(theta / 2));
   const Mat3<T> W = hat(w);
   return Mat3<T>::identity() - W * T(0.5) + (W * W) * c;
 }
@@ -253,14 +352,15 @@ Mat3<T> se3_q(const Vec3<T>& rho, const Vec3<T>& w) {
   const T theta = norm(w);
   const T t2 = theta * theta;
   T c1, c2, c3;
-  if (theta < T(1e-3)) {
-    c1 = T(1) / T(6) - t2 / T(120) + t2 * t2 / T(5040);
-    c2 = T(1) / T(24) - t2 / T(720) + t2 * t2 / T(40320);
-    c3 = T(1) / T(120) - t2 / T(2520) + t2 * t2 / T(120960);
+  if (theta < kSeriesThreshold<T>) {
+    c1 = T(1) / T(6) - t2 / T(120) * (T(1) - t2 / T(42) * (T(1) - t2 / T(72) * (T(1) - t2 / T(110))));
+    c2 = T(1) / T(24) - t2 / T(720) * (T(1) - t2 / T(56) * (T(1) - t2 / T(90) * (T(1) - t2 / T(132))));
+    c3 = T(1) / T(120) - t2 / T(2520) * (T(1) - t2 / T(48) * (T(1) - t2 / T(82.5) * (T(1) - t2 / T(124.8))));
   } else {
-    const T s = std::sin(theta), c = std::cos(theta);
+    const T h = theta / 2, sh = std::sin(h), ch = std::cos(h);
+    const T s = T(2) * sh * ch, c = T(1) - T(2) * sh * sh;
     c1 = (theta - s) / (t2 * theta);
-    c2 = (t2 + T(2) * c - T(2)) / (T(2) * t2 * t2);
+    c2 = (theta - T(2) * sh) * (theta + T(2) * sh) / (T(2) * t2 * t2);
     c3 = (T(2) * theta - T(3) * s + theta * c) / (T(2) * t2 * t2 * theta);
   }
   const Mat3<T> W = hat(w), P = hat(rho);
@@ -300,19 +400,17 @@ Mat6<T> right_jacobian_inverse(const Twist<T>& xi) { return left_jacobian_invers
 // exp / log
 
 /// exp(ξ) = T_{V(ω)ρ} R_ω (closed form). J_M_xi: the right Jacobian Jr(ξ).
+/// For |ω| > π the result has a negative scalar part (the same motion as the
+/// shortest twist's); log(exp(ξ)) is the shortest twist of that motion.
 template <class T>
 Motor<T> exp(const Twist<T>& xi, Mat6<T>* J_M_xi = nullptr) {
   const T theta = norm(xi.omega);
-  T a, b;
-  detail::so3_v_coeffs(theta, a, b);
-  const Mat3<T> W = hat(xi.omega);
-  const Vec3<T> t = xi.rho + (W * xi.rho) * a + (W * (W * xi.rho)) * b;
-  // R = cos(θ/2) − sin(θ/2) â I₃ ; sin(θ/2)/θ with a series near 0
-  const T half = theta / 2;
-  const T c = std::cos(half);
-  const T sinc = theta < T(1e-4) ? T(0.5) - theta * theta / T(48) : std::sin(half) / theta;
-  const Vec3<T> v = xi.omega * sinc;  // quaternion vector part
-  const Rotor<T> r = Rotor<T>::from_quaternion(c, v.x, v.y, v.z);
+  const detail::So3Coeffs<T> k = detail::so3_coeffs(theta);
+  const Vec3<T> wr = cross(xi.omega, xi.rho);
+  const Vec3<T> t = xi.rho + wr * k.a + cross(xi.omega, wr) * k.b;
+  // R = cos(θ/2) − sin(θ/2) â I₃: quaternion (cos h, (sin h/θ) ω)
+  const Vec3<T> v = xi.omega * k.sin_h_over_theta;
+  const Rotor<T> r = Rotor<T>::from_quaternion(k.cos_h, v.x, v.y, v.z);
   if (J_M_xi != nullptr) *J_M_xi = right_jacobian(xi);
   return Motor<T>(r, t);
 }
@@ -321,39 +419,45 @@ Motor<T> exp(const Twist<T>& xi, Mat6<T>* J_M_xi = nullptr) {
 template <class T>
 Rotor<T> exp_rotor(const Vec3<T>& omega) { return exp(Twist<T>{{}, omega}).rotor(); }
 
-/// log of a rotor as a rotation vector ω with |ω| = θ ∈ [0, 2π] (θ up to
-/// 2π, so that exp(log(R)) = R also for rotors near −1). For R = −1 exactly
-/// the axis is e3 (any axis would do).
+namespace detail {
+/// The rotation vector of the rotor [s, b12, b13, b23] taken with s >= 0:
+/// θ = 2 atan2(|v|, s) ∈ [0, π], ω = θ v/|v| (v = sin(θ/2) â, any common
+/// scale). Also returns θ, and |v| and s for the Jl⁻¹ coefficient.
+template <class T>
+struct RotorLog {
+  Vec3<T> omega;
+  T theta, sin_h, cos_h;
+};
+template <class T>
+RotorLog<T> rotor_log(T s, const Vec3<T>& v) {
+  const T vn = norm(v);
+  const T theta = T(2) * std::atan2(vn, s);
+  // θ/|v| = 2 atan2(|v|, s)/|v| stays finite as |v| -> 0 (it tends to 2/s)
+  const Vec3<T> omega = vn > T(0) ? v * (theta / vn) : Vec3<T>{};
+  return {omega, theta, vn, s};
+}
+}  // namespace detail
+
+/// log of a rotor: the shortest rotation vector ω, |ω| = θ ∈ [0, π], the same
+/// for R and −R (exp_rotor(log(R)) = ±R).
 template <class T>
 Vec3<T> log(const Rotor<T>& r) {
-  const T s = r[0];
-  const Vec3<T> v{-r[3], r[2], -r[1]};  // sin(θ/2) â
-  const T vn = norm(v);
-  const T half = std::atan2(vn, s);  // ∈ [0, π]
-  // atan2 keeps θ accurate near 0, π and 2π; only vn == 0 needs a choice of axis
-  if (vn == T(0)) return s >= T(0) ? Vec3<T>{} : Vec3<T>{0, 0, T(2) * std::numbers::pi_v<T>};
-  return v * (T(2) * half / vn);
+  const Motor<T> m = Motor<T>(r).canonical();
+  return detail::rotor_log(m[0], Vec3<T>{-m[3], m[2], -m[1]}).omega;
 }
 
-/// log(M) = ξ with exp(ξ) = M, θ ∈ [0, 2π] (DESIGN.md edge cases: a pure
-/// translator gives ω = 0 and ρ = t without NaN; a rotor near −1 works; at
-/// R = −1 exactly the axis is taken along t). J_xi_M: Jr(ξ)⁻¹.
+/// log(M) = ξ, the shortest twist of the motion: θ = |ω| ∈ [0, π], the same
+/// for M and −M, finite everywhere (a pure translator gives ω = 0, ρ = t);
+/// exp(log(M)) = ±M. J_xi_M: Jr(ξ)⁻¹ at that ξ.
 template <class T>
-Twist<T> log(const Motor<T>& m, Mat6<T>* J_xi_M = nullptr) {
-  const Rotor<T> r = m.rotor();
+Twist<T> log(const Motor<T>& m_in, Mat6<T>* J_xi_M = nullptr) {
+  const Motor<T> m = m_in.canonical();
   const Vec3<T> t = m.translation();
-  Vec3<T> omega = log(r);
-  const Vec3<T> v{-r[3], r[2], -r[1]};
-  Vec3<T> rho;
-  if (norm(v) == T(0) && r[0] < 0) {
-    // R = −1: θ = 2π about an axis along t (e3 if t = 0). V(ω) = I along the axis, so ρ = t;
-    // V⁻¹ itself is singular across the axis at θ = 2π.
-    if (norm(t) > T(0)) omega = normalized(t) * (T(2) * std::numbers::pi_v<T>);
-    rho = t;
-  } else {
-    rho = detail::so3_left_jacobian_inverse(omega) * t;
-  }
-  Twist<T> xi{rho, omega};
+  const detail::RotorLog<T> rl = detail::rotor_log(m[0], Vec3<T>{-m[3], m[2], -m[1]});
+  // ρ = Jl(ω)⁻¹ t = t − ½ ω×t + c ω×(ω×t)
+  const T c = detail::so3_jl_inverse_coeff(rl.theta, rl.cos_h, rl.sin_h);
+  const Vec3<T> wt = cross(rl.omega, t);
+  Twist<T> xi{t - wt * T(0.5) + cross(rl.omega, wt) * c, rl.omega};
   if (J_xi_M != nullptr) *J_xi_M = right_jacobian_inverse(xi);
   return xi;
 }
@@ -427,12 +531,11 @@ Vec3<T> transform(const Motor<T>& m, const Vec3<T>& x, Mat3<T>* J_y_x = nullptr,
 }
 
 /// Interpolation through log/exp: M(α) = M0 exp(α log(M0⁻¹ M1)), along the
-/// shorter way (M0⁻¹M1 and −M0⁻¹M1 are the same motion).
+/// shortest screw (log's representative: M1 and −M1 give the same motions);
+/// M(0) = M0, M(1) = ±M1.
 template <class T>
 Motor<T> interpolate(const Motor<T>& m0, const Motor<T>& m1, T alpha) {
-  Motor<T> d = m0.inverse() * m1;
-  if (d[0] < 0) d = Motor<T>(-static_cast<const typename Motor<T>::Base&>(d));
-  return m0 * exp(log(d) * alpha);
+  return m0 * exp(log(m0.inverse() * m1) * alpha);
 }
 
 template <class T>
@@ -453,12 +556,13 @@ Motor<T> Motor<T>::from_matrix(const Mat3<T>& m, const Vec3<T>& t) {
     const T s = std::sqrt(T(1) + m(2, 2) - m(0, 0) - m(1, 1)) * T(2);
     w = (m(1, 0) - m(0, 1)) / s; x = (m(0, 2) + m(2, 0)) / s; y = (m(1, 2) + m(2, 1)) / s; z = s / 4;
   }
-  return Motor(Rotor<T>::from_quaternion(w, x, y, z).normalized(), t);
+  // the representative with a non-negative scalar part (as log() uses)
+  const T sign = w < T(0) ? T(-1) : T(1);
+  return Motor(Rotor<T>::from_quaternion(sign * w, sign * x, sign * y, sign * z).normalized(), t);
 }
 
 /// A motor converted once for applying to many points: x' = R x + t, with
-/// the conformal e∞ coefficient ½|x'|² (DESIGN.md: the batch form that
-/// matches a 3×4 matrix).
+/// the conformal e∞ coefficient ½|x'|² (the batch form, like a 3×4 matrix).
 template <class T = double>
 struct MotorMatrix {
   Mat3<T> r;

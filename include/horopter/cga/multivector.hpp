@@ -4,7 +4,7 @@
 /// generic runtime code next to the typed sparse objects.
 ///
 /// Storage: the 32 coefficients in the **diagonal-basis bitmask order** of
-/// DESIGN.md (index 0 = scalar, bit 0 = e1, bit 1 = e2, bit 2 = e3, bit 3 =
+/// docs/conventions.md (index 0 = scalar, bit 0 = e1, bit 1 = e2, bit 2 = e3, bit 3 =
 /// e+, bit 4 = e−; index 31 = e12345), exposed by coeffs() and the
 /// constructor from a std::array<T,32>. Every sparse Mv<T,S> converts to it
 /// (to_dense) and back (from_dense<S>, which drops blades outside S).
@@ -183,7 +183,7 @@ class Multivector {
   static constexpr Basis basis = Basis::pm;
 
   constexpr Multivector() = default;
-  /// From the 32 coefficients in DESIGN.md's bitmask order (e± basis).
+  /// From the 32 coefficients in the e± bitmask order (docs/conventions.md).
   constexpr explicit Multivector(const std::array<T, 32>& c) : c_(c) {}
   /// From any sparse multivector (null basis), converted exactly up to rounding.
   template <BladeSet S>
@@ -300,10 +300,10 @@ class Multivector {
   /// Taylor series. For bivectors prefer the closed forms in exp_log.hpp.
   [[nodiscard]] Multivector exp() const;
 
-  /// Largest absolute coefficient.
-  [[nodiscard]] T max_abs() const {
+  /// Largest absolute coefficient; NaN when any coefficient is NaN.
+  [[nodiscard]] constexpr T max_abs() const {
     T m = 0;
-    for (T x : c_) m = std::fmax(m, std::fabs(x));
+    for (T x : c_) m = detail::nan_max_abs(m, x);
     return m;
   }
 
@@ -342,7 +342,7 @@ std::optional<Multivector<T>> Multivector<T>::inverse() const {
   for (int r = 0; r < 4; ++r)
     for (int c = 0; c < 4; ++c) {
       a[r][c] = C(m[r * 4 + c], m[16 + r * 4 + c]);
-      scale = std::fmax(scale, std::abs(a[r][c]));
+      scale = detail::nan_max_abs(scale, std::abs(a[r][c]));
       a[r][4 + c] = (r == c) ? C(1) : C(0);
     }
   if (!(scale > T(0)) || !std::isfinite(scale)) return std::nullopt;

@@ -72,20 +72,27 @@ class Mv {
   /// Widening conversion from a multivector whose blades are all in S.
   template <BladeSet S2>
     requires((S2 & ~S) == 0 && S2 != S)
-  constexpr Mv(const Mv<T, S2>& o) {  // NOLINT(google-explicit-constructor)
-    constexpr auto map = detail::kIndexMap<S2, S>;
-    for (int i = 0; i < size; ++i)
-      if (map[static_cast<std::size_t>(i)] >= 0) c_[static_cast<std::size_t>(i)] = o.data()[map[static_cast<std::size_t>(i)]];
-  }
+  constexpr Mv(const Mv<T, S2>& o)  // NOLINT(google-explicit-constructor)
+      : c_(o.template project<S>().coeffs()) {}
 
-  /// Keeps the blades of S2 that are in S and drops the others.
+  /// Keeps the blades of S2 that are in S and drops the others. Unrolled at
+  /// compile time (one load or one zero per output coefficient): a loop over
+  /// the index map would be vectorised into gathers from a stack copy.
   template <BladeSet S2>
   [[nodiscard]] constexpr Mv<T, S2> project() const {
-    Mv<T, S2> r;
-    constexpr auto map = detail::kIndexMap<S, S2>;
-    for (int i = 0; i < Mv<T, S2>::size; ++i)
-      if (map[static_cast<std::size_t>(i)] >= 0) r.data()[i] = c_[static_cast<std::size_t>(map[static_cast<std::size_t>(i)])];
-    return r;
+    return [&]<std::size_t... I>(std::index_sequence<I...>) {
+      return Mv<T, S2>(std::array<T, sizeof...(I)>{at<detail::kIndexMap<S, S2>[I]>()...});
+    }(std::make_index_sequence<static_cast<std::size_t>(detail::set_size(S2))>{});
+  }
+
+  /// The coefficient in storage slot K, or 0 for K < 0 (compile-time slot).
+  template <int K>
+  [[nodiscard]] constexpr T at() const {
+    if constexpr (K >= 0) {
+      return c_[static_cast<std::size_t>(K)];
+    } else {
+      return T(0);
+    }
   }
 
   /// Coefficient of null blade `blade` (0 when the blade is not stored).
@@ -167,20 +174,26 @@ template <class T = double> constexpr auto pseudoscalar() { return blade<31u, T>
 // ---------------------------------------------------------------------------
 // Linear operations
 
-template <class T, BladeSet A, BladeSet B>
-constexpr Mv<T, A | B> operator+(const Mv<T, A>& a, const Mv<T, B>& b) {
-  Mv<T, A | B> r(a);
-  constexpr auto map = detail::kIndexMap<A | B, B>;
-  for (int i = 0; i < Mv<T, B>::size; ++i) r[map[static_cast<std::size_t>(i)]] += b[i];
-  return r;
+namespace detail {
+/// a ± b over the union of the blade sets, unrolled at compile time.
+template <int Sign, class T, BladeSet A, BladeSet B>
+constexpr Mv<T, A | B> add(const Mv<T, A>& a, const Mv<T, B>& b) {
+  return [&]<std::size_t... I>(std::index_sequence<I...>) {
+    if constexpr (Sign > 0) {
+      return Mv<T, A | B>(std::array<T, sizeof...(I)>{
+          (a.template at<kIndexMap<A, A | B>[I]>() + b.template at<kIndexMap<B, A | B>[I]>())...});
+    } else {
+      return Mv<T, A | B>(std::array<T, sizeof...(I)>{
+          (a.template at<kIndexMap<A, A | B>[I]>() - b.template at<kIndexMap<B, A | B>[I]>())...});
+    }
+  }(std::make_index_sequence<static_cast<std::size_t>(set_size(A | B))>{});
 }
+}  // namespace detail
+
 template <class T, BladeSet A, BladeSet B>
-constexpr Mv<T, A | B> operator-(const Mv<T, A>& a, const Mv<T, B>& b) {
-  Mv<T, A | B> r(a);
-  constexpr auto map = detail::kIndexMap<A | B, B>;
-  for (int i = 0; i < Mv<T, B>::size; ++i) r[map[static_cast<std::size_t>(i)]] -= b[i];
-  return r;
-}
+constexpr Mv<T, A | B> operator+(const Mv<T, A>& a, const Mv<T, B>& b) { return detail::add<1>(a, b); }
+template <class T, BladeSet A, BladeSet B>
+constexpr Mv<T, A | B> operator-(const Mv<T, A>& a, const Mv<T, B>& b) { return detail::add<-1>(a, b); }
 template <class T, BladeSet S>
 constexpr Mv<T, S> operator*(const Mv<T, S>& a, T s) {
   Mv<T, S> r = a;
@@ -269,7 +282,7 @@ constexpr Mv<T, S & detail::grade_set(G)> grade(const Mv<T, S>& a) {
   return a.template project<S & detail::grade_set(G)>();
 }
 
-/// dual(A) = A I⁻¹ (DESIGN.md); I⁻¹ = −I.
+/// dual(A) = A I⁻¹ (docs/conventions.md); I⁻¹ = −I.
 template <class T, BladeSet S>
 constexpr auto dual(const Mv<T, S>& a) { return a * blade<31u, T>(T(1)); }
 /// undual(A) = A I.
@@ -289,12 +302,30 @@ T norm(const Mv<T, S>& a) { using std::abs, std::sqrt; return sqrt(abs(norm2(a))
 template <class T, BladeSet S>
 constexpr Mv<T, S> versor_inverse(const Mv<T, S>& a) { return ~a / norm2(a); }
 
-/// Largest absolute coefficient (for tolerances in tests and checks).
+namespace detail {
+/// max(m, |x|) that keeps a NaN once it has seen one (std::fmax drops NaN).
+template <class T>
+constexpr T nan_max_abs(T m, T x) {
+  const T a = x < T(0) ? -x : x;
+  return (a > m || a != a) ? a : m;
+}
+}  // namespace detail
+
+/// Largest absolute coefficient (for tolerances in tests and checks); NaN
+/// when any coefficient is NaN, so `max_abs(x) <= tol` rejects a NaN.
 template <class T, BladeSet S>
-T max_abs(const Mv<T, S>& a) {
+constexpr T max_abs(const Mv<T, S>& a) {
   T m = 0;
-  for (T x : a.coeffs()) m = std::fmax(m, std::fabs(x));
+  for (int i = 0; i < Mv<T, S>::size; ++i) m = detail::nan_max_abs(m, a[i]);
   return m;
+}
+
+/// True when every coefficient is finite.
+template <class T, BladeSet S>
+bool is_finite(const Mv<T, S>& a) {
+  for (int i = 0; i < Mv<T, S>::size; ++i)
+    if (!std::isfinite(a[i])) return false;
+  return true;
 }
 
 }  // namespace horopter::cga

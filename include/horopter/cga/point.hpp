@@ -7,6 +7,7 @@
 /// have weight w = −X·e∞ = 1 (the e0 coefficient). X·Y = −½|x − y|² for
 /// normalised points.
 
+#include <cassert>
 #include <cmath>
 
 #include "horopter/cga/mv.hpp"
@@ -27,8 +28,10 @@ class Point : public Mv<T, blades::vector> {
 
   /// Weight w = −X·e∞ (1 for normalised points).
   [[nodiscard]] constexpr T weight() const { return this->template get<blades::e0>(); }
-  /// Euclidean position x (divides by the weight).
+  /// Euclidean position x (divides by the weight; a point at infinity, weight
+  /// 0, has none: asserted in debug builds).
   [[nodiscard]] constexpr Vec3<T> euclidean() const {
+    assert(weight() != T(0) && "Point::euclidean: a point at infinity (weight 0)");
     const T w = T(1) / weight();
     return {(*this)[0] * w, (*this)[1] * w, (*this)[2] * w};
   }
@@ -38,11 +41,10 @@ class Point : public Mv<T, blades::vector> {
     p *= T(1) / weight();
     return p;
   }
-  /// Squared distance to another point (both of any non-zero weight).
-  [[nodiscard]] constexpr T squared_distance(const Point& o) const {
-    return T(-2) * scalar_product(static_cast<const Base&>(*this), static_cast<const Base&>(o)) /
-           (weight() * o.weight());
-  }
+  /// Squared distance to another point (both of any non-zero weight), from
+  /// the Euclidean parts: |x − y|² to rounding of |x − y|², however far from
+  /// the origin (−2X·Y/(w_X w_Y) would lose ε|x|²).
+  [[nodiscard]] constexpr T squared_distance(const Point& o) const { return squared_norm(euclidean() - o.euclidean()); }
 };
 
 /// X = x + ½x²e∞ + e0.

@@ -43,12 +43,16 @@ class PointPair : public Mv<T, blades::bivector> {
   [[nodiscard]] constexpr Vec3<T> centre() const {
     return Point<T>(((base() * einf<T>()) * base()).template project<blades::vector>()).euclidean();
   }
-  /// The two points, or std::nullopt when the pair is imaginary. A tangent
-  /// pair (P² within `tangent_tol` of zero relative to (e∞⌋P)⁴) gives the
-  /// touching point twice.
+  /// The two points (P = first ∧ second, up to a positive scale), or
+  /// std::nullopt when the pair is imaginary, or zero (the degenerate meet of
+  /// a circle lying on a sphere, say: e∞⌋P = 0). A tangent pair (P² within
+  /// `tangent_tol` of zero relative to (e∞⌋P)⁴) gives the touching point
+  /// twice. With c = e∞⌋P and r = √P², the vector parts of (P ∓ r)c are
+  /// P⌊c ∓ r c: one right contraction, no full product.
   [[nodiscard]] std::optional<std::pair<Point<T>, Point<T>>> points(T tangent_tol = T(0)) const {
     const auto c = carrier();
     const T c2 = scalar_product(c, c);
+    if (!(c2 > T(0))) return std::nullopt;
     T p2 = square();
     if (p2 < T(0)) {
       if (-p2 <= tangent_tol * c2 * c2) {
@@ -58,9 +62,10 @@ class PointPair : public Mv<T, blades::bivector> {
       }
     }
     const T r = std::sqrt(p2);
-    const auto a = ((base() - Mv<T, blades::scalar>({r})) * c).template project<blades::vector>();
-    const auto b = ((base() + Mv<T, blades::scalar>({r})) * c).template project<blades::vector>();
-    return std::pair<Point<T>, Point<T>>(Point<T>(a).normalized(), Point<T>(b).normalized());
+    const auto pc = rc(base(), c).template project<blades::vector>();
+    const auto rcv = c * r;
+    const Point<T> a(pc - rcv), b(pc + rcv);
+    return std::pair<Point<T>, Point<T>>(a.normalized(), b.normalized());
   }
 
  private:
