@@ -11,13 +11,8 @@ namespace {
 
 template <int R, int C>
 void expect_jacobian_near(const Mat<double, R, C>& analytic, const Mat<double, R, C>& numeric, const char* what) {
-  double maxabs = 0, diff = 0;
-  for (int i = 0; i < R; ++i)
-    for (int j = 0; j < C; ++j) {
-      maxabs = std::fmax(maxabs, std::fabs(analytic(i, j)));
-      diff = std::fmax(diff, std::fabs(analytic(i, j) - numeric(i, j)));
-    }
-  EXPECT_LE(diff, 1e-6 * std::fmax(1.0, maxabs)) << what;
+  // NaN in either fails (horopter::cga::test::jacobian_error keeps NaN)
+  EXPECT_LE(horopter::cga::test::jacobian_error(analytic, numeric), 1e-6) << what;
 }
 
 // Step of the central differences: 1e-5 keeps truncation (~h²) and the rounding noise of

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "horopter/cga.hpp"
+#include "random.hpp"
 
 using namespace horopter::cga;
 
@@ -35,9 +36,7 @@ std::vector<Case> load_cases() {
 }
 
 double max_err(const Multivector<double>& m, const std::array<double, 32>& r) {
-  double e = 0;
-  for (int i = 0; i < 32; ++i) e = std::fmax(e, std::fabs(m[i] - r[static_cast<std::size_t>(i)]));
-  return e;
+  return horopter::cga::test::max_abs_diff<double>(m, r, 32);  // NaN fails
 }
 
 Multivector<double> dense_op(const std::string& op, const Multivector<double>& a, const Multivector<double>& b) {

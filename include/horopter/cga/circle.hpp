@@ -4,8 +4,8 @@
 /// trivector; the meet of two spheres or of a plane and a sphere is one.
 /// Circles are defined up to a positive scale.
 ///
-/// Extractors, from the IPNS form K = dual(C) = s∧π (s a sphere through the
-/// circle with its centre in the carrier plane π = n + d e∞; see
+/// Extractors, from the IPNS form K = undual(C) = λ s∧π, λ > 0 (s the sphere
+/// through the circle centred in its carrier plane π = n + d e∞; see
 /// docs/conventions.md):
 ///
 ///     K = c∧n + (d c − σ n)∧e∞ + e0∧n + d e0∧e∞,   σ = ½(|c|² − ρ²),
@@ -15,9 +15,10 @@
 /// ρ² = |c|² − 2d² + 2 M·N/|N|², normal N/|N|. Euclidean formulas: the
 /// centre has no |c|² term (error ~ε|c|); ρ² carries the stored form's ε|c|².
 ///
-/// Orientation (the one right-hand rule): normal() of circle_through(a, b, c)
-/// is ∝ (b − a) × (c − a), the normal of plane_through(a, b, c); the meets
-/// follow meet.hpp.
+/// Orientation (the one right-hand rule): the normal of C is that of its
+/// carrier plane undual(C∧e∞), so a∧b∧c (Table 1) has the normal (b − a) ×
+/// (c − a) of plane_through(a, b, c) and runs a → b → c counter-clockwise
+/// seen from the normal's tip; the meets follow meet.hpp.
 ///
 /// Round or flat: a trivector with N = 0 is a line (a circle through
 /// infinity), what an inversion makes of a circle through its centre;
@@ -52,13 +53,13 @@ class Circle : public Mv<T, blades::trivector> {
   static constexpr Circle from_parts(const Vec3<T>& c, const Vec3<T>& n, T sigma) {
     const T d = dot(c, n);
     const Vec3<T> m = c * d - n * sigma, cn = cross(c, n);
-    // K = dual(C) in the null basis, slots [e12, e13, e23, e10, e20, e30, e1∞, e2∞, e3∞, e0∞]
+    // K = undual(C) in the null basis, slots [e12, e13, e23, e10, e20, e30, e1∞, e2∞, e3∞, e0∞]
     const Mv<T, blades::bivector> k({cn.z, -cn.y, cn.x, -n.x, -n.y, -n.z, m.x, m.y, m.z, d});
-    return Circle(undual(k).template project<blades::trivector>());
+    return Circle(dual(k).template project<blades::trivector>());
   }
 
-  /// The IPNS form K = dual(C) (a bivector).
-  [[nodiscard]] constexpr Mv<T, blades::bivector> ipns() const { return dual(base()).template project<blades::bivector>(); }
+  /// The IPNS form K = undual(C) (a bivector).
+  [[nodiscard]] constexpr Mv<T, blades::bivector> ipns() const { return undual(base()).template project<blades::bivector>(); }
 
   /// True when the trivector is a line: |N| <= 64 ε |(m, D)| = 64 ε λ|c| (a
   /// circle centred beyond |c| ≈ 1/(64ε) is a line to the precision of T).
@@ -133,8 +134,9 @@ std::optional<Circle<T>> circle_through(const Point<T>& a, const Point<T>& b, co
 }
 
 namespace fast {
-/// The plain construction a∧b∧c (not normalised, not checked: collinear
-/// points give a line).
+/// The plain construction a∧b∧c (Table 1; the orientation of
+/// cga::circle_through; not normalised, not checked: collinear points give
+/// a line).
 template <class T>
 constexpr Circle<T> circle_through(const Point<T>& a, const Point<T>& b, const Point<T>& c) {
   using B = typename Point<T>::Base;

@@ -74,11 +74,11 @@ namespace fast {
 /// any positive scale.
 template <class T>
 constexpr Circle<T> meet(const Sphere<T>& s1, const Sphere<T>& s2) {
-  return Circle<T>(undual(detail::base(s1) ^ detail::base(s2)).template project<blades::trivector>());
+  return Circle<T>(dual(detail::base(s1) ^ detail::base(s2)).template project<blades::trivector>());
 }
 template <class T>
 constexpr Circle<T> meet(const Plane<T>& p, const Sphere<T>& s) {
-  return Circle<T>(undual(detail::base(s) ^ detail::base(p)).template project<blades::trivector>());
+  return Circle<T>(undual(detail::base(p) ^ detail::base(s)).template project<blades::trivector>());
 }
 template <class T>
 constexpr Line<T> meet(const Plane<T>& p1, const Plane<T>& p2) {
@@ -121,16 +121,16 @@ constexpr Circle<T> meet(const Plane<T>& p, const Sphere<T>& s) {
 template <class T>
 constexpr Circle<T> meet(const Sphere<T>& s, const Plane<T>& p) { return meet(p, s); }
 
-/// Point pair where a circle meets a sphere: undual(dual(C)∧s), ordered as
+/// Point pair where a circle meets a sphere: −undual(dual(C)∧s), ordered as
 /// the file comment says.
 template <class T>
 constexpr PointPair<T> meet(const Circle<T>& c, const Sphere<T>& s) {
-  return PointPair<T>(undual(dual(detail::base(c)) ^ detail::base(s)).template project<blades::bivector>());
+  return PointPair<T>(-undual(dual(detail::base(c)) ^ detail::base(s)).template project<blades::bivector>());
 }
-/// Point pair where a circle meets a plane: undual(dual(C)∧π).
+/// Point pair where a circle meets a plane: −undual(dual(C)∧π).
 template <class T>
 constexpr PointPair<T> meet(const Circle<T>& c, const Plane<T>& p) {
-  return PointPair<T>(undual(dual(detail::base(c)) ^ detail::base(p)).template project<blades::bivector>());
+  return PointPair<T>(-undual(dual(detail::base(c)) ^ detail::base(p)).template project<blades::bivector>());
 }
 /// Point pair where a line meets a sphere: (entry, exit) along the line.
 template <class T>

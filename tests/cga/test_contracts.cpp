@@ -1,0 +1,172 @@
+// What the API promises beyond the algebra: result types that hold the
+// result (compile-time), round-or-flat spheres and circles, the plain
+// cga::fast constructions against the checked ones, the order of every
+// point pair, the float distance beyond which a radius is lost, and the
+// debug assertions of the unit formulas.
+#include <gtest/gtest.h>
+
+#include <numbers>
+#include <optional>
+#include <type_traits>
+
+#include "random.hpp"
+
+using namespace horopter::cga;
+using horopter::cga::test::max_diff;
+using horopter::cga::test::Rng;
+
+namespace {
+using S = Sphere<double>;
+using P = Plane<double>;
+using M = Motor<double>;
+template <class V, class X>
+using Img = decltype(apply(std::declval<const V&>(), std::declval<const X&>()));
+
+// Inversions change the kind of entity; motors and reflections in planes do not.
+static_assert(std::is_same_v<decltype(invert(std::declval<S>(), std::declval<P>())), S>);
+static_assert(std::is_same_v<decltype(invert(std::declval<S>(), std::declval<Line<double>>())), Circle<double>>);
+static_assert(std::is_same_v<decltype(invert(std::declval<S>(), std::declval<FlatPoint<double>>())), PointPair<double>>);
+static_assert(std::is_same_v<decltype(invert(std::declval<S>(), std::declval<Circle<double>>())), Circle<double>>);
+static_assert(std::is_same_v<decltype(invert(std::declval<S>(), std::declval<S>())), S>);
+static_assert(std::is_same_v<decltype(invert(std::declval<S>(), std::declval<Point<double>>())), std::optional<Point<double>>>);
+static_assert(std::is_same_v<Img<M, P>, P>);
+static_assert(std::is_same_v<Img<M, Line<double>>, Line<double>>);
+static_assert(std::is_same_v<Img<M, FlatPoint<double>>, FlatPoint<double>>);
+static_assert(std::is_same_v<Img<M, Point<double>>, Point<double>>);
+static_assert(std::is_same_v<Img<Rotor<double>, S>, S>);
+static_assert(std::is_same_v<Img<P, Line<double>>, Line<double>>);
+static_assert(std::is_same_v<Img<P, P>, P>);
+static_assert(std::is_same_v<Img<Mv<double, blades::transversor>, P>, S>);  // a transversor bends planes
+}  // namespace
+
+TEST(RoundOrFlat, InversionThroughTheCentreGivesPlanesAndLines) {
+  const auto unit = sphere(Vec3d{0, 0, 0}, 1.0);
+  // a plane through the centre stays a plane: a flat Sphere
+  const S img = invert(unit, plane(Vec3d{0, 1, 1}, 0.0));
+  EXPECT_TRUE(img.is_plane());
+  const auto pl = img.plane();
+  ASSERT_TRUE(pl.has_value());
+  EXPECT_NEAR(std::fabs(dot(pl->normal(), normalized(Vec3d{0, 1, 1}))), 1.0, 1e-15);
+  EXPECT_NEAR(pl->distance(), 0.0, 1e-15);
+  // a plane not through it becomes a round sphere through the centre
+  const S round = invert(unit, plane(Vec3d{0, 0, 1}, 2.0));
+  EXPECT_FALSE(round.is_plane());
+  EXPECT_FALSE(round.plane().has_value());
+  EXPECT_NEAR(round.signed_power(point(0.0, 0.0, 0.0)), 0.0, 1e-15);
+  // a sphere through the centre becomes a plane: z = 2 again
+  const S back = invert(unit, round);
+  ASSERT_TRUE(back.plane().has_value());
+  EXPECT_LE(max_diff(back.plane()->normal(), Vec3d{0, 0, 1}), 1e-15);
+  EXPECT_NEAR(back.plane()->distance(), 2.0, 1e-14);
+  // a circle through the centre becomes a line, a line a circle through the centre
+  const auto z = circle_through(point(0.0, 0.0, 0.0), point(1.0, 0.0, 0.0), point(0.0, 1.0, 0.0));
+  ASSERT_TRUE(z.has_value());
+  EXPECT_FALSE(z->is_line());
+  const Circle<double> flat = invert(unit, *z);
+  EXPECT_TRUE(flat.is_line());
+  const Circle<double> round_again = invert(unit, line(Vec3d{0, 0, 2}, Vec3d{1, 0, 0}));
+  EXPECT_FALSE(round_again.is_line());
+  EXPECT_LE(max_diff(round_again.centre(), Vec3d{0, 0, 0.25}), 1e-15);
+  // a plane is a Sphere of weight 0 by construction too
+  EXPECT_TRUE(S(plane(Vec3d{1, 0, 0}, 3.0)).is_plane());
+  EXPECT_FALSE(sphere(Vec3d{1e6, 0, 0}, 1.0).is_plane());
+}
+
+TEST(FastPaths, AgreeWithTheCheckedConstructionsNearTheOrigin) {
+  Rng<double> rng(201);
+  for (int k = 0; k < 30; ++k) {
+    const auto a = point(rng.vec3(2)), b = point(rng.vec3(2)), c = point(rng.vec3(2)), d = point(rng.vec3(2));
+    const auto s = sphere_through(a, b, c, d);
+    ASSERT_TRUE(s.has_value());
+    const S sf = fast::sphere_through(a, b, c, d);
+    EXPECT_LE(max_diff(sf.normalized(), *s), 1e-9);
+    const auto pl = plane_through(a, b, c);
+    const P pf = fast::plane_through(a, b, c);
+    EXPECT_LE(max_diff(pf.normalized_plane(), *pl), 1e-12);  // orientation included
+    const auto z = circle_through(a, b, c);
+    const Circle<double> zf = fast::circle_through(a, b, c);
+    EXPECT_LE(max_diff(zf.normal(), z->normal()), 1e-10);
+    EXPECT_LE(max_diff(zf.centre(), z->centre()), 1e-9);
+    EXPECT_NEAR(zf.radius(), z->radius(), 1e-9);
+    const S s1 = sphere(rng.vec3(1), 1.0), s2 = sphere(rng.vec3(1), 1.2);
+    const auto m = meet(s1, s2);
+    const Circle<double> mf = fast::meet(s1, s2);
+    EXPECT_LE(max_diff(mf.normal(), m->normal()), 1e-12);
+    EXPECT_LE(max_diff(mf.centre(), m->centre()), 1e-12);
+    EXPECT_NEAR(mf.radius_squared(), m->radius_squared(), 1e-12);
+    const P p1 = plane(rng.unit3(), 0.5), p2 = plane(rng.unit3(), -0.3);
+    EXPECT_LE(max_diff(fast::meet(p1, p2).direction(), meet(p1, p2)->direction()), 1e-12);
+    EXPECT_LE(max_diff(fast::meet(p1, s1).normal(), meet(p1, s1).normal()), 1e-12);
+    EXPECT_LE(max_diff(fast::meet(p1, s1).centre(), meet(p1, s1).centre()), 1e-12);
+  }
+}
+
+TEST(Orientation, OrderOfThePointPairsOfEveryMeet) {
+  Rng<double> rng(202);
+  int n = 0;
+  for (int k = 0; k < 40; ++k) {
+    // circle ∩ sphere and circle ∩ plane: (p − c) × (q − c) along the circle's normal
+    const auto z = circle_through(point(rng.vec3(2)), point(rng.vec3(2)), point(rng.vec3(2)));
+    ASSERT_TRUE(z.has_value());
+    const Vec3d c = z->centre(), nz = z->normal();
+    const Vec3d onz = c + normalized(cross(nz, rng.unit3())) * z->radius();  // a point of the circle
+    const auto ps = meet(*z, sphere(onz, 0.5 * z->radius())).points();
+    ASSERT_TRUE(ps.has_value());
+    EXPECT_GT(dot(cross(ps->first.euclidean() - c, ps->second.euclidean() - c), nz), 0.0);
+    const Vec3d mdir = normalized(cross(nz, rng.unit3()));
+    const auto pp = meet(*z, plane(mdir, dot(mdir, c) + 0.3 * z->radius())).points();
+    ASSERT_TRUE(pp.has_value());
+    EXPECT_GT(dot(cross(pp->first.euclidean() - c, pp->second.euclidean() - c), nz), 0.0);
+    ++n;
+    // three spheres: q − p along (c2 − c1) × (c3 − c1)
+    const Vec3d c1 = rng.vec3(1), c2 = rng.vec3(1), c3 = rng.vec3(1);
+    const auto p3 = meet(sphere(c1, 1.5), sphere(c2, 1.5), sphere(c3, 1.5)).points();
+    if (p3) {
+      EXPECT_GT(dot(p3->second.euclidean() - p3->first.euclidean(), cross(c2 - c1, c3 - c1)), 0.0);
+      ++n;
+    }
+  }
+  EXPECT_GT(n, 20);
+  // a circle lying on the sphere: the wedge is zero, and so no points
+  const auto s = sphere(Vec3d{0, 0, 0}, 1.0);
+  const auto on = meet(plane(Vec3d{0, 0, 1}, 0.5), s);
+  EXPECT_FALSE(meet(on, s).points().has_value());
+  EXPECT_FALSE(PointPair<double>().points().has_value());
+}
+
+TEST(FloatLimits, RadiusIsLostBeyondAboutThreeKilometres) {
+  // ρ = 1 m: the stored ½(|c|² − ρ²) holds ρ while ρ² > ε|c|², |c| < 1/√ε = 2.9 km
+  const Vec3f u = normalized(Vec3f{1, 0.5f, 0.25f});
+  const Vec3f e1{1, 0, 0}, e2{0, 1, 0}, e3{0, 0, 1};
+  for (float dist : {1.0f, 100.0f, 1000.0f, 2000.0f, 4000.0f, 1e4f}) {
+    const Vec3f c = u * dist;
+    const auto s = sphere_through(point(c + e1), point(c - e1), point(c + e2), point(c + e3));
+    const auto z = circle_through(point(c + e1), point(c - e1), point(c + e2));
+    const bool held = dist < 2900.0f;
+    EXPECT_EQ(s.has_value(), held) << dist;
+    EXPECT_EQ(z.has_value(), held) << dist;
+    if (s) {
+      EXPECT_NEAR(s->radius(), 1.0f, 32 * 1.19e-7f * (1 + dist * dist)) << dist;
+    }
+  }
+  // double holds it to 1.5e8 m
+  const Vec3d c{1e4, 2e4, -3e4};
+  EXPECT_TRUE(sphere_through(point(c + Vec3d{1, 0, 0}), point(c - Vec3d{1, 0, 0}), point(c + Vec3d{0, 1, 0}),
+                             point(c + Vec3d{0, 0, 1}))
+                  .has_value());
+}
+
+TEST(DebugAssertions, UnitFormulasRejectScaledVersorsInDebugBuilds) {
+  GTEST_FLAG_SET(death_test_style, "threadsafe");
+  const M m(rotor(Vec3d{0, 0, 1}, 0.3), Vec3d{1, 0, 0});
+  M m2 = m;
+  m2 *= 2.0;  // the same motion, not unit: transform() assumes M M̃ = 1
+  EXPECT_DEBUG_DEATH((void)m2.transform(Vec3d{0, 0, 0}), "unit");
+  EXPECT_DEBUG_DEATH((void)m2.inverse(), "unit");
+  Rotor<double> r = rotor(Vec3d{0, 1, 0}, 0.4);
+  r *= 3.0;
+  EXPECT_DEBUG_DEATH((void)r.matrix(), "unit");
+  // apply() is right for scaled versors (it uses V⁻¹ = Ṽ/⟨VṼ⟩₀)
+  EXPECT_LE(max_diff(apply(m2, point(0.0, 0.0, 0.0)).euclidean(), Vec3d{1, 0, 0}), 1e-15);
+  EXPECT_LE(max_diff(orthogonalize(m2).transform(Vec3d{0, 0, 0}), Vec3d{1, 0, 0}), 1e-15);
+}
