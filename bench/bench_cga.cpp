@@ -30,6 +30,7 @@ struct Inputs {
   std::vector<Point<double>> points;
   std::vector<Eigen::Vector3d> vecs;
   std::vector<Sphere<double>> spheres;
+  std::vector<Plane<double>> planes;
   std::vector<PointPair<double>> pairs;
   std::vector<Twist<double>> twists;
   std::vector<Multivector<double>> dense;
@@ -48,6 +49,7 @@ struct Inputs {
       points.push_back(point(x));
       vecs.push_back(to_eigen(x));
       spheres.push_back(sphere(v3(1), 1.0 + 0.5 * u(g)));
+      planes.push_back(plane(normalized(v3(1) + Vec3d{0, 0, 1e-3}), 0.5 * u(g)));
       pairs.push_back(point_pair(point(v3(2)), point(v3(2))));
       twists.push_back(log(m));
       if (dense.size() < kN) {
@@ -239,26 +241,87 @@ void cga_dense_geometric_unrolled(benchmark::State& st) {
 }
 
 // ---- entities -------------------------------------------------------------------
-void cga_sphere_from_points(benchmark::State& st) {
-  const auto& in = inputs();
-  std::vector<std::optional<Sphere<double>>> out(kN);
+// Each construction twice: the checked one about a local origin (what users
+// call) and its cga::fast plain wedge about the global origin (the peers'
+// formula); docs/benchmarks.md pairs them (target local <= 1.3x fast).
+template <class Out, class F>
+void run_ops(benchmark::State& st, std::vector<Out>& out, F f) {
   for (auto _ : st) {
-    for (std::size_t i = 0; i < kN; ++i)
-      out[i] = sphere_through(in.points[i], in.points[i + 1], in.points[i + 2], in.points[i + 3]);
+    for (std::size_t i = 0; i < kN; ++i) f(i);
     benchmark::DoNotOptimize(out.data());
     benchmark::ClobberMemory();
   }
   st.SetItemsProcessed(static_cast<int64_t>(st.iterations() * kN));
 }
-void cga_meet_sphere_sphere(benchmark::State& st) {
+void cga_sphere_from_points(benchmark::State& st) {
+  const auto& in = inputs();
+  std::vector<std::optional<Sphere<double>>> out(kN);
+  run_ops(st, out, [&](std::size_t i) {
+    out[i] = sphere_through(in.points[i], in.points[i + 1], in.points[i + 2], in.points[i + 3]);
+  });
+}
+void cga_sphere_from_points_fast(benchmark::State& st) {
+  const auto& in = inputs();
+  std::vector<Sphere<double>> out(kN);
+  run_ops(st, out, [&](std::size_t i) {
+    out[i] = fast::sphere_through(in.points[i], in.points[i + 1], in.points[i + 2], in.points[i + 3]);
+  });
+}
+void cga_circle_from_points(benchmark::State& st) {
+  const auto& in = inputs();
+  std::vector<std::optional<Circle<double>>> out(kN);
+  run_ops(st, out, [&](std::size_t i) {
+    out[i] = circle_through(in.points[i], in.points[i + 1], in.points[i + 2]);
+  });
+}
+void cga_circle_from_points_fast(benchmark::State& st) {
   const auto& in = inputs();
   std::vector<Circle<double>> out(kN);
-  for (auto _ : st) {
-    for (std::size_t i = 0; i < kN; ++i) out[i] = meet(in.spheres[i], in.spheres[i + 1]);
-    benchmark::DoNotOptimize(out.data());
-    benchmark::ClobberMemory();
-  }
-  st.SetItemsProcessed(static_cast<int64_t>(st.iterations() * kN));
+  run_ops(st, out, [&](std::size_t i) {
+    out[i] = fast::circle_through(in.points[i], in.points[i + 1], in.points[i + 2]);
+  });
+}
+void cga_plane_from_points(benchmark::State& st) {
+  const auto& in = inputs();
+  std::vector<std::optional<Plane<double>>> out(kN);
+  run_ops(st, out, [&](std::size_t i) {
+    out[i] = plane_through(in.points[i], in.points[i + 1], in.points[i + 2]);
+  });
+}
+void cga_plane_from_points_fast(benchmark::State& st) {
+  const auto& in = inputs();
+  std::vector<Plane<double>> out(kN);
+  run_ops(st, out, [&](std::size_t i) {
+    out[i] = fast::plane_through(in.points[i], in.points[i + 1], in.points[i + 2]);
+  });
+}
+void cga_meet_sphere_sphere(benchmark::State& st) {
+  const auto& in = inputs();
+  std::vector<std::optional<Circle<double>>> out(kN);
+  run_ops(st, out, [&](std::size_t i) {
+    out[i] = meet(in.spheres[i], in.spheres[i + 1]);
+  });
+}
+void cga_meet_sphere_sphere_fast(benchmark::State& st) {
+  const auto& in = inputs();
+  std::vector<Circle<double>> out(kN);
+  run_ops(st, out, [&](std::size_t i) {
+    out[i] = fast::meet(in.spheres[i], in.spheres[i + 1]);
+  });
+}
+void cga_meet_plane_sphere(benchmark::State& st) {
+  const auto& in = inputs();
+  std::vector<Circle<double>> out(kN);
+  run_ops(st, out, [&](std::size_t i) {
+    out[i] = meet(in.planes[i], in.spheres[i]);
+  });
+}
+void cga_meet_plane_sphere_fast(benchmark::State& st) {
+  const auto& in = inputs();
+  std::vector<Circle<double>> out(kN);
+  run_ops(st, out, [&](std::size_t i) {
+    out[i] = fast::meet(in.planes[i], in.spheres[i]);
+  });
 }
 void cga_point_pair_points(benchmark::State& st) {
   const auto& in = inputs();
@@ -307,7 +370,15 @@ BENCHMARK(cga_dense_geometric)->Name("cga/dense_geometric");
 BENCHMARK(baseline_dense_table_geometric)->Name("baseline/dense_table_geometric");
 BENCHMARK(cga_dense_geometric_unrolled)->Name("cga/dense_geometric_unrolled");
 BENCHMARK(cga_sphere_from_points)->Name("cga/sphere_from_points");
+BENCHMARK(cga_sphere_from_points_fast)->Name("cga/sphere_from_points_fast");
+BENCHMARK(cga_circle_from_points)->Name("cga/circle_from_points");
+BENCHMARK(cga_circle_from_points_fast)->Name("cga/circle_from_points_fast");
+BENCHMARK(cga_plane_from_points)->Name("cga/plane_from_points");
+BENCHMARK(cga_plane_from_points_fast)->Name("cga/plane_from_points_fast");
 BENCHMARK(cga_meet_sphere_sphere)->Name("cga/meet_sphere_sphere");
+BENCHMARK(cga_meet_sphere_sphere_fast)->Name("cga/meet_sphere_sphere_fast");
+BENCHMARK(cga_meet_plane_sphere)->Name("cga/meet_plane_sphere");
+BENCHMARK(cga_meet_plane_sphere_fast)->Name("cga/meet_plane_sphere_fast");
 BENCHMARK(cga_point_pair_points)->Name("cga/point_pair_points");
 BENCHMARK(cga_motor_log)->Name("cga/motor_log");
 BENCHMARK(cga_motor_exp)->Name("cga/motor_exp");

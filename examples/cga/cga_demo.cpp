@@ -14,6 +14,7 @@
 #include <iostream>
 #include <numbers>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 
 #include "horopter/cga.hpp"
@@ -56,10 +57,13 @@ int main(int argc, char** argv) {
 
     report << "1. Two spheres meet in a circle (IPNS s1^s2, Table 1)\n";
     const auto s1 = sphere(Vec3d{0, 0, 0}, 2.0), s2 = sphere(Vec3d{3, 0, 0}, 2.0);
-    const auto circle = meet(s1, s2);
+    const auto circle_or_none = meet(s1, s2);  // std::nullopt only for concentric spheres
+    if (!circle_or_none) throw std::runtime_error("the two spheres are concentric");
+    const Circle<double>& circle = *circle_or_none;
     report << "   s1 = " << s1 << "\n";
     check("circle centre x", circle.centre().x, 1.5);
     check("circle radius", circle.radius(), std::sqrt(4.0 - 2.25));
+    check("circle normal x (from the first centre to the second)", circle.normal().x, 1.0);
 
     report << "2. A plane cuts a sphere; a line pierces it\n";
     const auto z = meet(plane(Vec3d{0, 0, 1}, 1.0), s1);
@@ -71,11 +75,13 @@ int main(int argc, char** argv) {
     if (miss) ++failures;
 
     report << "3. Two planes meet in a line, the line meets a third plane in a point\n";
-    const auto l = meet(plane(Vec3d{1, 0, 0}, 1.0), plane(Vec3d{0, 1, 0}, 2.0));
-    const auto fp = meet(l, plane(Vec3d{0, 0, 1}, 3.0));
-    check("flat point x", fp.euclidean().x, 1.0);
-    check("flat point y", fp.euclidean().y, 2.0);
-    check("flat point z", fp.euclidean().z, 3.0);
+    const auto l = meet(plane(Vec3d{1, 0, 0}, 1.0), plane(Vec3d{0, 1, 0}, 2.0));  // nullopt if parallel
+    const auto fp = l ? meet(*l, plane(Vec3d{0, 0, 1}, 3.0)) : std::nullopt;
+    if (!fp) throw std::runtime_error("the planes have no common point");
+    check("line direction z (n1 x n2)", l->direction().z, 1.0);
+    check("flat point x", fp->euclidean().x, 1.0);
+    check("flat point y", fp->euclidean().y, 2.0);
+    check("flat point z", fp->euclidean().z, 3.0);
 
     report << "4. A motor (screw) moves the sphere and the circle\n";
     const Motor<double> m(rotor(Vec3d{0, 0, 1}, std::numbers::pi / 2), Vec3d{0, 0, 1});
@@ -86,8 +92,10 @@ int main(int argc, char** argv) {
     check("moved circle radius", moved.radius(), circle.radius());
 
     report << "5. Inversion in the unit sphere sends r to 1/r\n";
-    const auto q = invert(sphere(Vec3d{0, 0, 0}, 1.0), point(4.0, 0.0, 0.0));
-    check("inverted x", q.euclidean().x, 0.25);
+    const auto q = invert(sphere(Vec3d{0, 0, 0}, 1.0), point(4.0, 0.0, 0.0));  // nullopt for the centre
+    check("inverted x", q ? q->euclidean().x : -1.0, 0.25);
+    const Sphere<double> bent = invert(sphere(Vec3d{0, 0, 0}, 1.0), plane(Vec3d{0, 0, 1}, 2.0));
+    check("the plane z = 2 inverted: a sphere of radius", bent.radius(), 0.25);
 
     report << "6. Motor interpolation through log/exp (written to motor_path.csv)\n";
     const Motor<double> m0;  // identity
@@ -104,7 +112,11 @@ int main(int argc, char** argv) {
         check("helix midpoint z", p.z, 1.0);
       }
     }
-    check("exp(log(M1)) = M1", max_abs(exp(log(m1)) - m1), 0.0);
+    // exp(log(M)) = ±M, the same motion (log takes the shortest twist, for M and -M alike)
+    const Motor<double> back = exp(log(m1));
+    check("exp(log(M1)) moves (1,0,0) like M1", norm(back.transform(Vec3d{1, 0, 0}) - m1.transform(Vec3d{1, 0, 0})), 0.0);
+    const Motor<double> minus_m1(-static_cast<const Motor<double>::Base&>(m1));
+    check("log(-M1) = log(M1)", norm(log(minus_m1).omega - log(m1).omega) + norm(log(minus_m1).rho - log(m1).rho), 0.0);
 
     report << (failures == 0 ? "all results agree with the analytic answers\n" : "SOME RESULTS DISAGREE\n");
     write_atomically(out / "motor_path.csv", csv.str());

@@ -105,12 +105,12 @@ TEST(Binocular, InversionAboutLeftCentreGivesLogPolar) {
       const Sphered inv = inversion_sphere(rig, k);
       const Vec3d rcp = inverted_right_centre(rig, k);
       // RC′ is the image of RC
-      EXPECT_LT(dist(cga::invert(inv, cga::point(rig.right_centre())).euclidean(), rcp), 1e-12);
+      EXPECT_LT(dist(cga::invert(inv, cga::point(rig.right_centre()))->euclidean(), rcp), 1e-12);
       // the same inversion built from e+: T_LC D_k e+ D̃_k T̃_LC
       const auto v = inversion_versor_from_eplus(rig, k);
       const double c = std::log(k * k / rig.baseline());
       for (const Vec3d& p : test::random_points_in_front(rig, 30, g)) {
-        const Vec3d p1 = cga::invert(inv, cga::point(p)).euclidean();
+        const Vec3d p1 = cga::invert(inv, cga::point(p))->euclidean();
         const Vec3d p2 = cga::apply(v, cga::point(p)).euclidean();
         EXPECT_LT(dist(p1, p2), 1e-12 * std::fmax(1.0, cga::norm(p1)));
         const Binoculard b = frame.to_binocular(p);
@@ -146,7 +146,7 @@ TEST(Binocular, InversionAboutLeftCentreGivesLogPolar) {
           // sandwich loses digits like (|q|/|q − LC|)² (e∞ coefficients ½|x|² cancel): keep 0.5·B away
           if (dist(q, rig.left_centre()) < 0.5 * rig.baseline() || dist(q, rig.right_centre()) < 0.5 * rig.baseline())
             continue;
-          const Vec3d q1 = cga::invert(inv, cga::point(q)).euclidean();
+          const Vec3d q1 = cga::invert(inv, cga::point(q))->euclidean();
           // the direction from RC′ is ill-conditioned for images close to RC′: keep those at least
           // a tenth of |RC′ − LC| = k²/B away
           if (dist(q1, rcp) < 0.1 * k * k / rig.baseline()) continue;

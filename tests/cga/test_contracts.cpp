@@ -149,7 +149,7 @@ TEST(FloatLimits, RadiusIsLostBeyondAboutThreeKilometres) {
       EXPECT_NEAR(s->radius(), 1.0f, 32 * 1.19e-7f * (1 + dist * dist)) << dist;
     }
   }
-  // double holds it to 1.5e8 m
+  // double holds it to 6.7e7 m
   const Vec3d c{1e4, 2e4, -3e4};
   EXPECT_TRUE(sphere_through(point(c + Vec3d{1, 0, 0}), point(c - Vec3d{1, 0, 0}), point(c + Vec3d{0, 1, 0}),
                              point(c + Vec3d{0, 0, 1}))

@@ -143,8 +143,9 @@ class HoropterPencil {
     if (!f) return std::nullopt;
     return cga::circle_through(cga::point(rig_.left_centre()), cga::point(rig_.right_centre()), cga::point(*f));
   }
-  /// The meet of two horopter spheres (OPNS circle).
-  [[nodiscard]] static Circled meet(const Sphered& a, const Sphered& b) { return cga::meet(a, b); }
+  /// The meet of two horopter spheres (OPNS circle; the plain wedge: two
+  /// distinct pencil spheres are never concentric).
+  [[nodiscard]] static Circled meet(const Sphered& a, const Sphered& b) { return cga::fast::meet(a, b); }
   /// s0 ∧ e3 as an OPNS circle: the circle every pair of pencil spheres meets in.
   [[nodiscard]] Circled pencil_circle() const { return cga::meet(pi0_, s0_); }
 
@@ -160,7 +161,7 @@ class HoropterPencil {
   /// Poncelet pair, way 2: the baseline line in IPNS form L = π_a ∧ π_b (two
   /// planes through the baseline) wedged with s0: undual(L ∧ s0).
   [[nodiscard]] PointPaird poncelet_from_line(double kappa_a = 0.0, double kappa_b = 0.5 * std::numbers::pi) const {
-    const Lined l = cga::meet(azimuth_plane(kappa_a), azimuth_plane(kappa_b));
+    const Lined l = cga::fast::meet(azimuth_plane(kappa_a), azimuth_plane(kappa_b));
     return cga::meet(l, s0_);
   }
   /// LC and RC from a Poncelet point pair, ordered left then right; nullopt
