@@ -44,17 +44,22 @@ class Circle : public Mv<T, blades::trivector> {
   constexpr Circle() = default;
   constexpr explicit Circle(const Base& m) : Base(m) {}
 
-  /// The circle of centre c, unit normal n (its orientation) and radius² r2
-  /// (< 0: imaginary), given σ = ½(|c|² − r2) too when the caller has it
-  /// more accurately than from |c|² − r2.
+  /// The circle of centre c, normal n (its orientation; any positive length)
+  /// and radius² r2 (< 0: imaginary); from_parts takes σ = ½(|c|² − r2)
+  /// instead, for a caller who has it without that cancellation.
   static constexpr Circle from_centre_normal(const Vec3<T>& c, const Vec3<T>& n, T r2) {
     return from_parts(c, n, T(0.5) * (dot(c, c) - r2));
   }
   static constexpr Circle from_parts(const Vec3<T>& c, const Vec3<T>& n, T sigma) {
     const T d = dot(c, n);
-    const Vec3<T> m = c * d - n * sigma, cn = cross(c, n);
+    return from_ipns(cross(c, n), n, c * d - n * sigma, d);
+  }
+  /// The circle whose IPNS form is K = B + e0∧N + M∧e∞ + D e0∧e∞, the
+  /// Euclidean bivector B given by its moment vector b (B = b I₃: b = c × n
+  /// for B = c∧n). K is λ s∧π for N = λn.
+  static constexpr Circle from_ipns(const Vec3<T>& b, const Vec3<T>& N, const Vec3<T>& M, T D) {
     // K = undual(C) in the null basis, slots [e12, e13, e23, e10, e20, e30, e1∞, e2∞, e3∞, e0∞]
-    const Mv<T, blades::bivector> k({cn.z, -cn.y, cn.x, -n.x, -n.y, -n.z, m.x, m.y, m.z, d});
+    const Mv<T, blades::bivector> k({b.z, -b.y, b.x, -N.x, -N.y, -N.z, M.x, M.y, M.z, D});
     return Circle(dual(k).template project<blades::trivector>());
   }
 
@@ -111,8 +116,12 @@ class Circle : public Mv<T, blades::trivector> {
 };
 
 /// The circle through three points, oriented a → b → c (normal ∝ (b − a) ×
-/// (c − a)). Built about a (circumcentre of the differences, then moved
-/// back): centre error <= 32 ε (|c| + ρ), radius error <= 32 ε (ρ + |c|²/ρ).
+/// (c − a)). Built about a and moved back, without a division: with p = b − a,
+/// q = c − a, n = p × q and μ = 2|n|², the circumcentre about a is X/μ,
+/// X = (n × p)|q|² + (q × n)|p|², the circle passes through a (σ = 0 about
+/// a), and moving it by a gives μK with B = C∧n, N = μn, D = μ(n·a),
+/// M = (n·a)C − Σn, where C = X + μa = μc and Σ = X·a + ½μ|a|² = μσ.
+/// Centre error <= 32 ε (|c| + ρ), radius error <= 32 ε (ρ + |c|²/ρ).
 /// std::nullopt for collinear or coincident points (the degeneracy rule of
 /// sphere.hpp), or when the stored form cannot hold the radius (ρ² <= ε|c|²).
 template <class T>
@@ -125,12 +134,13 @@ std::optional<Circle<T>> circle_through(const Point<T>& a, const Point<T>& b, co
   const T l2 = std::max(pp, std::max(qq, dot(pq, pq))), o2 = dot(o, o);
   constexpr T k = detail::kDegenerateK<T>;
   if (!(nn > T(2) * k * k * (l2 + o2) * l2)) return std::nullopt;
-  const T inv = T(1) / nn;
-  const Vec3<T> x = (cross(n, p) * qq + cross(q, n) * pp) * (T(0.5) * inv);  // centre about a
-  const T rho2 = dot(x, x);
-  const Vec3<T> centre = o + x;
-  if (!(rho2 > std::numeric_limits<T>::epsilon() * dot(centre, centre))) return std::nullopt;
-  return Circle<T>::from_parts(centre, n * (T(1) / std::sqrt(nn)), T(0.5) * o2 + dot(o, x));
+  const T mu = T(2) * nn;
+  const Vec3<T> x = cross(n, p) * qq + cross(q, n) * pp;  // μ × the centre about a
+  const Vec3<T> cs = x + o * mu;                           // μ × the centre
+  if (!(dot(x, x) > std::numeric_limits<T>::epsilon() * dot(cs, cs))) return std::nullopt;
+  const T no = dot(n, o);
+  const T sig = dot(x, o) + T(0.5) * mu * o2;
+  return Circle<T>::from_ipns(cross(cs, n), n * mu, cs * no - n * sig, mu * no);
 }
 
 namespace fast {

@@ -24,10 +24,10 @@
 /// An empty intersection comes back imaginary (radius_squared() < 0,
 /// points() == nullopt); tangent spheres give a zero-radius circle or a
 /// tangent point pair; a degenerate wedge (a circle lying on the sphere) a
-/// zero point pair, whose points() is nullopt. sphere ∩ sphere and plane ∩
-/// sphere are computed about the first sphere's centre and moved back, so
-/// their error does not grow with |x|² (the accuracy bounds of
-/// docs/conventions.md); cga::fast::meet is the plain wedge of each.
+/// zero point pair, whose points() is nullopt. sphere ∩ sphere is
+/// computed about the first sphere's centre and moved back, so its error does
+/// not grow with |x|² (the accuracy bounds of docs/conventions.md); plane ∩
+/// sphere needs no local origin; cga::fast::meet is the plain wedge of each.
 
 #include <cassert>
 #include <cmath>
@@ -90,10 +90,14 @@ constexpr FlatPoint<T> meet(const Line<T>& l, const Plane<T>& p) {
 }
 }  // namespace fast
 
-/// Circle where two spheres meet (normal from c1 toward c2), built about c1:
-/// with u = c2 − c1 and k = ½ + (ρ1² − ρ2²)/(2|u|²), centre c1 + k u,
-/// radius² ρ1² − k²|u|², σ = σ1 + k (c·u). std::nullopt for concentric
-/// spheres (|u| <= 64 ε (|c1| + |c2|)), whose meet is no circle.
+/// Circle where two spheres meet (normal from c1 toward c2), built about c1
+/// and moved back, without a division: with u = c2 − c1 and s1 about c1 the
+/// wedge is e0∧u − σ1′ u∧e∞ + δ e0∧e∞ (δ = ½(|u|² + ρ1² − ρ2²)), and the
+/// translation by c1 (e0 ↦ e0 + c1 + ½|c1|²e∞, eᵢ ↦ eᵢ + c1ᵢ e∞) gives
+/// K = c1∧u + e0∧u + (D c1 − σ1 u)∧e∞ + D e0∧e∞, D = δ + u·c1, with
+/// ρ1² − ρ2² = −u·(c1 + c2) − 2(σ1 − σ2) (σ1 − σ2 exact for nearby spheres).
+/// std::nullopt for concentric spheres (|u| <= 64 ε (|c1| + |c2|)), whose
+/// meet is no circle.
 template <class T>
 constexpr std::optional<Circle<T>> meet(const Sphere<T>& s1, const Sphere<T>& s2) {
   const detail::RoundParts<T> a = detail::round_parts(s1), b = detail::round_parts(s2);
@@ -101,22 +105,18 @@ constexpr std::optional<Circle<T>> meet(const Sphere<T>& s1, const Sphere<T>& s2
   const T uu = dot(u, u);
   constexpr T k64 = T(64) * std::numeric_limits<T>::epsilon();
   if (!(uu > k64 * k64 * (dot(a.c, a.c) + dot(b.c, b.c)))) return std::nullopt;
-  // ρ1² − ρ2² = |c1|² − 2σ1 − |c2|² + 2σ2 = −u·(c1 + c2) − 2(σ1 − σ2)
   const T dr2 = -dot(u, a.c + b.c) - T(2) * (a.sigma - b.sigma);
-  const T k = T(0.5) + dr2 * (T(0.5) / uu);
-  const Vec3<T> c = a.c + u * k;
-  return Circle<T>::from_parts(c, u, a.sigma + k * dot(c, u));
+  const T D = T(0.5) * (uu + dr2) + dot(u, a.c);
+  return Circle<T>::from_ipns(cross(a.c, u), u, a.c * D - u * a.sigma, D);
 }
 
-/// Circle where a plane meets a sphere (normal = the plane's normal), built
-/// about the sphere's centre: δ = (n·c − d)/|n|², centre c − δ n, σ − δ d.
+/// Circle where a plane meets a sphere (normal = the plane's normal): the
+/// wedge s∧π = c∧n + (d c − σ n)∧e∞ + e0∧n + d e0∧e∞ itself, whose every
+/// coefficient is one product or a difference of two (no |c|² cancellation
+/// beyond the sphere's own σ), so it needs no local origin.
 template <class T>
 constexpr Circle<T> meet(const Plane<T>& p, const Sphere<T>& s) {
-  const detail::RoundParts<T> a = detail::round_parts(s);
-  const Vec3<T> n{p[0], p[1], p[2]};
-  const T d = p[3];
-  const T delta = (dot(n, a.c) - d) / dot(n, n);
-  return Circle<T>::from_parts(a.c - n * delta, n, a.sigma - delta * d);
+  return fast::meet(p, s);
 }
 template <class T>
 constexpr Circle<T> meet(const Sphere<T>& s, const Plane<T>& p) { return meet(p, s); }

@@ -117,27 +117,31 @@ class Motor : public Mv<T, blades::motor> {
     return {T(-2) * (c1 * s + c2 * b12 + c3 * b13 + c4 * b23), T(-2) * (c2 * s - c1 * b12 + c3 * b23 - c4 * b13),
             T(-2) * (c3 * s - c1 * b13 - c2 * b23 + c4 * b12)};
   }
-  /// M x M̃ for a Euclidean point x: the dedicated formula through the
-  /// rotation it encodes, x' = R x R̃ + t (unit motor), with R x R̃ in the
-  /// two-cross-product form x + 2w(v×x) + 2v×(v×x) of the quaternion
-  /// (w, v) = (s, −b23, b13, −b12) and t = 2⟨R′R̃⟩₁.
+  /// R x R̃ for a unit motor, as the rotation matrix of the quaternion
+  /// (w, v) = (s, −b23, b13, −b12) applied to x: its nine entries depend on
+  /// the motor only, so a loop over points computes them once and then does
+  /// nine multiply-adds per point (the two-cross-product form x + 2w(v×x) +
+  /// 2v×(v×x) leaves nothing to hoist: 15 operations per point).
+  [[nodiscard]] constexpr Vec3<T> rotate(const Vec3<T>& p) const {
+    const T w = (*this)[0], x = -(*this)[3], y = (*this)[2], z = -(*this)[1];
+    const T xx = x * x, yy = y * y, zz = z * z, xy = x * y, xz = x * z, yz = y * z, wx = w * x, wy = w * y,
+            wz = w * z;
+    return {(T(1) - T(2) * (yy + zz)) * p.x + T(2) * (xy - wz) * p.y + T(2) * (xz + wy) * p.z,
+            T(2) * (xy + wz) * p.x + (T(1) - T(2) * (xx + zz)) * p.y + T(2) * (yz - wx) * p.z,
+            T(2) * (xz - wy) * p.x + T(2) * (yz + wx) * p.y + (T(1) - T(2) * (xx + yy)) * p.z};
+  }
+  /// M x M̃ for a Euclidean point x: x' = R x R̃ + t (unit motor, asserted in
+  /// debug builds), t = 2⟨R′R̃⟩₁.
   [[nodiscard]] constexpr Vec3<T> transform(const Vec3<T>& p) const {
     assert_unit();
-    const T w = (*this)[0];
-    const Vec3<T> v{-(*this)[3], (*this)[2], -(*this)[1]};
-    const Vec3<T> uv = cross(v, p) * T(2);
-    return p + uv * w + cross(v, uv) + translation_unit();
+    return rotate(p) + translation_unit();
   }
   /// M X M̃ for a conformal point of any weight w (unit motor): the same
   /// weight, Euclidean part R X_E R̃ + w t, and the e∞ coefficient from
   /// rigidity, ½ w |y|² = X∞ + (R X_E)·t + ½ w |t|² (no division).
   [[nodiscard]] constexpr Point<T> transform(const Point<T>& x) const {
     assert_unit();
-    const T w = (*this)[0];
-    const Vec3<T> v{-(*this)[3], (*this)[2], -(*this)[1]};
-    const Vec3<T> p{x[0], x[1], x[2]};
-    const Vec3<T> uv = cross(v, p) * T(2);
-    const Vec3<T> rp = p + uv * w + cross(v, uv);
+    const Vec3<T> rp = rotate(Vec3<T>{x[0], x[1], x[2]});
     const Vec3<T> t = translation_unit();
     const T wx = x.weight();
     const Vec3<T> y = rp + t * wx;
