@@ -101,6 +101,24 @@ TEST(FastPaths, AgreeWithTheCheckedConstructionsNearTheOrigin) {
   }
 }
 
+TEST(FastPaths, ThePlainWedgeLosesDigitsFarFromTheOriginAndTheLocalOneDoesNot) {
+  // a unit sphere through four points 10 km away, in double
+  Rng<double> rng(203);
+  const Vec3d c = normalized(Vec3d{1, 0.7, -0.4}) * 1e4;
+  double worst_fast = 0, worst_local = 0;
+  for (int k = 0; k < 50; ++k) {
+    Point<double> p[4];
+    for (auto& q : p) q = point(c + rng.unit3());
+    const auto sl = sphere_through(p[0], p[1], p[2], p[3]);
+    if (!sl) continue;  // a badly shaped draw
+    const Vec3d truth = sl->centre();
+    worst_local = std::max(worst_local, norm(truth - c));
+    worst_fast = std::max(worst_fast, norm(fast::sphere_through(p[0], p[1], p[2], p[3]).normalized().centre() - c));
+  }
+  EXPECT_LT(worst_local, 1e-9);  // 32 ε (|c| + ρ) = 7e-11 for a good shape
+  EXPECT_GT(worst_fast, 1e-4);   // centimetres: ε |c|² / ρ grows with the square of the distance
+}
+
 TEST(Orientation, OrderOfThePointPairsOfEveryMeet) {
   Rng<double> rng(202);
   int n = 0;
