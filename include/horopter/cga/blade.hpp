@@ -4,15 +4,14 @@
 ///
 /// A blade is a 5-bit mask. Two bases share that mask layout:
 ///
-/// - the **diagonal basis** (Basis::pm) of DESIGN.md: bit 0 = e1, bit 1 = e2,
+/// - the **diagonal basis** (Basis::pm), the reference order (docs/conventions.md): bit 0 = e1, bit 1 = e2,
 ///   bit 2 = e3, bit 3 = e+, bit 4 = e−, with e1² = e2² = e3² = e+² = 1 and
 ///   e−² = −1. The dense Multivector<T> stores its 32 coefficients in this
 ///   order (index 0 = scalar, index 31 = e12345).
 /// - the **null basis** (Basis::null): bit 3 = e0 = ½(e− − e+), bit 4 = e∞ =
 ///   e− + e+, so e0² = e∞² = 0 and e0·e∞ = −1. The sparse types (Mv<T, Set>
 ///   and the named entities) store this basis: a translator has 4
-///   coefficients and a motor 8, instead of 7 and 12 (DESIGN.md, "Notes for
-///   the algebra core"). A null blade is the outer product of its vectors in
+///   coefficients and a motor 8, instead of 7 and 12. A null blade is the outer product of its vectors in
 ///   increasing bit order, e.g. mask 0b11001 = e1∧e0∧e∞.
 ///
 /// The change of basis acts blade by blade on the {e0,e∞}/{e+,e−} part only:

@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// Translator<T>: T = exp(−½ t e∞) = 1 − ½ t e∞ moves points by +t
-/// (DESIGN.md; the paper's Eq. 2 writes 1 + ½ e t, the same element since
+/// (the paper's Eq. 2 writes 1 + ½ e t, the same element since
 /// t e∞ = −e∞ t). Coefficients [1, e1∞, e2∞, e3∞] = [1, −½t].
 
 #include "horopter/cga/mv.hpp"
