@@ -328,6 +328,20 @@ std::vector<Vec3<T>> points_on_sphere(Rng<double>& rng, double dist, int n) {
   }
   return p;
 }
+/// The accuracy bounds for a round result (sphere or circle) against the
+/// reference centre and radius, or std::nullopt where the stored form cannot
+/// hold the radius.
+template <class T, class R>
+void expect_round_within_bounds(const std::optional<R>& got, const V3L& want_c, LD want_r, double dist) {
+  const double c = static_cast<double>(norml(want_c)), r = static_cast<double>(want_r);
+  if (r * r <= eps<T>() * c * c) {  // the stored ½(|c|² − ρ²) cannot hold ρ
+    EXPECT_FALSE(got.has_value()) << dist;
+    return;
+  }
+  ASSERT_TRUE(got.has_value()) << dist;
+  EXPECT_LE(static_cast<double>(distl(got->centre(), want_c)), kBound * eps<T>() * (c + r)) << dist;
+  EXPECT_LE(std::fabs(static_cast<double>(got->radius()) - r), kBound * eps<T>() * (r + c * c / r)) << dist;
+}
 }  // namespace
 
 TYPED_TEST(FarFromOrigin, SphereThroughFourPoints) {
@@ -338,16 +352,8 @@ TYPED_TEST(FarFromOrigin, SphereThroughFourPoints) {
       const auto p = points_on_sphere<T>(rng, dist, 4);
       const SphereL want = sphere4(L(p[0]), L(p[1]), L(p[2]), L(p[3]));
       if (std::fabs(dotl(L(p[1]) - L(p[0]), crossl(L(p[2]) - L(p[0]), L(p[3]) - L(p[0])))) < 0.05L) continue;  // keep well-shaped sets
-      const auto s = sphere_through(point(p[0]), point(p[1]), point(p[2]), point(p[3]));
-      const double c = static_cast<double>(norml(want.c)), r = static_cast<double>(want.r);
-      const bool lost = r * r <= eps<T>() * c * c;  // the stored ½(|c|² − ρ²) cannot hold ρ
-      if (lost) {
-        EXPECT_FALSE(s.has_value()) << dist;
-        continue;
-      }
-      ASSERT_TRUE(s.has_value()) << dist;
-      EXPECT_LE(static_cast<double>(distl(s->centre(), want.c)), kBound * eps<T>() * (c + r)) << dist;
-      EXPECT_LE(std::fabs(static_cast<double>(s->radius()) - r), kBound * eps<T>() * (r + c * c / r)) << dist;
+      expect_round_within_bounds<T>(sphere_through(point(p[0]), point(p[1]), point(p[2]), point(p[3])), want.c, want.r,
+                                    dist);
     }
   }
 }
@@ -360,17 +366,12 @@ TYPED_TEST(FarFromOrigin, CircleThroughThreePoints) {
       const auto p = points_on_sphere<T>(rng, dist, 3);
       const CircleL want = circle3(L(p[0]), L(p[1]), L(p[2]));
       const auto z = circle_through(point(p[0]), point(p[1]), point(p[2]));
-      const double c = static_cast<double>(norml(want.c)), r = static_cast<double>(want.r);
-      if (r > 1.5) continue;  // a thin triangle: ill-conditioned by itself
-      if (r * r <= eps<T>() * c * c) {
-        EXPECT_FALSE(z.has_value()) << dist;
-        continue;
-      }
-      ASSERT_TRUE(z.has_value()) << dist;
-      EXPECT_LE(static_cast<double>(distl(z->centre(), want.c)), kBound * eps<T>() * (c + r)) << dist;
-      EXPECT_LE(std::fabs(static_cast<double>(z->radius()) - r), kBound * eps<T>() * (r + c * c / r)) << dist;
+      if (want.r > 1.5L) continue;  // a thin triangle: ill-conditioned by itself
+      expect_round_within_bounds<T>(z, want.c, want.r, dist);
       // orientation: the right-hand normal of a → b → c, sign included
-      EXPECT_GT(static_cast<double>(dotl(L(z->normal()), want.n)), 1 - 1e-3) << dist;
+      if (z) {
+        EXPECT_GT(static_cast<double>(dotl(L(z->normal()), want.n)), 1 - 1e-3) << dist;
+      }
     }
   }
 }
