@@ -229,7 +229,7 @@ class BinocularFrame {
     const PointStatus st = classify_head_point(h, a_);
     if (st != PointStatus::ok)
       throw InvalidArgument("BinocularFrame::to_binocular: point has no binocular coordinates", {},
-                            std::string(to_string(st)) + " " + camera::detail::vec_text(p_base));
+                            std::string(to_string(st)) + " " + cga::detail::vec_text(p_base));
     cga::Mat3<double> Jh;
     const Binoculard b = binocular_from_head(h, a_, J_b_p ? &Jh : nullptr);
     if (J_b_p) *J_b_p = Jh * head_R_base();

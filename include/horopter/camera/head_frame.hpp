@@ -46,13 +46,7 @@ struct RigidTolerance {
 
 namespace detail {
 
-template <class T>
-std::string vec_text(const cga::Vec3<T>& v) {
-  std::ostringstream s;
-  s.precision(17);
-  s << "(" << v.x + T(0) << ", " << v.y + T(0) << ", " << v.z + T(0) << ")";  // + 0: no "-0"
-  return s.str();
-}
+using cga::detail::vec_text;  // "(x, y, z)" of error messages
 
 /// Throws InvalidArgument("<where>: <what> is not finite / not a rigid motion").
 template <class T>

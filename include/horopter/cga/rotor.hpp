@@ -73,10 +73,12 @@ class Rotor : public Mv<T, blades::rotor> {
 };
 
 namespace detail {
+/// "(x, y, z)" with 17 significant digits, for error messages (+ 0: no "-0").
 template <class T>
 std::string vec_text(const Vec3<T>& v) {
   std::ostringstream os;
-  os << "(" << v.x << ", " << v.y << ", " << v.z << ")";
+  os.precision(17);
+  os << "(" << v.x + T(0) << ", " << v.y + T(0) << ", " << v.z + T(0) << ")";
   return os.str();
 }
 /// The unit vector along v, or InvalidArgument naming `what` when v is zero
