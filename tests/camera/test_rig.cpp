@@ -186,7 +186,8 @@ TEST(CameraRig, FactoriesAgree) {
     const auto as_double = [](const cga::Motorf& m) {
       std::array<double, 8> c{};
       for (int k = 0; k < 8; ++k) c[static_cast<std::size_t>(k)] = m[k];
-      return Motord(Motord::Base(c));
+      // float coefficients are unit to float precision only: restore M M~ = 1 in double before comparing
+      return orthogonalize(Motord(Motord::Base(c)));
     };
     EXPECT_LT(pose_diff(as_double(f.left().head_T_camera), a.left().head_T_camera), 2e-6);
     EXPECT_LT(pose_diff(as_double(f.right().head_T_camera), a.right().head_T_camera), 2e-6);
