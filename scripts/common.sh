@@ -4,13 +4,27 @@ set -euo pipefail
 HOROPTER_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 source "$HOROPTER_ROOT/scripts/deps.sh"
 
-# horopter_build <build dir> [extra cmake args...]
-horopter_build() {
+# horopter_configure <build dir> [extra cmake args...]
+# Release, -march=native, warnings as errors when CI=true. Tests, examples and
+# benchmarks are configured in every tree the scripts make (the project's
+# default when it is the top-level project), so that demo.sh and test.sh can
+# share build/ in either order: the demo builds only its own target, the test
+# script builds everything and runs every test.
+horopter_configure() {
   local dir="$1"; shift
   local werror=OFF
   [ "${CI:-}" = "true" ] && werror=ON
   cmake -S "$HOROPTER_ROOT" -B "$dir" -G Ninja \
     -DCMAKE_BUILD_TYPE=Release -DHOROPTER_NATIVE_ARCH=ON \
     -DHOROPTER_WERROR="$werror" "$@"
-  cmake --build "$dir"
+}
+
+# horopter_build <build dir> [targets...]: builds the given targets (default: all).
+horopter_build() {
+  local dir="$1"; shift
+  if (($#)); then
+    cmake --build "$dir" --target "$@"
+  else
+    cmake --build "$dir"
+  fi
 }
