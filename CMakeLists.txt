@@ -45,9 +45,9 @@ endif()
 
 # The modules, in dependency order. Each one lives in src/<module>/ (its
 # CMakeLists.txt defines the target with horopter_add_module) and its headers
-# in include/horopter/<module>/. A module whose folder does not exist yet is
-# simply not built.
-set(HOROPTER_ALL_MODULES cga binocular stereo sim slam recognition foveation)
+# in include/horopter/<module>/ (docs/architecture.md). A new module is added
+# to this list when its folder is.
+set(HOROPTER_ALL_MODULES cga binocular stereo sim slam)
 set(HOROPTER_ENABLE_MODULES "${HOROPTER_ALL_MODULES}" CACHE STRING
   "Modules to build (a subset of: ${HOROPTER_ALL_MODULES}); e.g. -DHOROPTER_ENABLE_MODULES=cga for the algebra alone")
 set(HOROPTER_MODULES "")
@@ -72,6 +72,10 @@ install(EXPORT horopter-all-targets NAMESPACE horopter::
 
 horopter_write_package_config()
 
+# Code shared by the tests and the benchmarks (support/, not installed).
+if(HOROPTER_BUILD_TESTS OR HOROPTER_BUILD_BENCH)
+  add_subdirectory(support)
+endif()
 if(HOROPTER_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

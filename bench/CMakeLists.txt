@@ -10,9 +10,14 @@ foreach(m IN LISTS HOROPTER_MODULES)
     horopter_target_warnings(bench_${m})
   endif()
 endforeach()
-# bench_slam shares the simulated rig of the slam tests (tests/slam/point_sim.hpp).
+# bench_slam shares the simulated rig of the slam tests (support/slam_point_sim.hpp).
 if(TARGET bench_slam)
-  target_include_directories(bench_slam PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  target_link_libraries(bench_slam PRIVATE horopter_support_slam)
+  horopter_eigen_gcc12_workaround(bench_slam)
+endif()
+# bench_sim loads the corridor scene from the source tree.
+if(TARGET bench_sim)
+  target_compile_definitions(bench_sim PRIVATE HOROPTER_SIM_SCENES_DIR="${PROJECT_SOURCE_DIR}/examples/sim/scenes")
 endif()
 
 # The compile-time probe of the algebra core (docs/benchmarks.md): one TU that

@@ -1,4 +1,4 @@
-// Benchmarks of horopter::binocular (issue 7). Pairs: binocular/<op> against
+// Benchmarks of horopter::binocular. Pairs: binocular/<op> against
 // baseline/<op> in the same run (docs/benchmarks.md, section binocular).
 //   binocular/logpolar_points   (σ, τ, κ) of 1e5 head-frame points
 //   baseline/spherical_points   plain spherical coordinates (r, θ = acos(z/r), φ = atan2(y, x)) of the same points

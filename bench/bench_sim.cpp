@@ -19,10 +19,6 @@
 
 #include "horopter/sim.hpp"
 
-#ifndef HOROPTER_SIM_SCENES_DIR
-#define HOROPTER_SIM_SCENES_DIR "examples/sim/scenes"
-#endif
-
 namespace {
 using namespace horopter::sim;
 

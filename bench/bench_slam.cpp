@@ -1,30 +1,24 @@
-// Benchmarks of the slam module (issue 6).
+// Benchmarks of the slam module.
 //   slam/frame/<N>           one predict + update of StereoEkf (quaternion
 //                            variant) with N map features, 20 of them measured
 //                            in both cameras (80 rows): block-wise P H^T,
 //                            Cholesky of S, one symmetric rank-80 update.
 //   slam/frame_error_state/<N>  the same for the invariant error-state variant
 //                            (its prediction adds a rank-6 update of the feature block).
-//   baseline/dense_frame/<N> the issue's baseline: the same block-wise
+//   baseline/dense_frame/<N> the baseline (a dense EKF frame): the same block-wise
 //                            prediction, then a dense m x n H, PHt = P H^T as
 //                            one dense product, S = H PHt + R, K = PHt S^-1 by
 //                            a Cholesky solve, P <- P - (K S) K^T as full
 //                            (non-symmetric) matrix products.
 // Run: ./build-slam/bench/bench_slam --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
-#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ < 13
-// GCC 12 false positives inside its AVX-512 intrinsics under -march=native (bug 105593)
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#pragma GCC diagnostic ignored "-Wuninitialized"
-#pragma GCC diagnostic ignored "-Warray-bounds"
-#endif
-#include <horopter/slam.hpp>
+#include "horopter/slam.hpp"
 
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Cholesky>
 #include <random>
 
-#include "slam/point_sim.hpp"  // the rig of the consistency tests (tests/slam)
+#include "slam_point_sim.hpp"  // the simulated rig of the consistency tests (support/)
 
 using namespace horopter::slam;
 

@@ -5,7 +5,7 @@
 //   stereo/zncc_match_slanted_robust  the same with a 13x13 slanted window and Cauchy weights
 //   stereo/zncc_match_slanted_robust_symmetric  the sub-pixel step of the Middlebury tests
 //                              (the above, forward and backward, averaged)
-//   baseline/naive_zncc_match  the baseline: for every candidate one pass over both
+//   baseline/naive_zncc_match  the baseline (a naive matcher): for every candidate one pass over both
 //                              windows accumulating sum L, sum R, sum L^2, sum R^2, sum LR,
 //                              then the ZNCC; best candidate per point (no checks)
 //   baseline/stereo_bm         cv::StereoBM (64 disparities, 11x11) on the whole pair, for context

@@ -13,6 +13,24 @@ function(horopter_target_warnings target)
   endif()
 endfunction()
 
+# GCC 12 reports false positives inside its own AVX-512 intrinsics when Eigen
+# is compiled with -march=native (GCC bug 105593: "__Y may be used
+# uninitialized"; array-bounds on 6-vectors). horopter_eigen_gcc12_workaround()
+# silences exactly those two, only for GCC < 13, only on the target it is given
+# (the slam module and the programs, tests and benchmarks built on it). In the
+# -O1 sanitizer build the same false positive is reported as -Wuninitialized,
+# which is silenced there only (the -O3 build keeps it: it found a real
+# dangling Eigen expression during development).
+function(horopter_eigen_gcc12_workaround target)
+  set(_flags -Wno-maybe-uninitialized -Wno-array-bounds)
+  if(HOROPTER_SANITIZE)
+    list(APPEND _flags -Wno-uninitialized)
+  endif()
+  list(JOIN _flags "$<SEMICOLON>" _joined)
+  target_compile_options(${target} PRIVATE
+    "$<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:${_joined}>")
+endfunction()
+
 # horopter_add_module(NAME <m>
 #   [SOURCES <cpp files>]             compiled part; none -> INTERFACE (header-only)
 #   [MODULES <other modules>]         e.g. cga

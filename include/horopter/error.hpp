@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// The one exception type of Horopter (DESIGN.md, "Errors").
+/// The one exception type of Horopter (docs/architecture.md, "Errors").
 ///
 /// Public functions that read files, parse calibrations, take images or user
 /// parameters throw an exception derived from horopter::Error when their input
@@ -14,23 +14,31 @@
 namespace horopter {
 
 /// Base of every exception Horopter throws.
-/// what() is a full sentence; file() names the file involved (may be empty);
-/// value() is the offending value or key as text (may be empty).
+/// message() says what is wrong, prefixed by the function or Class::method
+/// that found it ("ZnccMatcher: half_window must be in [1, 32]"); file()
+/// names the file involved (may be empty); value() is the offending value
+/// or key as text (may be empty). what() is
+/// "<message> (<value>) [file: <file>]", the parts that are empty left out.
 class Error : public std::runtime_error {
  public:
-  explicit Error(const std::string& what, std::string file = {}, std::string value = {})
-      : std::runtime_error(compose(what, file, value)), file_(std::move(file)), value_(std::move(value)) {}
+  explicit Error(const std::string& message, std::string file = {}, std::string value = {})
+      : std::runtime_error(compose(message, file, value)),
+        message_(message),
+        file_(std::move(file)),
+        value_(std::move(value)) {}
 
+  [[nodiscard]] const std::string& message() const noexcept { return message_; }
   [[nodiscard]] const std::string& file() const noexcept { return file_; }
   [[nodiscard]] const std::string& value() const noexcept { return value_; }
 
  private:
-  static std::string compose(const std::string& what, const std::string& file, const std::string& value) {
-    std::string s = what;
+  static std::string compose(const std::string& message, const std::string& file, const std::string& value) {
+    std::string s = message;
+    if (!value.empty()) s += " (" + value + ")";
     if (!file.empty()) s += " [file: " + file + "]";
-    if (!value.empty()) s += " [value: " + value + "]";
     return s;
   }
+  std::string message_;
   std::string file_;
   std::string value_;
 };

@@ -1,6 +1,6 @@
 # horopter::binocular: stereo rig, horopter spheres, Vieth–Müller circles,
 # binocular (bispherical) coordinates = 3D log-polar visual space, 2D
-# retinotopic maps (paper Sec. 3; issue 7; docs/binocular.md).
+# retinotopic maps (paper Sec. 3; docs/binocular.md).
 # The geometry is header-only (include/horopter/binocular/, on horopter::cga +
 # Eigen); the image parts (remap tables, disparity maps, cyclopean PNG) are
 # compiled here with OpenCV.

@@ -1,6 +1,6 @@
 #include "horopter/binocular/cyclopean.hpp"
 
-#include <horopter/detail/atomic_file.hpp>
+#include "horopter/detail/atomic_file.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -39,17 +39,18 @@ double disparity_at(const cv::Mat& d, int r, int c) {
     case CV_16S: v = d.at<short>(r, c) / 16.0; break;
     case CV_8U: v = d.at<unsigned char>(r, c); break;
     case CV_16U: v = d.at<unsigned short>(r, c); break;
-    default: throw InvalidArgument("disparity map must be CV_32F, CV_64F, CV_16S, CV_8U or CV_16U");
+    default: throw InvalidArgument("disparity_at: the disparity map must be CV_32F, CV_64F, CV_16S, CV_8U or CV_16U");
   }
   return std::isfinite(v) ? v : nan;
 }
 
 namespace {
-void check_map(const cv::Mat& d) {
-  if (d.empty()) throw InvalidArgument("disparity map is empty");
+void check_map(const cv::Mat& d, const char* function) {
+  if (d.empty()) throw InvalidArgument(std::string(function) + ": the disparity map is empty");
   const int t = d.type();
   if (t != CV_32F && t != CV_64F && t != CV_16S && t != CV_8U && t != CV_16U)
-    throw InvalidArgument("disparity map must be single-channel CV_32F, CV_64F, CV_16S, CV_8U or CV_16U");
+    throw InvalidArgument(std::string(function) +
+                          ": the disparity map must be single-channel CV_32F, CV_64F, CV_16S, CV_8U or CV_16U");
 }
 bool reproject(const cv::Matx44d& Q, double u, double v, double d, Vec3d& p) {
   const cv::Vec4d h = Q * cv::Vec4d(u, v, d, 1.0);
@@ -60,7 +61,7 @@ bool reproject(const cv::Matx44d& Q, double u, double v, double d, Vec3d& p) {
 }  // namespace
 
 DisparityPoints points_from_disparity(const cv::Mat& disparity, const cv::Matx44d& Q, double min_disparity) {
-  check_map(disparity);
+  check_map(disparity, "points_from_disparity");
   DisparityPoints out;
   for (int r = 0; r < disparity.rows; ++r)
     for (int c = 0; c < disparity.cols; ++c) {
@@ -78,7 +79,7 @@ DisparityPoints points_from_disparity(const cv::Mat& disparity, const cv::Matx44
 
 cv::Mat binocular_from_disparity(const cv::Mat& disparity, const RectifiedCamera& camera, std::size_t* valid,
                                  double min_disparity) {
-  check_map(disparity);
+  check_map(disparity, "binocular_from_disparity");
   const BinocularFrame frame(camera.rig());
   const cv::Matx44d Q = camera.Q();
   const double nan = std::numeric_limits<double>::quiet_NaN();

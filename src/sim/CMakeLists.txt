@@ -1,5 +1,5 @@
 # horopter::sim: synthetic binocular world rendered off-screen with Mesa's
-# OSMesa (llvmpipe), with exact ground truth (issue 5, docs/sim.md).
+# OSMesa (llvmpipe), with exact ground truth (docs/sim.md).
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc calib3d imgcodecs)
 find_package(nlohmann_json 3 REQUIRED)

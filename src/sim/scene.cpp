@@ -1,13 +1,14 @@
 #include "horopter/sim/scene.hpp"
 
 #include <cmath>
+#include <numbers>
 #include <string>
 
 #include "horopter/error.hpp"
 
 namespace horopter::sim {
 namespace {
-constexpr double kPi = 3.141592653589793;
+constexpr double kPi = std::numbers::pi;
 }
 
 int Scene::add_texture(const TextureSpec& spec) {

@@ -1,6 +1,7 @@
 #include "horopter/sim/trajectory.hpp"
 
 #include <algorithm>
+#include <numbers>
 #include <array>
 #include <cmath>
 #include <string>
@@ -68,7 +69,7 @@ HeadState Trajectory::at(double t) const {
     double env = 1;
     if (shake_.ramp > 0) {
       const double e = std::min({1.0, (t - shake_.t_start) / shake_.ramp, (shake_.t_end - t) / shake_.ramp});
-      env = 0.5 - 0.5 * std::cos(3.141592653589793 * e);
+      env = 0.5 - 0.5 * std::cos(std::numbers::pi * e);
     }
     for (int c = 0; c < 6; ++c) {
       const double amp = (c < 3 ? shake_.amplitude_position : shake_.amplitude_angle) / 3.0;

@@ -1,6 +1,7 @@
 #include "horopter/stereo/calibration.hpp"
 
-#include <horopter/detail/atomic_file.hpp>
+#include "horopter/detail/atomic_file.hpp"
+#include "horopter/detail/grey.hpp"
 
 #include <cmath>
 #include <system_error>
@@ -66,25 +67,25 @@ void validate(const StereoCalibration& calib) {
     const cv::Mat& m = *member(c, s.name);
     if (m.empty()) {
       if (s.optional) continue;
-      throw InvalidArgument("Stereo calibration lacks a required matrix.", {}, s.name);
+      throw InvalidArgument("validate: the calibration lacks a required matrix", {}, s.name);
     }
     if (m.rows != s.rows || m.cols != s.cols || m.type() != CV_64F)
-      throw InvalidArgument("Stereo calibration matrix has the wrong shape or type (want " +
-                                std::to_string(s.rows) + "x" + std::to_string(s.cols) + " CV_64F).",
+      throw InvalidArgument("validate: a calibration matrix has the wrong shape or type (want " +
+                                std::to_string(s.rows) + "x" + std::to_string(s.cols) + " CV_64F)",
                             {}, std::string(s.name) + " " + shape_text(m));
-    if (!finite(m)) throw InvalidArgument("Stereo calibration matrix is not finite.", {}, s.name);
+    if (!finite(m)) throw InvalidArgument("validate: a calibration matrix is not finite", {}, s.name);
   }
   for (const char* n : {"D1", "D2"}) {
     const cv::Mat& d = *member(c, n);
     if (!distortion_ok(d) || d.type() != CV_64F || !finite(d))
-      throw InvalidArgument("Distortion vector must be 1xN or Nx1 CV_64F with N in {4,5,8,12,14}.",
+      throw InvalidArgument("validate: a distortion vector must be 1xN or Nx1 CV_64F with N in {4,5,8,12,14}",
                             {}, std::string(n) + " " + shape_text(d));
   }
   const int n_rect = !c.R1.empty() + !c.R2.empty() + !c.P1.empty() + !c.P2.empty() + !c.Q.empty();
   if (n_rect != 0 && n_rect != 5)
-    throw InvalidArgument("Rectification matrices R1 R2 P1 P2 Q must be given all or none.");
+    throw InvalidArgument("validate: the rectification matrices R1 R2 P1 P2 Q must be given all or none");
   if (c.image_size && (c.image_size->width <= 0 || c.image_size->height <= 0))
-    throw InvalidArgument("Stereo calibration image size must be positive.", {},
+    throw InvalidArgument("validate: the image size must be positive", {},
                           std::to_string(c.image_size->width) + "x" +
                               std::to_string(c.image_size->height));
 }
@@ -92,13 +93,13 @@ void validate(const StereoCalibration& calib) {
 StereoCalibration read_calibration(const fs::path& file, std::vector<std::string>* notes) {
   std::error_code ec;
   if (!fs::is_regular_file(file, ec))
-    throw IoError("Stereo calibration file does not exist.", file.string());
+    throw IoError("read_calibration: the file does not exist", file.string());
   cv::FileStorage fsr;
   try {
     if (!fsr.open(file.string(), cv::FileStorage::READ))
-      throw IoError("Stereo calibration file cannot be opened.", file.string());
+      throw IoError("read_calibration: the file cannot be opened", file.string());
   } catch (const cv::Exception& e) {
-    throw IoError("Stereo calibration file cannot be parsed: " + std::string(e.what()),
+    throw IoError("read_calibration: the file cannot be parsed: " + std::string(e.what()),
                   file.string());
   }
   StereoCalibration c;
@@ -109,32 +110,32 @@ StereoCalibration read_calibration(const fs::path& file, std::vector<std::string
       cv::Mat m;
       node >> m;
       if (m.empty())
-        throw IoError("Stereo calibration entry is not a matrix.", file.string(), n);
+        throw IoError("read_calibration: an entry is not a matrix", file.string(), n);
       m.convertTo(*member(c, n), CV_64F);
     }
     cv::FileNode w = fsr["image_width"], h = fsr["image_height"];
     if (!w.empty() && !h.empty()) {
       if (!w.isInt() || !h.isInt())
-        throw IoError("image_width/image_height must be integers.", file.string());
+        throw IoError("read_calibration: image_width/image_height must be integers", file.string());
       c.image_size = cv::Size(static_cast<int>(w), static_cast<int>(h));
     } else if (!w.empty() || !h.empty()) {
-      throw IoError("Stereo calibration has only one of image_width/image_height.",
+      throw IoError("read_calibration: the file has only one of image_width/image_height",
                     file.string());
     } else if (notes) {
       notes->push_back("The calibration file " + file.string() +
                        " lacks image_width/image_height; the size is taken from the first image.");
     }
   } catch (const cv::Exception& e) {
-    throw IoError("Stereo calibration file cannot be parsed: " + std::string(e.what()),
+    throw IoError("read_calibration: the file cannot be parsed: " + std::string(e.what()),
                   file.string());
   }
   for (const char* n : {"M1", "D1", "M2", "D2", "R", "T", "E", "F"})
     if (member(c, n)->empty())
-      throw IoError("Stereo calibration file lacks a required matrix.", file.string(), n);
+      throw IoError("read_calibration: the file lacks a required matrix", file.string(), n);
   try {
     validate(c);
   } catch (const InvalidArgument& e) {
-    throw IoError(std::string("Stereo calibration file is malformed: ") + e.what(), file.string(),
+    throw IoError("read_calibration: the file is malformed: " + e.message(), file.string(),
                   e.value());
   }
   return c;
@@ -143,17 +144,17 @@ StereoCalibration read_calibration(const fs::path& file, std::vector<std::string
 void write_calibration(const fs::path& file, const StereoCalibration& calib) {
   validate(calib);
   if (!calib.image_size)
-    throw InvalidArgument("Cannot write a stereo calibration without its image size.",
+    throw InvalidArgument("write_calibration: the calibration has no image size",
                           file.string());
   std::string ext = file.extension().string();
   for (auto& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
   if (ext != ".xml" && ext != ".yml" && ext != ".yaml")
-    throw InvalidArgument("Stereo calibration file must end in .xml, .yml or .yaml.",
+    throw InvalidArgument("write_calibration: the file name must end in .xml, .yml or .yaml",
                           file.string());
   horopter::detail::write_atomically(file, [&](const fs::path& tmp) {
     try {
       cv::FileStorage out(tmp.string(), cv::FileStorage::WRITE);
-      if (!out.isOpened()) throw IoError("Stereo calibration file cannot be written.", file.string());
+      if (!out.isOpened()) throw IoError("write_calibration: the file cannot be written", file.string());
       out << "image_width" << calib.image_size->width;
       out << "image_height" << calib.image_size->height;
       auto& c = const_cast<StereoCalibration&>(calib);
@@ -163,7 +164,7 @@ void write_calibration(const fs::path& file, const StereoCalibration& calib) {
       }
       out.release();
     } catch (const cv::Exception& e) {
-      throw IoError("Stereo calibration file cannot be written: " + std::string(e.what()), file.string());
+      throw IoError("write_calibration: the file cannot be written: " + std::string(e.what()), file.string());
     }
     return true;
   });
@@ -171,9 +172,9 @@ void write_calibration(const fs::path& file, const StereoCalibration& calib) {
 
 cv::Size resolve_image_size(StereoCalibration& calib, cv::Size first_image) {
   if (first_image.width <= 0 || first_image.height <= 0)
-    throw InvalidArgument("The first image is empty.");
+    throw InvalidArgument("resolve_image_size: the first image is empty");
   if (calib.image_size && *calib.image_size != first_image)
-    throw InvalidArgument("The images do not have the size stated by the calibration.", {},
+    throw InvalidArgument("resolve_image_size: the images do not have the size stated by the calibration", {},
                           std::to_string(first_image.width) + "x" +
                               std::to_string(first_image.height) + " vs " +
                               std::to_string(calib.image_size->width) + "x" +
@@ -181,7 +182,7 @@ cv::Size resolve_image_size(StereoCalibration& calib, cv::Size first_image) {
   for (const cv::Mat* M : {&calib.M1, &calib.M2}) {
     const double cx = M->at<double>(0, 2), cy = M->at<double>(1, 2);
     if (!(cx > 0 && cx < first_image.width && cy > 0 && cy < first_image.height))
-      throw InvalidArgument("The calibration does not fit the images: principal point outside.",
+      throw InvalidArgument("resolve_image_size: the calibration does not fit the images: principal point outside",
                             {}, std::to_string(cx) + "," + std::to_string(cy));
   }
   calib.image_size = first_image;
@@ -189,23 +190,17 @@ cv::Size resolve_image_size(StereoCalibration& calib, cv::Size first_image) {
 }
 
 void check_pair(const StereoCalibration& calib, const cv::Mat& left, const cv::Mat& right) {
-  if (left.empty() || right.empty()) throw InvalidArgument("Stereo pair has an empty image.");
+  if (left.empty() || right.empty()) throw InvalidArgument("check_pair: an image of the pair is empty");
   if (left.size() != right.size())
-    throw InvalidArgument("The two images of a stereo pair have different sizes.", {},
+    throw InvalidArgument("check_pair: the two images of the pair have different sizes", {},
                           std::to_string(left.cols) + "x" + std::to_string(left.rows) + " vs " +
                               std::to_string(right.cols) + "x" + std::to_string(right.rows));
   if (calib.image_size && left.size() != *calib.image_size)
-    throw InvalidArgument("The stereo pair does not have the calibration's image size.", {},
+    throw InvalidArgument("check_pair: the pair does not have the calibration's image size", {},
                           std::to_string(left.cols) + "x" + std::to_string(left.rows));
 }
 
-cv::Mat read_grey(const fs::path& file) {
-  std::error_code ec;
-  if (!fs::is_regular_file(file, ec)) throw IoError("Image file does not exist.", file.string());
-  cv::Mat m = cv::imread(file.string(), cv::IMREAD_GRAYSCALE);
-  if (m.empty()) throw IoError("Image file cannot be decoded.", file.string());
-  return m;
-}
+cv::Mat read_grey(const fs::path& file) { return horopter::detail::read_grey(file, "read_grey"); }
 
 std::optional<std::vector<cv::Point2f>> find_chessboard(const cv::Mat& grey, cv::Size board) {
   std::vector<cv::Point2f> corners;
@@ -220,7 +215,7 @@ std::optional<std::vector<cv::Point2f>> find_chessboard(const cv::Mat& grey, cv:
 ChessboardCalibration calibrate_chessboard(
     const std::vector<std::pair<fs::path, fs::path>>& pairs, const ChessboardOptions& opt) {
   if (opt.board.width < 2 || opt.board.height < 2 || !(opt.square_size > 0))
-    throw InvalidArgument("Chessboard must have at least 2x2 inner corners and a positive square.");
+    throw InvalidArgument("calibrate_chessboard: the board must have at least 2x2 inner corners and a positive square");
   ChessboardCalibration out;
   std::optional<cv::Size> size;
   std::vector<std::vector<cv::Point2f>> pts_l, pts_r;
@@ -263,7 +258,7 @@ ChessboardCalibration calibrate_chessboard(
     out.used.push_back(i);
   }
   if (out.used.size() < 3)
-    throw InvalidArgument("Fewer than 3 usable chessboard pairs for a stereo calibration.", {},
+    throw InvalidArgument("calibrate_chessboard: fewer than 3 usable chessboard pairs", {},
                           std::to_string(out.used.size()));
 
   std::vector<cv::Point3f> board;

@@ -4,28 +4,22 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "horopter/detail/grey.hpp"
 #include "horopter/error.hpp"
 
 namespace horopter::stereo {
 namespace {
 
-cv::Mat grey_roi(const cv::Mat& image, const cv::Rect& roi) {
-  if (image.empty()) throw InvalidArgument("Image is empty.");
+cv::Mat grey_roi(const cv::Mat& image, const cv::Rect& roi, const std::string& function) {
+  const cv::Mat g = horopter::detail::to_grey(image, function);
   if (roi.width <= 0 || roi.height <= 0)
-    throw InvalidArgument("Region of interest is empty.", {},
+    throw InvalidArgument(function + ": the region of interest is empty", {},
                           std::to_string(roi.width) + "x" + std::to_string(roi.height));
   if ((roi & cv::Rect(0, 0, image.cols, image.rows)) != roi)
-    throw InvalidArgument("Region of interest is not inside the image.", {},
+    throw InvalidArgument(function + ": the region of interest is not inside the image", {},
                           std::to_string(roi.x) + "," + std::to_string(roi.y) + " " +
                               std::to_string(roi.width) + "x" + std::to_string(roi.height));
-  cv::Mat g;
-  if (image.channels() == 3)
-    cv::cvtColor(image, g, cv::COLOR_BGR2GRAY);
-  else if (image.channels() == 1)
-    g = image;
-  else
-    throw InvalidArgument("Image must have 1 or 3 channels.");
-  if (g.depth() != CV_8U) throw InvalidArgument("Image must be 8-bit.");
+  if (g.depth() != CV_8U) throw InvalidArgument(function + ": the image must be 8-bit");
   return g(roi);
 }
 
@@ -33,7 +27,7 @@ cv::Mat grey_roi(const cv::Mat& image, const cv::Rect& roi) {
 
 std::vector<cv::Point2f> canny_points(const cv::Mat& image, const cv::Rect& roi,
                                       const CannyParams& p) {
-  cv::Mat g = grey_roi(image, roi);
+  cv::Mat g = grey_roi(image, roi, "canny_points");
   cv::Mat edges;
   cv::Canny(g, edges, p.low, p.high, p.aperture, p.l2_gradient);
   std::vector<cv::Point2f> pts;
@@ -47,8 +41,8 @@ std::vector<cv::Point2f> canny_points(const cv::Mat& image, const cv::Rect& roi,
 
 std::vector<cv::Point2f> shi_tomasi_corners(const cv::Mat& image, const cv::Rect& roi,
                                             const CornerParams& p) {
-  cv::Mat g = grey_roi(image, roi);
-  if (p.max_corners <= 0) throw InvalidArgument("max_corners must be positive.");
+  cv::Mat g = grey_roi(image, roi, "shi_tomasi_corners");
+  if (p.max_corners <= 0) throw InvalidArgument("shi_tomasi_corners: max_corners must be positive", {}, std::to_string(p.max_corners));
   std::vector<cv::Point2f> pts;
   cv::goodFeaturesToTrack(g, pts, p.max_corners, p.quality, p.min_distance, cv::noArray(),
                           p.block_size, false);

@@ -14,12 +14,12 @@
 namespace horopter::stereo {
 namespace {
 
-void check_points(const std::vector<Eigen::Vector3d>& pts, std::size_t min_n) {
+void check_points(const std::vector<Eigen::Vector3d>& pts, std::size_t min_n, const char* function) {
   if (pts.size() < min_n)
-    throw InvalidArgument("Too few points for the landmark geometry.", {},
+    throw InvalidArgument(std::string(function) + ": too few points, at least " + std::to_string(min_n) + " are needed", {},
                           std::to_string(pts.size()));
   for (const auto& p : pts)
-    if (!p.allFinite()) throw InvalidArgument("Landmark point is not finite.");
+    if (!p.allFinite()) throw InvalidArgument(std::string(function) + ": a point is not finite");
 }
 
 /// LS plane of a subset: normal = eigenvector of the smallest eigenvalue of the scatter.
@@ -53,16 +53,16 @@ bool ls_plane(const std::vector<Eigen::Vector3d>& pts, const std::vector<std::si
 }  // namespace
 
 Eigen::Vector3d centre_of_gravity(const std::vector<Eigen::Vector3d>& pts) {
-  check_points(pts, 1);
+  check_points(pts, 1, "centre_of_gravity");
   Eigen::Vector3d c = Eigen::Vector3d::Zero();
   for (const auto& p : pts) c += p;
   return c / static_cast<double>(pts.size());
 }
 
 CoveringSphere covering_sphere(const std::vector<Eigen::Vector3d>& pts, double share) {
-  check_points(pts, 1);
+  check_points(pts, 1, "covering_sphere");
   if (!(share > 0 && share <= 1))
-    throw InvalidArgument("Covering sphere share must be in (0, 1].", {}, std::to_string(share));
+    throw InvalidArgument("covering_sphere: the share must be in (0, 1]", {}, std::to_string(share));
   CoveringSphere s;
   s.centre = centre_of_gravity(pts);
   std::vector<double> dist;
@@ -78,19 +78,19 @@ CoveringSphere covering_sphere(const std::vector<Eigen::Vector3d>& pts, double s
 }
 
 PlaneFit fit_plane_least_squares(const std::vector<Eigen::Vector3d>& pts) {
-  check_points(pts, 3);
+  check_points(pts, 3, "fit_plane_least_squares");
   std::vector<std::size_t> all(pts.size());
   for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
   PlaneFit f;
-  if (!ls_plane(pts, all, f)) throw InvalidArgument("Points are collinear: no plane.");
+  if (!ls_plane(pts, all, f)) throw InvalidArgument("fit_plane_least_squares: the points are collinear, no plane");
   return f;
 }
 
 PlaneFit fit_plane_robust(const std::vector<Eigen::Vector3d>& pts, double threshold,
                           int iterations, std::uint64_t seed) {
-  check_points(pts, 3);
-  if (!(threshold > 0)) throw InvalidArgument("Plane inlier threshold must be positive.");
-  if (iterations < 1) throw InvalidArgument("RANSAC needs at least one iteration.");
+  check_points(pts, 3, "fit_plane_robust");
+  if (!(threshold > 0)) throw InvalidArgument("fit_plane_robust: the inlier threshold must be positive");
+  if (iterations < 1) throw InvalidArgument("fit_plane_robust: RANSAC needs at least one iteration");
   const std::size_t n = pts.size();
   std::mt19937_64 rng(seed);
   std::uniform_int_distribution<std::size_t> pick(0, n - 1);
@@ -127,8 +127,8 @@ cga::Plane<double> to_cga(const PlaneFit& p) { return cga::plane(cga::to_vec3(p.
 
 LandmarkGeometry landmark_geometry(const std::vector<Eigen::Vector3d>& points, double share,
                                    double plane_threshold) {
-  check_points(points, 3);
-  if (!(plane_threshold > 0)) throw InvalidArgument("Plane inlier threshold must be positive.");
+  check_points(points, 3, "landmark_geometry");
+  if (!(plane_threshold > 0)) throw InvalidArgument("landmark_geometry: the inlier threshold must be positive");
   LandmarkGeometry g{centre_of_gravity(points), covering_sphere(points, share), std::nullopt, {}, std::nullopt};
   g.cga_sphere = to_cga(g.sphere);
   try {

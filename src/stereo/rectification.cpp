@@ -10,7 +10,7 @@ namespace horopter::stereo {
 Rectification make_rectification(const StereoCalibration& calib, double alpha) {
   validate(calib);
   if (!calib.image_size)
-    throw InvalidArgument("Rectification needs the image size (resolve_image_size()).");
+    throw InvalidArgument("make_rectification: the calibration has no image size (resolve_image_size)");
   Rectification r;
   r.size = *calib.image_size;
   if (calib.has_rectification()) {
@@ -30,9 +30,9 @@ Rectification make_rectification(const StereoCalibration& calib, double alpha) {
 
 std::pair<cv::Mat, cv::Mat> rectify_pair(const Rectification& rect, const cv::Mat& left,
                                          const cv::Mat& right) {
-  if (left.empty() || right.empty()) throw InvalidArgument("Stereo pair has an empty image.");
+  if (left.empty() || right.empty()) throw InvalidArgument("rectify_pair: an image of the pair is empty");
   if (left.size() != rect.size || right.size() != rect.size)
-    throw InvalidArgument("The stereo pair does not have the rectification's image size.");
+    throw InvalidArgument("rectify_pair: the pair does not have the rectification's image size");
   std::pair<cv::Mat, cv::Mat> out;
   cv::remap(left, out.first, rect.map1x, rect.map1y, cv::INTER_LINEAR);
   cv::remap(right, out.second, rect.map2x, rect.map2y, cv::INTER_LINEAR);
@@ -41,7 +41,7 @@ std::pair<cv::Mat, cv::Mat> rectify_pair(const Rectification& rect, const cv::Ma
 
 std::vector<cv::Point2f> rectify_points(const StereoCalibration& calib, const Rectification& rect,
                                         int camera, const std::vector<cv::Point2f>& points) {
-  if (camera != 0 && camera != 1) throw InvalidArgument("camera must be 0 (left) or 1 (right).");
+  if (camera != 0 && camera != 1) throw InvalidArgument("rectify_points: camera must be 0 (left) or 1 (right)");
   std::vector<cv::Point2f> out;
   if (points.empty()) return out;
   if (camera == 0)

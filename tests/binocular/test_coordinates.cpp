@@ -1,5 +1,5 @@
 // Binocular (bispherical) coordinates, the inversion about LC, σ vs depth and
-// disparity, the log-polar voxel grid, bad input (issue 7, "Shown by" 3, 4, 6).
+// disparity, the log-polar voxel grid, bad input.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,5 +1,5 @@
 // 2D retinotopic maps (Eqs. 4–7), cortical remap tables, agreement with
-// cv::warpPolar on a real image, cyclopean view (issue 7, "Shown by" 5).
+// cv::warpPolar on a real image, cyclopean view.
 #include <gtest/gtest.h>
 
 #include <cmath>

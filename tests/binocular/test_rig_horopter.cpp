@@ -1,4 +1,4 @@
-// StereoRig and the horopter pencil (issue 7, "Shown by" items 1 and 2).
+// StereoRig and the horopter pencil.
 #include <gtest/gtest.h>
 
 #include <cmath>

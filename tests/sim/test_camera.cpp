@@ -1,6 +1,7 @@
 // Camera model, OpenGL projection, head kinematics and trajectories against
 // independent truth (cv::projectPoints, analytic geometry).
 #include <cmath>
+#include <numbers>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -90,7 +91,7 @@ TEST(SimHead, FramesFollowDesignConventions) {
   EXPECT_NEAR((B.linear().col(2) - Eigen::Vector3d::UnitX()).norm(), 0, 1e-15);
   EXPECT_NEAR((B.linear().col(1) + Eigen::Vector3d::UnitZ()).norm(), 0, 1e-15);
   // Yaw +90 deg (counter-clockwise seen from above) looks along world +y.
-  EXPECT_NEAR((world_T_base({0, 0, 0}, M_PI / 2, 0, 0).linear().col(2) - Eigen::Vector3d::UnitY()).norm(), 0, 1e-15);
+  EXPECT_NEAR((world_T_base({0, 0, 0}, std::numbers::pi / 2, 0, 0).linear().col(2) - Eigen::Vector3d::UnitY()).norm(), 0, 1e-15);
 }
 
 TEST(SimTrajectory, CubicInterpolatesKeyframesAndShakeIsSeeded) {

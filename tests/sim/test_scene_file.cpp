@@ -1,6 +1,7 @@
 // Scene files: the shipped ones parse; malformed ones give a horopter::Error
 // that names the line (JSON syntax) or the key path (content).
 #include <filesystem>
+#include <numbers>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -46,7 +47,7 @@ TEST(SimSceneFile, SmallSceneParses) {
   EXPECT_EQ(s.cameras[0].camera.K(0, 2), 79.5);  // default (w - 1) / 2
   // fixation_distance 3 m -> symmetric vergence atan(B/2 / 3).
   EXPECT_NEAR(s.trajectory.keys()[1].joints.vergence_left, std::atan2(0.06, 3.0), 1e-15);
-  EXPECT_NEAR(s.trajectory.keys()[1].joints.pan, 5 * M_PI / 180, 1e-15);
+  EXPECT_NEAR(s.trajectory.keys()[1].joints.pan, 5 * std::numbers::pi / 180, 1e-15);
   // The seed option overrides the file.
   SceneFileOptions o;
   o.seed = 0;

@@ -1,5 +1,5 @@
 #pragma once
-// Central numerical differences and the Jacobian tolerance.
+// Central numerical differences and the Jacobian tolerance of the tests.
 #include <Eigen/Core>
 #include <gtest/gtest.h>
 

@@ -1,9 +1,11 @@
 // Active search inside the innovation ellipse by ZNCC against the stored patch; frame checks.
-#include <horopter/slam.hpp>
-#include <horopter/slam/active_search.hpp>
+#include "horopter/slam.hpp"
+#include "horopter/slam/active_search.hpp"
 
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
+
+#include <numbers>
 
 using namespace horopter::slam;
 
@@ -80,7 +82,7 @@ TEST(SlamPatchWarp, JacobianOfThePlaneMapping) {
   Eigen::Matrix2d A = patch_warp_jacobian(cam, src, cam, now, X);
   EXPECT_NEAR((A - 0.5 * Eigen::Matrix2d::Identity()).cwiseAbs().maxCoeff(), 0.0, 1e-12);
   // 2. rolled by 30 deg about the optical axis: u_source = R(30 deg) u_now
-  const double th = 30.0 * M_PI / 180.0;
+  const double th = 30.0 * std::numbers::pi / 180.0;
   now = Pose{};
   now.R = Eigen::AngleAxisd(th, Vec3::UnitZ()).toRotationMatrix();
   A = patch_warp_jacobian(cam, src, cam, now, X);

@@ -1,6 +1,6 @@
 // Every analytic Jacobian of the slam module against central numerical differences
-// (max-abs difference <= 1e-6 * max(1, max-abs entry), the criterion).
-#include <horopter/slam.hpp>
+// (max-abs difference <= 1e-6 * max(1, max-abs entry)).
+#include "horopter/slam.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // Calibration on the real OpenCV chessboard pairs, FileStorage round trip and
-// bad inputs (issue 4).
+// bad inputs.
 #include <fstream>
 #include <iterator>
 

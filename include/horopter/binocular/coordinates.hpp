@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// Binocular (bispherical) coordinates (σ, τ, κ) — the paper's 3D log-polar
-/// model of visual space (Sec. 3.2, Fig. 4) as DESIGN.md makes it precise.
+/// model of visual space (Sec. 3.2, Fig. 4) made precise (docs/frames.md).
 ///
 /// Head frame H (rig.hpp), foci LC = (−a, 0, 0), RC = (a, 0, 0), a = ρ0 = B/2.
 /// For a point P = (x, y, z), ρ = √(y² + z²) its distance to the baseline axis:

@@ -1,7 +1,7 @@
 #pragma once
 /// @file
-/// Horopter spheres and circles (paper Sec. 3.2, Fig. 3; DESIGN.md "Frames
-/// and angles of the binocular head").
+/// Horopter spheres and circles (paper Sec. 3.2, Fig. 3; docs/frames.md,
+/// "Horopter spheres and binocular coordinates").
 ///
 /// All entities are IPNS/OPNS objects of horopter::cga in the rig's `base`
 /// frame. In the head frame H the paper's construction reads:
@@ -21,7 +21,7 @@
 ///   and the same circle for every pair, lying on s0. Hence the paper's
 ///   "z ∧ s0" vanishes identically; the Poncelet pair is regained as that
 ///   circle met with a plane π_κ, κ ≠ ±π/2, or as the baseline line
-///   (IPNS L = π_a ∧ π_b) wedged with s0 (DESIGN.md). The paper's L ∧ s0*
+///   (IPNS L = π_a ∧ π_b) wedged with s0 (docs/frames.md). The paper's L ∧ s0*
 ///   (OPNS line, grade 3, wedged with the OPNS sphere, grade 4) is of grade
 ///   7 > 5 and so zero in G(4,1).
 /// - the paper's radius ρi = ½(1 + δ) is a reparameterisation of the pencil

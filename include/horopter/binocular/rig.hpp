@@ -1,8 +1,7 @@
 #pragma once
 /// @file
 /// StereoRig: the two camera centres LC, RC and the head frame H of a
-/// binocular head (paper Sec. 3.2, Fig. 3; DESIGN.md "Frames and angles of the
-/// binocular head").
+/// binocular head (paper Sec. 3.2, Fig. 3; docs/frames.md, "The head frame H").
 ///
 /// Frames (poses are named by the frames they map between, `a_T_b` maps
 /// b-coordinates to a-coordinates):

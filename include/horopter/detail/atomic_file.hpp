@@ -1,13 +1,13 @@
 #pragma once
 /// @file
-/// Writing a file so that it is either complete or absent (DESIGN.md, Errors:
+/// Writing a file so that it is either complete or absent (docs/architecture.md, Errors:
 /// bad input or a failed write loses nothing and leaves no partial output):
 /// the content goes to a temporary file in the same folder, which is renamed
 /// over the destination only once it was written completely. Every module
 /// that writes files uses this (header-only, standard library only; ships
 /// with the core next to horopter/error.hpp).
 
-#include <horopter/error.hpp>
+#include "horopter/error.hpp"
 
 #include <filesystem>
 #include <fstream>

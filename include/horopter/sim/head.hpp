@@ -3,7 +3,7 @@
 /// Kinematics of the simulated binocular head: base (body) -> pan -> tilt ->
 /// head frame H -> per-eye vergence -> cameras rigidly mounted on each eye.
 ///
-/// Frames (DESIGN.md, "Frames and angles of the binocular head"; docs/sim.md):
+/// Frames (docs/frames.md, docs/sim.md):
 ///  - world W: z up, floor at z = 0 (scene files are written in it).
 ///  - base B: the body carrying the neck, OpenCV-like axes (x right, y down,
 ///    z forward); at yaw = pitch = roll = 0 it looks along world +x.
@@ -12,7 +12,7 @@
 ///  - head H = base_T_head(pan, tilt): base_R_head = Ry(pan) * Rx(tilt), origin
 ///    = R * neck_offset (the egocentre relative to the pan/tilt axes, default 0).
 ///    pan > 0 turns right (Ry about y down), tilt > 0 looks up (Rx about x).
-///    H is the frame of DESIGN.md: origin the egocentre, x from LC to RC, y down,
+///    H is the head frame of docs/frames.md: origin the egocentre, x from LC to RC, y down,
 ///    z forward; with vergence about each eye's own y axis, z is independent of
 ///    the vergence angles, so H is the frame after pan and tilt.
 ///  - eyes: LC = (-B/2, 0, 0), RC = (+B/2, 0, 0) in H; head_R_lefteye =

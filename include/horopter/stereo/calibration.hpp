@@ -3,7 +3,7 @@
 /// Stereo calibration: the cv::stereoCalibrate quantities, their OpenCV
 /// FileStorage (YAML/XML) form, and a chessboard calibration wrapper.
 ///
-/// Convention (DESIGN.md, "Frames"): X_right = R X_left + T; E and F map left
+/// Convention (docs/frames.md, "Stereo calibration"): X_right = R X_left + T; E and F map left
 /// image points to right epipolar lines (x_r^T F x_l = 0).
 
 #include <cstddef>
@@ -53,7 +53,7 @@ void write_calibration(const std::filesystem::path& file, const StereoCalibratio
 /// @throws horopter::InvalidArgument naming the offending matrix.
 void validate(const StereoCalibration& calib);
 
-/// The image size rule of issue 4: when the calibration states its size the
+/// The image size rule: when the calibration states its size the
 /// first image must have that size; when it does not, the size of the first
 /// image is taken (and stored into calib). In both cases the principal points
 /// must lie inside the image, which catches a calibration that does not fit.

@@ -3,9 +3,9 @@
 // consistency tests: a stereo head moving by exactly the filter's process
 // model (Eq. 13, Gaussian velocity impulses), looking at points on a shell
 // around it, with pixel noise on both cameras. Data association is known.
-#include <horopter/slam.hpp>
+#include "horopter/detail/timing.hpp"
+#include "horopter/slam.hpp"
 
-#include <chrono>
 #include <random>
 #include <vector>
 
@@ -87,6 +87,7 @@ inline std::vector<FrameStats> run_point_sim(Variant var, const SimConfig& cfg, 
   opt.sigma_pixel = cfg.sigma_pixel;
   opt.max_features = cfg.max_map;
   opt.max_failures = 1000000;  // no spurious failures in simulation
+  opt.image_border = 0;        // features count as in view up to the image edge
   StereoEkf ekf(rig, opt, est0, sim_initial_cov(cfg));
 
   std::vector<int> landmark_of;  // feature id -> landmark index
@@ -173,10 +174,10 @@ inline std::vector<FrameStats> run_point_sim(Variant var, const SimConfig& cfg, 
         obs.push_back(o);
       }
     }
-    const auto t0 = std::chrono::steady_clock::now();
+    const auto t0 = horopter::detail::Clock::now();
     const UpdateReport rep = ekf.update(obs);
     FrameStats s;
-    s.t_update_us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+    s.t_update_us = horopter::detail::us_since(t0);
     s.nis = rep.nis;
     s.rows = rep.rows;
     s.too_few = rep.too_few_features;

@@ -1,0 +1,16 @@
+# Code shared by the tests and the benchmarks. Not part of the library, not
+# installed; include its headers by their file name.
+#   horopter_support_slam: the simulated stereo head with point observations
+#   and known truth (slam_point_sim.hpp) of the consistency tests and bench_slam.
+#   horopter_support_sim_slam: the sim's rendered frames as the slam module
+#   takes them, in memory (sim_slam.hpp).
+if(TARGET horopter::slam)
+  add_library(horopter_support_slam INTERFACE)
+  target_include_directories(horopter_support_slam INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(horopter_support_slam INTERFACE horopter::slam)
+endif()
+if(TARGET horopter::slam AND TARGET horopter::sim)
+  add_library(horopter_support_sim_slam INTERFACE)
+  target_include_directories(horopter_support_sim_slam INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(horopter_support_sim_slam INTERFACE horopter::slam horopter::sim)
+endif()
