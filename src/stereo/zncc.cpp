@@ -5,6 +5,7 @@
 #include <cstring>
 #include <limits>
 #include <optional>
+#include <sstream>
 #include <string>
 
 #include <opencv2/imgproc.hpp>
@@ -12,6 +13,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
 
+#include "horopter/detail/grey.hpp"
 #include "horopter/error.hpp"
 
 namespace horopter::stereo {
@@ -414,39 +416,332 @@ void count(MatchStats* st, Verdict v) {
 }
 
 cv::Mat to_float_grey(const cv::Mat& m, const char* which) {
-  if (m.empty()) throw InvalidArgument(std::string("The ") + which + " image is empty.");
-  cv::Mat g;
-  if (m.channels() == 3)
-    cv::cvtColor(m, g, cv::COLOR_BGR2GRAY);
-  else if (m.channels() == 1)
-    g = m;
-  else
-    throw InvalidArgument(std::string("The ") + which + " image must have 1 or 3 channels.");
   cv::Mat f;
-  g.convertTo(f, CV_32F);
+  horopter::detail::to_grey(m, std::string("ZnccMatcher: the ") + which + " image").convertTo(f, CV_32F);
   return f;
 }
 
+[[noreturn]] void reject(const std::string& function, const std::string& what, const std::string& value) {
+  throw InvalidArgument(function + ": " + what, {}, value);
+}
+
+std::string text(double v) {
+  std::ostringstream o;
+  o << v;
+  return o.str();
+}
+
+/// Ranges of every field, and the fields that the other fields leave unused
+/// (a field that does nothing must not be set).
+void check_params(const ZnccParams& p, const std::string& f) {
+  if (p.half_window < 1 || p.half_window > 32) reject(f, "half_window must be in [1, 32]", std::to_string(p.half_window));
+  if (p.d_max - p.d_min < 2)
+    reject(f, "the disparity interval [d_min, d_max] must hold at least 3 values",
+           std::to_string(p.d_min) + ".." + std::to_string(p.d_max));
+  if (!(p.min_score >= -1 && p.min_score <= 1)) reject(f, "min_score must be in [-1, 1]", text(p.min_score));
+  if (!(p.uniqueness >= 0) || !std::isfinite(p.uniqueness)) reject(f, "uniqueness must be finite and >= 0", text(p.uniqueness));
+  if (p.lr_tolerance < 0) reject(f, "lr_tolerance must be >= 0", std::to_string(p.lr_tolerance));
+  if (!(p.min_texture >= 0) || !std::isfinite(p.min_texture)) reject(f, "min_texture must be finite and >= 0", text(p.min_texture));
+  if (p.subpixel_iterations < 0) reject(f, "subpixel_iterations must be >= 0", std::to_string(p.subpixel_iterations));
+  if (p.subpixel_half_window < 0 || p.subpixel_half_window > 32)
+    reject(f, "subpixel_half_window must be in [0, 32]", std::to_string(p.subpixel_half_window));
+  if (!(p.robust_subpixel >= 0) || !std::isfinite(p.robust_subpixel))
+    reject(f, "robust_subpixel must be finite and >= 0", text(p.robust_subpixel));
+  if (p.shiftable_windows < 0 || p.shiftable_windows > 2)
+    reject(f, "shiftable_windows must be 0, 1 or 2", std::to_string(p.shiftable_windows));
+  // Fields that the others leave unused.
+  const ZnccParams d;
+  if (!p.left_right_check && p.lr_tolerance != d.lr_tolerance)
+    reject(f, "lr_tolerance is set but left_right_check is off", std::to_string(p.lr_tolerance));
+  if (p.window_consistency && p.shiftable_windows == 0)
+    reject(f, "window_consistency needs shiftable_windows >= 1", "0");
+  if (!p.subpixel && p.subpixel_iterations != d.subpixel_iterations)
+    reject(f, "subpixel_iterations is set but subpixel is off", std::to_string(p.subpixel_iterations));
+  const bool refines = p.subpixel && p.subpixel_iterations > 0;
+  if (!refines) {
+    const char* why = p.subpixel ? " is set but subpixel_iterations is 0" : " is set but subpixel is off";
+    if (p.subpixel_half_window != 0) reject(f, std::string("subpixel_half_window") + why, std::to_string(p.subpixel_half_window));
+    if (p.slanted_subpixel) reject(f, std::string("slanted_subpixel") + why, "true");
+    if (p.robust_subpixel != 0) reject(f, std::string("robust_subpixel") + why, text(p.robust_subpixel));
+    if (p.symmetric_subpixel) reject(f, std::string("symmetric_subpixel") + why, "true");
+  }
+}
+
+/// match_epipolar samples every candidate window on the epipolar line and
+/// refines by the parabola only: the options of the rectified path must be off.
+void check_epipolar_params(const ZnccParams& p, const std::string& f) {
+  const char* only = " applies to rectified pairs only (match_rectified); set it to its off value";
+  // The options that depend on another one first, so that the message names the field that was set.
+  if (p.symmetric_subpixel) reject(f, std::string("symmetric_subpixel") + only + " false", "true");
+  if (p.robust_subpixel != 0) reject(f, std::string("robust_subpixel") + only + " 0", text(p.robust_subpixel));
+  if (p.slanted_subpixel) reject(f, std::string("slanted_subpixel") + only + " false", "true");
+  if (p.subpixel_half_window != 0) reject(f, std::string("subpixel_half_window") + only + " 0", std::to_string(p.subpixel_half_window));
+  if (p.subpixel_iterations != 0)
+    reject(f, std::string("subpixel_iterations (Gauss-Newton refinement)") + only + " 0", std::to_string(p.subpixel_iterations));
+  if (p.window_consistency) reject(f, std::string("window_consistency") + only + " false", "true");
+  if (p.shiftable_windows != 0) reject(f, std::string("shiftable_windows") + only + " 0", std::to_string(p.shiftable_windows));
+}
+
+/// The search of match_rectified for one left point at a time, in named steps:
+/// score every candidate disparity with every window position
+/// (score_candidates), combine the windows and pick the best candidate
+/// (choose), reject depth edges (straddles_depth_edge) and left-right
+/// inconsistent matches (left_right_consistent), then refine to sub-pixel
+/// (refine_subpixel). Holds the matcher's images and the working buffers of
+/// one call.
+class RectifiedSearch {
+ public:
+  RectifiedSearch(const cv::Mat& left, const cv::Mat& right, const cv::Mat& left_sum, const cv::Mat& left_sq,
+                  const cv::Mat& right_sum, const cv::Mat& right_sq, const cv::Mat& left_gx, const cv::Mat& right_gx,
+                  const ZnccParams& p)
+      : left_(left), right_(right), left_sum_(left_sum), left_sq_(left_sq), right_sum_(right_sum),
+        right_sq_(right_sq), left_gx_(left_gx), right_gx_(right_gx), p_(p), h_(p.half_window), w_(2 * h_ + 1),
+        N_(w_ * w_), D_(p.d_max - p.d_min + 1), ws_(D_ + 2 * h_), sz_(left.size()),
+        general_(uses_general_refinement(p)) {
+    // Window offsets: the centred window, then (shiftable windows) the
+    // windows shifted by h left/right and, for 2, up/down.
+    offsets_.emplace_back(0, 0);
+    if (p.shiftable_windows >= 1) {
+      offsets_.emplace_back(-h_, 0);
+      offsets_.emplace_back(h_, 0);
+    }
+    if (p.shiftable_windows >= 2) {
+      offsets_.emplace_back(0, -h_);
+      offsets_.emplace_back(0, h_);
+    }
+    const std::size_t K = offsets_.size();
+    const auto D = static_cast<std::size_t>(D_);
+    strips_.resize(K);
+    strip_buf_.resize(K);
+    sc_.assign(K, std::vector<float>(D));
+    raw_.resize(D);
+    comb_.resize(D);
+    back_.resize(D);
+    arg_.resize(D);
+  }
+
+  /// The match of the left point (xl, yl), or nullopt with the reason counted in st.
+  std::optional<Match> match(float xl, float yl, MatchStats* st) {
+    if (!std::isfinite(xl) || !std::isfinite(yl) || !inside(xl, yl, h_, sz_)) {
+      if (st) ++st->border;
+      return std::nullopt;
+    }
+    bool any_window = false;
+    if (!score_candidates(xl, yl, any_window)) {
+      if (st) ++(any_window ? st->no_texture : st->border);
+      return std::nullopt;
+    }
+    int best = -1;
+    const Verdict v = choose(best);
+    if (v != Verdict::ok) {
+      count(st, v);
+      return std::nullopt;
+    }
+    if (straddles_depth_edge(best)) {
+      if (st) ++st->depth_edge;
+      return std::nullopt;
+    }
+    const auto kb = static_cast<std::size_t>(arg_[static_cast<std::size_t>(best)]);
+    const float cx = xl + static_cast<float>(offsets_[kb].x), cy = yl + static_cast<float>(offsets_[kb].y);
+    if (p_.left_right_check && !left_right_consistent(kb, cx, cy, best)) {
+      if (st) ++st->lr_failed;
+      return std::nullopt;
+    }
+    Match m;
+    m.left = cv::Point2f(xl, yl);
+    m.disparity = static_cast<float>(p_.subpixel ? refine_subpixel(kb, cx, cy, best) : p_.d_min + best);
+    m.right = cv::Point2f(xl - m.disparity, yl);
+    m.score = comb_[static_cast<std::size_t>(best)];
+    return m;
+  }
+
+ private:
+  /// sc_[k][d - d_min]: ZNCC of every candidate for window position k (the
+  /// left window sampled, zero-meaned and normalised once per position; the
+  /// right strip's window sums from the integral images when the strip lies
+  /// at integer coordinates). False when no window is inside the image
+  /// (any_window false) or none is textured.
+  bool score_candidates(float xl, float yl, bool& any_window) {
+    bool textured = false;
+    any_window = false;
+    for (std::size_t k = 0; k < offsets_.size(); ++k) {
+      auto& s_k = sc_[k];
+      std::fill(s_k.begin(), s_k.end(), kInvalid);
+      const float cx = xl + static_cast<float>(offsets_[k].x), cy = yl + static_cast<float>(offsets_[k].y);
+      if (!inside(cx, cy, h_, sz_)) continue;
+      any_window = true;
+      sample_block(left_, cx - static_cast<float>(h_), cy - static_cast<float>(h_), w_, w_, buf_, nullptr).copyTo(win_);
+      if (normalise(win_.ptr<float>(), N_) < std::max(p_.min_texture, 1e-6)) continue;
+      textured = true;
+      // Right strip: column c <-> x = cx - d_max - h + c; candidate d <-> columns [d_max - d, +w).
+      const float sx = cx - static_cast<float>(p_.d_max + h_), sy = cy - static_cast<float>(h_);
+      bool integer = false;
+      strips_[k] = sample_block(right_, sx, sy, ws_, w_, strip_buf_[k], &integer);
+      if (integer)
+        strip_scores(win_.ptr<float>(), w_, strips_[k], raw_.data(), &right_sum_, &right_sq_, static_cast<int>(sx),
+                     static_cast<int>(sy));
+      else
+        strip_scores(win_.ptr<float>(), w_, strips_[k], raw_.data());
+      for (int di = 0; di < D_; ++di)
+        if (inside(cx - static_cast<float>(p_.d_min + di), cy, h_, sz_))
+          s_k[static_cast<std::size_t>(di)] = raw_[static_cast<std::size_t>(D_ - 1 - di)];
+    }
+    return any_window && textured;
+  }
+
+  /// Score of a disparity: the best of its windows (with window_consistency
+  /// the centred window's; the shifted windows only vote in
+  /// straddles_depth_edge); then the best candidate with the min_score,
+  /// interval-end and uniqueness tests.
+  Verdict choose(int& best) {
+    const std::size_t Kc = consistency() ? 1 : offsets_.size();
+    for (int di = 0; di < D_; ++di) {
+      float b = kInvalid;
+      int a = -1;
+      for (std::size_t k = 0; k < Kc; ++k)
+        if (sc_[k][static_cast<std::size_t>(di)] > b) b = sc_[k][static_cast<std::size_t>(di)], a = static_cast<int>(k);
+      comb_[static_cast<std::size_t>(di)] = b;
+      arg_[static_cast<std::size_t>(di)] = a;
+    }
+    return pick(comb_, p_, true, best);
+  }
+
+  /// window_consistency: a shifted window that lies on another surface (a
+  /// depth edge) prefers another disparity (more than 1 px away).
+  bool straddles_depth_edge(int best) const {
+    if (!consistency()) return false;
+    for (std::size_t k = 1; k < offsets_.size(); ++k) {
+      const auto it = std::max_element(sc_[k].begin(), sc_[k].end());
+      if (*it != kInvalid && std::abs(static_cast<int>(it - sc_[k].begin()) - best) > 1) return true;
+    }
+    return false;
+  }
+
+  /// The right window of the winning position (centre cx, cy in the left
+  /// image) at the best candidate becomes the template, searched along the
+  /// left row; the two best disparities must agree within lr_tolerance.
+  bool left_right_consistent(std::size_t kb, float cx, float cy, int best) {
+    const int d_best = p_.d_min + best;
+    const int q = D_ - 1 - best;
+    strips_[kb](cv::Rect(q, 0, w_, w_)).copyTo(tmpl_r_);
+    normalise(tmpl_r_.ptr<float>(), N_);
+    const float xr = cx - static_cast<float>(d_best), yr = cy;
+    const float sx = xr + static_cast<float>(p_.d_min - h_), sy = yr - static_cast<float>(h_);
+    bool integer = false;
+    const cv::Mat bs = sample_block(left_, sx, sy, ws_, w_, back_strip_, &integer);
+    if (integer)
+      strip_scores(tmpl_r_.ptr<float>(), w_, bs, raw_.data(), &left_sum_, &left_sq_, static_cast<int>(sx),
+                   static_cast<int>(sy));
+    else
+      strip_scores(tmpl_r_.ptr<float>(), w_, bs, raw_.data());
+    for (int di = 0; di < D_; ++di)
+      back_[static_cast<std::size_t>(di)] =
+          inside(xr + static_cast<float>(p_.d_min + di), yr, h_, sz_) ? raw_[static_cast<std::size_t>(di)] : kInvalid;
+    int best_back = -1;
+    const auto it = std::max_element(back_.begin(), back_.end());
+    if (*it != kInvalid) best_back = static_cast<int>(it - back_.begin());
+    return best_back >= 0 && std::abs(best_back - best) <= p_.lr_tolerance;
+  }
+
+  /// Sub-pixel disparity: parabola through the score curve of the winning
+  /// window position, then Gauss-Newton on the normalised windows (the
+  /// general or the fast path) and, with symmetric_subpixel, the mean with
+  /// the backward estimate.
+  double refine_subpixel(std::size_t kb, float cx, float cy, int best) {
+    const int d_best = p_.d_min + best;
+    double d_sub = d_best;
+    d_sub += subpixel(sc_[kb], best);
+    if (p_.subpixel_iterations <= 0) return d_sub;
+    const int hs = p_.subpixel_half_window > 0 ? p_.subpixel_half_window : h_;
+    d_sub = gauss_newton(left_, right_, right_gx_, cx, cy, d_sub, d_best, hs);
+    if (p_.symmetric_subpixel) {
+      // Backward estimate from the right pixel nearest the match (its window
+      // unresampled, the left image interpolated), averaged with the forward one.
+      const float xr = std::round(cx - static_cast<float>(d_sub)), yr = cy;
+      if (inside(xr, yr, hs, sz_)) {
+        const double back = -gauss_newton(right_, left_, left_gx_, xr, yr, -d_sub, -d_best, hs);
+        if (std::abs(back - d_sub) <= 1.0) d_sub = 0.5 * (d_sub + back);
+      }
+    }
+    return d_sub;
+  }
+
+  /// One Gauss-Newton refinement: the window of `from` at (cx, cy) against
+  /// `to` at x = cx - d.
+  double gauss_newton(const cv::Mat& from, const cv::Mat& to, const cv::Mat& to_gx, float cx, float cy, double d0,
+                      int d_int, int hs) {
+    if (general_)
+      return refine_general(from, to, to_gx, hs, cx, cy, d0, d_int, p_.subpixel_iterations, p_.slanted_subpixel,
+                            p_.robust_subpixel);
+    cv::getRectSubPix(from, cv::Size(w_, w_), cv::Point2f(cx, cy), win_, CV_32F);
+    if (!win_.isContinuous()) win_ = win_.clone();
+    normalise(win_.ptr<float>(), N_);
+    return refine_gauss_newton(to, win_.ptr<float>(), h_, cx, cy, d0, d_int, p_.subpixel_iterations);
+  }
+
+  bool consistency() const { return p_.window_consistency && offsets_.size() > 1; }
+
+  const cv::Mat &left_, &right_, &left_sum_, &left_sq_, &right_sum_, &right_sq_, &left_gx_, &right_gx_;
+  const ZnccParams& p_;
+  const int h_, w_, N_, D_, ws_;
+  const cv::Size sz_;
+  const bool general_;  // slanted / robust / other window: refine_general
+  std::vector<cv::Point> offsets_;
+  cv::Mat win_, tmpl_r_, back_strip_, buf_;
+  std::vector<cv::Mat> strips_, strip_buf_;
+  std::vector<std::vector<float>> sc_;
+  std::vector<float> raw_, comb_, back_;
+  std::vector<int> arg_;
+};
+
 }  // namespace
+
+void validate(const ZnccParams& p) { check_params(p, "ZnccParams"); }
+
+void validate_epipolar(const ZnccParams& p) {
+  check_params(p, "ZnccParams");
+  check_epipolar_params(p, "ZnccParams (match_epipolar)");
+}
+
+ZnccParams ZnccParams::paper() { return ZnccParams{}; }
+
+ZnccParams ZnccParams::epipolar() {
+  ZnccParams p;
+  p.subpixel_iterations = 0;
+  return p;
+}
+
+ZnccParams ZnccParams::middlebury(int d_min, int d_max) {
+  ZnccParams p;
+  p.half_window = 4;
+  p.d_min = d_min;
+  p.d_max = d_max;
+  p.min_score = 0.6;
+  p.uniqueness = 1.0;
+  p.lr_tolerance = 0;
+  p.shiftable_windows = 2;
+  p.window_consistency = true;
+  p.subpixel_half_window = 6;
+  p.slanted_subpixel = true;
+  p.robust_subpixel = 2.385;
+  p.symmetric_subpixel = true;
+  return p;
+}
+
+ZnccParams ZnccParams::preset(const std::string& name) {
+  if (name == "paper") return paper();
+  if (name == "epipolar") return epipolar();
+  if (name == "middlebury") return middlebury();
+  throw InvalidArgument("ZnccParams::preset: unknown preset (paper, epipolar, middlebury)", {}, name);
+}
 
 ZnccMatcher::ZnccMatcher(const cv::Mat& left, const cv::Mat& right, const ZnccParams& p)
     : params_(p) {
   if (left.size() != right.size())
-    throw InvalidArgument("The two images of a stereo pair have different sizes.", {},
+    throw InvalidArgument("ZnccMatcher: the two images of the pair have different sizes", {},
                           std::to_string(left.cols) + "x" + std::to_string(left.rows) + " vs " +
                               std::to_string(right.cols) + "x" + std::to_string(right.rows));
-  if (p.half_window < 1 || p.half_window > 32)
-    throw InvalidArgument("ZNCC half window must be in [1, 32].", {}, std::to_string(p.half_window));
-  if (p.d_max - p.d_min < 2)
-    throw InvalidArgument("Disparity interval must hold at least 3 values.", {},
-                          std::to_string(p.d_min) + ".." + std::to_string(p.d_max));
-  if (!(p.min_score >= -1 && p.min_score <= 1) || !(p.uniqueness >= 0) || p.lr_tolerance < 0 ||
-      !(p.min_texture >= 0))
-    throw InvalidArgument("ZNCC parameters out of range (min_score, uniqueness, lr_tolerance, min_texture).");
-  if (p.subpixel_iterations < 0 || p.subpixel_half_window < 0 || p.subpixel_half_window > 32 ||
-      !(p.robust_subpixel >= 0) || !std::isfinite(p.robust_subpixel))
-    throw InvalidArgument("ZNCC sub-pixel parameters out of range (subpixel_iterations >= 0, "
-                          "subpixel_half_window in [0, 32], robust_subpixel >= 0 and finite).");
+  check_params(p, "ZnccMatcher");
   left_ = to_float_grey(left, "left");
   right_ = to_float_grey(right, "right");
   cv::integral(left_, left_sum_, left_sq_, CV_64F, CV_64F);
@@ -467,167 +762,16 @@ ZnccMatcher::ZnccMatcher(const cv::Mat& left, const cv::Mat& right, const ZnccPa
   }
 }
 
-std::vector<Match> ZnccMatcher::match_rectified(const std::vector<cv::Point2f>& pts,
-                                                MatchStats* st) const {
-  const ZnccParams& p = params_;
-  const int h = p.half_window, w = 2 * h + 1, N = w * w;
-  const int D = p.d_max - p.d_min + 1;
-  const int ws = D + 2 * h;
-  const cv::Size sz = left_.size();
-  // Window offsets: the centred window, then (shiftable windows) the windows
-  // shifted by h left/right and, for 2, up/down.
-  std::vector<cv::Point> offsets;
-  offsets.reserve(5);
-  offsets.emplace_back(0, 0);
-  if (p.shiftable_windows >= 1) {
-    offsets.emplace_back(-h, 0);
-    offsets.emplace_back(h, 0);
-  }
-  if (p.shiftable_windows >= 2) {
-    offsets.emplace_back(0, -h);
-    offsets.emplace_back(0, h);
-  }
-  const std::size_t K = offsets.size();
-  const bool general = uses_general_refinement(p);  // slanted / robust / other window: refine_general
+std::vector<Match> ZnccMatcher::match_rectified(const std::vector<cv::Point2f>& pts, MatchStats* st) const {
+  RectifiedSearch search(left_, right_, left_sum_, left_sq_, right_sum_, right_sq_, left_gx_, right_gx_, params_);
   std::vector<Match> out;
   out.reserve(pts.size());
-  cv::Mat win, tmpl_r, back_strip, buf;
-  std::vector<cv::Mat> strips(K), strip_buf(K);
-  std::vector<std::vector<float>> sc(K, std::vector<float>(static_cast<std::size_t>(D)));
-  std::vector<float> raw(static_cast<std::size_t>(D)), comb(static_cast<std::size_t>(D)),
-      back(static_cast<std::size_t>(D));
-  std::vector<int> arg(static_cast<std::size_t>(D));
   for (std::size_t i = 0; i < pts.size(); ++i) {
-    const float xl = pts[i].x, yl = pts[i].y;
-    if (!std::isfinite(xl) || !std::isfinite(yl) || !inside(xl, yl, h, sz)) {
-      if (st) ++st->border;
-      continue;
-    }
-    bool textured = false, any_window = false;
-    for (std::size_t k = 0; k < K; ++k) {
-      auto& s_k = sc[k];
-      std::fill(s_k.begin(), s_k.end(), kInvalid);
-      const float cx = xl + static_cast<float>(offsets[k].x), cy = yl + static_cast<float>(offsets[k].y);
-      if (!inside(cx, cy, h, sz)) continue;
-      any_window = true;
-      // Left window: sampled, zero-meaned and normalised once (per window position).
-      sample_block(left_, cx - static_cast<float>(h), cy - static_cast<float>(h), w, w, buf, nullptr).copyTo(win);
-      if (normalise(win.ptr<float>(), N) < std::max(p.min_texture, 1e-6)) continue;
-      textured = true;
-      // Right strip: column c <-> x = cx - d_max - h + c; candidate d <-> columns [d_max - d, +w).
-      const float sx = cx - static_cast<float>(p.d_max + h), sy = cy - static_cast<float>(h);
-      bool integer = false;
-      strips[k] = sample_block(right_, sx, sy, ws, w, strip_buf[k], &integer);
-      if (integer)
-        strip_scores(win.ptr<float>(), w, strips[k], raw.data(), &right_sum_, &right_sq_, static_cast<int>(sx),
-                     static_cast<int>(sy));
-      else
-        strip_scores(win.ptr<float>(), w, strips[k], raw.data());
-      for (int di = 0; di < D; ++di)
-        if (inside(cx - static_cast<float>(p.d_min + di), cy, h, sz))
-          s_k[static_cast<std::size_t>(di)] = raw[static_cast<std::size_t>(D - 1 - di)];
-    }
-    if (!any_window || !textured) {
-      if (st) ++(any_window ? st->no_texture : st->border);
-      continue;
-    }
-    // Score of a disparity: the best of its windows (with window_consistency:
-    // the centred window's, the shifted windows only vote below).
-    const bool consist = p.window_consistency && K > 1;
-    const std::size_t Kc = consist ? 1 : K;
-    for (int di = 0; di < D; ++di) {
-      float b = kInvalid;
-      int a = -1;
-      for (std::size_t k = 0; k < Kc; ++k)
-        if (sc[k][static_cast<std::size_t>(di)] > b) b = sc[k][static_cast<std::size_t>(di)], a = static_cast<int>(k);
-      comb[static_cast<std::size_t>(di)] = b;
-      arg[static_cast<std::size_t>(di)] = a;
-    }
-    int best = -1;
-    const Verdict v = pick(comb, p, true, best);
-    if (v != Verdict::ok) {
-      count(st, v);
-      continue;
-    }
-    if (consist) {
-      // A shifted window that lies on another surface (depth edge) prefers
-      // another disparity: reject the point.
-      bool bad = false;
-      for (std::size_t k = 1; k < K && !bad; ++k) {
-        const auto it = std::max_element(sc[k].begin(), sc[k].end());
-        if (*it != kInvalid && std::abs(static_cast<int>(it - sc[k].begin()) - best) > 1) bad = true;
-      }
-      if (bad) {
-        if (st) ++st->depth_edge;
-        continue;
-      }
-    }
-    const auto kb = static_cast<std::size_t>(arg[static_cast<std::size_t>(best)]);
-    const float ox = static_cast<float>(offsets[kb].x), oy = static_cast<float>(offsets[kb].y);
-    const int d_best = p.d_min + best;
-    if (p.left_right_check) {
-      // Right window of the winning position at the best candidate becomes the
-      // template; search the left row.
-      const int q = D - 1 - best;
-      strips[kb](cv::Rect(q, 0, w, w)).copyTo(tmpl_r);
-      normalise(tmpl_r.ptr<float>(), N);
-      const float xr = xl + ox - static_cast<float>(d_best), yr = yl + oy;
-      const float sx = xr + static_cast<float>(p.d_min - h), sy = yr - static_cast<float>(h);
-      bool integer = false;
-      const cv::Mat bs = sample_block(left_, sx, sy, ws, w, back_strip, &integer);
-      if (integer)
-        strip_scores(tmpl_r.ptr<float>(), w, bs, raw.data(), &left_sum_, &left_sq_, static_cast<int>(sx),
-                     static_cast<int>(sy));
-      else
-        strip_scores(tmpl_r.ptr<float>(), w, bs, raw.data());
-      for (int di = 0; di < D; ++di)
-        back[static_cast<std::size_t>(di)] =
-            inside(xr + static_cast<float>(p.d_min + di), yr, h, sz) ? raw[static_cast<std::size_t>(di)] : kInvalid;
-      int best_back = -1;
-      const auto it = std::max_element(back.begin(), back.end());
-      if (*it != kInvalid) best_back = static_cast<int>(it - back.begin());
-      if (best_back < 0 || std::abs(best_back - best) > p.lr_tolerance) {
-        if (st) ++st->lr_failed;
-        continue;
-      }
-    }
-    // Sub-pixel: parabola through the score curve of the winning window
-    // position, then Gauss-Newton on the normalised windows.
-    double d_sub = d_best;
-    if (p.subpixel) {
-      d_sub += subpixel(sc[kb], best);
-      // One Gauss-Newton refinement: the window of `from` at (cx, cy) against
-      // `to` at x = cx - d (general or fast path).
-      const int hs = p.subpixel_half_window > 0 ? p.subpixel_half_window : h;
-      auto refine = [&](const cv::Mat& from, const cv::Mat& to, const cv::Mat& to_gx, float cx, float cy, double d0,
-                        int dint) {
-        if (p.subpixel_iterations <= 0) return d0;
-        if (general)
-          return refine_general(from, to, to_gx, hs, cx, cy, d0, dint, p.subpixel_iterations, p.slanted_subpixel,
-                                p.robust_subpixel);
-        cv::getRectSubPix(from, cv::Size(w, w), cv::Point2f(cx, cy), win, CV_32F);
-        if (!win.isContinuous()) win = win.clone();
-        normalise(win.ptr<float>(), N);
-        return refine_gauss_newton(to, win.ptr<float>(), h, cx, cy, d0, dint, p.subpixel_iterations);
-      };
-      d_sub = refine(left_, right_, right_gx_, xl + ox, yl + oy, d_sub, d_best);
-      if (p.symmetric_subpixel && p.subpixel_iterations > 0) {
-        // Backward estimate from the right pixel nearest the match (its window
-        // unresampled, the left image interpolated), averaged with the forward one.
-        const float xr = std::round(xl + ox - static_cast<float>(d_sub)), yr = yl + oy;
-        if (inside(xr, yr, hs, sz)) {
-          const double back = -refine(right_, left_, left_gx_, xr, yr, -d_sub, -d_best);
-          if (std::abs(back - d_sub) <= 1.0) d_sub = 0.5 * (d_sub + back);
-        }
-      }
-    }
-    Match m;
-    m.index = i;
-    m.left = pts[i];
-    m.disparity = static_cast<float>(d_sub);
-    m.right = cv::Point2f(xl - m.disparity, yl);
-    m.score = comb[static_cast<std::size_t>(best)];
-    out.push_back(m);
+    std::optional<Match> m = search.match(pts[i].x, pts[i].y, st);
+    if (!m) continue;
+    m->index = i;
+    m->left = pts[i];
+    out.push_back(*m);
     if (st) ++st->matched;
   }
   return out;
@@ -636,7 +780,8 @@ std::vector<Match> ZnccMatcher::match_rectified(const std::vector<cv::Point2f>& 
 std::vector<Match> ZnccMatcher::match_epipolar(const std::vector<cv::Point2f>& pts,
                                                const cv::Matx33d& F, MatchStats* st) const {
   for (int k = 0; k < 9; ++k)
-    if (!std::isfinite(F.val[k])) throw InvalidArgument("Fundamental matrix is not finite.");
+    if (!std::isfinite(F.val[k])) throw InvalidArgument("ZnccMatcher::match_epipolar: the fundamental matrix is not finite");
+  check_epipolar_params(params_, "ZnccMatcher::match_epipolar");
   const ZnccParams& p = params_;
   const int h = p.half_window, w = 2 * h + 1, N = w * w;
   const int D = p.d_max - p.d_min + 1;

@@ -109,28 +109,9 @@ Scores evaluate(const char* name, const cv::Mat& lc, const cv::Mat& rc, const cv
 
 int round_up16(double d) { return (static_cast<int>(std::ceil(d)) + 1 + 15) / 16 * 16; }
 
-/// The matcher settings of these tests (docs/stereo.md): 9x9 windows, ZNCC
-/// >= 0.6, uniqueness 1.0, exact left-right consistency, window consistency
-/// with the 4 windows shifted by 4 px; sub-pixel: Gauss-Newton on a 13x13
-/// slanted window with Cauchy weights (Cauchy's usual constant 2.385),
-/// forward and backward, averaged;
-/// d in [0, numDisparities - 1] like SGBM.
-ZnccParams middlebury_params(int num_disp) {
-  ZnccParams p;
-  p.half_window = 4;
-  p.min_score = 0.6;
-  p.uniqueness = 1.0;
-  p.lr_tolerance = 0;
-  p.shiftable_windows = 2;
-  p.window_consistency = true;
-  p.subpixel_half_window = 6;
-  p.slanted_subpixel = true;
-  p.robust_subpixel = 2.385;
-  p.symmetric_subpixel = true;
-  p.d_min = 0;
-  p.d_max = num_disp - 1;
-  return p;
-}
+/// The matcher settings of these tests: the middlebury preset (docs/stereo.md)
+/// with d in [0, numDisparities - 1] like SGBM.
+ZnccParams middlebury_params(int num_disp) { return ZnccParams::middlebury(0, num_disp - 1); }
 
 const Scores& aloe() {
   static const Scores s = [] {
@@ -170,7 +151,7 @@ TEST(Middlebury, AloeCoverageAndTwoPixelErrorsNotAboveSgbm) {
   const Scores& s = aloe();
   EXPECT_GE(static_cast<double>(s.matched) / s.points, 0.60);
   EXPECT_GT(s.common, s.points / 2);
-  EXPECT_LE(s.ours_gt2, s.sgbm_gt2);  // the criterion, > 2 px
+  EXPECT_LE(s.ours_gt2, s.sgbm_gt2);  // the criterion, > 2 px
 }
 
 TEST(Middlebury, MotorcycleCoverageAndTwoPixelErrorsNotAboveSgbm) {
@@ -181,7 +162,7 @@ TEST(Middlebury, MotorcycleCoverageAndTwoPixelErrorsNotAboveSgbm) {
   EXPECT_LE(s.ours_gt2, s.sgbm_gt2);
 }
 
-// The criterion for > 1 px: on the common points our share must not
+// The criterion for > 1 px: on the common points our share must not
 // exceed SGBM's. Motorcycle (float GT): 109 vs 110 of 3272 points.
 TEST(Middlebury, MotorcycleOnePixelErrorsNotAboveSgbm) {
   STEREO_REQUIRE(cache("motorcycle/motorcycle_disp.npz"));

@@ -1,5 +1,5 @@
 // ZNCC epipolar matching on the held-out real chessboard pairs 12, 13, 14
-// against findChessboardCorners + cornerSubPix in the right image (issue 4),
+// against findChessboardCorners + cornerSubPix in the right image,
 // plus exact checks on synthetic shifts.
 #include <algorithm>
 #include <cmath>
@@ -220,7 +220,7 @@ TEST(ZnccMatcher, UnrectifiedThroughFundamentalMatrix) {
     for (int c = 0; c + 1 < 9; ++c) pitch += cv::norm((*cl)[static_cast<std::size_t>(c + 1)] - (*cl)[static_cast<std::size_t>(c)]);
     pitch /= 8;
     dsum = f * cv::norm(cal.calib.T) / (f * 0.025 / pitch);
-    ZnccParams p;
+    ZnccParams p = ZnccParams::epipolar();
     p.d_min = static_cast<int>(std::floor(dsum * 0.6));
     p.d_max = static_cast<int>(std::ceil(dsum * 1.4));
     const auto m = ZnccMatcher(l, r, p).match_epipolar(*cl, F);
@@ -396,6 +396,84 @@ TEST(ZnccMatcher, RejectsBadSubpixelParameters) {
   p = ZnccParams{};
   p.subpixel_iterations = -1;
   EXPECT_THROW(ZnccMatcher(img, img, p), horopter::InvalidArgument);
+}
+
+namespace {
+// The message of the InvalidArgument that f throws ("" when none).
+template <class F>
+std::string error_of(F&& f) {
+  try {
+    f();
+  } catch (const horopter::InvalidArgument& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+TEST(ZnccMatcher, RejectsFieldsThatTheOtherFieldsLeaveUnused) {
+  const cv::Mat img = smooth_texture(60, 80, 3, 1.5);
+  auto ctor = [&](const ZnccParams& p) { return error_of([&] { (void)ZnccMatcher(img, img, p); }); };
+  EXPECT_EQ(ctor(ZnccParams{}), "");
+  EXPECT_EQ(ctor(ZnccParams::middlebury()), "");
+  ZnccParams p;
+  p.left_right_check = false;
+  EXPECT_EQ(ctor(p), "");  // lr_tolerance at its default: not set
+  p.lr_tolerance = 0;
+  EXPECT_NE(ctor(p).find("lr_tolerance is set but left_right_check is off"), std::string::npos) << ctor(p);
+  p = ZnccParams{};
+  p.window_consistency = true;
+  EXPECT_NE(ctor(p).find("window_consistency needs shiftable_windows"), std::string::npos) << ctor(p);
+  p = ZnccParams{};
+  p.subpixel = false;
+  EXPECT_EQ(ctor(p), "");
+  p.subpixel_iterations = 3;
+  EXPECT_NE(ctor(p).find("subpixel_iterations is set but subpixel is off"), std::string::npos) << ctor(p);
+  p = ZnccParams{};
+  p.subpixel_iterations = 0;
+  EXPECT_EQ(ctor(p), "");
+  p.slanted_subpixel = true;
+  EXPECT_NE(ctor(p).find("slanted_subpixel is set but subpixel_iterations is 0"), std::string::npos) << ctor(p);
+  p = ZnccParams{};
+  p.shiftable_windows = 3;
+  EXPECT_NE(ctor(p).find("shiftable_windows must be 0, 1 or 2"), std::string::npos) << ctor(p);
+}
+
+TEST(ZnccMatcher, EpipolarPathRejectsEachRectifiedOnlyField) {
+  // match_epipolar uses 9 of the 16 fields; each of the other 7 is refused
+  // when set, with its name in the message.
+  const cv::Mat img = smooth_texture(60, 80, 3, 1.5);
+  const cv::Matx33d F(0, 0, 0, 0, 0, -1, 0, 1, 0);  // rectified pair: y_r = y_l
+  const std::vector<cv::Point2f> pts{{40.f, 30.f}};
+  auto epi = [&](const ZnccParams& p) { return error_of([&] { (void)ZnccMatcher(img, img, p).match_epipolar(pts, F); }); };
+  EXPECT_EQ(epi(ZnccParams::epipolar()), "");
+  EXPECT_NE(epi(ZnccParams{}).find("subpixel_iterations"), std::string::npos);  // the default refines: rectified only
+  const std::vector<std::pair<std::string, void (*)(ZnccParams&)>> fields = {
+      {"subpixel_iterations", [](ZnccParams& p) { p.subpixel_iterations = 5; }},
+      {"subpixel_half_window", [](ZnccParams& p) { p.subpixel_iterations = 5; p.subpixel_half_window = 6; }},
+      {"slanted_subpixel", [](ZnccParams& p) { p.subpixel_iterations = 5; p.slanted_subpixel = true; }},
+      {"robust_subpixel", [](ZnccParams& p) { p.subpixel_iterations = 5; p.robust_subpixel = 2.385; }},
+      {"symmetric_subpixel", [](ZnccParams& p) { p.subpixel_iterations = 5; p.symmetric_subpixel = true; }},
+      {"shiftable_windows", [](ZnccParams& p) { p.shiftable_windows = 1; }},
+      {"window_consistency", [](ZnccParams& p) { p.shiftable_windows = 1; p.window_consistency = true; }},
+  };
+  for (const auto& [name, set] : fields) {
+    ZnccParams p = ZnccParams::epipolar();
+    set(p);
+    const std::string e = epi(p);
+    EXPECT_NE(e.find("ZnccMatcher::match_epipolar: "), std::string::npos) << name << ": " << e;
+    EXPECT_NE(e.find(name + " "), std::string::npos) << name << ": " << e;
+  }
+}
+
+TEST(ZnccMatcher, PresetsByName) {
+  EXPECT_EQ(ZnccParams::preset("paper").subpixel_iterations, 5);
+  EXPECT_EQ(ZnccParams::preset("epipolar").subpixel_iterations, 0);
+  const ZnccParams m = ZnccParams::preset("middlebury");
+  EXPECT_EQ(m.half_window, 4);
+  EXPECT_TRUE(m.window_consistency && m.slanted_subpixel && m.symmetric_subpixel);
+  EXPECT_EQ(m.robust_subpixel, 2.385);
+  EXPECT_THROW((void)ZnccParams::preset("sgbm"), horopter::InvalidArgument);
 }
 
 TEST(ZnccMatcher, SymmetricRefinementOnASharpTexture) {

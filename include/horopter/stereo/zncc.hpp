@@ -23,13 +23,30 @@
 /// variances are computed from the samples (no integral-table shortcut).
 
 #include <cstddef>
+#include <type_traits>
+#include <string>
 #include <vector>
 
 #include <opencv2/core.hpp>
 
 namespace horopter::stereo {
 
-/// Parameters of the matcher. Defaults suit 8-bit images.
+/// Parameters of the matcher. The defaults are the paper's matcher (paper())
+/// and suit 8-bit images; the other presets are epipolar() and middlebury().
+///
+/// A field that the other fields leave unused must not be set (the
+/// constructor throws InvalidArgument naming it): lr_tolerance without
+/// left_right_check, window_consistency without shiftable_windows,
+/// subpixel_iterations without subpixel, and the refinement options
+/// (subpixel_half_window, slanted_subpixel, robust_subpixel,
+/// symmetric_subpixel) without subpixel_iterations > 0. "Set" means
+/// "different from the default" for lr_tolerance and subpixel_iterations
+/// (whose defaults are on), and "on" for the others.
+/// match_epipolar() refines by the parabola only and samples one centred
+/// window per candidate: it throws unless the seven rectified-only fields
+/// (subpixel_iterations, subpixel_half_window, slanted_subpixel,
+/// robust_subpixel, symmetric_subpixel, shiftable_windows,
+/// window_consistency) are 0 / false, as in epipolar().
 struct ZnccParams {
   int half_window = 5;           ///< window is (2h+1) x (2h+1)
   int d_min = 0;                 ///< smallest disparity searched (px)
@@ -82,7 +99,55 @@ struct ZnccParams {
   /// window's own best disparity differs by more than 1 px from it, i.e. when
   /// the window straddles a depth edge.
   bool window_consistency = false;
+
+  /// The paper's matcher (Sec. 4.3) with our sub-pixel step: the centred
+  /// 11x11 window, min ZNCC 0.5, uniqueness 0.1, left-right check (1 px),
+  /// parabola + 5 Gauss-Newton iterations (the defaults), d in [0, 63].
+  [[nodiscard]] static ZnccParams paper();
+  /// paper() for match_epipolar: parabola only (subpixel_iterations 0).
+  [[nodiscard]] static ZnccParams epipolar();
+  /// The settings of the Middlebury comparison with cv::StereoSGBM
+  /// (docs/stereo.md): 9x9 windows, min ZNCC 0.6, uniqueness 1.0, exact
+  /// left-right consistency, shiftable windows (2) with window consistency
+  /// (depth-edge rejection); sub-pixel: Gauss-Newton on a 13x13 slanted
+  /// window with Cauchy weights (2.385), forward and backward averaged;
+  /// d in [d_min, d_max] (the tests use [0, numDisparities - 1]).
+  [[nodiscard]] static ZnccParams middlebury(int d_min = 0, int d_max = 63);
+  /// The preset of that name ("paper", "epipolar", "middlebury").
+  /// @throws horopter::InvalidArgument another name.
+  [[nodiscard]] static ZnccParams preset(const std::string& name);
 };
+
+/// Calls v(name, field) for every field of p (for option files: the one
+/// list of the fields, in declaration order). P is ZnccParams or const ZnccParams.
+template <class P, class V>
+  requires std::is_same_v<std::remove_const_t<P>, ZnccParams>
+void visit_fields(P& p, V&& v) {
+  v("half_window", p.half_window);
+  v("d_min", p.d_min);
+  v("d_max", p.d_max);
+  v("min_score", p.min_score);
+  v("uniqueness", p.uniqueness);
+  v("left_right_check", p.left_right_check);
+  v("lr_tolerance", p.lr_tolerance);
+  v("min_texture", p.min_texture);
+  v("subpixel", p.subpixel);
+  v("subpixel_iterations", p.subpixel_iterations);
+  v("subpixel_half_window", p.subpixel_half_window);
+  v("slanted_subpixel", p.slanted_subpixel);
+  v("robust_subpixel", p.robust_subpixel);
+  v("symmetric_subpixel", p.symmetric_subpixel);
+  v("shiftable_windows", p.shiftable_windows);
+  v("window_consistency", p.window_consistency);
+}
+
+/// Throws horopter::InvalidArgument naming the first field of p that is out
+/// of range or set while the other fields leave it unused (the rules above);
+/// the ZnccMatcher constructor calls it.
+void validate(const ZnccParams& p);
+/// validate(p), and the seven rectified-only fields off: what
+/// ZnccMatcher::match_epipolar accepts.
+void validate_epipolar(const ZnccParams& p);
 
 /// One correspondence. index is the position of the left point in the input.
 struct Match {
@@ -109,16 +174,21 @@ struct MatchStats {
 /// ZNCC matcher over one stereo pair. Holds float copies of the images.
 class ZnccMatcher {
  public:
-  /// @throws horopter::InvalidArgument empty images, different sizes, bad parameters.
+  /// @throws horopter::InvalidArgument empty images, different sizes, a
+  ///         parameter out of range or set while unused (see ZnccParams).
   ZnccMatcher(const cv::Mat& left, const cv::Mat& right, const ZnccParams& params = {});
 
   /// Rectified pair: the epipolar line of (x, y) is row y of the right image.
+  /// Steps per point: score every candidate with every window position, pick
+  /// the best (min_score, interval ends, uniqueness), reject depth edges
+  /// (window_consistency) and left-right inconsistent matches, refine.
   [[nodiscard]] std::vector<Match> match_rectified(const std::vector<cv::Point2f>& left_points,
                                                    MatchStats* stats = nullptr) const;
 
   /// Unrectified pair: search along F (x, y, 1)^T in the right image, with
   /// candidates at x_right = x_left - d; F maps left points to right lines.
-  /// @throws horopter::InvalidArgument F not 3x3 or not finite.
+  /// @throws horopter::InvalidArgument F not finite, or a rectified-only
+  ///         option set (see ZnccParams; ZnccParams::epipolar() is the preset).
   [[nodiscard]] std::vector<Match> match_epipolar(const std::vector<cv::Point2f>& left_points,
                                                   const cv::Matx33d& F,
                                                   MatchStats* stats = nullptr) const;
