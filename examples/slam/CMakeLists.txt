@@ -1,5 +1,6 @@
 find_package(CLI11 CONFIG REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 add_executable(slam_run slam_run.cpp)
-target_link_libraries(slam_run PRIVATE horopter::slam CLI11::CLI11)
+target_link_libraries(slam_run PRIVATE horopter::slam CLI11::CLI11 nlohmann_json::nlohmann_json)
 horopter_target_warnings(slam_run)
-target_compile_options(slam_run PRIVATE ${HOROPTER_SLAM_GCC12_WORKAROUND})
+horopter_eigen_gcc12_workaround(slam_run)

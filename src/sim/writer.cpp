@@ -1,6 +1,7 @@
 #include "horopter/sim/writer.hpp"
 
 #include "horopter/detail/atomic_file.hpp"
+#include "horopter/detail/tum.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -19,16 +20,10 @@ namespace horopter::sim {
 namespace fs = std::filesystem;
 namespace {
 
-// TUM line; the quaternion's sign is chosen on the hemisphere of the previous
-// one of the same stream (q and -q are the same rotation), so plots stay continuous.
+// TUM line (horopter/detail/tum.hpp: the quaternion kept on the hemisphere of
+// the previous one of the same stream, so plots stay continuous).
 std::string tum(double t, const Eigen::Isometry3d& T, Eigen::Quaterniond& prev) {
-  Eigen::Quaterniond q(T.linear());
-  if (q.coeffs().dot(prev.coeffs()) < 0) q.coeffs() = -q.coeffs();
-  prev = q;
-  char buf[256];
-  std::snprintf(buf, sizeof buf, "%.6f %.9f %.9f %.9f %.9f %.9f %.9f %.9f\n", t, T.translation().x(),
-                T.translation().y(), T.translation().z(), q.x(), q.y(), q.z(), q.w());
-  return buf;
+  return horopter::detail::tum_line(t, T.translation(), T.linear(), prev);
 }
 
 std::string frame_name(long i) {
@@ -47,7 +42,7 @@ void write_file_atomic(const std::string& path, const std::string& bytes) {
 void write_image_atomic(const std::string& path, const cv::Mat& image) {
   std::vector<unsigned char> buf;
   if (!cv::imencode(fs::path(path).extension().string(), image, buf))
-    throw IoError("cannot encode the image", path);
+    throw IoError("write_image_atomic: cannot encode the image", path);
   write_file_atomic(path, std::string(buf.begin(), buf.end()));
 }
 
@@ -64,24 +59,24 @@ void write_pfm(const std::string& path, const cv::Mat& image) {
 
 cv::Mat read_pfm(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw IoError("cannot open the PFM file", path);
+  if (!in) throw IoError("read_pfm: cannot open the file", path);
   std::string magic;
   int w = 0, h = 0;
   double scale = 0;
   in >> magic >> w >> h >> scale;
   in.get();
-  if (magic != "Pf" || w <= 0 || h <= 0 || scale >= 0) throw IoError("not a little-endian one-channel PFM file", path);
+  if (magic != "Pf" || w <= 0 || h <= 0 || scale >= 0) throw IoError("read_pfm: not a little-endian one-channel PFM file", path);
   cv::Mat m(h, w, CV_32F);
   for (int y = h - 1; y >= 0; --y)
     if (!in.read(reinterpret_cast<char*>(m.ptr<float>(y)), static_cast<std::streamsize>(w * sizeof(float))))
-      throw IoError("the PFM file is truncated", path);
+      throw IoError("read_pfm: the file is truncated", path);
   return m;
 }
 
 void write_stereo_calibration(const std::string& path, const StereoCalibration& c) {
   horopter::detail::write_atomically(path, [&](const fs::path& tmp) {
     cv::FileStorage fsw(tmp.string(), cv::FileStorage::WRITE);
-    if (!fsw.isOpened()) throw IoError("cannot create the calibration file", path);
+    if (!fsw.isOpened()) throw IoError("write_stereo_calibration: cannot create the file", path);
     auto mat = [](const Eigen::MatrixXd& m) {
       cv::Mat o;
       cv::eigen2cv(m, o);
@@ -106,11 +101,11 @@ SequenceWriter::SequenceWriter(std::string dir, const SimulationSpec& spec, Writ
       q_prev_(spec.cameras.size() + 1, Eigen::Quaterniond::Identity()) {
   std::error_code ec;
   fs::create_directories(dir_, ec);
-  if (ec) throw IoError("cannot create the output folder", dir_);
+  if (ec) throw IoError("SequenceWriter: cannot create the output folder", dir_);
   for (const auto& c : spec_.cameras) {
     fs::create_directories(fs::path(dir_) / c.name, ec);
     if (!ec && opt_.depth != DepthFormat::None) fs::create_directories(fs::path(dir_) / ("depth_" + c.name), ec);
-    if (ec) throw IoError("cannot create the output folder", (fs::path(dir_) / c.name).string());
+    if (ec) throw IoError("SequenceWriter: cannot create the output folder", (fs::path(dir_) / c.name).string());
   }
   const auto [pl, pr] = spec_.stereo_pair;
   write_stereo_calibration((fs::path(dir_) / "calib.yml").string(), stereo_calibration(spec_, pl, pr));

@@ -1,4 +1,4 @@
-#include <horopter/slam/active_search.hpp>
+#include "horopter/slam/active_search.hpp"
 
 #include <Eigen/Cholesky>
 #include <opencv2/imgproc.hpp>

@@ -1,30 +1,19 @@
-#include <horopter/slam/stereo_ekf.hpp>
+#include "horopter/slam/stereo_ekf.hpp"
+
+#include "horopter/detail/timing.hpp"
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <unordered_set>
 
 namespace horopter::slam {
 
 namespace {
-using Clock = std::chrono::steady_clock;
-double us_since(Clock::time_point t0) {
-  return std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
-}
+using horopter::detail::Clock;
+using horopter::detail::us_since;
 
-// Regularised upper tail Q(k/2, x/2) for even dof k: e^{-x/2} sum_{i<k/2} (x/2)^i / i!.
-double chi2_sf_even(double x, int dof) {
-  const double h = 0.5 * x;
-  double term = std::exp(-h), sum = 0.0;
-  for (int i = 0; i < dof / 2; ++i) {
-    sum += term;
-    term *= h / (i + 1);
-  }
-  return sum;
-}
 // Acklam's rational approximation of the standard normal quantile.
 double normal_quantile(double p) {
   static const double a[] = {-3.969683028665376e+01, 2.209460984245205e+02, -2.759285104469687e+02,
@@ -46,26 +35,51 @@ double normal_quantile(double p) {
   return (((((a[0] * r + a[1]) * r + a[2]) * r + a[3]) * r + a[4]) * r + a[5]) * q /
          (((((b[0] * r + b[1]) * r + b[2]) * r + b[3]) * r + b[4]) * r + 1);
 }
-}  // namespace
 
-double chi2_quantile(double p, int dof) {
-  if (!(p > 0 && p < 1) || dof < 1) throw InvalidArgument("chi2_quantile needs 0 < p < 1 and dof >= 1");
-  if (dof % 2 == 0 && dof <= 200) {
-    double lo = 0, hi = dof + 20.0 * std::sqrt(2.0 * dof) + 50;
-    for (int it = 0; it < 200; ++it) {
-      const double mid = 0.5 * (lo + hi);
-      if (1.0 - chi2_sf_even(mid, dof) < p) lo = mid; else hi = mid;
-    }
-    return 0.5 * (lo + hi);
-  }
+double wilson_hilferty(double p, int dof) {
   const double z = normal_quantile(p), k = dof;
   const double w = 1 - 2 / (9 * k) + z * std::sqrt(2 / (9 * k));
   return k * w * w * w;
 }
 
+// Exact CDF P(k/2, x/2) of chi^2 with k dof and its density, from
+// P(a + 1, y) = P(a, y) - y^a e^-y / Gamma(a + 1), starting at P(1, y) =
+// 1 - e^-y (even k) or P(1/2, y) = erf(sqrt y) (odd k).
+double chi2_cdf(double x, int dof) {
+  const double y = 0.5 * x;
+  double a = dof % 2 == 0 ? 1.0 : 0.5;
+  double P = dof % 2 == 0 ? -std::expm1(-y) : std::erf(std::sqrt(y));
+  for (; a + 0.5 < 0.5 * dof; a += 1.0) P -= std::exp(a * std::log(y) - y - std::lgamma(a + 1.0));
+  return P;
+}
+double chi2_pdf(double x, int dof) {
+  const double k = 0.5 * dof;
+  return std::exp((k - 1) * std::log(x) - 0.5 * x - k * std::log(2.0) - std::lgamma(k));
+}
+}  // namespace
+
+double chi2_quantile(double p, int dof) {
+  if (!(p > 0 && p < 1) || dof < 1)
+    throw InvalidArgument("chi2_quantile: p must be in (0, 1) and dof >= 1", {},
+                          "p " + std::to_string(p) + ", dof " + std::to_string(dof));
+  if (dof == 2) return -2.0 * std::log1p(-p);
+  double x = std::max(wilson_hilferty(p, dof), 1e-3);
+  if (dof > 200) return x;
+  for (int it = 0; it < 50; ++it) {  // Newton on the exact CDF: 3-6 steps from the Wilson-Hilferty start
+    const double step = (chi2_cdf(x, dof) - p) / chi2_pdf(x, dof);
+    const double next = std::max(x - step, 0.5 * x);
+    const bool done = std::abs(next - x) <= 1e-14 * x;
+    x = next;
+    if (done) break;
+  }
+  return x;
+}
+
 StereoEkf::StereoEkf(const StereoRig& rig, const FilterOptions& options, const HeadState& initial,
                      const Eigen::Matrix<double, 12, 12>& initial_covariance)
     : rig_(rig), opt_(options) {
+  validate(opt_);
+  for (int m = 1; m <= 4; ++m) gate_[m] = chi2_quantile(opt_.gate_probability, m);
   if (!initial.t.allFinite() || !initial.q.allFinite() || !initial.v.allFinite() || !initial.w.allFinite() ||
       !initial_covariance.allFinite())
     throw InvalidArgument("StereoEkf: non-finite initial state or covariance");
@@ -86,6 +100,8 @@ StereoEkf::StereoEkf(const StereoRig& rig, const FilterOptions& options, const H
 StereoEkf::StereoEkf(const StereoRig& rig, const FilterOptions& options, const FilterSnapshot& s)
     : rig_(rig), opt_(options) {
   opt_.variant = s.variant;
+  validate(opt_);
+  for (int m = 1; m <= 4; ++m) gate_[m] = chi2_quantile(opt_.gate_probability, m);
   validate_snapshot(s);
   head_ = s.head;
   nh_ = head_dim(s.variant);
@@ -260,37 +276,39 @@ void StereoEkf::remove_feature(int id) {
   erase_feature_at(static_cast<std::size_t>(k));
 }
 
+bool StereoEkf::in_view(const StereoPrediction& p, int c) const {
+  const CameraModel& cam = c == 0 ? rig_.left : rig_.right;
+  return p.front[c] && cam.in_image(p.z.segment<2>(2 * c), opt_.image_border);
+}
+
+MatX StereoEkf::feature_innovation_covariance(const MatX& Hh, const MatX& Hf, const Feature& f) const {
+  const int d = feature_dim(f.type);
+  const MatX HfPfh = Hf * P_.block(f.offset, 0, d, nh_);
+  MatX S = Hh * sym_block(0, nh_) * Hh.transpose() + Hf * sym_block(f.offset, d) * Hf.transpose();
+  const MatX X = HfPfh * Hh.transpose();
+  S += X + X.transpose();
+  S.diagonal().array() += opt_.sigma_pixel * opt_.sigma_pixel;
+  return S;
+}
+
 std::optional<MeasurementPrediction> StereoEkf::predict_measurement(int id) const {
   const int k = index_of(id);
   if (k < 0) throw InvalidArgument("StereoEkf::predict_measurement: unknown feature id", {}, std::to_string(id));
   const Feature& f = features_[k];
   const StereoPrediction p = predict_stereo(opt_.variant, head_, rig_, f.type, f.y);
   if (!p.front[0] && !p.front[1]) return std::nullopt;
-  const int d = feature_dim(f.type);
-  const MatX Phh = sym_block(0, nh_);
-  const MatX Pff = sym_block(f.offset, d);
-  const MatX Pfh = P_.block(f.offset, 0, d, nh_);
-  const MatX Hh = p.H_head, Hf = p.H_feat;
-  const MatX HfPfh = Hf * Pfh;
-  Eigen::Matrix4d S = Hh * Phh * Hh.transpose() + Hf * Pff * Hf.transpose() + HfPfh * Hh.transpose() +
-                      (HfPfh * Hh.transpose()).transpose();
-  S.diagonal().array() += opt_.sigma_pixel * opt_.sigma_pixel;
   MeasurementPrediction m;
   m.z = p.z;
-  m.S = S;
-  m.in_view[0] = p.front[0] && rig_.left.in_image(p.z.head<2>(), opt_.image_border);
-  m.in_view[1] = p.front[1] && rig_.right.in_image(p.z.tail<2>(), opt_.image_border);
+  m.S = feature_innovation_covariance(p.H_head, p.H_feat, f);
+  m.in_view[0] = in_view(p, 0);
+  m.in_view[1] = in_view(p, 1);
   return m;
 }
 
 std::vector<int> StereoEkf::features_in_view() const {
   std::vector<int> ids;
-  for (const Feature& f : features_) {
-    const StereoPrediction p = predict_stereo(opt_.variant, head_, rig_, f.type, f.y, false);
-    if ((p.front[0] && rig_.left.in_image(p.z.head<2>(), opt_.image_border)) ||
-        (p.front[1] && rig_.right.in_image(p.z.tail<2>(), opt_.image_border)))
-      ids.push_back(f.id);
-  }
+  for (const Feature& f : features_)
+    if (in_view(predict_stereo(opt_.variant, head_, rig_, f.type, f.y, false))) ids.push_back(f.id);
   return ids;
 }
 
@@ -337,134 +355,138 @@ Vec6 StereoEkf::corrected_feature(const Feature& f, const Eigen::VectorXd& dx, c
   return y;
 }
 
-UpdateReport StereoEkf::update(const std::vector<StereoObservation>& observations, const std::vector<int>& not_searched) {
-  // ---- validation: nothing is changed before this passes ----
+std::vector<int> StereoEkf::check_observations(const std::vector<StereoObservation>& observations,
+                                               const char* function) const {
   std::vector<int> idx(observations.size());
-  {
-    std::unordered_set<int> seen;
-    for (std::size_t i = 0; i < observations.size(); ++i) {
-      const StereoObservation& o = observations[i];
-      if (!seen.insert(o.id).second) throw InvalidArgument("StereoEkf::update: feature observed twice", {}, std::to_string(o.id));
-      idx[i] = index_of(o.id);
-      if (idx[i] < 0) throw InvalidArgument("StereoEkf::update: unknown feature id", {}, std::to_string(o.id));
-      if (!o.has_left && !o.has_right) throw InvalidArgument("StereoEkf::update: observation without a camera", {}, std::to_string(o.id));
-      if ((o.has_left && !o.left.allFinite()) || (o.has_right && !o.right.allFinite()))
-        throw InvalidArgument("StereoEkf::update: non-finite measurement", {}, std::to_string(o.id));
-    }
+  std::unordered_set<int> seen;
+  for (std::size_t i = 0; i < observations.size(); ++i) {
+    const StereoObservation& o = observations[i];
+    if (!seen.insert(o.id).second) throw InvalidArgument(std::string(function) + ": feature observed twice", {}, std::to_string(o.id));
+    idx[i] = index_of(o.id);
+    if (idx[i] < 0) throw InvalidArgument(std::string(function) + ": unknown feature id", {}, std::to_string(o.id));
+    if (!o.has_left && !o.has_right)
+      throw InvalidArgument(std::string(function) + ": observation without a camera", {}, std::to_string(o.id));
+    if ((o.has_left && !o.left.allFinite()) || (o.has_right && !o.right.allFinite()))
+      throw InvalidArgument(std::string(function) + ": non-finite measurement", {}, std::to_string(o.id));
   }
-  UpdateReport rep;
-  rep.observed = static_cast<int>(observations.size());
-  const auto t0 = Clock::now();
-  const double r2 = opt_.sigma_pixel * opt_.sigma_pixel;
-  const MatX Phh = sym_block(0, nh_);
+  return idx;
+}
 
-  // ---- linearise + gate each observation on its own (head + feature blocks only) ----
-  using Row = Linearisation;
-  std::vector<Row> acc;
-  acc.reserve(observations.size());
-  std::vector<char> matched(features_.size(), 0);
+MatX StereoEkf::stacked_head_rows(const std::vector<Linearisation>& rows) const {
+  int m = 0;
+  for (const Linearisation& r : rows) m += r.m;
+  MatX Hh(m, nh_);
+  int row = 0;
+  for (const Linearisation& r : rows) {
+    Hh.middleRows(row, r.m) = r.Hh;
+    row += r.m;
+  }
+  return Hh;
+}
+
+MatX StereoEkf::cross_covariance(const std::vector<Linearisation>& rows, const MatX& Hh) const {
+  const auto m = Hh.rows();
+  // head block column: rows 0..nh (symmetric diagonal block) and nh..n (stored below)
+  MatX PHt(n_, m);
+  PHt.topRows(nh_).noalias() = sym_block(0, nh_) * Hh.transpose();
+  if (n_ > nh_) PHt.bottomRows(n_ - nh_).noalias() = P_.block(nh_, 0, n_ - nh_, nh_) * Hh.transpose();
+  int row = 0;
+  for (const Linearisation& r : rows) {
+    add_feature_columns(PHt.middleCols(row, r.m), features_[static_cast<std::size_t>(r.k)], r.Hf.transpose());
+    row += r.m;
+  }
+  return PHt;
+}
+
+MatX StereoEkf::innovation_covariance(const std::vector<Linearisation>& rows, const MatX& Hh, const MatX& PHt) const {
+  MatX S = Hh * PHt.topRows(nh_);
+  int row = 0;
+  for (const Linearisation& r : rows) {
+    const Feature& f = features_[static_cast<std::size_t>(r.k)];
+    S.middleRows(row, r.m).noalias() += r.Hf * PHt.middleRows(f.offset, feature_dim(f.type));
+    row += r.m;
+  }
+  S = 0.5 * (S + S.transpose()).eval();
+  S.diagonal().array() += opt_.sigma_pixel * opt_.sigma_pixel;
+  return S;
+}
+
+std::vector<StereoEkf::Linearisation> StereoEkf::gate(const std::vector<StereoObservation>& observations,
+                                                      const std::vector<int>& idx, std::vector<char>& matched,
+                                                      UpdateReport& rep) {
+  const auto t0 = Clock::now();
+  std::vector<Linearisation> accepted;
+  accepted.reserve(observations.size());
   double lin_us = 0;
   for (std::size_t i = 0; i < observations.size(); ++i) {
     const auto tl = Clock::now();
-    const StereoObservation& o = observations[i];
-    const Feature& f = features_[idx[i]];
-    Row r = linearise(o, idx[i]);
+    Linearisation r = linearise(observations[i], idx[i]);
     lin_us += us_since(tl);
     if (r.m == 0) continue;
-    const int d = feature_dim(f.type);
-    const MatX& Hh = r.Hh;
-    const MatX& Hf = r.Hf;
-    const MatX HfPfh = Hf * P_.block(f.offset, 0, d, nh_);
-    MatX S = Hh * Phh * Hh.transpose() + Hf * sym_block(f.offset, d) * Hf.transpose();
-    const MatX X = HfPfh * Hh.transpose();
-    S += X + X.transpose();
-    S.diagonal().array() += r2;
+    const MatX S = feature_innovation_covariance(r.Hh, r.Hf, features_[static_cast<std::size_t>(idx[i])]);
     const Eigen::VectorXd nu = r.nu.head(r.m);
     const double d2 = nu.dot(S.ldlt().solve(nu));
-    if (d2 <= chi2_quantile(opt_.gate_probability, r.m)) {
-      acc.push_back(std::move(r));
-      matched[idx[i]] = 1;
+    if (d2 <= gate_[r.m]) {
+      matched[static_cast<std::size_t>(idx[i])] = 1;
+      accepted.push_back(std::move(r));
     } else {
       ++rep.rejected;
-      rep.rejected_ids.push_back(o.id);
+      rep.rejected_ids.push_back(observations[i].id);
     }
   }
   timings_.linearise_us = lin_us;
   timings_.gate_us = us_since(t0) - lin_us;
+  return accepted;
+}
 
-  // ---- joint update ----
-  const auto t1 = Clock::now();
-  int m = 0;
-  for (const Row& r : acc) m += r.m;
-  rep.accepted = static_cast<int>(acc.size());
-  rep.rows = m;
-  if (m > 0) {
-    // P H^T (n x m) from the head block column and the observed features' block columns.
-    MatX PHt(n_, m);
-    MatX Hh(m, nh_);
-    {
-      int row = 0;
-      for (const Row& r : acc) {
-        Hh.middleRows(row, r.m) = r.Hh;
-        row += r.m;
-      }
-    }
-    // head block column: rows 0..nh (symmetric diag block) and nh..n (stored below)
-    PHt.topRows(nh_).noalias() = Phh * Hh.transpose();
-    if (n_ > nh_) PHt.bottomRows(n_ - nh_).noalias() = P_.block(nh_, 0, n_ - nh_, nh_) * Hh.transpose();
-    Eigen::VectorXd nu(m);
-    int row = 0;
-    for (const Row& r : acc) {
-      add_feature_columns(PHt.middleCols(row, r.m), features_[r.k], r.Hf.transpose());
-      nu.segment(row, r.m) = r.nu.head(r.m);
-      row += r.m;
-    }
-    // S = H P H^T + R from the rows of P H^T at the head and observed features.
-    MatX S = Hh * PHt.topRows(nh_);
-    row = 0;
-    for (const Row& r : acc) {
-      const Feature& f = features_[r.k];
-      S.middleRows(row, r.m).noalias() += r.Hf * PHt.middleRows(f.offset, feature_dim(f.type));
-      row += r.m;
-    }
-    S = 0.5 * (S + S.transpose()).eval();
-    S.diagonal().array() += r2;
-    Eigen::LLT<MatX> llt(S);
-    if (llt.info() != Eigen::Success) throw Error("StereoEkf::update: innovation covariance is not positive definite");
-    // W = P H^T L^-T, dx = W L^-1 nu, P <- P - W W^T
-    MatX Wt = PHt.transpose();
-    llt.matrixL().solveInPlace(Wt);
-    Eigen::VectorXd a = nu;
-    llt.matrixL().solveInPlace(a);
-    rep.nis = a.squaredNorm();
-    const Eigen::VectorXd dx = Wt.transpose() * a;
-    const MatX W = Wt.transpose();
-    P_.topLeftCorner(n_, n_).selfadjointView<Eigen::Lower>().rankUpdate(W, -1.0);
-    timings_.update_us = us_since(t1);
-
-    // ---- state correction + normalisation / motor orthogonalisation ----
-    const auto t2 = Clock::now();
-    MatX J;
-    head_ = head_correct(opt_.variant, head_, dx.head(nh_), &J);
-    const Vec3 th = opt_.variant == Variant::ErrorState ? Vec3(dx.segment<3>(3)) : Vec3::Zero();
-    const Mat3 E = so3_exp(th), Jl = so3_left_jacobian(th);
-    for (Feature& f : features_) f.y = corrected_feature(f, dx, E, Jl);
-    if (opt_.variant != Variant::ErrorState) {
-      const MatX Ph = sym_block(0, nh_);
-      P_.topLeftCorner(nh_, nh_) = J * Ph * J.transpose();
-      if (n_ > nh_) {
-        auto C = P_.block(nh_, 0, n_ - nh_, nh_);
-        const MatX Cn = C * J.transpose();
-        C = Cn;
-      }
-    }
-    timings_.correct_us = us_since(t2);
-  } else {
-    timings_.update_us = us_since(t1);
+Eigen::VectorXd StereoEkf::joint_update(const std::vector<Linearisation>& accepted, UpdateReport& rep) {
+  const auto t0 = Clock::now();
+  const MatX Hh = stacked_head_rows(accepted);
+  const MatX PHt = cross_covariance(accepted, Hh);
+  const MatX S = innovation_covariance(accepted, Hh, PHt);
+  Eigen::VectorXd nu(PHt.cols());
+  int row = 0;
+  for (const Linearisation& r : accepted) {
+    nu.segment(row, r.m) = r.nu.head(r.m);
+    row += r.m;
   }
+  Eigen::LLT<MatX> llt(S);
+  if (llt.info() != Eigen::Success) throw Error("StereoEkf::update: the innovation covariance is not positive definite");
+  // W = P H^T L^-T, dx = W L^-1 nu, P <- P - W W^T
+  MatX Wt = PHt.transpose();
+  llt.matrixL().solveInPlace(Wt);
+  Eigen::VectorXd a = nu;
+  llt.matrixL().solveInPlace(a);
+  rep.nis = a.squaredNorm();
+  const Eigen::VectorXd dx = Wt.transpose() * a;
+  const MatX W = Wt.transpose();
+  P_.topLeftCorner(n_, n_).selfadjointView<Eigen::Lower>().rankUpdate(W, -1.0);
+  timings_.update_us = us_since(t0);
+  return dx;
+}
 
-  // ---- feature management: failures, deletion, too few ----
-  const auto t3 = Clock::now();
+void StereoEkf::correct(const Eigen::VectorXd& dx) {
+  const auto t0 = Clock::now();
+  MatX J;
+  head_ = head_correct(opt_.variant, head_, dx.head(nh_), &J);
+  const Vec3 th = opt_.variant == Variant::ErrorState ? Vec3(dx.segment<3>(3)) : Vec3::Zero();
+  const Mat3 E = so3_exp(th), Jl = so3_left_jacobian(th);
+  for (Feature& f : features_) f.y = corrected_feature(f, dx, E, Jl);
+  if (opt_.variant != Variant::ErrorState) {
+    const MatX Ph = sym_block(0, nh_);
+    P_.topLeftCorner(nh_, nh_) = J * Ph * J.transpose();
+    if (n_ > nh_) {
+      auto C = P_.block(nh_, 0, n_ - nh_, nh_);
+      const MatX Cn = C * J.transpose();
+      C = Cn;
+    }
+  }
+  timings_.correct_us = us_since(t0);
+}
+
+void StereoEkf::count_failures(const std::vector<char>& matched, const std::vector<int>& not_searched,
+                               UpdateReport& rep) {
+  const auto t0 = Clock::now();
   std::vector<int> to_delete;
   for (std::size_t k = 0; k < features_.size(); ++k) {
     Feature& f = features_[k];
@@ -475,37 +497,41 @@ UpdateReport StereoEkf::update(const std::vector<StereoObservation>& observation
       ++rep.predicted_in_view;
       continue;
     }
-    const StereoPrediction p = predict_stereo(opt_.variant, head_, rig_, f.type, f.y, false);
-    const bool in_view = (p.front[0] && rig_.left.in_image(p.z.head<2>(), opt_.image_border)) ||
-                         (p.front[1] && rig_.right.in_image(p.z.tail<2>(), opt_.image_border));
-    if (!in_view) continue;  // out of view: kept in the state (Sec. 4.4)
+    if (!in_view(predict_stereo(opt_.variant, head_, rig_, f.type, f.y, false))) continue;  // kept (Sec. 4.4)
     ++rep.predicted_in_view;
     if (std::find(not_searched.begin(), not_searched.end(), f.id) != not_searched.end()) continue;  // not a failure
-    if (++f.failures >= opt_.max_failures) to_delete.push_back(f.id);
+    const bool established = opt_.keep_if_matched > 0 && f.times_matched >= opt_.keep_if_matched;
+    if (++f.failures >= opt_.max_failures && !established) to_delete.push_back(f.id);
   }
   for (int id : to_delete) remove_feature(id);
   rep.deleted = static_cast<int>(to_delete.size());
   rep.too_few_features = rep.accepted < opt_.min_matched;
-  timings_.manage_us += us_since(t3);
+  timings_.manage_us += us_since(t0);
+}
+
+UpdateReport StereoEkf::update(const std::vector<StereoObservation>& observations, const std::vector<int>& not_searched) {
+  const std::vector<int> idx = check_observations(observations, "StereoEkf::update");  // nothing changes before this
+  UpdateReport rep;
+  rep.observed = static_cast<int>(observations.size());
+  std::vector<char> matched(features_.size(), 0);
+  const std::vector<Linearisation> accepted = gate(observations, idx, matched, rep);
+  rep.accepted = static_cast<int>(accepted.size());
+  for (const Linearisation& r : accepted) rep.rows += r.m;
+  if (rep.rows > 0)
+    correct(joint_update(accepted, rep));
+  else
+    timings_.update_us = 0;
+  count_failures(matched, not_searched, rep);
   return rep;
 }
 
 std::vector<int> StereoEkf::consensus(const std::vector<StereoObservation>& observations,
                                      const std::vector<int>& hypotheses, double threshold_px) const {
-  if (!(threshold_px > 0)) throw InvalidArgument("StereoEkf::consensus: threshold must be > 0");
-  std::vector<int> idx(observations.size());
-  for (std::size_t i = 0; i < observations.size(); ++i) {
-    const StereoObservation& o = observations[i];
-    idx[i] = index_of(o.id);
-    if (idx[i] < 0) throw InvalidArgument("StereoEkf::consensus: unknown feature id", {}, std::to_string(o.id));
-    if ((o.has_left && !o.left.allFinite()) || (o.has_right && !o.right.allFinite()))
-      throw InvalidArgument("StereoEkf::consensus: non-finite measurement", {}, std::to_string(o.id));
-  }
+  if (!(threshold_px > 0)) throw InvalidArgument("StereoEkf::consensus: the threshold must be > 0", {}, std::to_string(threshold_px));
+  const std::vector<int> idx = check_observations(observations, "StereoEkf::consensus");
   for (int h : hypotheses)
     if (h < 0 || h >= static_cast<int>(observations.size()))
       throw InvalidArgument("StereoEkf::consensus: hypothesis index out of range", {}, std::to_string(h));
-  const double r2 = opt_.sigma_pixel * opt_.sigma_pixel;
-  const MatX Phh = sym_block(0, nh_);
   auto within = [&](const StereoObservation& o, const StereoPrediction& p) {
     if (o.has_left && p.front[0] && (o.left - p.z.head<2>()).norm() > threshold_px) return false;
     if (o.has_right && p.front[1] && (o.right - p.z.tail<2>()).norm() > threshold_px) return false;
@@ -521,19 +547,10 @@ std::vector<int> StereoEkf::consensus(const std::vector<StereoObservation>& obse
   for (int h : hypotheses) {
     const Linearisation r = linearise(observations[static_cast<std::size_t>(h)], idx[static_cast<std::size_t>(h)]);
     if (r.m == 0) continue;
-    const Feature& f = features_[static_cast<std::size_t>(r.k)];
-    const int d = feature_dim(f.type);
-    const MatX& Hh = r.Hh;
-    const MatX& Hf = r.Hf;
-    // P H^T (n x m) from the head and feature block columns, as in update().
-    MatX PHt(n_, r.m);
-    PHt.topRows(nh_).noalias() = Phh * Hh.transpose();
-    if (n_ > nh_) PHt.bottomRows(n_ - nh_).noalias() = P_.block(nh_, 0, n_ - nh_, nh_) * Hh.transpose();
-    add_feature_columns(PHt, f, Hf.transpose());
-    MatX S = Hh * PHt.topRows(nh_) + Hf * PHt.middleRows(f.offset, d);
-    S = 0.5 * (S + S.transpose()).eval();
-    S.diagonal().array() += r2;
-    const Eigen::LDLT<MatX> ldlt(S);
+    // The EKF correction of this observation alone (P H^T and S as in update()).
+    const std::vector<Linearisation> one{r};
+    const MatX PHt = cross_covariance(one, r.Hh);
+    const Eigen::LDLT<MatX> ldlt(innovation_covariance(one, r.Hh, PHt));
     if (ldlt.info() != Eigen::Success) continue;
     const Eigen::VectorXd dx = PHt * ldlt.solve(Eigen::VectorXd(r.nu.head(r.m)));
     // The hypothesised state (same correction rule as update()).

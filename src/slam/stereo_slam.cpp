@@ -1,14 +1,17 @@
-#include <horopter/slam/stereo_slam.hpp>
+#include "horopter/slam/stereo_slam.hpp"
 
-#include <horopter/stereo/features.hpp>
-#include <horopter/stereo/triangulation.hpp>
-#include <horopter/stereo/zncc.hpp>
+#include "horopter/detail/grey.hpp"
+#include "horopter/detail/timing.hpp"
+
+#include "horopter/stereo/features.hpp"
+#include "horopter/stereo/triangulation.hpp"
+#include "horopter/stereo/zncc.hpp"
 
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
-#include <chrono>
+#include <numbers>
 #include <cmath>
 #include <string>
 
@@ -16,10 +19,8 @@ namespace horopter::slam {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double us_since(Clock::time_point t0) {
-  return std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
-}
+using horopter::detail::Clock;
+using horopter::detail::us_since;
 
 Mat3 mat3_of(const cv::Mat& m) {
   Mat3 r;
@@ -30,14 +31,14 @@ Mat3 mat3_of(const cv::Mat& m) {
 
 CameraModel camera_of(const cv::Mat& K, const cv::Mat& D, cv::Size size, const char* name) {
   if (K.rows != 3 || K.cols != 3 || K.type() != CV_64F)
-    throw InvalidArgument(std::string("StereoSlam: camera matrix ") + name + " must be 3x3 CV_64F");
+    throw InvalidArgument(std::string("rig_from_calibration: the camera matrix ") + name + " must be 3x3 CV_64F");
   CameraModel c;
   c.fx = K.at<double>(0, 0);
   c.fy = K.at<double>(1, 1);
   c.cx = K.at<double>(0, 2);
   c.cy = K.at<double>(1, 2);
   if (std::abs(K.at<double>(0, 1)) > 1e-12)
-    throw InvalidArgument(std::string("StereoSlam: skewed camera matrix ") + name + " is not supported");
+    throw InvalidArgument(std::string("rig_from_calibration: the camera matrix ") + name + " is skewed (not supported)");
   const cv::Mat d = D.reshape(1, 1);
   const int n = d.cols;
   double k[5] = {0, 0, 0, 0, 0};
@@ -46,7 +47,7 @@ CameraModel camera_of(const cv::Mat& K, const cv::Mat& D, cv::Size size, const c
     if (i < 5)
       k[i] = v;
     else if (v != 0.0)
-      throw InvalidArgument(std::string("StereoSlam: distortion ") + name +
+      throw InvalidArgument(std::string("rig_from_calibration: the distortion ") + name +
                             " has rational/thin-prism terms; only k1 k2 p1 p2 k3 are modelled");
   }
   c.k1 = k[0];
@@ -57,27 +58,25 @@ CameraModel camera_of(const cv::Mat& K, const cv::Mat& D, cv::Size size, const c
   c.width = size.width;
   c.height = size.height;
   if (!(c.fx > 0 && c.fy > 0) || c.cx < 0 || c.cy < 0 || c.cx > size.width - 1 || c.cy > size.height - 1)
-    throw InvalidArgument(std::string("StereoSlam: the calibration does not match the image size (principal point of ") +
+    throw InvalidArgument(std::string("rig_from_calibration: the calibration does not match the image size (principal point of ") +
                               name + " outside the image or non-positive focal length)",
                           {}, std::to_string(size.width) + "x" + std::to_string(size.height));
   return c;
 }
 
-cv::Mat as_grey(const cv::Mat& im) {
-  if (im.type() == CV_8UC3) {
-    cv::Mat g;
-    cv::cvtColor(im, g, cv::COLOR_BGR2GRAY);
-    return g;
-  }
-  return im;
-}
-
 }  // namespace
+
+HeadState head_state_at(const Pose& world_T_head) {
+  HeadState h;
+  h.t = world_T_head.t;
+  h.q = to_wxyz(Eigen::Quaterniond(world_T_head.R));
+  return h;
+}
 
 StereoRig rig_from_calibration(const stereo::StereoCalibration& cal) {
   stereo::validate(cal);
   if (!cal.image_size || cal.image_size->width <= 0 || cal.image_size->height <= 0)
-    throw InvalidArgument("StereoSlam: the calibration's image size is unknown (stereo::resolve_image_size)");
+    throw InvalidArgument("rig_from_calibration: the calibration's image size is unknown (stereo::resolve_image_size)");
   const CameraModel l = camera_of(cal.M1, cal.D1, *cal.image_size, "M1/D1");
   const CameraModel r = camera_of(cal.M2, cal.D2, *cal.image_size, "M2/D2");
   const Mat3 R = mat3_of(cal.R);
@@ -85,29 +84,26 @@ StereoRig rig_from_calibration(const stereo::StereoCalibration& cal) {
   return StereoRig::from_calibration(l, r, R, T);
 }
 
-StereoSlam::StereoSlam(const stereo::StereoCalibration& calibration, const FilterOptions& filter_options,
-                       const FrontEndOptions& options, const HeadState& initial,
+StereoSlam::StereoSlam(const stereo::StereoCalibration& calibration, const SlamOptions& options, const HeadState& initial)
+    : StereoSlam(calibration, options, initial, options.initial.covariance()) {}
+
+StereoSlam::StereoSlam(const stereo::StereoCalibration& calibration, const SlamOptions& options, const HeadState& initial,
                        const Eigen::Matrix<double, 12, 12>& initial_covariance)
     : cal_(calibration),
-      fixed_rig_(rig_from_calibration(calibration)),
-      opt_(options),
-      ekf_(fixed_rig_, filter_options, initial, initial_covariance) {
+      fixed_rig_((validate(options), rig_from_calibration(calibration))),  // options checked first
+      opt_(options.front_end),
+      ekf_(fixed_rig_, options.filter, initial, initial_covariance) {
   D1_ = cal_.D1.reshape(1, 1).clone();
   D2_ = cal_.D2.reshape(1, 1).clone();
-  if (opt_.patch_half < 1 || opt_.patch_source_half < 0 || !(opt_.max_scale_change >= 1.0) ||
-      !(opt_.max_view_angle_deg > 0 && opt_.max_view_angle_deg <= 180) || opt_.search_sigma <= 0 ||
-      opt_.target_in_view < 0 || opt_.d_max <= opt_.d_min || opt_.min_consensus < 1 || !(opt_.consensus_px > 0) ||
-      !(opt_.search_margin >= 0) || !(opt_.uncertain_sigma_px >= 0))
-    throw InvalidArgument("StereoSlam: bad front-end options");
 }
 
-FrontEndReport StereoSlam::process(const cv::Mat& left_in, const cv::Mat& right_in, double dt,
-                                   const std::optional<Pose>& head_T_left, const std::optional<Pose>& head_T_right) {
-  const auto t_start = Clock::now();
-  // ---- validation: nothing changes before this passes ----
-  const cv::Mat left = as_grey(left_in), right = as_grey(right_in);
+StereoRig StereoSlam::begin_frame(const cv::Mat& left_in, const cv::Mat& right_in, double dt, cv::Mat& left,
+                                  cv::Mat& right, const std::optional<Pose>& head_T_left,
+                                  const std::optional<Pose>& head_T_right) {
+  left = horopter::detail::to_grey(left_in, "StereoSlam::process: the left image");
+  right = horopter::detail::to_grey(right_in, "StereoSlam::process: the right image");
   check_stereo_frame(fixed_rig_, left, right);
-  if (!std::isfinite(dt) || dt < 0) throw InvalidArgument("StereoSlam::process: dt must be finite and >= 0");
+  if (!std::isfinite(dt) || dt < 0) throw InvalidArgument("StereoSlam::process: dt must be finite and >= 0", {}, std::to_string(dt));
   if (head_T_left.has_value() != head_T_right.has_value())
     throw InvalidArgument("StereoSlam::process: give both head_T_left and head_T_right or neither");
   StereoRig rig = fixed_rig_;
@@ -116,60 +112,51 @@ FrontEndReport StereoSlam::process(const cv::Mat& left_in, const cv::Mat& right_
     rig.head_T_right = *head_T_right;
   }
   ekf_.set_rig(rig);  // validates rigidity; throws before changing anything
+  return rig;
+}
 
-  FrontEndReport rep;
-  // ---- 1. predict ----
-  auto t0 = Clock::now();
-  if (frames_ > 0 && dt > 0) ekf_.predict(dt);
-  rep.predict_us = us_since(t0);
+std::optional<Patch> StereoSlam::predicted_template(const Feature& f, const Vec3& X, const StereoRig& rig, int c,
+                                                    const Pose& world_T_cam) const {
+  if (!f.patch.world_T_camera || f.patch.size == 2 * opt_.patch_half + 1)
+    return f.patch;  // stored unwarped (or loaded from an old map)
+  const double cos_max = std::cos(opt_.max_view_angle_deg * std::numbers::pi / 180.0);
+  const Pose& src = *f.patch.world_T_camera;
+  const Vec3 r0 = (X - src.t).normalized(), r1 = (X - world_T_cam.t).normalized();
+  if (r0.dot(r1) < cos_max) return std::nullopt;
+  Eigen::Matrix2d A;
+  try {
+    A = patch_warp_jacobian(rig.left, src, c == 0 ? rig.left : rig.right, world_T_cam, X);
+  } catch (const InvalidArgument&) {
+    return std::nullopt;  // behind a camera or seen edge-on: no prediction of the appearance
+  }
+  const double scale = std::sqrt(std::abs(A.determinant()));
+  if (!(scale <= opt_.max_scale_change && scale * opt_.max_scale_change >= 1.0)) return std::nullopt;
+  return warp_patch(f.patch, A, opt_.patch_half);
+}
 
-  // ---- 2. active search ----
-  t0 = Clock::now();
-  std::vector<StereoObservation> obs;
-  std::vector<int> not_searched;
-  std::vector<Vec2> tracked;  // left positions of the features found this frame (new corners keep away from them)
-  std::vector<double> search_sigma;  // per observation: largest search-region sigma (px)
+StereoSlam::Search StereoSlam::search(const cv::Mat& left, const cv::Mat& right, const StereoRig& rig,
+                                      FrontEndReport& rep) const {
+  Search s;
   const Pose world_T_head = ekf_.world_T_head();
   const Pose world_T_cam[2] = {world_T_head * rig.head_T_left, world_T_head * rig.head_T_right};
-  const CameraModel* cams[2] = {&rig.left, &rig.right};
-  const double cos_max = std::cos(opt_.max_view_angle_deg * 3.14159265358979323846 / 180.0);
   for (int id : ekf_.features_in_view()) {
     const Feature* f = ekf_.find_feature(id);
     const auto pred = ekf_.predict_measurement(id);
     if (!f || !pred || f->patch.size == 0) continue;
     // Template per camera: the stored patch warped into the predicted view.
     std::optional<Patch> tmpl[2];
-    bool any = false;
     const Vec3 X = ekf_.feature_position(id);
-    for (int c = 0; c < 2; ++c) {
-      if (!pred->in_view[c]) continue;
-      if (!f->patch.world_T_camera || f->patch.size == 2 * opt_.patch_half + 1) {
-        tmpl[c] = f->patch;  // stored unwarped (or loaded from an old map)
-        any = true;
-        continue;
-      }
-      const Pose& src = *f->patch.world_T_camera;
-      const Vec3 r0 = (X - src.t).normalized(), r1 = (X - world_T_cam[c].t).normalized();
-      if (r0.dot(r1) < cos_max) continue;
-      Eigen::Matrix2d A;
-      try {
-        A = patch_warp_jacobian(rig.left, src, *cams[c], world_T_cam[c], X);
-      } catch (const InvalidArgument&) {
-        continue;  // behind a camera or seen edge-on: no prediction of the appearance
-      }
-      const double scale = std::sqrt(std::abs(A.determinant()));
-      if (!(scale <= opt_.max_scale_change && scale * opt_.max_scale_change >= 1.0)) continue;
-      tmpl[c] = warp_patch(f->patch, A, opt_.patch_half);
-      any = any || tmpl[c].has_value();
-    }
-    if (!any) {
-      not_searched.push_back(id);
+    for (int c = 0; c < 2; ++c)
+      if (pred->in_view[c]) tmpl[c] = predicted_template(*f, X, rig, c, world_T_cam[c]);
+    if (!tmpl[0] && !tmpl[1]) {
+      s.not_searched.push_back(id);
       ++rep.not_searched;
       continue;
     }
     ++rep.searched;
     StereoObservation o;
     o.id = id;
+    double sigma = 0;
     for (int c = 0; c < 2; ++c) {
       if (!pred->in_view[c] || !tmpl[c]) continue;
       const Vec2 z = pred->z.segment<2>(2 * c);
@@ -177,91 +164,100 @@ FrontEndReport StereoSlam::process(const cv::Mat& left_in, const cv::Mat& right_
       const auto m = active_search(c == 0 ? left : right, *tmpl[c], z, S, opt_.search_sigma, opt_.min_score,
                                    opt_.max_search_radius, opt_.search_margin);
       if (!m) continue;
-      if (c == 0) {
-        o.has_left = true;
-        o.left = m->uv;
-      } else {
-        o.has_right = true;
-        o.right = m->uv;
-      }
+      (c == 0 ? o.has_left : o.has_right) = true;
+      (c == 0 ? o.left : o.right) = m->uv;
+      sigma = std::max(sigma, std::sqrt(std::max(pred->S(2 * c, 2 * c), pred->S(2 * c + 1, 2 * c + 1))));
     }
     if (o.has_left || o.has_right) {
-      double sig = 0;
-      for (int c = 0; c < 2; ++c)
-        if ((c == 0 ? o.has_left : o.has_right))
-          sig = std::max(sig, std::sqrt(std::max(pred->S(2 * c, 2 * c), pred->S(2 * c + 1, 2 * c + 1))));
-      search_sigma.push_back(sig);
+      s.sigma.push_back(sigma);
       ++rep.found;
-      tracked.push_back(o.has_left ? o.left : Vec2(pred->z.head<2>()));
-      obs.push_back(o);
+      s.tracked.push_back(o.has_left ? o.left : Vec2(pred->z.head<2>()));
+      s.observations.push_back(o);
     }
   }
-  // Uncertain predictions: only a consensus of them is used (see FrontEndOptions).
-  if (opt_.uncertain_sigma_px > 0) {
-    std::vector<int> uncertain;
-    for (std::size_t i = 0; i < obs.size(); ++i)
-      if (search_sigma[i] > opt_.uncertain_sigma_px) uncertain.push_back(static_cast<int>(i));
-    if (!uncertain.empty()) {
-      std::vector<char> keep(obs.size(), 1);
-      for (int i : uncertain) keep[static_cast<std::size_t>(i)] = 0;
-      if (static_cast<int>(uncertain.size()) >= opt_.min_consensus) {
-        const std::vector<int> support = ekf_.consensus(obs, uncertain, opt_.consensus_px);
-        int n_unc = 0;
-        for (int i : support) n_unc += search_sigma[static_cast<std::size_t>(i)] > opt_.uncertain_sigma_px ? 1 : 0;
-        if (n_unc >= opt_.min_consensus)
-          for (int i : support) keep[static_cast<std::size_t>(i)] = 1;
-        for (int i : uncertain) keep[static_cast<std::size_t>(i)] = keep[static_cast<std::size_t>(i)] && n_unc >= opt_.min_consensus;
-      }
-      // Held-back matches stay in `tracked`: the features are there, new corners keep away.
-      std::vector<StereoObservation> kept;
-      for (std::size_t i = 0; i < obs.size(); ++i) {
-        if (keep[i] || search_sigma[i] <= opt_.uncertain_sigma_px) {
-          kept.push_back(obs[i]);  // (a certain match outside the support: the chi^2 gate decides)
-        } else {
-          not_searched.push_back(obs[i].id);  // held back: not a failure
-          ++rep.deferred;
-        }
-      }
-      obs = std::move(kept);
+  return s;
+}
+
+void StereoSlam::defer_uncertain(Search& s, FrontEndReport& rep) const {
+  if (!(opt_.uncertain_sigma_px > 0)) return;
+  std::vector<int> uncertain;
+  for (std::size_t i = 0; i < s.observations.size(); ++i)
+    if (s.sigma[i] > opt_.uncertain_sigma_px) uncertain.push_back(static_cast<int>(i));
+  if (uncertain.empty()) return;
+  // Uncertain matches are kept only when at least min_consensus of them
+  // support one another; the certain ones always go to the update (the chi^2
+  // gate decides), whether in the support or not.
+  bool agreed = false;
+  std::vector<char> in_support(s.observations.size(), 0);
+  if (static_cast<int>(uncertain.size()) >= opt_.min_consensus) {
+    const std::vector<int> support = ekf_.consensus(s.observations, uncertain, opt_.consensus_px);
+    int n_unc = 0;
+    for (int i : support) n_unc += s.sigma[static_cast<std::size_t>(i)] > opt_.uncertain_sigma_px ? 1 : 0;
+    agreed = n_unc >= opt_.min_consensus;
+    for (int i : support) in_support[static_cast<std::size_t>(i)] = 1;
+  }
+  // Held-back matches stay in `tracked`: the features are there, new corners keep away.
+  std::vector<StereoObservation> kept;
+  std::vector<double> kept_sigma;
+  for (std::size_t i = 0; i < s.observations.size(); ++i) {
+    if (s.sigma[i] <= opt_.uncertain_sigma_px || (agreed && in_support[i])) {
+      kept.push_back(s.observations[i]);
+      kept_sigma.push_back(s.sigma[i]);
+    } else {
+      s.not_searched.push_back(s.observations[i].id);  // held back: not a failure
+      ++rep.deferred;
     }
   }
+  s.observations = std::move(kept);
+  s.sigma = std::move(kept_sigma);
+}
+
+void StereoSlam::manage_map(FrontEndReport& rep) {
+  // Bounded map full: make room by evicting the least established features
+  // that are not in view now (fewest accepted measurements, then the longest
+  // unseen), so that the ones the loop needs stay (Sec. 4.4).
+  const int room = ekf_.options().max_features - ekf_.feature_count();
+  if (room >= opt_.max_new_per_frame) return;
+  std::vector<int> in_view = ekf_.features_in_view();
+  std::sort(in_view.begin(), in_view.end());
+  std::vector<const Feature*> cand;
+  for (const Feature& f : ekf_.features())
+    if (!std::binary_search(in_view.begin(), in_view.end(), f.id)) cand.push_back(&f);
+  std::sort(cand.begin(), cand.end(), [](const Feature* a, const Feature* b) {
+    return a->times_matched != b->times_matched ? a->times_matched < b->times_matched : a->last_matched < b->last_matched;
+  });
+  std::vector<int> evict;
+  for (std::size_t k = 0; k < cand.size() && static_cast<int>(evict.size()) < opt_.max_new_per_frame - room; ++k)
+    evict.push_back(cand[k]->id);
+  for (int id : evict) ekf_.remove_feature(id);
+  rep.evicted = static_cast<int>(evict.size());
+}
+
+FrontEndReport StereoSlam::process(const cv::Mat& left_in, const cv::Mat& right_in, double dt,
+                                   const std::optional<Pose>& head_T_left, const std::optional<Pose>& head_T_right) {
+  const auto t_start = Clock::now();
+  cv::Mat left, right;
+  const StereoRig rig = begin_frame(left_in, right_in, dt, left, right, head_T_left, head_T_right);
+  FrontEndReport rep;
+
+  auto t0 = Clock::now();  // 1. predict (Eq. 13)
+  if (frames_ > 0 && dt > 0) ekf_.predict(dt);
+  rep.predict_us = us_since(t0);
+
+  t0 = Clock::now();  // 2. active search, 3. defer the uncertain matches
+  Search s = search(left, right, rig, rep);
+  defer_uncertain(s, rep);
   rep.search_us = us_since(t0);
 
-  // ---- 3. update ----
-  t0 = Clock::now();
-  rep.update = ekf_.update(obs, not_searched);
+  t0 = Clock::now();  // 4. update (chi^2 gate, deletion policy)
+  rep.update = ekf_.update(s.observations, s.not_searched);
   rep.update_us = us_since(t0);
-  rep.observations = std::move(obs);
+  rep.observations = std::move(s.observations);
 
-  // ---- 4. feature management: poor features out, new features from stereo ----
-  t0 = Clock::now();
-  std::vector<int> poor;
-  for (const Feature& f : ekf_.features())
-    if (f.failures >= opt_.delete_after_failures && f.times_matched < opt_.keep_if_matched) poor.push_back(f.id);
-  for (int id : poor) ekf_.remove_feature(id);
-  rep.removed = static_cast<int>(poor.size());
+  t0 = Clock::now();  // 5. manage the map, 6. initialise new features
   if (rep.update.accepted < opt_.target_in_view) {
-    // Bounded map full: make room by evicting the least established features
-    // that are not in view now (fewest accepted measurements, then the longest
-    // unseen), so that the ones the loop needs stay (Sec. 4.4).
-    const int room = ekf_.options().max_features - ekf_.feature_count();
-    if (room < opt_.max_new_per_frame) {
-      std::vector<int> in_view = ekf_.features_in_view();
-      std::sort(in_view.begin(), in_view.end());
-      std::vector<const Feature*> cand;
-      for (const Feature& f : ekf_.features())
-        if (!std::binary_search(in_view.begin(), in_view.end(), f.id)) cand.push_back(&f);
-      std::sort(cand.begin(), cand.end(), [](const Feature* a, const Feature* b) {
-        return a->times_matched != b->times_matched ? a->times_matched < b->times_matched
-                                                    : a->last_matched < b->last_matched;
-      });
-      std::vector<int> evict;
-      for (std::size_t k = 0; k < cand.size() && static_cast<int>(evict.size()) < opt_.max_new_per_frame - room; ++k)
-        evict.push_back(cand[k]->id);
-      for (int id : evict) ekf_.remove_feature(id);
-      rep.removed += static_cast<int>(evict.size());
-    }
-    rep.initialised = initialise_features(left, right, tracked);
+    manage_map(rep);
+    rep.initialised = initialise_features(left, right, s.tracked);
   }
   rep.init_us = us_since(t0);
   ++frames_;
@@ -306,13 +302,7 @@ int StereoSlam::initialise_features(const cv::Mat& left, const cv::Mat& right, c
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) Fcv(i, j) = F(i, j);
 
-  stereo::ZnccParams zp;
-  zp.half_window = opt_.patch_half;
-  zp.d_min = opt_.d_min;
-  zp.d_max = opt_.d_max;
-  zp.min_score = 0.9;
-  zp.uniqueness = 0.2;
-  stereo::ZnccMatcher matcher(uL, uR, zp);
+  stereo::ZnccMatcher matcher(uL, uR, opt_.matcher);
   std::vector<stereo::Match> matches = matcher.match_epipolar(corners, Fcv);
   std::sort(matches.begin(), matches.end(), [](const auto& a, const auto& c) { return a.score > c.score; });
 

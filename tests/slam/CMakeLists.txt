@@ -1,16 +1,26 @@
 horopter_add_test(NAME test_slam MODULE slam
-  SOURCES test_jacobians.cpp test_consistency.cpp test_filter.cpp test_io.cpp test_active_search.cpp test_stereo_slam.cpp
-  LIBS horopter::slam)
-target_compile_options(test_slam PRIVATE ${HOROPTER_SLAM_GCC12_WORKAROUND})
+  SOURCES test_jacobians.cpp test_consistency.cpp test_filter.cpp test_io.cpp test_active_search.cpp
+    test_stereo_slam.cpp test_options.cpp test_evaluation.cpp
+  LIBS horopter::slam horopter_support_slam)
+horopter_eigen_gcc12_workaround(test_slam)
+
+if(TARGET horopter::sim)
+  # The sequence reader on a folder the sim writes (a small scene: seconds).
+  horopter_add_test(NAME test_slam_sequence MODULE slam
+    SOURCES test_sequence.cpp ../sim/lsan_suppressions.cpp
+    LIBS horopter_support_sim_slam)
+  horopter_eigen_gcc12_workaround(test_slam_sequence)
+endif()
 
 # Integration tests (labels slam;integration): render the sim's corridor loop
 # and Fig. 9 sequences in memory and run the image front end on them (about
 # 1.5 min in Release). Not built for the sanitizer build (too slow there).
 if(TARGET horopter::sim AND NOT HOROPTER_SANITIZE)
   add_executable(test_slam_integration test_slam_integration.cpp)
-  target_link_libraries(test_slam_integration PRIVATE GTest::gtest GTest::gtest_main horopter::slam horopter::sim)
-  target_compile_definitions(test_slam_integration PRIVATE HOROPTER_SCENE_DIR="${PROJECT_SOURCE_DIR}/examples/sim/scenes")
-  target_compile_options(test_slam_integration PRIVATE ${HOROPTER_SLAM_GCC12_WORKAROUND})
+  target_link_libraries(test_slam_integration PRIVATE GTest::gtest GTest::gtest_main horopter_support_slam
+    horopter_support_sim_slam)
+  target_compile_definitions(test_slam_integration PRIVATE HOROPTER_SIM_SCENES_DIR="${PROJECT_SOURCE_DIR}/examples/sim/scenes")
+  horopter_eigen_gcc12_workaround(test_slam_integration)
   horopter_target_warnings(test_slam_integration)
   gtest_discover_tests(test_slam_integration PROPERTIES LABELS "slam;integration" TIMEOUT 600 DISCOVERY_TIMEOUT 60)
 endif()

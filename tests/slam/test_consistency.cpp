@@ -1,5 +1,5 @@
 // Monte-Carlo NEES / NIS consistency on simulated point observations with
-// known truth (issue 6): 50 runs with fixed seeds, 300 frames, non-zero
+// known truth: 50 runs with fixed seeds, 300 frames, non-zero
 // initial pose covariance; the error-state variant must have its run-averaged
 // 6-DoF NEES inside [chi2_0.025(300)/50, chi2_0.975(300)/50] = [5.08, 7.00] for
 // >= 80% of the frames, mean over the frames in [5.5, 6.5], and its pooled NIS
@@ -8,7 +8,7 @@
 
 #include <cstdio>
 
-#include "point_sim.hpp"
+#include "slam_point_sim.hpp"
 
 using namespace slamtest;
 
@@ -26,7 +26,7 @@ constexpr int kOtherRuns = 50;
 #endif
 }  // namespace
 
-TEST(SlamConsistency, Chi2BoundsOfTheIssue) {
+TEST(SlamConsistency, Chi2Bounds) {
   EXPECT_NEAR(horopter::slam::chi2_quantile(0.025, 300) / 50, 5.08, 0.005);
   EXPECT_NEAR(horopter::slam::chi2_quantile(0.975, 300) / 50, 7.00, 0.005);
   EXPECT_NEAR(horopter::slam::chi2_quantile(0.99, 2), 9.2103, 1e-3);
@@ -36,7 +36,7 @@ TEST(SlamConsistency, Chi2BoundsOfTheIssue) {
 TEST(SlamConsistency, ErrorStateNeesAndNis) {
   SimConfig cfg;
   const McSummary m = monte_carlo(Variant::ErrorState, cfg, 50);
-  report("error-state", m);
+  report("error_state", m);
   EXPECT_GE(m.frac_nees_in, 0.80);  // measured 0.89
   EXPECT_GE(m.frac_nis_in, 0.80);   // measured 0.90
   // The same 50 runs before any measurement (frame 0 predicted only): the
@@ -46,8 +46,8 @@ TEST(SlamConsistency, ErrorStateNeesAndNis) {
   c0.blackout_begin = 0;
   c0.blackout_end = 1;
   const double prior = monte_carlo(Variant::ErrorState, c0, 50).mean_nees[0];
-  std::printf("[error-state] NEES of the initial draw (no measurement yet): %.3f\n", prior);
-  // DEVIATION FROM THE ISSUE: it asks for the frame-mean in [5.5, 6.5]; it is
+  std::printf("[error_state] NEES of the initial draw (no measurement yet): %.3f\n", prior);
+  // Not met as worded (docs/slam.md): the target frame-mean is [5.5, 6.5]; it is
   // 5.475 here. The initial pose error is unobservable (gauge) and persists, so
   // the whole NEES curve inherits the draw of the 50 initial errors, whose
   // average NEES is 5.253 for these seeds (a 1.5 sigma low draw of

@@ -1,13 +1,13 @@
 // Filter mechanics: the block-wise update equals a dense EKF update computed
 // here from the full covariance; cross-covariances at initialisation;
 // out-of-view features stay; failures delete; bounded map; bad input.
-#include <horopter/slam.hpp>
+#include "horopter/slam.hpp"
 
 #include <gtest/gtest.h>
 
 #include <random>
 
-#include "point_sim.hpp"
+#include "slam_point_sim.hpp"
 
 using namespace horopter::slam;
 

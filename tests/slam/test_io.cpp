@@ -1,6 +1,6 @@
 // Outputs: map save/load round trip (features + covariance + patches), TUM,
 // PLY, CSV log, PNG plot; bad files.
-#include <horopter/slam.hpp>
+#include "horopter/slam.hpp"
 
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
@@ -11,7 +11,7 @@
 #include <sstream>
 #include <unistd.h>
 
-#include "point_sim.hpp"
+#include "slam_point_sim.hpp"
 
 using namespace horopter::slam;
 namespace fs = std::filesystem;
@@ -127,7 +127,7 @@ TEST(SlamIo, TumPlyCsvAndPng) {
   write_map_ply(ply, ekf);
   std::ifstream ps(ply);
   std::string all((std::istreambuf_iterator<char>(ps)), {});
-  // 30 frames without matches: features in view failed 10 times and were deleted
+  // 30 frames without matches: features in view failed max_failures times and were deleted
   EXPECT_LT(ekf.feature_count(), 6);
   EXPECT_NE(all.find("element vertex " + std::to_string(ekf.feature_count()) + "\n"), std::string::npos);
   int vertices = 0;
@@ -148,8 +148,104 @@ TEST(SlamIo, TumPlyCsvAndPng) {
   for (std::size_t k = 1; k < recs.size(); ++k)
     EXPECT_GT(recs[k].pose_covariance.trace(), recs[k - 1].pose_covariance.trace());
   const std::string png = scratch("traj.png").string();
-  plot_trajectory_png(png, recs, {}, {}, 5, 400);
+  plot_trajectory_png(png, recs, {}, {}, Vec3::UnitZ(), 5, 400);
   const cv::Mat img = cv::imread(png);
   ASSERT_FALSE(img.empty());
   EXPECT_EQ(img.cols, 400);
+}
+
+TEST(SlamIo, TumReadBackAndFrontEndLogs) {
+  std::vector<TimedPose> poses;
+  for (int k = 0; k < 5; ++k) {
+    Pose p;
+    p.R = rotation_matrix(qexp(Vec3(0.1 * k, -0.3, 0.2 * k)));  // crosses the quaternion hemisphere
+    p.t = Vec3(0.5 * k, -1.25, 3.0 + k);
+    poses.push_back({0.05 * k, p});
+  }
+  const std::string t = scratch("readback.tum").string();
+  write_tum(t, poses);
+  const std::vector<TimedPose> back = read_tum(t);
+  ASSERT_EQ(back.size(), poses.size());
+  for (std::size_t k = 0; k < poses.size(); ++k) {
+    EXPECT_NEAR(back[k].time, poses[k].time, 1e-6);
+    EXPECT_LT((back[k].world_T_head.t - poses[k].world_T_head.t).cwiseAbs().maxCoeff(), 1e-9);
+    EXPECT_LT((back[k].world_T_head.R - poses[k].world_T_head.R).cwiseAbs().maxCoeff(), 1e-8);
+  }
+  // Malformed files name the line.
+  const std::string bad = scratch("bad.tum").string();
+  std::ofstream(bad) << "# comment\n0 1 2 3 0 0 0 1\n0.05 1 2 3 0 0 1\n";
+  try {
+    (void)read_tum(bad);
+    ADD_FAILURE() << "no exception";
+  } catch (const horopter::IoError& e) {
+    EXPECT_NE(std::string(e.what()).find("line 3"), std::string::npos) << e.what();
+  }
+  std::ofstream(bad) << "0 1 2 3 0 0 0 2\n";  // not a unit quaternion
+  EXPECT_THROW((void)read_tum(bad), horopter::IoError);
+  EXPECT_THROW((void)read_tum(scratch("missing.tum")), horopter::IoError);
+  // Front-end counts and timings: one line per frame, the times only in timings.csv.
+  std::vector<FrameRecord> frames(3);
+  std::vector<FrontEndRecord> fe(3);
+  for (int k = 0; k < 3; ++k) {
+    frames[static_cast<std::size_t>(k)].frame = k;
+    fe[static_cast<std::size_t>(k)].frame = k;
+    fe[static_cast<std::size_t>(k)].found = 10 + k;
+    fe[static_cast<std::size_t>(k)].total_us = 1000.5 + k;
+  }
+  const std::string fcsv = scratch("frontend.csv").string(), tcsv = scratch("timings.csv").string();
+  write_front_end_log(fcsv, fe);
+  write_timings(tcsv, frames, fe);
+  std::ifstream fs(fcsv), ts(tcsv);
+  std::string header, row;
+  std::getline(fs, header);
+  EXPECT_EQ(header.find("_us"), std::string::npos) << header;
+  std::getline(fs, row);
+  EXPECT_EQ(row, "0,0,0,0,10,0,0,0,0,0,0,0");
+  std::getline(ts, header);
+  std::getline(ts, row);
+  EXPECT_NE(row.find("1000.5"), std::string::npos) << row;
+  frames.pop_back();
+  EXPECT_THROW(write_timings(tcsv, frames, fe), horopter::InvalidArgument);
+}
+
+TEST(SlamIo, TrajectoryPlotUsesTheGroundPlaneOfItsWorld) {
+  // A walk of 10 m along +y in a z-up world (the sim's): in the top view it
+  // runs up the image and spans at least half its height (the former plot
+  // drew world x-z and made it a point).
+  std::vector<FrameRecord> recs(101);
+  for (int k = 0; k <= 100; ++k) {
+    FrameRecord& r = recs[static_cast<std::size_t>(k)];
+    r.frame = k;
+    r.world_T_head.t = Vec3(2.0, 0.1 * k, 1.5);
+    r.pose_covariance = Eigen::Matrix<double, 6, 6>::Identity() * 1e-6;
+  }
+  const int size = 500;
+  // Rows and columns of the pixels of the trajectory's colour (BGR 200, 60, 20; anti-aliased).
+  auto extent = [&](const Vec3& up, int& rows, int& cols, int& top_row_of_last) {
+    const std::string png = scratch("ground.png").string();
+    plot_trajectory_png(png, recs, {}, {}, up, 1000, size);
+    const cv::Mat img = cv::imread(png);
+    int r0 = size, r1 = -1, c0 = size, c1 = -1;
+    for (int y = 0; y < img.rows; ++y)
+      for (int x = 0; x < img.cols; ++x)
+        if (cv::norm(cv::Vec3d(img.at<cv::Vec3b>(y, x)) - cv::Vec3d(200, 60, 20)) < 40) {
+          r0 = std::min(r0, y);
+          r1 = std::max(r1, y);
+          c0 = std::min(c0, x);
+          c1 = std::max(c1, x);
+        }
+    rows = r1 - r0;
+    cols = c1 - c0;
+    top_row_of_last = r0;
+  };
+  int rows = 0, cols = 0, top = 0;
+  extent(Vec3::UnitZ(), rows, cols, top);
+  EXPECT_GE(rows, size / 2);  // measured (size - 40) / 1.1 = 418 px
+  EXPECT_LE(cols, 6);         // a vertical line (2 px wide, anti-aliased)
+  // A world whose up is -y (the first head frame: y down) sees the same walk
+  // along its vertical axis: no extent on the ground plane.
+  extent(-Vec3::UnitY(), rows, cols, top);
+  EXPECT_LE(rows, 6);
+  EXPECT_LE(cols, 6);
+  EXPECT_THROW(plot_trajectory_png(scratch("x.png").string(), recs, {}, {}, Vec3::Zero()), horopter::InvalidArgument);
 }

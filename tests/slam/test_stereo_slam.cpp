@@ -1,12 +1,13 @@
 // Image front end (StereoSlam): a synthetic stereo sequence with exact truth
 // (a textured fronto-parallel plane seen by a translating parallel rig: every
 // image is an exact sub-pixel shift of one texture) and bad input.
-#include <horopter/slam.hpp>
+#include "horopter/slam.hpp"
 
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
+#include <numbers>
 #include <cmath>
 #include <cstdio>
 
@@ -50,24 +51,18 @@ cv::Mat view(const cv::Mat& tex, double cam_x) {
   return out;
 }
 
-Eigen::Matrix<double, 12, 12> initial_cov() {
-  Eigen::Matrix<double, 12, 12> P = Eigen::Matrix<double, 12, 12>::Zero();
-  P.diagonal() << Vec3::Constant(1e-8), Vec3::Constant(1e-8), Vec3::Constant(0.05 * 0.05), Vec3::Constant(0.05 * 0.05);
-  return P;
-}
-
 }  // namespace
 
 TEST(SlamStereoFrontEnd, TracksATranslatingHeadOverATexturedPlane) {
   const cv::Mat tex = texture();
   for (Variant var : {Variant::ErrorState, Variant::Quaternion, Variant::Motor}) {
-    FilterOptions fo;
-    fo.variant = var;
-    fo.sigma_accel = 0.5;
-    fo.sigma_alpha = 0.5;
+    SlamOptions o;
+    o.filter.variant = var;
+    o.filter.sigma_accel = 0.5;
+    o.filter.sigma_alpha = 0.5;
     HeadState h0;
     h0.v = Vec3(0.3, 0, 0);  // true velocity 0.3 m/s along x
-    StereoSlam slam(parallel_calibration(), fo, FrontEndOptions{}, h0, initial_cov());
+    StereoSlam slam(parallel_calibration(), o, h0);
     const double dt = 0.05;
     int initialised_later = 0, accepted = 0;
     double max_err = 0;
@@ -91,10 +86,10 @@ TEST(SlamStereoFrontEnd, TracksATranslatingHeadOverATexturedPlane) {
     const Eigen::AngleAxisd rot(p.R);
     std::printf("variant %d: final position error %.4f m (max %.4f), rotation %.4f deg, accepted %d, new later %d\n",
                 static_cast<int>(var), (p.t - Vec3(0.3 * dt * (frames - 1), 0, 0)).norm(), max_err,
-                rot.angle() * 180 / M_PI, accepted, initialised_later);
+                rot.angle() * 180 / std::numbers::pi, accepted, initialised_later);
     // 0.885 m travelled; the scale comes from the 20 px disparity (0.5 px noise).
     EXPECT_LT(max_err, 0.03);
-    EXPECT_LT(rot.angle(), 0.5 * M_PI / 180);
+    EXPECT_LT(rot.angle(), 0.5 * std::numbers::pi / 180);
     EXPECT_GT(accepted, 15 * frames);
     EXPECT_GT(initialised_later, 0);  // features leaving the view were replaced from stereo
   }
@@ -102,7 +97,7 @@ TEST(SlamStereoFrontEnd, TracksATranslatingHeadOverATexturedPlane) {
 
 TEST(SlamStereoFrontEnd, BadInputThrowsAndLeavesTheFilterUnchanged) {
   const cv::Mat tex = texture();
-  StereoSlam slam(parallel_calibration(), FilterOptions{}, FrontEndOptions{}, HeadState{}, initial_cov());
+  StereoSlam slam(parallel_calibration());
   slam.process(view(tex, -kB / 2), view(tex, kB / 2), 0.05);
   ASSERT_GT(slam.filter().feature_count(), 0);
   const MatX P = slam.filter().covariance();
@@ -137,16 +132,16 @@ TEST(SlamStereoFrontEnd, BadInputThrowsAndLeavesTheFilterUnchanged) {
   EXPECT_NO_THROW(slam.process(view(tex, -kB / 2), view(tex, kB / 2), 0.05));
 
   // A calibration that does not match the images.
-  StereoSlam big(parallel_calibration(800, 600), FilterOptions{}, FrontEndOptions{}, HeadState{}, initial_cov());
+  StereoSlam big(parallel_calibration(800, 600));
   EXPECT_THROW(big.process(view(tex, -kB / 2), view(tex, kB / 2), 0.05), horopter::InvalidArgument);
   EXPECT_EQ(big.filter().feature_count(), 0);
   EXPECT_EQ(big.frames_processed(), 0);
   // principal point outside the image / unknown size: refused at construction
   EXPECT_THROW(
-      { StereoSlam s(parallel_calibration(320, 240), FilterOptions{}, FrontEndOptions{}, HeadState{}, initial_cov()); },
+      { StereoSlam s(parallel_calibration(320, 240)); },
       horopter::InvalidArgument);
   auto nosize = parallel_calibration();
   nosize.image_size.reset();
-  EXPECT_THROW({ StereoSlam s(nosize, FilterOptions{}, FrontEndOptions{}, HeadState{}, initial_cov()); },
+  EXPECT_THROW({ StereoSlam s(nosize); },
                horopter::InvalidArgument);
 }

@@ -6,7 +6,7 @@
 /// (The full front end -- feature detection, stereo triangulation of new
 /// features, the example program -- is not built yet; see docs/slam.md.)
 
-#include <horopter/slam/stereo_ekf.hpp>
+#include "horopter/slam/stereo_ekf.hpp"
 
 #include <opencv2/core.hpp>
 

@@ -3,7 +3,7 @@
 /// Pinhole camera with OpenCV's distortion model (k1 k2 p1 p2 k3) and the
 /// analytic Jacobian of the projection (the measurement model of Sec. 4.1).
 
-#include <horopter/slam/rotation.hpp>
+#include "horopter/slam/rotation.hpp"
 
 #include <optional>
 
@@ -76,7 +76,7 @@ struct StereoRig {
   Pose head_T_left, head_T_right;
 
   /// Rig from cv::stereoCalibrate's R, T (X_r = R X_l + T). The head frame is
-  /// the one of DESIGN.md: origin at the midpoint of the optical centres, x from
+  /// the one of docs/frames.md: origin at the midpoint of the optical centres, x from
   /// the left toward the right centre, z the part of the summed optical axes
   /// orthogonal to x, y = z x x.
   static StereoRig from_calibration(const CameraModel& left, const CameraModel& right, const Mat3& R_rl,

@@ -11,8 +11,8 @@
 /// A camera c with head_T_c = (Rc, tc) sees p_c = Rc^T (h - s tc), projected
 /// with the distortion model of camera.hpp.
 
-#include <horopter/slam/camera.hpp>
-#include <horopter/slam/head_model.hpp>
+#include "horopter/slam/camera.hpp"
+#include "horopter/slam/head_model.hpp"
 
 namespace horopter::slam {
 

@@ -30,20 +30,27 @@
 /// Eq. 13: t+ = t + (v + V) dt, R+ = R q((w + W) dt), v+ = v + V, w+ = w + W,
 /// with impulses V = a dt, W = alpha dt, a ~ N(0, sa^2 I), alpha ~ N(0, sw^2 I).
 
-#include <horopter/slam/motor.hpp>
+#include "horopter/slam/motor.hpp"
 
 #include <Eigen/Core>
+
+#include <array>
+#include <utility>
 
 namespace horopter::slam {
 
 enum class Variant { Quaternion, ErrorState, Motor };
 
+/// Names of the variants in option files, on command lines and in output.
+inline const std::array<std::pair<Variant, const char*>, 3>& enum_names(Variant) {
+  static const std::array<std::pair<Variant, const char*>, 3> names = {
+      {{Variant::ErrorState, "error_state"}, {Variant::Quaternion, "quaternion"}, {Variant::Motor, "motor"}}};
+  return names;
+}
+
 inline const char* to_string(Variant v) {
-  switch (v) {
-    case Variant::Quaternion: return "quaternion";
-    case Variant::ErrorState: return "error-state";
-    case Variant::Motor: return "motor";
-  }
+  for (const auto& [e, name] : enum_names(v))
+    if (e == v) return name;
   return "?";
 }
 
@@ -327,7 +334,7 @@ inline VecX head_correct(Variant var, const VecX& x, const VecX& dx, MatX* J_nor
   return xn;
 }
 
-/// Jacobian (6 x head_dim) of the pose error e = (log(R_true^T R_est)
+/// Jacobian (6 x head_dim) of the pose error e = (log(R_true^T R_est)
 /// as a head-frame rotation vector, t_est - t_true) with respect to the
 /// estimate's covariance coordinates, at the estimate.
 inline Eigen::Matrix<double, 6, Eigen::Dynamic> pose_error_jacobian(Variant var, const VecX& x) {

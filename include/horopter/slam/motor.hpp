@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// The head pose as a motor M = R + e_inf R' (paper Eqs. 9-12, signs of
-/// DESIGN.md "Motor split": R' = 1/2 t R, t = 2 <R' R~>_1).
+/// docs/conventions.md "Motor split": R' = 1/2 t R, t = 2 <R' R~>_1).
 ///
 /// Coefficient order of the 8-vector (the motor EKF's pose block):
 ///   [ R: scalar, e12, e13, e23 | R': e1, e2, e3, e123 ].
@@ -18,8 +18,8 @@
 /// coefficient orders (the core stores -R' in its e_i e_inf slots) and gives
 /// the filter the quaternion form of the bilinear products it differentiates.
 
-#include <horopter/cga/motor.hpp>
-#include <horopter/slam/rotation.hpp>
+#include "horopter/cga/motor.hpp"
+#include "horopter/slam/rotation.hpp"
 
 namespace horopter::slam {
 
@@ -93,7 +93,7 @@ inline Vec8 from_core(const cga::Motor<double>& c) {
 /// |M M~ - 1| (largest absolute coefficient), computed by the core's G(4,1) product.
 inline double motor_constraint_error(const Vec8& m) { return detail::to_core(m).unit_error(); }
 
-/// DESIGN.md orthogonalisation (R <- R/|R|, R' <- R'/|R|, R' <- R' - <R'R~>_3 R)
+/// The orthogonalisation of docs/conventions.md (R <- R/|R|, R' <- R'/|R|, R' <- R' - <R'R~>_3 R)
 /// by the core's cga::orthogonalize; optionally its 8x8 Jacobian in our
 /// coefficient order (used to project P).
 inline Vec8 motor_orthogonalise(const Vec8& m, Mat8* J_out_m = nullptr) {

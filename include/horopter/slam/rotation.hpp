@@ -4,7 +4,7 @@
 ///
 /// Quaternions are Eigen::Vector4d in the order (w, x, y, z) so that Jacobians
 /// have a fixed column order. A unit quaternion q is isomorphic to the rotor
-/// R = s + b12 e12 + b13 e13 + b23 e23 of DESIGN.md by w = s, x = -b23,
+/// R = s + b12 e12 + b13 e13 + b23 e23 of docs/conventions.md by w = s, x = -b23,
 /// y = b13, z = -b12 (see motor.hpp). rotate(q, a) = R(q) a uses the
 /// quadratic formula, which for a non-unit q equals |q|^2 times a rotation
 /// (MonoSLAM's convention; the filter renormalises after each update).

@@ -16,8 +16,9 @@
 ///    only inverses; P <- P - (P H^T L^-T)(P H^T L^-T)^T is one symmetric
 ///    rank-m update of the lower triangle, the only O(n^2) step.
 
-#include <horopter/error.hpp>
-#include <horopter/slam/feature_model.hpp>
+#include "horopter/error.hpp"
+#include "horopter/slam/feature_model.hpp"
+#include "horopter/slam/options.hpp"
 
 #include <cstdint>
 #include <limits>
@@ -60,28 +61,13 @@ struct StereoObservation {
   Vec2 left = Vec2::Zero(), right = Vec2::Zero();
 };
 
-struct FilterOptions {
-  Variant variant = Variant::ErrorState;
-  double sigma_accel = 2.0;   ///< linear acceleration noise (m/s^2)
-  double sigma_alpha = 2.0;   ///< angular acceleration noise (rad/s^2)
-  double sigma_pixel = 1.0;   ///< measurement noise (pixels, each coordinate)
-  double gate_probability = 0.999;  ///< chi^2 gate per feature measurement
-  int max_features = 400;     ///< bounded map: add_feature refuses beyond this
-  int max_failures = 10;      ///< consecutive failures that delete a feature
-  int min_matched = 4;        ///< fewer accepted features -> "too few features"
-  /// Features whose triangulated depth exceeds this are initialised in
-  /// inverse depth (FeatureType::InverseDepth); +inf = always Xyz.
-  double inverse_depth_beyond = std::numeric_limits<double>::infinity();
-  double image_border = 0.0;  ///< pixels; predicted-in-view test margin
-};
-
 /// What one update did.
 struct UpdateReport {
   int predicted_in_view = 0;  ///< features predicted inside at least one image
   int observed = 0;           ///< observations given
   int accepted = 0;           ///< passed the gate and used
   int rejected = 0;           ///< failed the gate
-  int deleted = 0;            ///< features deleted for repeated failure
+  int deleted = 0;            ///< features deleted by the deletion policy (FilterOptions::max_failures)
   int rows = 0;               ///< measurement rows used
   double nis = 0.0;           ///< nu^T S^-1 nu of the joint update
   bool too_few_features = false;  ///< accepted < min_matched: caller should add features
@@ -140,12 +126,17 @@ class StereoEkf {
   /// Ids of the features predicted inside at least one image.
   [[nodiscard]] std::vector<int> features_in_view() const;
 
-  /// EKF update with the matched observations. Features predicted in view but
-  /// absent or gated out count a failure, except those listed in
-  /// `not_searched` (the caller did not look for them, e.g. because their
-  /// appearance from the current viewpoint is not predictable). Throws
-  /// InvalidArgument (filter unchanged) for an unknown or repeated id, a
-  /// non-finite coordinate or an observation with no camera.
+  /// EKF update with the matched observations, in four steps: gate (each
+  /// observation linearised and tested alone, chi^2 with 2 or 4 dof, from the
+  /// head and its feature's blocks), joint update (one Cholesky of S, one
+  /// symmetric rank-m update of P), correct (state correction, quaternion
+  /// normalisation or motor orthogonalisation with their covariance
+  /// projection), count failures (the deletion policy of FilterOptions).
+  /// Features predicted in view but absent or gated out count a failure,
+  /// except those listed in `not_searched` (the caller did not look for
+  /// them, e.g. because their appearance from the current viewpoint is not
+  /// predictable). Throws InvalidArgument (filter unchanged) for an unknown
+  /// or repeated id, a non-finite coordinate or an observation with no camera.
   UpdateReport update(const std::vector<StereoObservation>& observations, const std::vector<int>& not_searched = {});
 
   /// One-observation consensus (the hypothesis step of 1-point RANSAC,
@@ -194,11 +185,44 @@ class StereoEkf {
     MatX Hh, Hf;
   };
   Linearisation linearise(const StereoObservation& o, int k) const;
+  /// The one in-view test: the point is in front of camera c (0 left, 1
+  /// right) and its prediction lies inside the image, image_border px in.
+  [[nodiscard]] bool in_view(const StereoPrediction& p, int c) const;
+  [[nodiscard]] bool in_view(const StereoPrediction& p) const { return in_view(p, 0) || in_view(p, 1); }
+  /// Innovation covariance H P H^T + R of one feature's rows from the head
+  /// block, the feature's block and their cross block only.
+  [[nodiscard]] MatX feature_innovation_covariance(const MatX& Hh, const MatX& Hf, const Feature& f) const;
+  /// The H_head rows of all observations, stacked (m x head_dim).
+  [[nodiscard]] MatX stacked_head_rows(const std::vector<Linearisation>& rows) const;
+  /// P H^T (n x m) of the stacked rows, built once per update (and once per
+  /// consensus hypothesis): the head block column times Hh^T, plus each
+  /// observed feature's block column times its H_feat rows (the upper part
+  /// read as transposed rows of the lower triangle). Hh = stacked_head_rows(rows).
+  [[nodiscard]] MatX cross_covariance(const std::vector<Linearisation>& rows, const MatX& Hh) const;
+  /// S = H (P H^T) + R (symmetrised) from the rows of P H^T at the head and the observed features.
+  [[nodiscard]] MatX innovation_covariance(const std::vector<Linearisation>& rows, const MatX& Hh,
+                                           const MatX& PHt) const;
   /// cols (n x m) += P(:, feature block of f) HfT, from the stored lower triangle.
   void add_feature_columns(Eigen::Ref<MatX> cols, const Feature& f, const MatX& HfT) const;
   /// Feature parameters after the state correction dx (E = Exp(theta), Jl =
   /// J_l(theta) of the head's rotation correction for invariant features).
   Vec6 corrected_feature(const Feature& f, const Eigen::VectorXd& dx, const Mat3& E, const Mat3& Jl) const;
+
+  // ---- the steps of update() ----
+  /// Indices of the observed features; throws (nothing changed) for bad observations.
+  std::vector<int> check_observations(const std::vector<StereoObservation>& observations, const char* function) const;
+  /// Linearises each observation and keeps those inside the chi^2 gate
+  /// (matched[k] set for their features); the others are counted rejected.
+  std::vector<Linearisation> gate(const std::vector<StereoObservation>& observations, const std::vector<int>& idx,
+                                  std::vector<char>& matched, UpdateReport& rep);
+  /// The joint EKF update of the accepted rows: P <- P - W W^T; returns dx.
+  Eigen::VectorXd joint_update(const std::vector<Linearisation>& accepted, UpdateReport& rep);
+  /// Applies dx to the head and the features, then the quaternion
+  /// normalisation / motor orthogonalisation with its covariance projection.
+  void correct(const Eigen::VectorXd& dx);
+  /// Failures of the features predicted in view and not matched (except
+  /// not_searched), and the deletion policy.
+  void count_failures(const std::vector<char>& matched, const std::vector<int>& not_searched, UpdateReport& rep);
 
   int index_of(int id) const;
   MatX sym_block(int off, int size) const;
@@ -216,10 +240,14 @@ class StereoEkf {
   long frame_ = 0;
   int next_id_ = 0;
   StageTimings timings_;
+  double gate_[5] = {0, 0, 0, 0, 0};  ///< chi^2 gate for 1..4 rows, computed once
 };
 
-/// Quantile of the chi^2 distribution with `dof` degrees of freedom
-/// (bisection on the closed-form CDF for even dof <= 200, Wilson-Hilferty otherwise).
+/// Quantile of the chi^2 distribution with `dof` degrees of freedom: closed
+/// form for dof 2 (-2 ln(1 - p)), Newton's method on the exact CDF (from the
+/// Wilson-Hilferty start, a few steps) for other dof <= 200, Wilson-Hilferty
+/// beyond. The filter computes its gate thresholds once, at construction.
+/// @throws horopter::InvalidArgument p outside (0, 1) or dof < 1.
 double chi2_quantile(double p, int dof);
 
 }  // namespace horopter::slam

@@ -1,0 +1,208 @@
+#pragma once
+/// @file
+/// The options of the slam module, in one place: the filter's
+/// (FilterOptions), the image front end's (FrontEndOptions, with its ZNCC
+/// matcher as a stereo::ZnccParams) and the initial uncertainty of the head
+/// (InitialUncertainty), gathered in SlamOptions. The defaults are the
+/// settings the corridor loop and the Fig. 9 sequence were measured with
+/// (docs/results.md), so that SlamOptions{} is a working configuration.
+///
+/// SlamOptions are read from and written to one JSON file
+/// (read_slam_options / write_slam_options; every field written, in the order
+/// below; a file may leave fields out; an unknown key is an error naming it),
+/// the file that slam_run takes with --config and prints with --print-config.
+
+#include "horopter/slam/head_model.hpp"
+#include "horopter/stereo/zncc.hpp"
+
+#include <filesystem>
+#include <limits>
+#include <string>
+#include <type_traits>
+
+namespace horopter::slam {
+
+/// The variant of that name ("error_state", "quaternion", "motor").
+/// @throws horopter::InvalidArgument another name.
+Variant variant_from_string(const std::string& name);
+
+struct FilterOptions {
+  Variant variant = Variant::ErrorState;
+  double sigma_accel = 2.0;   ///< linear acceleration noise (m/s^2)
+  double sigma_alpha = 2.0;   ///< angular acceleration noise (rad/s^2)
+  double sigma_pixel = 1.0;   ///< measurement noise (pixels, each coordinate)
+  double gate_probability = 0.999;  ///< chi^2 gate per feature measurement
+  int max_features = 400;     ///< bounded map: add_feature refuses beyond this
+  /// Deletion policy (the only one): a feature predicted in view but not
+  /// matched (or gated out) in `max_failures` consecutive frames is deleted,
+  /// unless it was matched `keep_if_matched` times or more before: such
+  /// well-established features stay in the map, out of view or not, so that
+  /// they can be re-observed when the head returns (the loop, Sec. 4.4).
+  /// keep_if_matched = 0 keeps none for its history.
+  int max_failures = 6;
+  int keep_if_matched = 15;
+  int min_matched = 4;        ///< fewer accepted features -> "too few features"
+  /// Features whose triangulated depth exceeds this are initialised in
+  /// inverse depth (FeatureType::InverseDepth); +inf = always Xyz.
+  double inverse_depth_beyond = std::numeric_limits<double>::infinity();
+  double image_border = 6.0;  ///< pixels; the predicted-in-view test's margin
+};
+
+/// The epipolar matcher of the front end's new features: ZnccParams::epipolar()
+/// (11x11, parabola sub-pixel) over d in [-110, 150] px (verging eyes: the
+/// disparity changes sign), ZNCC >= 0.9, uniqueness 0.2, left-right check.
+inline stereo::ZnccParams front_end_matcher() {
+  stereo::ZnccParams p = stereo::ZnccParams::epipolar();
+  p.half_window = 5;
+  p.d_min = -110;
+  p.d_max = 150;
+  p.min_score = 0.9;
+  p.uniqueness = 0.2;
+  return p;
+}
+
+struct FrontEndOptions {
+  int patch_half = 5;            ///< searched template is (2h+1)^2
+  /// The patch stored at initialisation is (2s+1)^2 (s >= patch_half) and
+  /// is warped into the predicted view before each search
+  /// (patch_warp_jacobian); s = patch_half stores the template unwarped.
+  int patch_source_half = 15;
+  /// Features whose predicted appearance changed too much since their patch
+  /// was cut are not searched (and not counted as failures): scale change
+  /// beyond this factor either way, or a viewing direction more than
+  /// max_view_angle_deg away (MonoSLAM's limits for a planar patch).
+  double max_scale_change = 2.0;
+  double max_view_angle_deg = 45.0;
+  double search_sigma = 3.0;     ///< active search inside the n-sigma ellipse
+  double min_score = 0.8;        ///< ZNCC acceptance of the active search
+  /// Ambiguity test of the active search: a second ZNCC peak within this
+  /// margin of the best rejects the match (repeated textures; matters most
+  /// when the search regions are large, e.g. at a loop closure). 0 = off.
+  double search_margin = 0.05;
+  /// Association of uncertain predictions (e.g. the start's features when the
+  /// head comes back at the end of a loop): matches whose search region has a
+  /// standard deviation above `uncertain_sigma_px` (larger axis) are used only
+  /// when at least `min_consensus` of them support one another in the
+  /// one-observation consensus of StereoEkf::consensus (1-point RANSAC's
+  /// hypothesis step, threshold `consensus_px`); otherwise they wait for a
+  /// later frame (not counted as failures). 0 = off.
+  double uncertain_sigma_px = 6.0;
+  int min_consensus = 3;
+  double consensus_px = 3.0;
+  int max_search_radius = 60;    ///< px cap of the search region
+  int target_in_view = 24;       ///< initialise new features when fewer are matched
+  int max_new_per_frame = 12;    ///< features added per initialisation
+  int corner_candidates = 200;   ///< Shi-Tomasi corners detected per initialisation
+  double corner_min_distance = 20;  ///< px between new corners and tracked features
+  int border = 12;               ///< px kept free at the image border for new corners
+  double sigma_triangulation_px = 0.5;  ///< pixel noise used for the triangulation covariance
+  double min_depth = 0.3, max_depth = 12.0;  ///< accepted depth of new features (m, left camera z)
+  /// ZNCC matching of new corners along the epipolar line of the current rig
+  /// (stereo::ZnccMatcher::match_epipolar: the rectified-only fields must stay off).
+  stereo::ZnccParams matcher = front_end_matcher();
+};
+
+/// Standard deviations of the initial head state (the filter's 12x12 initial
+/// covariance is their squares on the diagonal, in the order rotation,
+/// position, velocity, angular velocity). The defaults start the filter at a
+/// known pose (e.g. the first ground-truth pose) with an unknown motion.
+struct InitialUncertainty {
+  double sigma_rotation = 1e-4;          ///< rad, each axis (head frame)
+  double sigma_position = 1e-4;          ///< m, each axis (world)
+  double sigma_velocity = 0.05;          ///< m/s, each axis (world)
+  double sigma_angular_velocity = 0.05;  ///< rad/s, each axis (head frame)
+
+  /// diag(sigma_rotation^2 I3, sigma_position^2 I3, sigma_velocity^2 I3, sigma_angular_velocity^2 I3).
+  [[nodiscard]] Eigen::Matrix<double, 12, 12> covariance() const;
+};
+
+/// Everything the slam module can be told, in one struct (one JSON file).
+struct SlamOptions {
+  FilterOptions filter;
+  FrontEndOptions front_end;
+  InitialUncertainty initial;
+};
+
+// ---- the one list of the fields of each struct (option files) ----
+
+template <class P, class V>
+  requires std::is_same_v<std::remove_const_t<P>, FilterOptions>
+void visit_fields(P& p, V&& v) {
+  v("variant", p.variant);
+  v("sigma_accel", p.sigma_accel);
+  v("sigma_alpha", p.sigma_alpha);
+  v("sigma_pixel", p.sigma_pixel);
+  v("gate_probability", p.gate_probability);
+  v("max_features", p.max_features);
+  v("max_failures", p.max_failures);
+  v("keep_if_matched", p.keep_if_matched);
+  v("min_matched", p.min_matched);
+  v("inverse_depth_beyond", p.inverse_depth_beyond);
+  v("image_border", p.image_border);
+}
+
+template <class P, class V>
+  requires std::is_same_v<std::remove_const_t<P>, FrontEndOptions>
+void visit_fields(P& p, V&& v) {
+  v("patch_half", p.patch_half);
+  v("patch_source_half", p.patch_source_half);
+  v("max_scale_change", p.max_scale_change);
+  v("max_view_angle_deg", p.max_view_angle_deg);
+  v("search_sigma", p.search_sigma);
+  v("min_score", p.min_score);
+  v("search_margin", p.search_margin);
+  v("uncertain_sigma_px", p.uncertain_sigma_px);
+  v("min_consensus", p.min_consensus);
+  v("consensus_px", p.consensus_px);
+  v("max_search_radius", p.max_search_radius);
+  v("target_in_view", p.target_in_view);
+  v("max_new_per_frame", p.max_new_per_frame);
+  v("corner_candidates", p.corner_candidates);
+  v("corner_min_distance", p.corner_min_distance);
+  v("border", p.border);
+  v("sigma_triangulation_px", p.sigma_triangulation_px);
+  v("min_depth", p.min_depth);
+  v("max_depth", p.max_depth);
+  v("matcher", p.matcher);
+}
+
+template <class P, class V>
+  requires std::is_same_v<std::remove_const_t<P>, InitialUncertainty>
+void visit_fields(P& p, V&& v) {
+  v("sigma_rotation", p.sigma_rotation);
+  v("sigma_position", p.sigma_position);
+  v("sigma_velocity", p.sigma_velocity);
+  v("sigma_angular_velocity", p.sigma_angular_velocity);
+}
+
+template <class P, class V>
+  requires std::is_same_v<std::remove_const_t<P>, SlamOptions>
+void visit_fields(P& p, V&& v) {
+  v("filter", p.filter);
+  v("front_end", p.front_end);
+  v("initial", p.initial);
+}
+
+// ---- checks and the option file ----
+
+/// @throws horopter::InvalidArgument a field out of range, named
+///         ("FilterOptions: max_failures must be >= 1 (0)").
+void validate(const FilterOptions& options);
+/// The same for the front end, its matcher (as match_epipolar takes it:
+/// stereo::ZnccParams' ranges and its rectified-only fields off) included.
+void validate(const FrontEndOptions& options);
+void validate(const InitialUncertainty& options);
+void validate(const SlamOptions& options);
+
+/// The options as JSON text (every field, 2-space indented).
+[[nodiscard]] std::string to_json(const SlamOptions& options);
+/// Options from JSON text: the fields present replace the defaults; then validate().
+/// @throws horopter::IoError a syntax error (line and column); horopter::InvalidArgument
+///         an unknown key, a value of the wrong type or out of range (the key named).
+[[nodiscard]] SlamOptions slam_options_from_json(const std::string& text, const std::string& file = {});
+/// slam_options_from_json() of a file (IoError if it cannot be read).
+[[nodiscard]] SlamOptions read_slam_options(const std::filesystem::path& file);
+/// Writes to_json(options) through a temporary file and a rename.
+void write_slam_options(const std::filesystem::path& file, const SlamOptions& options);
+
+}  // namespace horopter::slam
