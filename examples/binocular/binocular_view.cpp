@@ -2,7 +2,8 @@
 // calibration in; the cortical image (wedge–dipole model, both hemifields),
 // the cyclopean view and the 3D log-polar voxel grid summary out
 // (docs/binocular.md, "Example program"). Every output is written to a
-// temporary file and renamed.
+// temporary file and renamed. --print-config prints the options as JSON (for
+// --config FILE): their defaults, then the file, then the command line.
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
@@ -12,6 +13,7 @@
 #include <fstream>
 #include <iostream>
 #include <numbers>
+#include <type_traits>
 
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -19,6 +21,8 @@
 
 #include "horopter/binocular.hpp"
 #include "horopter/detail/atomic_file.hpp"
+#include "horopter/detail/grey.hpp"
+#include "horopter/detail/json.hpp"
 
 using namespace horopter;
 using namespace horopter::binocular;
@@ -31,76 +35,119 @@ void write_text_atomic(const std::filesystem::path& path, const std::string& tex
 
 cv::Mat read_image(const std::string& path, int flags) {
   cv::Mat m = cv::imread(path, flags);
-  if (m.empty()) throw IoError("cannot read the image", path);
+  if (m.empty()) throw IoError("binocular_view: cannot read the image", path);
   return m;
+}
+
+/// The options (not the files): what --config reads and --print-config writes.
+struct ViewConfig {
+  double disparity_scale = 1.0;  ///< stored value per pixel of disparity (16 for SGBM PNGs)
+  double focal = 0;              ///< px (without a calibration file)
+  double cx = -1, cy = -1;       ///< px; -1: the image centre
+  double baseline = 0;           ///< m (without a calibration file)
+  double doffs = 0;              ///< disparity offset cx' - cx (px)
+  double fixation_depth = 0;     ///< draw the Vieth-Mueller circle of a fixation at this depth (m; 0: none)
+  int num_disparities = 128;     ///< cv::StereoSGBM numDisparities (multiple of 16)
+  int sgbm_block = 5;            ///< cv::StereoSGBM block size
+  int grid_bins = 32;            ///< cells per axis of the (sigma, tau, kappa) grid
+};
+
+template <class P, class V>
+  requires std::is_same_v<std::remove_const_t<P>, ViewConfig>
+void visit_fields(P& p, V&& v) {
+  v("disparity_scale", p.disparity_scale);
+  v("focal", p.focal);
+  v("cx", p.cx);
+  v("cy", p.cy);
+  v("baseline", p.baseline);
+  v("doffs", p.doffs);
+  v("fixation_depth", p.fixation_depth);
+  v("num_disparities", p.num_disparities);
+  v("sgbm_block", p.sgbm_block);
+  v("grid_bins", p.grid_bins);
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"Horopter binocular view: cortical image, cyclopean view, log-polar voxel grid"};
-  std::string left, right, disparity_path, calib, out;
-  double disparity_scale = 1.0;
-  RectifiedCamera cam{0, -1, -1, 0, 0};
-  double fixation_depth = 0;
-  int num_disp = 128, block = 5;
-  LogPolarGridSpec spec;
-  spec.sigma = {0.0, 0.3, 60};
-  spec.tau = {-1.0, 1.0, 40};
-  spec.kappa = {-1.0, 1.0, 40};
-  app.add_option("--left", left, "rectified left image")->required()->check(CLI::ExistingFile);
-  app.add_option("--right", right, "rectified right image (disparity by cv::StereoSGBM when --disparity is absent)")
-      ->check(CLI::ExistingFile);
-  app.add_option("--disparity", disparity_path, "disparity map (pixels x --disparity-scale; 0 = unknown)")
-      ->check(CLI::ExistingFile);
-  app.add_option("--disparity-scale", disparity_scale, "stored value per pixel of disparity (16 for SGBM PNGs)")
-      ->check(CLI::PositiveNumber);
-  app.add_option("--calib", calib, "OpenCV YAML/XML with the 4x4 reprojection matrix Q of cv::stereoRectify")
-      ->check(CLI::ExistingFile);
-  app.add_option("--focal", cam.focal, "focal length [px] (without --calib)");
-  app.add_option("--cx", cam.cx, "principal point x [px] (default: image centre)");
-  app.add_option("--cy", cam.cy, "principal point y [px] (default: image centre)");
-  app.add_option("--baseline", cam.baseline, "baseline [m] (without --calib)");
-  app.add_option("--doffs", cam.doffs, "disparity offset cx' - cx [px]: Z = f B / (d + doffs)");
-  app.add_option("--fixation-depth", fixation_depth, "draw the Vieth-Mueller circle of a fixation at this depth [m]");
-  app.add_option("--num-disparities", num_disp, "StereoSGBM numDisparities (multiple of 16)");
-  int grid_bins = 32;
-  app.add_option("--grid-bins", grid_bins, "cells per axis of the (sigma, tau, kappa) grid, fitted to the data")
-      ->check(CLI::PositiveNumber);
-  app.add_option("--out", out, "output folder (created)")->required();
-  CLI11_PARSE(app, argc, argv);
   try {
-    const cv::Mat img = read_image(left, cv::IMREAD_GRAYSCALE);
+    // Defaults, then the --config file, then the command line.
+    ViewConfig c;
+    if (const std::string f = horopter::detail::config_argument(argc, argv); !f.empty())
+      c = horopter::detail::options_from_text<ViewConfig>(horopter::detail::read_text_file(f, "binocular_view config"),
+                                                          "binocular_view config", f);
+    std::string left, right, disparity_path, calib, out, config;
+    bool print_config = false;
+    app.add_option("--config", config, "options file (JSON, as --print-config writes it)");
+    app.add_flag("--print-config", print_config, "print the options as JSON and exit");
+    app.add_option("--left", left, "rectified left image")->check(CLI::ExistingFile);
+    app.add_option("--right", right, "rectified right image (disparity by cv::StereoSGBM when --disparity is absent)")
+        ->check(CLI::ExistingFile);
+    app.add_option("--disparity", disparity_path, "disparity map (pixels x --disparity-scale; 0 = unknown)")
+        ->check(CLI::ExistingFile);
+    app.add_option("--disparity-scale", c.disparity_scale, "stored value per pixel of disparity (16 for SGBM PNGs)")
+        ->check(CLI::PositiveNumber);
+    app.add_option("--calib", calib, "OpenCV YAML/XML with the 4x4 reprojection matrix Q of cv::stereoRectify")
+        ->check(CLI::ExistingFile);
+    app.add_option("--focal", c.focal, "focal length [px] (without --calib)");
+    app.add_option("--cx", c.cx, "principal point x [px] (default: image centre)");
+    app.add_option("--cy", c.cy, "principal point y [px] (default: image centre)");
+    app.add_option("--baseline", c.baseline, "baseline [m] (without --calib)");
+    app.add_option("--doffs", c.doffs, "disparity offset cx' - cx [px]: Z = f B / (d + doffs)");
+    app.add_option("--fixation-depth", c.fixation_depth, "draw the Vieth-Mueller circle of a fixation at this depth [m]");
+    app.add_option("--num-disparities", c.num_disparities, "StereoSGBM numDisparities (multiple of 16)");
+    app.add_option("--grid-bins", c.grid_bins, "cells per axis of the (sigma, tau, kappa) grid, fitted to the data")
+        ->check(CLI::PositiveNumber);
+    app.add_option("--out", out, "output folder (created)");
+    app.parse(argc, argv);
+    if (!(c.disparity_scale > 0)) throw InvalidArgument("binocular_view: disparity_scale must be > 0", {}, std::to_string(c.disparity_scale));
+    if (c.grid_bins < 1) throw InvalidArgument("binocular_view: grid_bins must be >= 1", {}, std::to_string(c.grid_bins));
+    if (c.sgbm_block < 1 || c.sgbm_block % 2 == 0)
+      throw InvalidArgument("binocular_view: sgbm_block must be odd and >= 1", {}, std::to_string(c.sgbm_block));
+    if (print_config) {
+      std::cout << horopter::detail::options_to_text(c);
+      return 0;
+    }
+    if (left.empty() || out.empty()) throw InvalidArgument("binocular_view: give --left and --out");
+    RectifiedCamera cam{c.focal, c.cx, c.cy, c.baseline, c.doffs};
+    const double disparity_scale = c.disparity_scale, fixation_depth = c.fixation_depth;
+    const int num_disp = c.num_disparities, block = c.sgbm_block, grid_bins = c.grid_bins;
+    LogPolarGridSpec spec;
+    spec.sigma = {0.0, 0.3, 60};
+    spec.tau = {-1.0, 1.0, 40};
+    spec.kappa = {-1.0, 1.0, 40};
+    const cv::Mat img = horopter::detail::read_grey(left, "binocular_view");
     if (!calib.empty()) {
       cv::FileStorage fs(calib, cv::FileStorage::READ);
       cv::Mat q;
       fs["Q"] >> q;
-      if (q.empty() || q.rows != 4 || q.cols != 4) throw IoError("no 4x4 matrix Q in the calibration file", calib, "Q");
+      if (q.empty() || q.rows != 4 || q.cols != 4) throw IoError("binocular_view: no 4x4 matrix Q in the calibration file", calib, "Q");
       cv::Matx44d Q;
       q.convertTo(cv::Mat(4, 4, CV_64F, Q.val), CV_64F);
       cam = RectifiedCamera::from_Q(Q);
     } else {
-      if (!(cam.focal > 0 && cam.baseline > 0)) throw InvalidArgument("give --calib, or --focal and --baseline (> 0)");
+      if (!(cam.focal > 0 && cam.baseline > 0)) throw InvalidArgument("binocular_view: give --calib, or --focal and --baseline (> 0)");
       if (cam.cx < 0) cam.cx = (img.cols - 1) / 2.0;
       if (cam.cy < 0) cam.cy = (img.rows - 1) / 2.0;
     }
     cv::Mat disp;
     if (!disparity_path.empty()) {
       cv::Mat raw = read_image(disparity_path, cv::IMREAD_UNCHANGED);
-      if (raw.channels() != 1) throw InvalidArgument("the disparity map must have one channel", disparity_path);
+      if (raw.channels() != 1) throw InvalidArgument("binocular_view: the disparity map must have one channel", disparity_path);
       raw.convertTo(disp, CV_32F, 1.0 / disparity_scale);
     } else if (!right.empty()) {
-      const cv::Mat r = read_image(right, cv::IMREAD_GRAYSCALE);
-      if (r.size() != img.size()) throw InvalidArgument("left and right images differ in size", right);
+      const cv::Mat r = horopter::detail::read_grey(right, "binocular_view");
+      if (r.size() != img.size()) throw InvalidArgument("binocular_view: the left and right images differ in size", right);
       auto sgbm = cv::StereoSGBM::create(0, num_disp, block, 8 * block * block, 32 * block * block, 1, 63, 10, 100, 2,
                                          cv::StereoSGBM::MODE_SGBM);
       cv::Mat d16;
       sgbm->compute(img, r, d16);
       d16.convertTo(disp, CV_32F, 1.0 / 16.0);
     } else {
-      throw InvalidArgument("give --disparity or --right");
+      throw InvalidArgument("binocular_view: give --disparity or --right");
     }
-    if (disp.size() != img.size()) throw InvalidArgument("the disparity map and the image differ in size");
+    if (disp.size() != img.size()) throw InvalidArgument("binocular_view: the disparity map and the image differ in size");
     std::filesystem::create_directories(out);
     const std::filesystem::path dir(out);
 
@@ -184,6 +231,8 @@ int main(int argc, char** argv) {
     write_text_atomic(dir / "voxels.json", j.dump(2) + "\n");
     std::cout << "binocular_view: " << pts.points.size() << " points, " << grid.occupied() << " occupied voxels of "
               << grid.cells() << "; wrote " << (dir / "cortical.png").string() << ", cyclopean.png, voxels.json\n";
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
   } catch (const Error& e) {
     std::cerr << "binocular_view: " << e.what() << "\n";
     return 1;

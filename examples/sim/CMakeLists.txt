@@ -1,15 +1,10 @@
 find_package(CLI11 CONFIG REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 add_executable(sim_render sim_render.cpp)
-target_link_libraries(sim_render PRIVATE horopter::sim CLI11::CLI11)
+target_link_libraries(sim_render PRIVATE horopter::sim CLI11::CLI11 nlohmann_json::nlohmann_json)
 # Default for ${HOROPTER_DATA_CACHE} in scene files (overridden by the
 # environment variable HOROPTER_DATA_CACHE or --data-cache).
 target_compile_definitions(sim_render PRIVATE
   HOROPTER_DEFAULT_DATA_CACHE="${PROJECT_SOURCE_DIR}/.cache/data")
 horopter_target_warnings(sim_render)
 
-# bench/bench_sim.cpp loads the corridor scene from the source tree (the
-# bench folder is configured before this one, so the target exists here).
-if(TARGET bench_sim)
-  target_compile_definitions(bench_sim PRIVATE
-    HOROPTER_SIM_SCENES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenes")
-endif()

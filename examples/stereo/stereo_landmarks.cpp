@@ -3,11 +3,14 @@
 //   stereo_landmarks calibrate --pairs DIR [--board 9x6] [--square 0.025] --out calib.yml
 //       chessboard calibration from DIR/left*.{jpg,png} + DIR/right*.{jpg,png}
 //   stereo_landmarks match --calib calib.yml (--left L --right R | --left-dir DL --right-dir DR)
-//       [--roi x,y,w,h] [--points canny|corners] [--dmin 0 --dmax 63] [--window 11]
-//       [--sigma 0.5] [--share 0.9] --out DIR
+//       [--roi x,y,w,h] [--points canny|corners] [--preset paper|middlebury] [--dmin 0 --dmax 63]
+//       [--window 11] [--sigma 0.5] [--share 0.9] --out DIR
 //       per pair: <stem>_matches.csv, <stem>_cloud.ply (per-point covariance trace),
 //       <stem>_disparity.png; the landmark's centre of gravity, covering sphere and
 //       plane on stdout. Every file is written to a temporary name and renamed.
+//   stereo_landmarks --print-config [subcommand options]   the options as JSON (for --config FILE)
+// The options: their defaults, then the --config file, then the command line
+// (--preset replaces the whole matcher, the matcher flags then change it).
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -15,12 +18,15 @@
 #include <iostream>
 #include <sstream>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include <CLI/CLI.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "horopter/detail/atomic_file.hpp"
+#include "horopter/detail/json.hpp"
 #include "horopter/error.hpp"
 #include "horopter/stereo.hpp"
 
@@ -31,7 +37,7 @@ namespace {
 
 std::vector<fs::path> images_with_prefix(const fs::path& dir, const std::string& prefix) {
   std::vector<fs::path> out;
-  if (!fs::is_directory(dir)) throw horopter::IoError("Not a folder.", dir.string());
+  if (!fs::is_directory(dir)) throw horopter::IoError("stereo_landmarks: not a folder", dir.string());
   for (const auto& e : fs::directory_iterator(dir)) {
     const std::string n = e.path().filename().string();
     std::string ext = e.path().extension().string();
@@ -43,32 +49,16 @@ std::vector<fs::path> images_with_prefix(const fs::path& dir, const std::string&
   return out;
 }
 
-/// Writes text through a temporary file in the same folder, then renames it.
 void write_atomic(const fs::path& file, const std::string& text) {
-  const fs::path tmp = file.parent_path() / ("." + file.filename().string() + ".tmp");
-  {
-    std::ofstream o(tmp, std::ios::binary);
-    if (!o) throw horopter::IoError("Cannot write file.", file.string());
-    o << text;
-    if (!o) throw horopter::IoError("Cannot write file.", file.string());
-  }
-  std::error_code ec;
-  fs::rename(tmp, file, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    throw horopter::IoError("Cannot rename file into place.", file.string());
-  }
+  horopter::detail::write_stream_atomically(file, [&](std::ostream& o) { o << text; }, true);
 }
 
 void write_png_atomic(const fs::path& file, const cv::Mat& img) {
-  const fs::path tmp = file.parent_path() / ("." + file.stem().string() + ".tmp.png");
-  if (!cv::imwrite(tmp.string(), img)) throw horopter::IoError("Cannot write image.", file.string());
-  std::error_code ec;
-  fs::rename(tmp, file, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    throw horopter::IoError("Cannot rename image into place.", file.string());
-  }
+  std::vector<uchar> buf;
+  if (!cv::imencode(".png", img, buf)) throw horopter::IoError("stereo_landmarks: cannot encode the image", file.string());
+  horopter::detail::write_stream_atomically(
+      file, [&](std::ostream& o) { o.write(reinterpret_cast<const char*>(buf.data()), static_cast<std::streamsize>(buf.size())); },
+      true);
 }
 
 cv::Rect parse_roi(const std::string& s, cv::Size size) {
@@ -77,19 +67,61 @@ cv::Rect parse_roi(const std::string& s, cv::Size size) {
   char c1, c2, c3;
   std::istringstream in(s);
   if (!(in >> x >> c1 >> y >> c2 >> w >> c3 >> h) || c1 != ',' || c2 != ',' || c3 != ',')
-    throw horopter::InvalidArgument("--roi must be x,y,w,h.", {}, s);
+    throw horopter::InvalidArgument("stereo_landmarks: --roi must be x,y,w,h", {}, s);
   return {x, y, w, h};
 }
 
-int run_calibrate(const fs::path& dir, const std::string& board, double square, const fs::path& out) {
+/// The options of both subcommands (not the files): what --config reads and --print-config writes.
+struct CalibrateOptions {
+  std::string board = "9x6";  ///< inner corners WxH
+  double square = 0.025;      ///< square size (unit of T)
+};
+struct MatchOptions {
+  std::string roi;            ///< x,y,w,h in the rectified left image ("": the whole image)
+  std::string points = "canny";  ///< canny or corners
+  int max_corners = 2000;
+  double sigma = 0.5, share = 0.9, plane_threshold = 0.005;
+  ZnccParams matcher = ZnccParams::paper();
+};
+struct Options {
+  CalibrateOptions calibrate;
+  MatchOptions match;
+};
+
+template <class P, class V>
+  requires std::is_same_v<std::remove_const_t<P>, CalibrateOptions>
+void visit_fields(P& p, V&& v) {
+  v("board", p.board);
+  v("square", p.square);
+}
+template <class P, class V>
+  requires std::is_same_v<std::remove_const_t<P>, MatchOptions>
+void visit_fields(P& p, V&& v) {
+  v("roi", p.roi);
+  v("points", p.points);
+  v("max_corners", p.max_corners);
+  v("sigma", p.sigma);
+  v("share", p.share);
+  v("plane_threshold", p.plane_threshold);
+  v("matcher", p.matcher);
+}
+template <class P, class V>
+  requires std::is_same_v<std::remove_const_t<P>, Options>
+void visit_fields(P& p, V&& v) {
+  v("calibrate", p.calibrate);
+  v("match", p.match);
+}
+
+int run_calibrate(const fs::path& dir, const CalibrateOptions& o, const fs::path& out) {
   int bw = 0, bh = 0;
-  if (std::sscanf(board.c_str(), "%dx%d", &bw, &bh) != 2) throw horopter::InvalidArgument("--board must be WxH.", {}, board);
+  if (std::sscanf(o.board.c_str(), "%dx%d", &bw, &bh) != 2)
+    throw horopter::InvalidArgument("stereo_landmarks: --board must be WxH", {}, o.board);
   const auto L = images_with_prefix(dir, "left"), R = images_with_prefix(dir, "right");
   if (L.size() != R.size() || L.empty())
-    throw horopter::InvalidArgument("The folder must hold as many left* as right* images.", dir.string());
+    throw horopter::InvalidArgument("stereo_landmarks: the folder must hold as many left* as right* images", dir.string());
   std::vector<std::pair<fs::path, fs::path>> pairs;
   for (std::size_t i = 0; i < L.size(); ++i) pairs.emplace_back(L[i], R[i]);
-  const auto c = calibrate_chessboard(pairs, {{bw, bh}, square, 0.0});
+  const auto c = calibrate_chessboard(pairs, {{bw, bh}, o.square, 0.0});
   for (const auto& f : c.failures) std::cout << "left out: " << f.file.string() << ": " << f.reason << "\n";
   std::cout << "calibrated from " << c.used.size() << " pairs: RMS " << c.rms << " px; baseline "
             << cv::norm(c.calib.T) << "\n";
@@ -98,34 +130,28 @@ int run_calibrate(const fs::path& dir, const std::string& board, double square, 
   return 0;
 }
 
-struct MatchOptions {
+struct MatchFiles {
   fs::path calib, left, right, left_dir, right_dir, out;
-  std::string roi, points = "canny";
-  int dmin = 0, dmax = 63, window = 11, max_corners = 2000;
-  int subpixel_window = 0;  // 0: the search window
-  bool slanted = false, symmetric = false;
-  double robust = 0.0;
-  double sigma = 0.5, share = 0.9, plane_threshold = 0.005;
 };
 
-int run_match(const MatchOptions& o) {
+int run_match(const MatchFiles& io, const MatchOptions& o) {
   std::vector<std::string> notes;
-  StereoCalibration calib = read_calibration(o.calib, &notes);
+  StereoCalibration calib = read_calibration(io.calib, &notes);
   for (const auto& n : notes) std::cout << "note: " << n << "\n";
   std::vector<std::pair<fs::path, fs::path>> pairs;
-  if (!o.left.empty() || !o.right.empty()) {
-    if (o.left.empty() || o.right.empty()) throw horopter::InvalidArgument("Give both --left and --right.");
-    pairs.emplace_back(o.left, o.right);
+  if (!io.left.empty() || !io.right.empty()) {
+    if (io.left.empty() || io.right.empty()) throw horopter::InvalidArgument("stereo_landmarks: give both --left and --right");
+    pairs.emplace_back(io.left, io.right);
   } else {
-    const auto L = images_with_prefix(o.left_dir, ""), R = images_with_prefix(o.right_dir, "");
+    const auto L = images_with_prefix(io.left_dir, ""), R = images_with_prefix(io.right_dir, "");
     if (L.size() != R.size() || L.empty())
-      throw horopter::InvalidArgument("--left-dir and --right-dir must hold the same number of images.");
+      throw horopter::InvalidArgument("stereo_landmarks: --left-dir and --right-dir must hold the same number of images");
     for (std::size_t i = 0; i < L.size(); ++i) pairs.emplace_back(L[i], R[i]);
   }
-  if (o.window < 3 || o.window % 2 == 0) throw horopter::InvalidArgument("--window must be odd and >= 3.");
-  if (o.subpixel_window != 0 && (o.subpixel_window < 3 || o.subpixel_window % 2 == 0))
-    throw horopter::InvalidArgument("--subpixel-window must be 0 or odd and >= 3.");
-  if (!fs::is_directory(o.out)) throw horopter::IoError("Output folder does not exist.", o.out.string());
+  if (o.points != "canny" && o.points != "corners")
+    throw horopter::InvalidArgument("stereo_landmarks: points must be canny or corners", {}, o.points);
+  validate(o.matcher);  // a bad matcher stops before anything is read or written
+  if (!fs::is_directory(io.out)) throw horopter::IoError("stereo_landmarks: the output folder does not exist", io.out.string());
   // Read every image first: a bad input stops before anything is written.
   std::vector<std::pair<cv::Mat, cv::Mat>> images;
   for (const auto& [l, r] : pairs) images.emplace_back(read_grey(l), read_grey(r));
@@ -135,17 +161,10 @@ int run_match(const MatchOptions& o) {
   Eigen::Matrix4d Q;
   for (int i = 0; i < 4; ++i)
     for (int j = 0; j < 4; ++j) Q(i, j) = rect.Q.at<double>(i, j);
-  ZnccParams zp;
-  zp.half_window = o.window / 2;
-  zp.subpixel_half_window = o.subpixel_window / 2;
-  zp.slanted_subpixel = o.slanted;
-  zp.robust_subpixel = o.robust;
-  zp.symmetric_subpixel = o.symmetric;
-  zp.d_min = o.dmin;
-  zp.d_max = o.dmax;
+  const ZnccParams& zp = o.matcher;
   const cv::Rect roi = parse_roi(o.roi, *calib.image_size);
   if (roi.width <= 0 || roi.height <= 0 || (roi & cv::Rect(cv::Point(), *calib.image_size)) != roi)
-    throw horopter::InvalidArgument("--roi is empty or not inside the image.", {}, o.roi);
+    throw horopter::InvalidArgument("stereo_landmarks: --roi is empty or not inside the image", {}, o.roi);
   for (std::size_t k = 0; k < pairs.size(); ++k) {
     const auto [l, r] = rectify_pair(rect, images[k].first, images[k].second);
     const auto pts = o.points == "corners" ? shi_tomasi_corners(l, roi, {o.max_corners, 0.01, 5.0, 3}) : canny_points(l, roi);
@@ -176,15 +195,15 @@ int run_match(const MatchOptions& o) {
     cv::Mat colours;
     cv::applyColorMap(lut, colours, cv::COLORMAP_JET);
     for (const auto& m : matches) {
-      const double a = (m.disparity - o.dmin) / std::max(1, o.dmax - o.dmin);
+      const double a = (m.disparity - zp.d_min) / std::max(1, zp.d_max - zp.d_min);
       const auto c = colours.at<cv::Vec3b>(0, std::clamp(static_cast<int>(a * 255), 0, 255));
       cv::circle(vis, m.left, 1, cv::Scalar(c[0], c[1], c[2]), cv::FILLED);
     }
     cv::rectangle(vis, roi, cv::Scalar(255, 255, 255));
     const std::string stem = pairs[k].first.stem().string();
-    write_atomic(o.out / (stem + "_matches.csv"), csv.str());
-    write_atomic(o.out / (stem + "_cloud.ply"), ply.str());
-    write_png_atomic(o.out / (stem + "_disparity.png"), vis);
+    write_atomic(io.out / (stem + "_matches.csv"), csv.str());
+    write_atomic(io.out / (stem + "_cloud.ply"), ply.str());
+    write_png_atomic(io.out / (stem + "_disparity.png"), vis);
     std::cout << stem << ": " << pts.size() << " points, " << matches.size() << " matched (border " << st.border
               << ", no texture " << st.no_texture << ", low score " << st.low_score << ", at bound " << st.at_bound
               << ", not unique " << st.not_unique << ", left-right " << st.lr_failed << ")\n";
@@ -204,42 +223,85 @@ int run_match(const MatchOptions& o) {
 
 int main(int argc, char** argv) {
   CLI::App app{"Horopter stereo: calibration, ZNCC matching, triangulation and landmark geometry (Sec. 4.3)"};
-  app.require_subcommand(1);
-  fs::path pairs_dir, calib_out;
-  std::string board = "9x6";
-  double square = 0.025;
-  auto* cal = app.add_subcommand("calibrate", "Stereo calibration from chessboard pairs (left*/right* images)");
-  cal->add_option("--pairs", pairs_dir, "Folder with left*.jpg|png and right*.jpg|png")->required();
-  cal->add_option("--board", board, "Inner corners WxH")->capture_default_str();
-  cal->add_option("--square", square, "Square size (unit of T)")->capture_default_str();
-  cal->add_option("--out", calib_out, "Calibration file to write (.yml or .xml)")->required();
-  MatchOptions o;
-  auto* mat = app.add_subcommand("match", "Match, triangulate and describe a landmark region");
-  mat->add_option("--calib", o.calib, "Stereo calibration (OpenCV YAML/XML)")->required();
-  auto* l = mat->add_option("--left", o.left, "Left image");
-  mat->add_option("--right", o.right, "Right image");
-  auto* ld = mat->add_option("--left-dir", o.left_dir, "Folder of left images (paired by sorted name)");
-  mat->add_option("--right-dir", o.right_dir, "Folder of right images");
-  l->excludes(ld);
-  mat->add_option("--roi", o.roi, "Region of interest x,y,w,h in the rectified left image");
-  mat->add_option("--points", o.points, "canny or corners")->check(CLI::IsMember({"canny", "corners"}))->capture_default_str();
-  mat->add_option("--dmin", o.dmin, "Smallest disparity (px)")->capture_default_str();
-  mat->add_option("--dmax", o.dmax, "Largest disparity (px)")->capture_default_str();
-  mat->add_option("--window", o.window, "ZNCC window size (odd)")->capture_default_str();
-  mat->add_option("--subpixel-window", o.subpixel_window, "Window of the sub-pixel step (odd; 0 = --window)")
-      ->capture_default_str();
-  mat->add_flag("--slanted", o.slanted, "Sub-pixel step on a slanted window (d + a u + b v)");
-  mat->add_flag("--symmetric", o.symmetric, "Average the forward and backward sub-pixel estimates");
-  mat->add_option("--robust", o.robust, "Cauchy constant of the robust sub-pixel step (0 = off, 2.385 usual)")
-      ->capture_default_str();
-  mat->add_option("--sigma", o.sigma, "Pixel noise std for the covariance (px)")->capture_default_str();
-  mat->add_option("--share", o.share, "Share of points inside the covering sphere")->capture_default_str();
-  mat->add_option("--plane-threshold", o.plane_threshold, "Plane inlier distance (unit of T)")->capture_default_str();
-  mat->add_option("--out", o.out, "Output folder (must exist)")->required();
-  CLI11_PARSE(app, argc, argv);
   try {
-    if (*cal) return run_calibrate(pairs_dir, board, square, calib_out);
-    return run_match(o);
+    // Defaults, then the --config file, then the command line.
+    Options opt;
+    if (const std::string f = horopter::detail::config_argument(argc, argv); !f.empty())
+      opt = horopter::detail::options_from_text<Options>(horopter::detail::read_text_file(f, "stereo_landmarks config"),
+                                                         "stereo_landmarks config", f);
+    std::string config, preset;
+    bool print_config = false;
+    app.add_option("--config", config, "options file (JSON, as --print-config writes it)");
+    app.add_flag("--print-config", print_config, "print the options as JSON and exit");
+    app.require_subcommand(0, 1);
+    fs::path pairs_dir, calib_out;
+    auto* cal = app.add_subcommand("calibrate", "Stereo calibration from chessboard pairs (left*/right* images)");
+    cal->add_option("--pairs", pairs_dir, "Folder with left*.jpg|png and right*.jpg|png");
+    cal->add_option("--board", opt.calibrate.board, "Inner corners WxH")->capture_default_str();
+    cal->add_option("--square", opt.calibrate.square, "Square size (unit of T)")->capture_default_str();
+    cal->add_option("--out", calib_out, "Calibration file to write (.yml or .xml)");
+    MatchFiles io;
+    MatchOptions& o = opt.match;
+    int window = 0, subpixel_window = -1, dmin = 0, dmax = 0;
+    bool slanted = false, symmetric = false;
+    double robust = 0;
+    auto* mat = app.add_subcommand("match", "Match, triangulate and describe a landmark region");
+    mat->add_option("--calib", io.calib, "Stereo calibration (OpenCV YAML/XML)");
+    auto* l = mat->add_option("--left", io.left, "Left image");
+    mat->add_option("--right", io.right, "Right image");
+    auto* ld = mat->add_option("--left-dir", io.left_dir, "Folder of left images (paired by sorted name)");
+    mat->add_option("--right-dir", io.right_dir, "Folder of right images");
+    l->excludes(ld);
+    mat->add_option("--roi", o.roi, "Region of interest x,y,w,h in the rectified left image");
+    mat->add_option("--points", o.points, "canny or corners")->check(CLI::IsMember({"canny", "corners"}))->capture_default_str();
+    mat->add_option("--preset", preset, "Matcher preset (replaces the matcher): paper, epipolar, middlebury")
+        ->check(CLI::IsMember({"paper", "epipolar", "middlebury"}));
+    auto* o_dmin = mat->add_option("--dmin", dmin, "Smallest disparity (px)");
+    auto* o_dmax = mat->add_option("--dmax", dmax, "Largest disparity (px)");
+    auto* o_window = mat->add_option("--window", window, "ZNCC window size (odd)");
+    auto* o_sub = mat->add_option("--subpixel-window", subpixel_window, "Window of the sub-pixel step (odd; 0 = --window)");
+    auto* o_slanted = mat->add_flag("--slanted", slanted, "Sub-pixel step on a slanted window (d + a u + b v)");
+    auto* o_symmetric = mat->add_flag("--symmetric", symmetric, "Average the forward and backward sub-pixel estimates");
+    auto* o_robust = mat->add_option("--robust", robust, "Cauchy constant of the robust sub-pixel step (0 = off, 2.385 usual)");
+    mat->add_option("--sigma", o.sigma, "Pixel noise std for the covariance (px)")->capture_default_str();
+    mat->add_option("--share", o.share, "Share of points inside the covering sphere")->capture_default_str();
+    mat->add_option("--plane-threshold", o.plane_threshold, "Plane inlier distance (unit of T)")->capture_default_str();
+    mat->add_option("--out", io.out, "Output folder (must exist)");
+    app.parse(argc, argv);
+    // The matcher: --preset replaces it, then the flags given change it.
+    ZnccParams& zp = o.matcher;
+    if (!preset.empty()) zp = ZnccParams::preset(preset);
+    if (*o_window) {
+      if (window < 3 || window % 2 == 0) throw horopter::InvalidArgument("stereo_landmarks: --window must be odd and >= 3", {}, std::to_string(window));
+      zp.half_window = window / 2;
+    }
+    if (*o_sub) {
+      if (subpixel_window != 0 && (subpixel_window < 3 || subpixel_window % 2 == 0))
+        throw horopter::InvalidArgument("stereo_landmarks: --subpixel-window must be 0 or odd and >= 3", {},
+                                        std::to_string(subpixel_window));
+      zp.subpixel_half_window = subpixel_window / 2;
+    }
+    if (*o_dmin) zp.d_min = dmin;
+    if (*o_dmax) zp.d_max = dmax;
+    if (*o_slanted) zp.slanted_subpixel = slanted;
+    if (*o_symmetric) zp.symmetric_subpixel = symmetric;
+    if (*o_robust) zp.robust_subpixel = robust;
+    validate(zp);
+    if (print_config) {
+      std::cout << horopter::detail::options_to_text(opt);
+      return 0;
+    }
+    if (*cal) {
+      if (pairs_dir.empty() || calib_out.empty()) throw horopter::InvalidArgument("stereo_landmarks calibrate: give --pairs and --out");
+      return run_calibrate(pairs_dir, opt.calibrate, calib_out);
+    }
+    if (*mat) {
+      if (io.calib.empty() || io.out.empty()) throw horopter::InvalidArgument("stereo_landmarks match: give --calib and --out");
+      return run_match(io, o);
+    }
+    throw horopter::InvalidArgument("stereo_landmarks: give a subcommand (calibrate or match) or --print-config");
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
   } catch (const horopter::Error& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 1;

@@ -1,6 +1,7 @@
 #include "horopter/sim/scene_file.hpp"
 
 #include <cmath>
+#include <numbers>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -8,104 +9,42 @@
 #include <map>
 #include <sstream>
 
-#include <nlohmann/json.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "horopter/detail/json.hpp"
 #include "horopter/error.hpp"
 #include "horopter/sim/random.hpp"
 
 namespace horopter::sim {
 namespace {
 
-using json = nlohmann::json;
-constexpr double kDeg = 3.141592653589793 / 180.0;
+constexpr double kDeg = std::numbers::pi / 180.0;
 
-// A JSON value with its key path, for error messages that name the key.
-class Node {
- public:
-  Node(const json& j, std::string path, const std::string& file) : j_(j), path_(std::move(path)), file_(file) {}
+const std::string kDocument = "scene file";
+using Node = detail::JsonNode;
 
-  [[noreturn]] void fail(const std::string& what, const std::string& key = {}) const {
-    const std::string p = key.empty() ? path_ : sub(key);
-    throw InvalidArgument("scene file: key '" + p + "' " + what, file_, p);
-  }
-  [[nodiscard]] std::string sub(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
-  [[nodiscard]] bool has(const std::string& key) const { return j_.is_object() && j_.contains(key); }
-  [[nodiscard]] Node at(const std::string& key) const {
-    if (!has(key)) fail("is missing", key);
-    return Node(j_.at(key), sub(key), file_);
-  }
-  [[nodiscard]] Node item(std::size_t i) const { return Node(j_.at(i), path_ + "[" + std::to_string(i) + "]", file_); }
-  [[nodiscard]] std::size_t size() const { return j_.size(); }
-  [[nodiscard]] const json& raw() const { return j_; }
-  [[nodiscard]] const std::string& path() const { return path_; }
-
-  void object(std::initializer_list<const char*> allowed) const {
-    if (!j_.is_object()) fail("must be an object");
-    for (auto it = j_.begin(); it != j_.end(); ++it) {
-      bool ok = false;
-      for (const char* a : allowed) ok = ok || it.key() == a;
-      if (!ok) fail("is not a known key here", it.key());
-    }
-  }
-  void array() const {
-    if (!j_.is_array()) fail("must be an array");
-  }
-  [[nodiscard]] double number() const {
-    if (!j_.is_number()) fail("must be a number");
-    const double v = j_.get<double>();
-    if (!std::isfinite(v)) fail("must be finite");
-    return v;
-  }
-  [[nodiscard]] double number(const std::string& key, double def) const { return has(key) ? at(key).number() : def; }
-  [[nodiscard]] double positive(const std::string& key, double def) const {
-    const double v = number(key, def);
-    if (!(v > 0)) at(key).fail("must be > 0");
-    return v;
-  }
-  [[nodiscard]] int integer(const std::string& key, int def, int lo, int hi) const {
-    if (!has(key)) return def;
-    const Node n = at(key);
-    if (!n.j_.is_number_integer()) n.fail("must be an integer");
-    const long long v = n.j_.get<long long>();
-    if (v < lo || v > hi) n.fail("must be in " + std::to_string(lo) + ".." + std::to_string(hi));
-    return static_cast<int>(v);
-  }
-  [[nodiscard]] std::string string() const {
-    if (!j_.is_string()) fail("must be a string");
-    return j_.get<std::string>();
-  }
-  [[nodiscard]] std::string string(const std::string& key, const std::string& def) const {
-    return has(key) ? at(key).string() : def;
-  }
-  [[nodiscard]] Eigen::VectorXd vec(std::size_t n) const {
-    if (!j_.is_array() || j_.size() != n) fail("must be an array of " + std::to_string(n) + " numbers");
-    Eigen::VectorXd v(static_cast<Eigen::Index>(n));
-    for (std::size_t i = 0; i < n; ++i) v(static_cast<Eigen::Index>(i)) = item(i).number();
-    return v;
-  }
-  [[nodiscard]] Eigen::Vector3d vec3() const { return vec(3); }
-  [[nodiscard]] Eigen::Vector3d vec3(const std::string& key, const Eigen::Vector3d& def) const {
-    return has(key) ? at(key).vec3() : def;
-  }
-  [[nodiscard]] Eigen::Vector3f color(const std::string& key, const Eigen::Vector3f& def) const {
-    if (!has(key)) return def;
-    const Eigen::Vector3d c = at(key).vec3();
-    if (c.minCoeff() < 0 || c.maxCoeff() > 1) at(key).fail("must hold 3 numbers in [0, 1] (RGB)");
-    return c.cast<float>();
-  }
-
- private:
-  const json& j_;
-  std::string path_;
-  const std::string& file_;
-};
+Eigen::VectorXd vec(const Node& n, std::size_t size) {
+  if (!n.raw().is_array() || n.size() != size) n.fail("must be an array of " + std::to_string(size) + " numbers");
+  Eigen::VectorXd v(static_cast<Eigen::Index>(size));
+  for (std::size_t i = 0; i < size; ++i) v(static_cast<Eigen::Index>(i)) = n.item(i).number();
+  return v;
+}
+Eigen::Vector3d vec3(const Node& n) { return vec(n, 3); }
+Eigen::Vector3d vec3(const Node& n, const std::string& key, const Eigen::Vector3d& def) {
+  return n.has(key) ? vec3(n.at(key)) : def;
+}
+Eigen::Vector3f color(const Node& n, const std::string& key, const Eigen::Vector3f& def) {
+  if (!n.has(key)) return def;
+  const Eigen::Vector3d c = vec3(n.at(key));
+  if (c.minCoeff() < 0 || c.maxCoeff() > 1) n.at(key).fail("must hold 3 numbers in [0, 1] (RGB)");
+  return c.cast<float>();
+}
 
 // Pose from "position"/"center" (metres) and "rpy_deg" (roll about x, pitch about y, yaw about z; R = Rz Ry Rx).
 Eigen::Isometry3d pose(const Node& n, const char* pos_key) {
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.translation() = n.vec3(pos_key, Eigen::Vector3d::Zero());
-  const Eigen::Vector3d rpy = n.vec3("rpy_deg", Eigen::Vector3d::Zero()) * kDeg;
+  T.translation() = vec3(n, pos_key, Eigen::Vector3d::Zero());
+  const Eigen::Vector3d rpy = vec3(n, "rpy_deg", Eigen::Vector3d::Zero()) * kDeg;
   T.linear() = rot_z(rpy.z()) * rot_y(rpy.y()) * rot_x(rpy.x());
   return T;
 }
@@ -139,8 +78,8 @@ struct Reader {
     else if (type == "bricks") t.kind = TextureSpec::Kind::Bricks;
     else if (type == "image") t.kind = TextureSpec::Kind::Image;
     else n.at("type").fail("must be one of solid, checker, noise, blocks, bricks, image (got '" + type + "')");
-    t.color_a = n.color("color_a", t.color_a);
-    t.color_b = n.color("color_b", t.color_b);
+    t.color_a = color(n, "color_a", t.color_a);
+    t.color_b = color(n, "color_b", t.color_b);
     t.size = n.integer("size", t.size, 2, 4096);
     t.cells = n.integer("cells", t.cells, 1, 1024);
     t.scale = n.positive("scale", t.scale);
@@ -154,7 +93,7 @@ struct Reader {
   void read_textures(const Node& n) {
     if (!n.raw().is_object()) n.fail("must be an object of named textures");
     for (auto it = n.raw().begin(); it != n.raw().end(); ++it) {
-      const Node t(it.value(), n.sub(it.key()), file);
+      const Node t(it.value(), n.sub(it.key()), kDocument, file);
       TextureSpec s = texture_spec(t, it.key());
       cv::Mat img;
       if (s.kind == TextureSpec::Kind::Image && !std::filesystem::exists(s.path)) {
@@ -185,7 +124,7 @@ struct Reader {
       if (it == textures.end()) n.at("texture").fail("names a texture that is not defined in \"textures\" ('" + t + "')");
       m.texture = it->second;
     }
-    m.color = n.color("color", m.color);
+    m.color = color(n, "color", m.color);
     m.tile = n.number("tile", 0);
     if (m.tile < 0) n.at("tile").fail("must be >= 0");
     return m;
@@ -198,10 +137,10 @@ struct Reader {
       n.object({"type", "corners", "material"});
       const Node c = n.at("corners");
       if (!c.raw().is_array() || c.size() != 4) c.fail("must be an array of 4 points");
-      sc.add_quad({c.item(0).vec3(), c.item(1).vec3(), c.item(2).vec3(), c.item(3).vec3()}, material(n));
+      sc.add_quad({vec3(c.item(0)), vec3(c.item(1)), vec3(c.item(2)), vec3(c.item(3))}, material(n));
     } else if (type == "box") {
       n.object({"type", "center", "size", "rpy_deg", "material"});
-      const Eigen::Vector3d size = n.at("size").vec3();
+      const Eigen::Vector3d size = vec3(n.at("size"));
       if (size.minCoeff() <= 0) n.at("size").fail("must be positive");
       sc.add_box(pose(n, "center"), size, material(n));
     } else if (type == "cylinder") {
@@ -232,10 +171,10 @@ struct Reader {
       if (n.has("corners")) {
         const Node c = n.at("corners");
         if (!c.raw().is_array() || c.size() != 4) c.fail("must be an array of 4 points");
-        for (std::size_t i = 0; i < 4; ++i) l.corners[i] = c.item(i).vec3();
+        for (std::size_t i = 0; i < 4; ++i) l.corners[i] = vec3(c.item(i));
       } else {
-        const Eigen::Vector3d c = n.at("center").vec3();
-        Eigen::Vector3d f = n.at("facing").vec3();
+        const Eigen::Vector3d c = vec3(n.at("center"));
+        Eigen::Vector3d f = vec3(n.at("facing"));
         f.z() = 0;
         if (f.norm() < 1e-9) n.at("facing").fail("must have a horizontal component (posters hang vertically)");
         f.normalize();
@@ -249,7 +188,7 @@ struct Reader {
       sc.add_landmark(l, material(n));
     } else if (type == "room") {
       n.object({"type", "min", "max", "floor", "ceiling", "walls"});
-      const Eigen::Vector3d a = n.at("min").vec3(), b = n.at("max").vec3();
+      const Eigen::Vector3d a = vec3(n.at("min")), b = vec3(n.at("max"));
       if ((b - a).minCoeff() <= 0) n.at("max").fail("must be larger than min in x, y and z");
       auto mat = [&](const char* k) { return n.has(k) ? material_node(n.at(k)) : Material{}; };
       const Material fl = mat("floor"), ce = mat("ceiling"), wa = mat("walls");
@@ -284,7 +223,7 @@ struct Reader {
     k.K(0, 2) = n.number("cx", (k.width - 1) / 2.0);
     k.K(1, 2) = n.number("cy", (k.height - 1) / 2.0);
     if (n.has("dist")) {
-      const Eigen::VectorXd d = n.at("dist").vec(5);
+      const Eigen::VectorXd d = vec(n.at("dist"), 5);
       for (int i = 0; i < 5; ++i) k.dist[static_cast<std::size_t>(i)] = d(i);
     }
     if (n.has("eye_T_cam")) {
@@ -300,7 +239,7 @@ struct Reader {
               "vergence_left_deg", "vergence_right_deg", "fixation_distance"});
     Keyframe k = prev;  // unspecified channels are held from the previous keyframe
     k.t = n.at("t").number();
-    k.position = n.vec3("position", prev.position);
+    k.position = vec3(n, "position", prev.position);
     k.yaw = n.number("yaw_deg", prev.yaw / kDeg) * kDeg;
     k.pitch = n.number("pitch_deg", prev.pitch / kDeg) * kDeg;
     k.roll = n.number("roll_deg", prev.roll / kDeg) * kDeg;
@@ -375,11 +314,11 @@ struct Reader {
       if (!(spec.render.far > spec.render.near)) r.at("far").fail("must be larger than near");
       spec.render.anisotropy = r.integer("anisotropy", spec.render.anisotropy, 1, 16);
     }
-    spec.scene.background = root.color("background", spec.scene.background);
+    spec.scene.background = color(root, "background", spec.scene.background);
     if (root.has("lighting")) {
       const Node l = root.at("lighting");
       l.object({"direction", "ambient", "diffuse"});
-      spec.scene.lighting.direction = l.vec3("direction", spec.scene.lighting.direction);
+      spec.scene.lighting.direction = vec3(l, "direction", spec.scene.lighting.direction);
       if (spec.scene.lighting.direction.norm() < 1e-12) l.at("direction").fail("must not be zero");
       spec.scene.lighting.ambient = l.number("ambient", spec.scene.lighting.ambient);
       spec.scene.lighting.diffuse = l.number("diffuse", spec.scene.lighting.diffuse);
@@ -400,7 +339,7 @@ struct Reader {
       const Node h = root.at("head");
       h.object({"baseline", "neck_offset"});
       spec.head.baseline = h.positive("baseline", spec.head.baseline);
-      spec.head.neck_offset = h.vec3("neck_offset", spec.head.neck_offset);
+      spec.head.neck_offset = vec3(h, "neck_offset", spec.head.neck_offset);
     }
     const Node cams = root.at("cameras");
     cams.array();
@@ -434,31 +373,11 @@ struct Reader {
   }
 };
 
-std::string line_col(const std::string& text, std::size_t byte) {
-  std::size_t line = 1, col = 1;
-  for (std::size_t i = 0; i < std::min(byte, text.size()); ++i) {
-    if (text[i] == '\n') {
-      ++line;
-      col = 1;
-    } else {
-      ++col;
-    }
-  }
-  return "line " + std::to_string(line) + ", column " + std::to_string(col);
-}
-
 }  // namespace
 
 SimulationSpec parse_scene(const std::string& text, const std::string& name, const std::string& base_dir,
                            const SceneFileOptions& options) {
-  json j;
-  try {
-    j = json::parse(text);
-  } catch (const json::parse_error& e) {
-    // e.byte is the 1-based position just past the offending character.
-    const std::size_t at = e.byte > 0 ? e.byte - 1 : 0;
-    throw IoError("scene file: malformed JSON at " + line_col(text, at) + ": " + e.what(), name, line_col(text, at));
-  }
+  const detail::Json j = detail::parse_json(text, kDocument, name);
   SimulationSpec spec;
   spec.source = name;
   if (options.seed) spec.seed = *options.seed;
@@ -468,18 +387,15 @@ SimulationSpec parse_scene(const std::string& text, const std::string& name, con
     cache = env && *env ? env : ".cache/data";
   }
   Reader r{name, base_dir, cache, spec, options.seed.has_value(), {}};
-  r.read(Node(j, "", name));
+  r.read(Node(j, "", kDocument, name));
   if (options.seed) spec.seed = *options.seed;
   return spec;
 }
 
 SimulationSpec load_scene_file(const std::string& path, const SceneFileOptions& options) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw IoError("scene file: cannot open the file", path);
-  std::stringstream ss;
-  ss << in.rdbuf();
+  const std::string text = detail::read_text_file(path, kDocument);
   const std::string dir = std::filesystem::path(path).parent_path().string();
-  return parse_scene(ss.str(), path, dir.empty() ? "." : dir, options);
+  return parse_scene(text, path, dir.empty() ? "." : dir, options);
 }
 
 }  // namespace horopter::sim
