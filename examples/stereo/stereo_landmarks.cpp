@@ -236,6 +236,7 @@ int main(int argc, char** argv) {
     app.require_subcommand(0, 1);
     fs::path pairs_dir, calib_out;
     auto* cal = app.add_subcommand("calibrate", "Stereo calibration from chessboard pairs (left*/right* images)");
+    cal->fallthrough();  // --config / --print-config after the subcommand too
     cal->add_option("--pairs", pairs_dir, "Folder with left*.jpg|png and right*.jpg|png");
     cal->add_option("--board", opt.calibrate.board, "Inner corners WxH")->capture_default_str();
     cal->add_option("--square", opt.calibrate.square, "Square size (unit of T)")->capture_default_str();
@@ -246,6 +247,7 @@ int main(int argc, char** argv) {
     bool slanted = false, symmetric = false;
     double robust = 0;
     auto* mat = app.add_subcommand("match", "Match, triangulate and describe a landmark region");
+    mat->fallthrough();
     mat->add_option("--calib", io.calib, "Stereo calibration (OpenCV YAML/XML)");
     auto* l = mat->add_option("--left", io.left, "Left image");
     mat->add_option("--right", io.right, "Right image");
@@ -292,11 +294,11 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*cal) {
-      if (pairs_dir.empty() || calib_out.empty()) throw horopter::InvalidArgument("stereo_landmarks calibrate: give --pairs and --out");
+      if (pairs_dir.empty() || calib_out.empty()) throw horopter::InvalidArgument("stereo_landmarks: calibrate needs --pairs and --out");
       return run_calibrate(pairs_dir, opt.calibrate, calib_out);
     }
     if (*mat) {
-      if (io.calib.empty() || io.out.empty()) throw horopter::InvalidArgument("stereo_landmarks match: give --calib and --out");
+      if (io.calib.empty() || io.out.empty()) throw horopter::InvalidArgument("stereo_landmarks: match needs --calib and --out");
       return run_match(io, o);
     }
     throw horopter::InvalidArgument("stereo_landmarks: give a subcommand (calibrate or match) or --print-config");
