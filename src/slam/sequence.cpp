@@ -34,6 +34,14 @@ std::vector<Pose> poses_of(const std::vector<TimedPose>& rows) {
   return out;
 }
 
+template <class Row>
+std::vector<double> times_of(const std::vector<Row>& rows) {
+  std::vector<double> out;
+  out.reserve(rows.size());
+  for (const Row& r : rows) out.push_back(r.time);
+  return out;
+}
+
 }  // namespace
 
 std::vector<JointSample> read_joints(const fs::path& path) {
@@ -85,9 +93,7 @@ SequenceFolder::SequenceFolder(const fs::path& dir) : dir_(dir) {
   if (fs::exists(dir / "groundtruth.txt", ec)) {
     ground_truth_ = read_tum(dir / "groundtruth.txt");
     check_rows(ground_truth_.size(), "groundtruth.txt");
-    std::vector<double> t;
-    for (const TimedPose& p : ground_truth_) t.push_back(p.time);
-    clocks.emplace_back("groundtruth.txt", t);
+    clocks.emplace_back("groundtruth.txt", times_of(ground_truth_));
   }
   const bool hl = fs::exists(dir / "head_T_left.txt", ec), hr = fs::exists(dir / "head_T_right.txt", ec);
   if (hl != hr)
@@ -99,18 +105,13 @@ SequenceFolder::SequenceFolder(const fs::path& dir) : dir_(dir) {
     check_rows(r.size(), "head_T_right.txt");
     head_T_left_ = poses_of(l);
     head_T_right_ = poses_of(r);
-    std::vector<double> tl, tr;
-    for (const TimedPose& p : l) tl.push_back(p.time);
-    for (const TimedPose& p : r) tr.push_back(p.time);
-    clocks.emplace_back("head_T_left.txt", tl);
-    clocks.emplace_back("head_T_right.txt", tr);
+    clocks.emplace_back("head_T_left.txt", times_of(l));
+    clocks.emplace_back("head_T_right.txt", times_of(r));
   }
   if (fs::exists(dir / "joints.csv", ec)) {
     joints_ = read_joints(dir / "joints.csv");
     check_rows(joints_.size(), "joints.csv");
-    std::vector<double> t;
-    for (const JointSample& j : joints_) t.push_back(j.time);
-    clocks.emplace_back("joints.csv", t);
+    clocks.emplace_back("joints.csv", times_of(joints_));
   }
   if (clocks.empty()) {
     for (std::size_t i = 0; i < n; ++i) times_.push_back(static_cast<double>(i) / 20.0);

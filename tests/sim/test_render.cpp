@@ -9,6 +9,7 @@
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "horopter/detail/grey.hpp"
 #include "horopter/sim.hpp"
 
 using namespace horopter::sim;
@@ -75,8 +76,7 @@ CornerStats corner_errors(bool distorted, int supersampling, double blur_sigma =
   ro.supersampling = supersampling;
   Renderer r(scene, ro);
   const View v = r.render(cam, world_T_cam);
-  cv::Mat grey;
-  cv::cvtColor(v.image, grey, cv::COLOR_BGR2GRAY);
+  cv::Mat grey = horopter::detail::to_grey(v.image, "test").clone();
   SensorModel optics;
   optics.blur_sigma = blur_sigma;
   apply_sensor(grey, optics, 0, 0, 0, 0);

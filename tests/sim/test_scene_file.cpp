@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "horopter/sim.hpp"
+#include "error_of.hpp"
 #include "sim_test_scene.hpp"
 
 using namespace horopter::sim;
@@ -23,16 +24,8 @@ std::string replace(std::string s, const std::string& from, const std::string& t
 // The exception message and value() of a failing parse.
 template <class E>
 std::pair<std::string, std::string> error_of(const std::string& text) {
-  try {
-    (void)parse_scene(text, "test.json", ".");
-  } catch (const E& e) {
-    return {e.what(), e.value()};
-  } catch (const std::exception& e) {
-    ADD_FAILURE() << "wrong exception type: " << e.what();
-    return {};
-  }
-  ADD_FAILURE() << "no exception";
-  return {};
+  const test_util::Thrown t = test_util::error_of<E>([&] { (void)parse_scene(text, "test.json", "."); });
+  return {t.what, t.value};
 }
 
 }  // namespace

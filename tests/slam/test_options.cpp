@@ -11,24 +11,13 @@
 #include <string>
 #include <unistd.h>
 
+#include "error_of.hpp"
+
 using namespace horopter::slam;
 
 namespace {
 
-// The message and value() of the exception E that f throws.
-template <class E, class F>
-std::pair<std::string, std::string> error_of(F&& f) {
-  try {
-    f();
-  } catch (const E& e) {
-    return {e.what(), e.value()};
-  } catch (const std::exception& e) {
-    ADD_FAILURE() << "wrong exception type: " << e.what();
-    return {};
-  }
-  ADD_FAILURE() << "no exception";
-  return {};
-}
+using test_util::error_of;
 
 std::string replace(std::string s, const std::string& from, const std::string& to) {
   const auto i = s.find(from);
@@ -114,7 +103,7 @@ TEST(SlamOptions, BadFilesNameTheKey) {
     EXPECT_NE(what.find(c.what), std::string::npos) << what;
   }
   // A top-level key that is not an options group.
-  EXPECT_EQ(error_of<horopter::InvalidArgument>([] { (void)slam_options_from_json(R"({"filtre": {}})"); }).second, "filtre");
+  EXPECT_EQ(error_of<horopter::InvalidArgument>([] { (void)slam_options_from_json(R"({"filtre": {}})"); }).value, "filtre");
   // Syntax error: line and column.
   const auto [what, value] = error_of<horopter::IoError>([] { (void)slam_options_from_json("{\n  \"filter\": {,}\n}", "x.json"); });
   EXPECT_EQ(value.rfind("line 2", 0), 0u) << what;
@@ -124,7 +113,7 @@ TEST(SlamOptions, BadFilesNameTheKey) {
 
 TEST(SlamOptions, ValuesOutOfRangeAreRefusedWithTheFieldNamed) {
   auto message = [](const std::string& json) {
-    return error_of<horopter::InvalidArgument>([&] { (void)slam_options_from_json(json); }).first;
+    return error_of<horopter::InvalidArgument>([&] { (void)slam_options_from_json(json); }).what;
   };
   EXPECT_NE(message(R"({"filter": {"max_failures": 0}})").find("FilterOptions: max_failures must be >= 1 (0)"),
             std::string::npos)

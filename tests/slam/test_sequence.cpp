@@ -10,8 +10,10 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <utility>
 #include <unistd.h>
 
+#include "error_of.hpp"
 #include "sim/sim_test_scene.hpp"
 #include "sim_slam.hpp"
 
@@ -55,16 +57,7 @@ void expect_near(const Pose& a, const Pose& b, double tol) {
 
 template <class E, class F>
 std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const E& e) {
-    return e.what();
-  } catch (const std::exception& e) {
-    ADD_FAILURE() << "wrong exception type: " << e.what();
-    return {};
-  }
-  ADD_FAILURE() << "no exception";
-  return {};
+  return test_util::error_of<E>(std::forward<F>(f)).what;
 }
 
 }  // namespace

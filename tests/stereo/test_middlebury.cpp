@@ -10,6 +10,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "horopter/detail/grey.hpp"
 #include "stereo_data.hpp"
 
 using namespace horopter::stereo;
@@ -50,9 +51,7 @@ std::size_t max_points() { return 6000; }  // also under the sanitizers (about 4
 
 Scores evaluate(const char* name, const cv::Mat& lc, const cv::Mat& rc, const cv::Mat& gt, int num_disp,
                 const ZnccParams& params) {
-  cv::Mat lg, rg;
-  cv::cvtColor(lc, lg, cv::COLOR_BGR2GRAY);
-  cv::cvtColor(rc, rg, cv::COLOR_BGR2GRAY);
+  const cv::Mat lg = horopter::detail::to_grey(lc, "Middlebury"), rg = horopter::detail::to_grey(rc, "Middlebury");
   std::vector<cv::Point2f> all = canny_points(lg, cv::Rect(0, 0, lg.cols, lg.rows));
   std::vector<cv::Point2f> with_gt;
   for (const auto& p : all) {
