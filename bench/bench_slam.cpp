@@ -3,7 +3,7 @@
 //                            variant) with N map features, 20 of them measured
 //                            in both cameras (80 rows): block-wise P H^T,
 //                            Cholesky of S, one symmetric rank-80 update.
-//   slam/frame_error_state/<N>  the same for the invariant error-state variant
+//   slam/frame_error_state/<N>  the same for the invariant error_state variant
 //                            (its prediction adds a rank-6 update of the feature block).
 //   baseline/dense_frame/<N> the baseline (a dense EKF frame): the same block-wise
 //                            prediction, then a dense m x n H, PHt = P H^T as

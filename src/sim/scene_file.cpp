@@ -1,12 +1,12 @@
 #include "horopter/sim/scene_file.hpp"
 
 #include <cmath>
-#include <numbers>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
 #include <map>
+#include <numbers>
 #include <sstream>
 
 #include <opencv2/imgproc.hpp>

@@ -1,9 +1,9 @@
 #include "horopter/sim/trajectory.hpp"
 
 #include <algorithm>
-#include <numbers>
 #include <array>
 #include <cmath>
+#include <numbers>
 #include <string>
 
 #include "horopter/error.hpp"

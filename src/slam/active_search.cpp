@@ -178,9 +178,9 @@ void check_stereo_frame(const StereoRig& rig, const cv::Mat& left, const cv::Mat
     const CameraModel& cam = c == 0 ? rig.left : rig.right;
     const char* name = c == 0 ? "left" : "right";
     if (im.empty() || im.type() != CV_8UC1)
-      throw InvalidArgument(std::string("stereo frame: the ") + name + " image must be 8-bit single-channel");
+      throw InvalidArgument(std::string("check_stereo_frame: the ") + name + " image must be 8-bit single-channel");
     if (im.cols != cam.width || im.rows != cam.height)
-      throw InvalidArgument(std::string("stereo frame: the ") + name + " image does not match the calibration", {},
+      throw InvalidArgument(std::string("check_stereo_frame: the ") + name + " image does not match the calibration", {},
                             std::to_string(im.cols) + "x" + std::to_string(im.rows) + " vs " + std::to_string(cam.width) +
                                 "x" + std::to_string(cam.height));
   }

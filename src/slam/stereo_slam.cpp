@@ -11,8 +11,8 @@
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
-#include <numbers>
 #include <cmath>
+#include <numbers>
 #include <string>
 
 namespace horopter::slam {

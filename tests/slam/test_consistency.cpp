@@ -1,6 +1,6 @@
 // Monte-Carlo NEES / NIS consistency on simulated point observations with
 // known truth: 50 runs with fixed seeds, 300 frames, non-zero
-// initial pose covariance; the error-state variant must have its run-averaged
+// initial pose covariance; the error_state variant must have its run-averaged
 // 6-DoF NEES inside [chi2_0.025(300)/50, chi2_0.975(300)/50] = [5.08, 7.00] for
 // >= 80% of the frames, mean over the frames in [5.5, 6.5], and its pooled NIS
 // inside its two-sided 95% bounds likewise. The other variants are reported.
@@ -20,7 +20,7 @@ void report(const char* name, const McSummary& m) {
               m.max_motor_err, m.mean_update_us);
 }
 #if defined(__SANITIZE_ADDRESS__)
-constexpr int kOtherRuns = 3;  // keep the sanitizer build quick; the error-state runs stay 50 x 300
+constexpr int kOtherRuns = 3;  // keep the sanitizer build quick; the error_state runs stay 50 x 300
 #else
 constexpr int kOtherRuns = 50;
 #endif

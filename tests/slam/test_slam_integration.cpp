@@ -1,7 +1,7 @@
 // Integration tests (labels slam;integration): the image front end on rendered
 // sim sequences, against the sim's exact ground truth.
 //  - corridor loop (examples/sim/scenes/corridor_loop.json, 811 frames, 35.6 m):
-//    ATE RMSE <= 1 % of the path for the error-state filter, the pose
+//    ATE RMSE <= 1 % of the path for the error_state filter, the pose
 //    covariance trace shrinks when the start's features are re-observed at
 //    the end of the loop, the motor variant keeps |M M~ - 1| <= 1e-12 and its
 //    ATE is within 10 % of the quaternion variant's;

@@ -7,9 +7,9 @@
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
-#include <numbers>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 
 using namespace horopter::slam;
 

@@ -47,13 +47,13 @@ void write_atomically(const std::filesystem::path& path, Write&& write) {
   }
   if (!ok) {
     std::filesystem::remove(tmp, ec);
-    throw IoError("cannot write the file", path.string());
+    throw IoError("write_atomically: cannot write the file", path.string());
   }
   std::filesystem::rename(tmp, path, ec);
   if (ec) {
     const std::string why = ec.message();
     std::filesystem::remove(tmp, ec);
-    throw IoError("cannot move the temporary file into place", path.string(), why);
+    throw IoError("write_atomically: cannot move the temporary file into place", path.string(), why);
   }
 }
 

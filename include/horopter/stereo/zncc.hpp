@@ -23,8 +23,8 @@
 /// variances are computed from the samples (no integral-table shortcut).
 
 #include <cstddef>
-#include <type_traits>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include <opencv2/core.hpp>
