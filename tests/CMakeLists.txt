@@ -49,4 +49,3 @@ if(NOT HOROPTER_SANITIZE)
   set_tests_properties(package.install PROPERTIES LABELS package FIXTURES_SETUP horopter_installed)
   set_tests_properties(package.consumer PROPERTIES LABELS package FIXTURES_REQUIRED horopter_installed)
 endif()
-

@@ -23,6 +23,7 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -141,8 +142,12 @@ void evaluate(const fs::path& out, const RunLog& log, const SequenceFolder& seq)
               "final position error %.4f m\n",
               e.ate_rmse, e.path_length, e.path_length > 0 ? 100 * e.ate_rmse / e.path_length : 0.0, e.rotation_rmse_deg,
               e.final_position_error);
-  std::printf("ATE RMSE after SE(3) alignment %.4f m, after Sim(3) alignment %.4f m (scale %.5f)\n", e.ate_se3_rmse,
-              e.ate_sim3_rmse, e.sim3_scale);
+  if (std::isnan(e.ate_sim3_rmse))
+    std::printf("ATE RMSE after SE(3) alignment %.4f m, after Sim(3) alignment: none (the true positions stay at one point)\n",
+                e.ate_se3_rmse);
+  else
+    std::printf("ATE RMSE after SE(3) alignment %.4f m, after Sim(3) alignment %.4f m (scale %.5f)\n", e.ate_se3_rmse,
+                e.ate_sim3_rmse, e.sim3_scale);
   std::printf("RPE over 1 m: %zu pairs, translation RMSE %.4f m, rotation RMSE %.3f deg; over 1 s: %zu pairs, "
               "translation RMSE %.4f m, rotation RMSE %.3f deg\n",
               e.rpe_1m.pairs, e.rpe_1m.translation_rmse, e.rpe_1m.rotation_rmse_deg, e.rpe_1s.pairs,

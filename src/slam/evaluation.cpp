@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <numbers>
 
 namespace horopter::slam {
@@ -14,6 +15,7 @@ namespace horopter::slam {
 namespace {
 
 constexpr double kDeg = 180.0 / std::numbers::pi;
+constexpr double kMinSpread = 1e-6;  // m: RMS distance of the true positions to their centroid
 
 void check_pair(const std::vector<TimedPose>& est, const std::vector<TimedPose>& truth, const char* function) {
   if (est.size() != truth.size())
@@ -68,6 +70,12 @@ double ate_rmse(const std::vector<TimedPose>& est, const std::vector<TimedPose>&
   Eigen::Matrix4d T = Eigen::Matrix4d::Identity();
   if (alignment != Alignment::None) {
     if (n < 3) throw InvalidArgument("ate_rmse: an alignment needs at least 3 poses", {}, std::to_string(n));
+    // A similarity can shrink the estimate onto a truth that stays at one
+    // point (a head turning on the spot): no scale is defined then.
+    const double spread = std::sqrt((dst.colwise() - dst.rowwise().mean()).colwise().squaredNorm().mean());
+    if (alignment == Alignment::Sim3 && !(spread > kMinSpread))
+      throw InvalidArgument("ate_rmse: the true positions stay at one point, no Sim(3) alignment is defined", {},
+                            "spread " + std::to_string(spread) + " m");
     T = Eigen::umeyama(src, dst, alignment == Alignment::Sim3);
   }
   if (scale) *scale = std::cbrt(T.topLeftCorner<3, 3>().determinant());
@@ -111,11 +119,15 @@ TrajectoryErrors evaluate_trajectory(const std::vector<TimedPose>& est, const st
   e.rotation_rmse_deg = std::sqrt(rot / static_cast<double>(est.size())) * kDeg;
   e.final_position_error = (est.back().world_T_head.t - truth.back().world_T_head.t).norm();
   e.ate_rmse = ate_rmse(est, truth, Alignment::None);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  e.ate_se3_rmse = e.ate_sim3_rmse = e.sim3_scale = nan;
   if (est.size() >= 3) {
     e.ate_se3_rmse = ate_rmse(est, truth, Alignment::SE3);
-    e.ate_sim3_rmse = ate_rmse(est, truth, Alignment::Sim3, &e.sim3_scale);
-  } else {
-    e.ate_se3_rmse = e.ate_sim3_rmse = e.ate_rmse;
+    try {
+      e.ate_sim3_rmse = ate_rmse(est, truth, Alignment::Sim3, &e.sim3_scale);
+    } catch (const InvalidArgument&) {
+      e.sim3_scale = nan;  // the truth stays at one point: no scale
+    }
   }
   e.rpe_1m = rpe_by_distance(est, truth, 1.0);
   e.rpe_1s = rpe_by_time(est, truth, 1.0);
@@ -124,6 +136,13 @@ TrajectoryErrors evaluate_trajectory(const std::vector<TimedPose>& est, const st
 
 std::string to_json(const TrajectoryErrors& e) {
   char buf[1024];
+  // %.9g, or null for an undefined figure (NaN).
+  auto num = [](double v) {
+    if (std::isnan(v)) return std::string("null");
+    char b[64];
+    std::snprintf(b, sizeof b, "%.9g", v);
+    return std::string(b);
+  };
   auto rel = [](const RelativeErrors& r) {
     char b[256];
     std::snprintf(b, sizeof b, "{\"pairs\": %zu, \"translation_rmse_m\": %.9g, \"rotation_rmse_deg\": %.9g}", r.pairs,
@@ -131,11 +150,13 @@ std::string to_json(const TrajectoryErrors& e) {
     return std::string(b);
   };
   std::snprintf(buf, sizeof buf,
-                "{\n  \"poses\": %zu,\n  \"path_length_m\": %.9g,\n  \"ate_rmse_m\": %.9g,\n  \"ate_rmse_percent_of_path\": %.9g,\n"
-                "  \"ate_se3_rmse_m\": %.9g,\n  \"ate_sim3_rmse_m\": %.9g,\n  \"sim3_scale\": %.9g,\n"
+                "{\n  \"poses\": %zu,\n  \"path_length_m\": %.9g,\n  \"ate_rmse_m\": %.9g,\n  \"ate_rmse_percent_of_path\": %s,\n"
+                "  \"ate_se3_rmse_m\": %s,\n  \"ate_sim3_rmse_m\": %s,\n  \"sim3_scale\": %s,\n"
                 "  \"rotation_rmse_deg\": %.9g,\n  \"final_position_error_m\": %.9g,\n",
-                e.poses, e.path_length, e.ate_rmse, e.path_length > 0 ? 100 * e.ate_rmse / e.path_length : 0.0,
-                e.ate_se3_rmse, e.ate_sim3_rmse, e.sim3_scale, e.rotation_rmse_deg, e.final_position_error);
+                e.poses, e.path_length, e.ate_rmse,
+                num(e.path_length > 0 ? 100 * e.ate_rmse / e.path_length : std::numeric_limits<double>::quiet_NaN()).c_str(),
+                num(e.ate_se3_rmse).c_str(), num(e.ate_sim3_rmse).c_str(), num(e.sim3_scale).c_str(), e.rotation_rmse_deg,
+                e.final_position_error);
   return std::string(buf) + "  \"rpe_1m\": " + rel(e.rpe_1m) + ",\n  \"rpe_1s\": " + rel(e.rpe_1s) + "\n}\n";
 }
 

@@ -19,7 +19,8 @@ if(TARGET horopter::sim AND NOT HOROPTER_SANITIZE)
   add_executable(test_slam_integration test_slam_integration.cpp)
   target_link_libraries(test_slam_integration PRIVATE GTest::gtest GTest::gtest_main horopter_support_slam
     horopter_support_sim_slam)
-  target_compile_definitions(test_slam_integration PRIVATE HOROPTER_SIM_SCENES_DIR="${PROJECT_SOURCE_DIR}/examples/sim/scenes")
+  target_compile_definitions(test_slam_integration PRIVATE HOROPTER_SIM_SCENES_DIR="${PROJECT_SOURCE_DIR}/examples/sim/scenes"
+    HOROPTER_DATA_CACHE="${HOROPTER_DATA_CACHE}")
   horopter_eigen_gcc12_workaround(test_slam_integration)
   horopter_target_warnings(test_slam_integration)
   gtest_discover_tests(test_slam_integration PROPERTIES LABELS "slam;integration" TIMEOUT 600 DISCOVERY_TIMEOUT 60)

@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <string>
 #include <vector>
 
 using namespace horopter::slam;
@@ -148,7 +149,17 @@ TEST(SlamEvaluation, ARotationRateErrorIsTheRotationalRpeOverOneSecond) {
   // Absolute rotation error: 0.02 t rad at time t, RMS over t = 0, 0.1, ..., 4.
   double s = 0;
   for (int i = 0; i < n; ++i) s += std::pow(0.02 * 0.1 * i, 2);
-  EXPECT_NEAR(evaluate_trajectory(est, truth).rotation_rmse_deg, std::sqrt(s / n) * kDeg, 1e-9);
+  const TrajectoryErrors e = evaluate_trajectory(est, truth);
+  EXPECT_NEAR(e.rotation_rmse_deg, std::sqrt(s / n) * kDeg, 1e-9);
+  // The head stays at one point: no path, no pair per metre, and no Sim(3)
+  // alignment (a scale of 0 would fit any estimate); the SE(3) one is the
+  // estimate's spread about its mean, here 0.
+  EXPECT_EQ(e.path_length, 0.0);
+  EXPECT_EQ(e.rpe_1m.pairs, 0u);
+  EXPECT_TRUE(std::isnan(e.ate_sim3_rmse) && std::isnan(e.sim3_scale));
+  EXPECT_NEAR(e.ate_se3_rmse, 0, 1e-12);
+  EXPECT_THROW((void)ate_rmse(est, truth, Alignment::Sim3), horopter::InvalidArgument);
+  EXPECT_NE(to_json(e).find("\"ate_sim3_rmse_m\": null"), std::string::npos) << to_json(e);
 }
 
 TEST(SlamEvaluation, BadInputIsRefused) {

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -240,7 +241,8 @@ TEST(SlamIo, TrajectoryPlotUsesTheGroundPlaneOfItsWorld) {
   };
   int rows = 0, cols = 0, top = 0;
   extent(Vec3::UnitZ(), rows, cols, top);
-  EXPECT_GE(rows, size / 2);  // measured (size - 40) / 1.1 = 418 px
+  std::printf("[slam] plot of a 10 m walk along +y, z up: %d rows x %d columns of %d px\n", rows, cols, size);
+  EXPECT_GE(rows, size / 2);  // the drawing spans (size - 40) / 1.1 = 418 px
   EXPECT_LE(cols, 6);         // a vertical line (2 px wide, anti-aliased)
   // A world whose up is -y (the first head frame: y down) sees the same walk
   // along its vertical axis: no extent on the ground plane.

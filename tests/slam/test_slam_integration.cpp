@@ -17,9 +17,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <cstdio>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "sim_slam.hpp"
@@ -53,9 +55,20 @@ struct Rendered {
   std::vector<VariantRun> runs;
 };
 
-// Renders `scene` and runs one StereoSlam per variant on it (the default options).
+// Renders `scene` (its photo textures from the data cache, as sim_render
+// does) and runs one StereoSlam per variant on it (the default options).
 Rendered run_scene(const std::string& scene, const std::vector<Variant>& variants) {
-  horopter::sim::Simulator sim(horopter::sim::load_scene_file(scene));
+  horopter::sim::SceneFileOptions so;
+  so.data_cache = HOROPTER_DATA_CACHE;
+  horopter::sim::SimulationSpec spec0 = horopter::sim::load_scene_file(scene, so);
+  for (const std::string& w : spec0.warnings) {
+    // A missing photo falls back to a procedural texture: another sequence.
+    if (const char* ci = std::getenv("CI"); ci && std::string(ci) == "true")
+      ADD_FAILURE() << "missing data (scripts/fetch-data.sh): " << w;
+    else
+      std::printf("[slam] note: %s\n", w.c_str());
+  }
+  horopter::sim::Simulator sim(std::move(spec0));
   const auto& spec = sim.spec();
   const int li = spec.stereo_pair[0], ri = spec.stereo_pair[1];
   const horopter::stereo::StereoCalibration cal =

@@ -37,9 +37,12 @@ struct TrajectoryErrors {
   std::size_t poses = 0;
   double path_length = 0;           ///< m, of the ground truth
   double ate_rmse = 0;              ///< m, no alignment
-  double ate_se3_rmse = 0;          ///< m, after the rigid alignment
-  double ate_sim3_rmse = 0;         ///< m, after the similarity alignment
-  double sim3_scale = 1;            ///< scale of that alignment (estimate -> truth)
+  double ate_se3_rmse = 0;          ///< m, after the rigid alignment (NaN for fewer than 3 poses)
+  /// m, after the similarity alignment; NaN when the true positions stay at
+  /// one point (a head turning on the spot: a scale of 0 would fit anything)
+  /// or for fewer than 3 poses.
+  double ate_sim3_rmse = 0;
+  double sim3_scale = 1;            ///< scale of that alignment (estimate -> truth), NaN likewise
   double rotation_rmse_deg = 0;     ///< RMSE of angle(R_true^T R_est), no alignment
   double final_position_error = 0;  ///< m, last frame, no alignment
   RelativeErrors rpe_1m;            ///< pairs whose true path length first reaches 1 m
@@ -49,7 +52,8 @@ struct TrajectoryErrors {
 /// ATE RMSE of the positions after the given alignment; `scale` (optional)
 /// receives the alignment's scale (1 unless Sim3).
 /// @throws horopter::InvalidArgument different lengths, fewer than 3 poses
-///         for an alignment, non-finite positions.
+///         for an alignment, non-finite positions, a Sim3 alignment of a
+///         truth that stays at one point (RMS spread below 1e-6 m).
 [[nodiscard]] double ate_rmse(const std::vector<TimedPose>& estimate, const std::vector<TimedPose>& truth,
                               Alignment alignment = Alignment::None, double* scale = nullptr);
 
@@ -65,7 +69,8 @@ struct TrajectoryErrors {
 [[nodiscard]] TrajectoryErrors evaluate_trajectory(const std::vector<TimedPose>& estimate,
                                                    const std::vector<TimedPose>& truth);
 
-/// The errors as JSON text (keys as the fields above).
+/// The errors as JSON text (keys as the fields above, with their units; an
+/// undefined figure is null).
 [[nodiscard]] std::string to_json(const TrajectoryErrors& errors);
 /// Writes to_json(errors) through a temporary file and a rename.
 void write_evaluation(const std::filesystem::path& file, const TrajectoryErrors& errors);
