@@ -1,11 +1,13 @@
 // Scene files: the shipped ones parse; malformed ones give a horopter::Error
 // that names the line (JSON syntax) or the key path (content).
 #include <filesystem>
+#include <numbers>
 #include <string>
 
 #include <gtest/gtest.h>
 
 #include "horopter/sim.hpp"
+#include "error_of.hpp"
 #include "sim_test_scene.hpp"
 
 using namespace horopter::sim;
@@ -22,16 +24,8 @@ std::string replace(std::string s, const std::string& from, const std::string& t
 // The exception message and value() of a failing parse.
 template <class E>
 std::pair<std::string, std::string> error_of(const std::string& text) {
-  try {
-    (void)parse_scene(text, "test.json", ".");
-  } catch (const E& e) {
-    return {e.what(), e.value()};
-  } catch (const std::exception& e) {
-    ADD_FAILURE() << "wrong exception type: " << e.what();
-    return {};
-  }
-  ADD_FAILURE() << "no exception";
-  return {};
+  const test_util::Thrown t = test_util::error_of<E>([&] { (void)parse_scene(text, "test.json", "."); });
+  return {t.what, t.value};
 }
 
 }  // namespace
@@ -46,7 +40,7 @@ TEST(SimSceneFile, SmallSceneParses) {
   EXPECT_EQ(s.cameras[0].camera.cx(), 79.5);  // default (w - 1) / 2
   // fixation_distance 3 m -> symmetric vergence atan(B/2 / 3).
   EXPECT_NEAR(s.trajectory.keys()[1].joints.vergence_left, std::atan2(0.06, 3.0), 1e-15);
-  EXPECT_NEAR(s.trajectory.keys()[1].joints.pan, 5 * M_PI / 180, 1e-15);
+  EXPECT_NEAR(s.trajectory.keys()[1].joints.pan, 5 * std::numbers::pi / 180, 1e-15);
   // The seed option overrides the file.
   SceneFileOptions o;
   o.seed = 0;

@@ -4,7 +4,7 @@
 /// binocular head (paper Sec. 3.2, Fig. 3), with the binocular quantities
 /// built on them: egocentre, optical axes, vergence, version, fixation point.
 /// The head frame is the camera module's one construction
-/// (camera::HeadFrame, docs/camera.md "Frames").
+/// (camera::HeadFrame; docs/frames.md, "The head frame H").
 ///
 /// Frames (poses are named by the frames they map between, `a_T_b` maps
 /// b-coordinates to a-coordinates):

@@ -1,13 +1,13 @@
 #pragma once
 /// @file
-/// Writing a file so that it is either complete or absent (DESIGN.md, Errors:
+/// Writing a file so that it is either complete or absent (docs/architecture.md, Errors:
 /// bad input or a failed write loses nothing and leaves no partial output):
 /// the content goes to a temporary file in the same folder, which is renamed
 /// over the destination only once it was written completely. Every module
 /// that writes files uses this (header-only, standard library only; ships
 /// with the core next to horopter/error.hpp).
 
-#include <horopter/error.hpp>
+#include "horopter/error.hpp"
 
 #include <filesystem>
 #include <fstream>
@@ -47,13 +47,13 @@ void write_atomically(const std::filesystem::path& path, Write&& write) {
   }
   if (!ok) {
     std::filesystem::remove(tmp, ec);
-    throw IoError("cannot write the file", path.string());
+    throw IoError("write_atomically: cannot write the file", path.string());
   }
   std::filesystem::rename(tmp, path, ec);
   if (ec) {
     const std::string why = ec.message();
     std::filesystem::remove(tmp, ec);
-    throw IoError("cannot move the temporary file into place", path.string(), why);
+    throw IoError("write_atomically: cannot move the temporary file into place", path.string(), why);
   }
 }
 

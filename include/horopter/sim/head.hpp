@@ -4,7 +4,7 @@
 /// head frame H -> per-eye vergence -> cameras rigidly mounted on each eye,
 /// and the cameras at given joint angles as the shared camera::Rig.
 ///
-/// Frames (docs/camera.md "Frames", docs/sim.md):
+/// Frames (docs/frames.md, docs/sim.md):
 ///  - world W: z up, floor at z = 0 (scene files are written in it).
 ///  - base B: the body carrying the neck, OpenCV-like axes (x right, y down,
 ///    z forward); at yaw = pitch = roll = 0 it looks along world +x.
@@ -13,9 +13,9 @@
 ///  - head H = base_T_head(pan, tilt): base_R_head = Ry(pan) * Rx(tilt), origin
 ///    = R * neck_offset (the egocentre relative to the pan/tilt axes, default 0).
 ///    pan > 0 turns right (Ry about y down), tilt > 0 looks up (Rx about x).
-///    H is the head frame of camera::HeadFrame: origin the egocentre, x from LC
-///    to RC, y down, z forward; with vergence about each eye's own y axis, z is
-///    independent of the vergence angles, so H is the frame after pan and tilt.
+///    H is the head frame of camera::HeadFrame (docs/frames.md): origin the egocentre,
+///    x from LC to RC, y down, z forward; with vergence about each eye's own y axis,
+///    z is independent of the vergence angles, so H is the frame after pan and tilt.
 ///  - eyes: LC = (-B/2, 0, 0), RC = (+B/2, 0, 0) in H; head_R_lefteye =
 ///    Ry(+vergence_left), head_R_righteye = Ry(-vergence_right): vergence > 0
 ///    turns each eye inward (toward the nose); symmetric vergence v fixates the
