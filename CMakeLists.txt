@@ -45,9 +45,9 @@ endif()
 
 # The modules, in dependency order. Each one lives in src/<module>/ (its
 # CMakeLists.txt defines the target with horopter_add_module) and its headers
-# in include/horopter/<module>/ (docs/architecture.md). A module whose folder
-# does not exist yet is simply not built.
-set(HOROPTER_ALL_MODULES cga camera binocular stereo sim slam recognition foveation)
+# in include/horopter/<module>/ (docs/architecture.md). A new module is added
+# to this list when its folder is.
+set(HOROPTER_ALL_MODULES cga camera binocular stereo sim slam)
 set(HOROPTER_ENABLE_MODULES "${HOROPTER_ALL_MODULES}" CACHE STRING
   "Modules to build (a subset of: ${HOROPTER_ALL_MODULES}); e.g. -DHOROPTER_ENABLE_MODULES=cga for the algebra alone")
 # camera (the camera model and rig) lies below every module but cga: it is

@@ -8,8 +8,6 @@
 #include "horopter/slam.hpp"
 #include "horopter/stereo/calibration.hpp"
 
-#include <opencv2/core/eigen.hpp>
-
 #include <vector>
 
 namespace sim_slam {
@@ -21,29 +19,19 @@ inline horopter::slam::Pose pose_of(const Eigen::Isometry3d& T) {
   return p;
 }
 
-/// What horopter::sim::write_stereo_calibration writes and
-/// horopter::stereo::read_calibration reads back, without the file.
-inline horopter::stereo::StereoCalibration stereo_calibration_of(const horopter::sim::StereoCalibration& c) {
+/// The sim's calibration (what calib.yml holds) as the slam front end takes
+/// it, without the file: the same matrices, the left image size.
+inline horopter::stereo::StereoCalibration stereo_calibration_of(const horopter::camera::StereoCalibration& c) {
   horopter::stereo::StereoCalibration s;
-  auto mat = [](const Eigen::MatrixXd& m) {
-    cv::Mat o;
-    cv::eigen2cv(m, o);
-    return o;
-  };
-  auto dist = [](const std::array<double, 5>& d) {
-    cv::Mat_<double> m(1, 5);
-    for (int i = 0; i < 5; ++i) m(0, i) = d[static_cast<std::size_t>(i)];
-    return cv::Mat(m);
-  };
-  s.M1 = mat(c.left.K);
-  s.D1 = dist(c.left.dist);
-  s.M2 = mat(c.right.K);
-  s.D2 = dist(c.right.dist);
-  s.R = mat(c.R);
-  s.T = mat(c.T);
-  s.E = mat(c.E);
-  s.F = mat(c.F);
-  s.image_size = cv::Size(c.left.width, c.left.height);
+  s.M1 = c.M1;
+  s.D1 = c.D1;
+  s.M2 = c.M2;
+  s.D2 = c.D2;
+  s.R = c.R;
+  s.T = c.T;
+  s.E = c.E;
+  s.F = c.F;
+  s.image_size = c.image_size;
   horopter::stereo::validate(s);
   return s;
 }

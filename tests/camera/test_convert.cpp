@@ -50,28 +50,28 @@ TEST(CameraConvert, RefusedIntrinsics) {
   const PinholeCamerad skewed(640, 480, {500, 500, 319.5, 239.5, 0.75});
   cv::Mat K, D;
   EXPECT_EQ(message_of([&] { to_opencv(skewed, K, D); }),
-            "camera::to_opencv: a camera with skew has no OpenCV form (OpenCV's K has K(0,1) = 0) [value: 0.750000]");
+            "camera::to_opencv: a camera with skew has no OpenCV form (OpenCV's K has K(0,1) = 0) (0.750000)");
   EXPECT_EQ(message_of([&] { (void)camera_matrix(skewed); }),
-            "camera::camera_matrix: a camera with skew has no OpenCV form (OpenCV's K has K(0,1) = 0) [value: "
-            "0.750000]");
+            "camera::camera_matrix: a camera with skew has no OpenCV form (OpenCV's K has K(0,1) = 0) ("
+            "0.750000)");
   EXPECT_TRUE(K.empty());
   const cv::Mat good = cv::Mat(cv::Matx33d(500, 0, 319.5, 0, 500, 239.5, 0, 0, 1));
   cv::Mat D8 = cv::Mat::zeros(1, 8, CV_64F);
   D8.at<double>(0, 5) = 0.01;
   EXPECT_EQ(message_of([&] { (void)camera_from_opencv(good, D8, cv::Size(640, 480)); }),
-            "camera::camera_from_opencv: only k1 k2 p1 p2 k3 are supported; a further coefficient is non-zero [value: "
-            "k4 = 0.010000]");
+            "camera::camera_from_opencv: only k1 k2 p1 p2 k3 are supported; a further coefficient is non-zero ("
+            "k4 = 0.010000)");
   EXPECT_EQ(message_of([&] { (void)camera_from_opencv(good, cv::Mat::zeros(1, 3, CV_64F), cv::Size(640, 480)); }),
-            "camera::camera_from_opencv: D must be 1xN or Nx1 with N in {4, 5, 8, 12, 14} [value: 1x3x1]");
+            "camera::camera_from_opencv: D must be 1xN or Nx1 with N in {4, 5, 8, 12, 14} (1x3x1)");
   cv::Mat bad = good.clone();
   bad.at<double>(2, 2) = 2;
   EXPECT_NE(message_of([&] { (void)camera_from_opencv(bad, cv::Mat(), cv::Size(640, 480)); })
                 .find("camera::camera_from_opencv: K must be [fx s cx; 0 fy cy; 0 0 1]"),
             std::string::npos);
   EXPECT_EQ(message_of([&] { (void)camera_from_opencv(cv::Mat::eye(2, 2, CV_64F), cv::Mat(), cv::Size(640, 480)); }),
-            "camera::camera_from_opencv: K must be 3x3 [value: 2x2x1]");
+            "camera::camera_from_opencv: K must be 3x3 (2x2x1)");
   EXPECT_EQ(message_of([&] { (void)camera_from_opencv(cv::Mat::eye(3, 3, CV_8U), cv::Mat(), cv::Size(640, 480)); }),
-            "camera::camera_from_opencv: K must be CV_32F or CV_64F [value: 3x3x1]");
+            "camera::camera_from_opencv: K must be CV_32F or CV_64F (3x3x1)");
   cv::Mat nanK = good.clone();
   nanK.at<double>(0, 2) = std::nan("");
   EXPECT_EQ(message_of([&] { (void)camera_from_opencv(nanK, cv::Mat(), cv::Size(640, 480)); }),
@@ -79,9 +79,9 @@ TEST(CameraConvert, RefusedIntrinsics) {
   cv::Mat negK = good.clone();
   negK.at<double>(0, 0) = -500;
   EXPECT_EQ(message_of([&] { (void)camera_from_opencv(negK, cv::Mat(), cv::Size(640, 480)); }),
-            "camera::PinholeCamera: focal length fx must be finite and > 0 [value: -500.000000]");
+            "camera::PinholeCamera: focal length fx must be finite and > 0 (-500.000000)");
   EXPECT_EQ(message_of([&] { (void)camera_from_opencv(good, cv::Mat(), cv::Size(0, 480)); }),
-            "camera::PinholeCamera: image width and height must be > 0 [value: 0x480]");
+            "camera::PinholeCamera: image width and height must be > 0 (0x480)");
 }
 
 // x_a = R x_b + t is a_T_b: a point transformed by OpenCV's (R, t) and by the motor agree,
@@ -117,17 +117,17 @@ TEST(CameraConvert, RefusedPoses) {
   EXPECT_EQ(message_of([&] { (void)motor_from_opencv(cv::Mat(), cv::Mat::zeros(3, 1, CV_64F)); }),
             "camera::motor_from_opencv: R is empty");
   EXPECT_EQ(message_of([&] { (void)motor_from_opencv(cv::Mat::eye(2, 2, CV_64F), cv::Mat::zeros(3, 1, CV_64F)); }),
-            "camera::motor_from_opencv: R must be 3x3 or a Rodrigues 3-vector [value: 2x2x1]");
+            "camera::motor_from_opencv: R must be 3x3 or a Rodrigues 3-vector (2x2x1)");
   EXPECT_EQ(message_of([&] { (void)motor_from_opencv(cv::Mat::eye(3, 3, CV_64F), cv::Mat::zeros(4, 1, CV_64F)); }),
-            "camera::motor_from_opencv: t must have 3 elements [value: 4x1x1]");
+            "camera::motor_from_opencv: t must have 3 elements (4x1x1)");
   EXPECT_EQ(message_of([&] { (void)motor_from_opencv(cv::Matx33d::eye() * 2.0, cv::Vec3d(0, 0, 0)); }),
-            "camera::motor_from_opencv: R is not a rotation matrix [value: |R R^T - I| = 3, det R = 8]");
+            "camera::motor_from_opencv: R is not a rotation matrix (|R R^T - I| = 3, det R = 8)");
   EXPECT_EQ(message_of([&] { (void)motor_from_opencv(cv::Matx33d::eye(), cv::Vec3d(0, INFINITY, 0)); }),
             "camera::motor_from_opencv: t is not finite");
   Eigen::Isometry3d iso = Eigen::Isometry3d::Identity();
   iso.linear()(0, 1) = 0.1;  // a shear stored in an isometry
   EXPECT_EQ(message_of([&] { (void)motor_from_isometry(iso); }),
-            "camera::motor_from_rotation: R is not a rotation matrix [value: |R R^T - I| = 0.1, det R = 1]");
+            "camera::motor_from_rotation: R is not a rotation matrix (|R R^T - I| = 0.1, det R = 1)");
 }
 
 TEST(CameraConvert, RigFromOpenCvStereoCalibration) {

@@ -264,25 +264,25 @@ TEST(CameraPinhole, InImageVisibilityAndTheDistortionFold) {
 TEST(CameraPinhole, BadInputThrowsWithAClearMessage) {
   const Intrinsics<double> k{500, 500, 319.5, 239.5};
   EXPECT_EQ(message_of([&] { return PinholeCamerad(640, 480, {-500, 500, 319.5, 239.5}); }),
-            "camera::PinholeCamera: focal length fx must be finite and > 0 [value: -500.000000]");
+            "camera::PinholeCamera: focal length fx must be finite and > 0 (-500.000000)");
   EXPECT_EQ(message_of([&] { return PinholeCamerad(640, 480, {500, 0, 319.5, 239.5}); }),
-            "camera::PinholeCamera: focal length fy must be finite and > 0 [value: 0.000000]");
+            "camera::PinholeCamera: focal length fy must be finite and > 0 (0.000000)");
   EXPECT_EQ(message_of([&] { return PinholeCamerad(640, 480, {500, 500, std::nan(""), 239.5}); }),
-            "camera::PinholeCamera: principal point cx is not finite [value: nan]");
+            "camera::PinholeCamera: principal point cx is not finite (nan)");
   EXPECT_EQ(message_of([&] { return PinholeCamerad(640, 480, {500, 500, 319.5, 239.5, INFINITY}); }),
-            "camera::PinholeCamera: skew is not finite [value: inf]");
+            "camera::PinholeCamera: skew is not finite (inf)");
   EXPECT_EQ(message_of([&] { return PinholeCamerad(0, 480, k); }),
-            "camera::PinholeCamera: image width and height must be > 0 [value: 0x480]");
+            "camera::PinholeCamera: image width and height must be > 0 (0x480)");
   EXPECT_EQ(message_of([&] { return PinholeCamerad(640, -1, k); }),
-            "camera::PinholeCamera: image width and height must be > 0 [value: 640x-1]");
+            "camera::PinholeCamera: image width and height must be > 0 (640x-1)");
   EXPECT_EQ(message_of([&] { return PinholeCamerad(640, 480, k, {0, 0, std::nan(""), 0, 0}); }),
-            "camera::PinholeCamera: distortion coefficient p1 is not finite [value: nan]");
+            "camera::PinholeCamera: distortion coefficient p1 is not finite (nan)");
   EXPECT_EQ(message_of([&] { return PinholeCameraf(640, 480, {std::nanf(""), 500.f, 319.5f, 239.5f}); }),
-            "camera::PinholeCamera: focal length fx must be finite and > 0 [value: nan]");
+            "camera::PinholeCamera: focal length fx must be finite and > 0 (nan)");
   // a double focal length that overflows float
   EXPECT_THROW((void)PinholeCamerad(640, 480, {1e300, 500, 319.5, 239.5}).cast<float>(), InvalidArgument);
   const PinholeCamerad cam(640, 480, k);
   EXPECT_EQ(message_of([&] { return cam.backproject({1, 2}, -1.0); }),
-            "camera::PinholeCamera::backproject: depth must be finite and > 0 [value: -1.000000]");
+            "camera::PinholeCamera::backproject: depth must be finite and > 0 (-1.000000)");
   EXPECT_THROW((void)cam.backproject({1, 2}, std::nan("")), InvalidArgument);
 }

@@ -197,16 +197,16 @@ TEST(CameraRig, FactoriesAgree) {
 TEST(CameraRig, BadInputThrowsWithAClearMessage) {
   const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
   EXPECT_EQ(message_of([&] { (void)HeadFramed::from_stereo_calibration(I, Eigen::Vector3d::Zero()); }),
-            "camera::HeadFrame::from_poses: coincident camera centres (the baseline is zero) [value: (0, 0, 0) (0, 0, "
-            "0)]");
+            "camera::HeadFrame::from_poses: coincident camera centres (the baseline is zero) ((0, 0, 0) (0, 0, "
+            "0))");
   EXPECT_EQ(message_of([&] { (void)HeadFramed::from_stereo_calibration(2.0 * I, Eigen::Vector3d(-0.1, 0, 0)); }),
-            "camera::HeadFrame::from_stereo_calibration: R is not a rotation matrix [value: |R R^T - I| = 3, det R = "
-            "8]");
+            "camera::HeadFrame::from_stereo_calibration: R is not a rotation matrix (|R R^T - I| = 3, det R = "
+            "8)");
   Eigen::Matrix3d reflection = I;
   reflection(0, 0) = -1;
   EXPECT_EQ(message_of([&] { (void)HeadFramed::from_stereo_calibration(reflection, Eigen::Vector3d(-0.1, 0, 0)); }),
-            "camera::HeadFrame::from_stereo_calibration: R is not a rotation matrix [value: |R R^T - I| = 0, det R = "
-            "-1]");
+            "camera::HeadFrame::from_stereo_calibration: R is not a rotation matrix (|R R^T - I| = 0, det R = "
+            "-1)");
   Eigen::Matrix3d nan_R = I;
   nan_R(1, 2) = std::nan("");
   EXPECT_EQ(message_of([&] { (void)HeadFramed::from_stereo_calibration(nan_R, Eigen::Vector3d(-0.1, 0, 0)); }),
@@ -227,17 +227,17 @@ TEST(CameraRig, BadInputThrowsWithAClearMessage) {
   const Motord l(cga::Rotor<double>(), Vec3d{-0.06, 0, 0}), r(cga::Rotor<double>(), Vec3d{0.06, 0, 0});
   using Cam = RigCamera<double>;
   EXPECT_EQ(message_of([&] { Rigd(Cam{"a", camera::Eye::Right, kCam, l}, Cam{"b", camera::Eye::Right, kCam, r}); }),
-            "camera::Rig: the primary left camera must be on the left eye [value: a]");
+            "camera::Rig: the primary left camera must be on the left eye (a)");
   EXPECT_EQ(message_of([&] { Rigd(Cam{"a", camera::Eye::Left, kCam, l}, Cam{"a", camera::Eye::Right, kCam, r}); }),
-            "camera::Rig: two cameras with the same name [value: a]");
+            "camera::Rig: two cameras with the same name (a)");
   EXPECT_EQ(message_of([&] { Rigd(Cam{"", camera::Eye::Left, kCam, l}, Cam{"b", camera::Eye::Right, kCam, r}); }),
             "camera::Rig: a camera needs a name");
   EXPECT_NE(message_of([&] { Rigd(Cam{"a", camera::Eye::Left, kCam, l}, Cam{"b", camera::Eye::Right, kCam, l}); })
                 .find("coincident camera centres"),
             std::string::npos);
   Rigd rig(Cam{"left", camera::Eye::Left, kCam, l}, Cam{"right", camera::Eye::Right, kCam, r});
-  EXPECT_EQ(message_of([&] { (void)rig.camera(7); }), "camera::Rig::camera: camera index out of range [value: 7 of 2]");
-  EXPECT_EQ(message_of([&] { (void)rig.index("nose"); }), "camera::Rig::index: no camera of that name [value: nose]");
+  EXPECT_EQ(message_of([&] { (void)rig.camera(7); }), "camera::Rig::camera: camera index out of range (7 of 2)");
+  EXPECT_EQ(message_of([&] { (void)rig.index("nose"); }), "camera::Rig::index: no camera of that name (nose)");
   // a failed per-frame update changes nothing
   const Motord before = rig.right().head_T_camera;
   EXPECT_NE(message_of([&] { rig.set_head_T_camera(1, l); }).find("coincident"), std::string::npos);
@@ -246,7 +246,7 @@ TEST(CameraRig, BadInputThrowsWithAClearMessage) {
   EXPECT_EQ(message_of([&] { rig.set_head_T_cameras(two_bad); }),
             "camera::Rig::set_head_T_cameras: head_T_camera of 'right' is not finite");
   EXPECT_EQ(message_of([&] { rig.set_head_T_cameras(std::vector<Motord>{l}); }),
-            "camera::Rig::set_head_T_cameras: need one pose per camera [value: 1 for 2]");
+            "camera::Rig::set_head_T_cameras: need one pose per camera (1 for 2)");
   EXPECT_EQ(pose_diff(rig.right().head_T_camera, before), 0.0);
   EXPECT_EQ(pose_diff(rig.left().head_T_camera, l), 0.0);
 }
@@ -271,7 +271,7 @@ TEST(CameraRig, CamerasInAnyOrder) {
   EXPECT_LT(pose_diff(chosen.head_frame().base_T_head(), Motord()), 1e-15);
   EXPECT_LT(pose_diff(first.head_frame().base_T_head(), Motord(cga::Rotor<double>(), Vec3d{0, -0.03, 0})), 1e-15);
   EXPECT_EQ(message_of([&] { Rigd(cams, 1, 3); }),
-            "camera::Rig: the primary left camera must be on the left eye [value: right_narrow]");
-  EXPECT_EQ(message_of([&] { Rigd(cams, 0, 9); }), "camera::Rig: primary camera index out of range [value: 9 of 4]");
+            "camera::Rig: the primary left camera must be on the left eye (right_narrow)");
+  EXPECT_EQ(message_of([&] { Rigd(cams, 0, 9); }), "camera::Rig: primary camera index out of range (9 of 4)");
   EXPECT_EQ(message_of([&] { Rigd(std::vector<Cam>{cams[0], cams[2]}); }), "camera::Rig: no camera on the right eye");
 }

@@ -113,10 +113,9 @@ TEST(CameraStereoCalibration, ReadsWhatTheCallerRequires) {
   ASSERT_EQ(notes.size(), 1u);
   EXPECT_NE(notes[0].find("lacks image_width/image_height"), std::string::npos);
   EXPECT_EQ(message_of<IoError>([&] { (void)read_stereo_calibration(p, {"R", "T", "M1"}); }),
-            "camera::read_stereo_calibration: a required entry is missing [file: " + p.string() + "] [value: M1]");
+            "camera::read_stereo_calibration: a required entry is missing (M1) [file: " + p.string() + "]");
   EXPECT_EQ(message_of<IoError>([&] { (void)read_stereo_calibration(p, {"image_size"}); }),
-            "camera::read_stereo_calibration: a required entry is missing [file: " + p.string() +
-                "] [value: image_size]");
+            "camera::read_stereo_calibration: a required entry is missing (image_size) [file: " + p.string() + "]");
   EXPECT_THROW((void)rig_from_calibration(back), InvalidArgument);
   EXPECT_THROW((void)read_stereo_calibration(p, {"nonsense"}), InvalidArgument);
   fs::remove(p);
@@ -131,8 +130,7 @@ TEST(CameraStereoCalibration, BadFilesAndCalibrationsThrow) {
   EXPECT_NE(message_of<IoError>([&] { (void)read_stereo_calibration(p); }).find("cannot be parsed"), std::string::npos);
   write_text(p, "%YAML:1.0\n---\nR: 3\n");
   EXPECT_EQ(message_of<IoError>([&] { (void)read_stereo_calibration(p); }),
-            "camera::read_stereo_calibration: the entry is not a one-channel matrix [file: " + p.string() +
-                "] [value: R]");
+            "camera::read_stereo_calibration: the entry is not a one-channel matrix (R) [file: " + p.string() + "]");
   write_text(p, "%YAML:1.0\n---\nimage_width: 640\n");
   EXPECT_NE(message_of<IoError>([&] { (void)read_stereo_calibration(p); }).find("only one of image_width/image_height"),
             std::string::npos);
@@ -166,5 +164,5 @@ TEST(CameraStereoCalibration, BadFilesAndCalibrationsThrow) {
   EXPECT_THROW((void)stereo_calibration(rig), InvalidArgument);
   EXPECT_THROW((void)stereo_calibration(verged_rig(), 0, 5), InvalidArgument);
   EXPECT_EQ(message_of([&] { (void)stereo_calibration(verged_rig(), 1, 1); }),
-            "camera::stereo_calibration: the two cameras must differ [value: 1]");
+            "camera::stereo_calibration: the two cameras must differ (1)");
 }
