@@ -19,6 +19,25 @@ option(HOROPTER_WERROR "Treat compiler warnings as errors (CI turns this on)" OF
 option(HOROPTER_NATIVE_ARCH "Compile everything with -march=native" OFF)
 option(HOROPTER_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 
+# The Python package (python/, docs/python.md): on when pybind11 and the
+# Python headers are found. Debian's /usr/bin/python3 is the interpreter
+# pybind11-dev, python3-numpy and python3-pytest are built for, so it is the
+# default whatever python3 comes first on PATH (pass -DPython_EXECUTABLE=...
+# to build for another one that has pybind11 and NumPy).
+if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python interpreter of the horopter Python package")
+endif()
+find_package(Python 3.8 COMPONENTS Interpreter Development.Module QUIET)
+if(Python_FOUND)
+  find_package(pybind11 2.6 CONFIG QUIET)
+endif()
+if(Python_FOUND AND pybind11_FOUND AND NOT HOROPTER_SANITIZE)
+  set(_horopter_python_default ON)
+else()
+  set(_horopter_python_default OFF)
+endif()
+option(HOROPTER_BUILD_PYTHON "Build the Python package horopter (pybind11)" ${_horopter_python_default})
+
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
@@ -93,4 +112,7 @@ if(HOROPTER_BUILD_BENCH)
 endif()
 if(HOROPTER_BUILD_EXAMPLES)
   add_subdirectory(examples)
+endif()
+if(HOROPTER_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()

@@ -3,6 +3,10 @@
 set -euo pipefail
 HOROPTER_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 source "$HOROPTER_ROOT/scripts/deps.sh"
+# The Python package is built for Debian's python3, the one pybind11-dev,
+# python3-numpy and python3-pytest are built for, whatever python3 comes first
+# on PATH (a pyenv or venv one would lack them or have another ABI).
+HOROPTER_PYTHON=/usr/bin/python3
 
 # horopter_configure <build dir> [extra cmake args...]
 # Release, -march=native, warnings as errors when CI=true. Tests, examples and
@@ -16,7 +20,7 @@ horopter_configure() {
   [ "${CI:-}" = "true" ] && werror=ON
   cmake -S "$HOROPTER_ROOT" -B "$dir" -G Ninja \
     -DCMAKE_BUILD_TYPE=Release -DHOROPTER_NATIVE_ARCH=ON \
-    -DHOROPTER_WERROR="$werror" "$@"
+    -DHOROPTER_WERROR="$werror" -DPython_EXECUTABLE="$HOROPTER_PYTHON" "$@"
 }
 
 # horopter_build <build dir> [targets...]: builds the given targets (default: all).

@@ -13,6 +13,9 @@ HOROPTER_DEB_PACKAGES=(
   libgtest-dev libgmock-dev googletest        # unit tests
   libbenchmark-dev                            # microbenchmarks
   zlib1g-dev                                  # tests: reading .npz ground truth
+  pybind11-dev python3-dev                    # the Python package (python/), for Debian's /usr/bin/python3
+  python3-numpy python3-pytest                # its arrays and its tests
+  python3-matplotlib                          # its example's plots
 )
 
 horopter_install_deps() {

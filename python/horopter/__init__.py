@@ -1,0 +1,16 @@
+"""Horopter: conformal geometric algebra G(4,1) perception for humanoid robots.
+
+Submodules: horopter.cga (the algebra), horopter.stereo, horopter.binocular
+(when the library was built with them). Errors are horopter.Error,
+horopter.InvalidArgument (also a ValueError) and horopter.IoError (also an
+OSError), carrying the C++ message. docs/python.md has the array policy and
+examples.
+"""
+
+from . import _horopter
+from ._horopter import Error, InvalidArgument, IoError
+
+__all__ = ["Error", "InvalidArgument", "IoError", "cga"]
+__version__ = "0.1.0"
+
+from . import cga  # noqa: E402  (after the errors: cga's functions raise them)

@@ -1,0 +1,22 @@
+// The extension module horopter._horopter: the error types, then one
+// submodule per library module (the package's horopter/*.py re-export them).
+#include "cga_bind.hpp"
+
+PYBIND11_MODULE(_horopter, m) {
+  namespace py = pybind11;
+  using namespace horopter::python;
+  m.doc() = "Native part of the horopter package (import horopter, horopter.cga, ...).";
+  register_errors(m);
+  py::module_ cga = m.def_submodule("cga", "G(4,1): entities, versors, meets, the dense Multivector, batch functions.");
+  bind_cga_entities(cga);
+  bind_cga_versors(cga);
+  bind_cga_meets(cga);
+  bind_cga_multivector(cga);
+  bind_cga_batch(cga);
+#if HOROPTER_PYTHON_STEREO
+  bind_stereo(m.def_submodule("stereo", "Stereo calibration, ZNCC matching, triangulation with covariance."));
+#endif
+#if HOROPTER_PYTHON_BINOCULAR
+  bind_binocular(m.def_submodule("binocular", "Stereo rig, horopter spheres, 3D log-polar coordinates."));
+#endif
+}

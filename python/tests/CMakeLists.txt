@@ -1,0 +1,34 @@
+# pytest suites of the Python package, one ctest test per file, label python.
+# Each runs Debian's python3 (Python_EXECUTABLE) on the build tree's package.
+# The C++ reference program computes the same operations on the same inputs
+# through the library, so that test_against_cxx.py compares the bindings with
+# C++ results.
+find_package(nlohmann_json 3 REQUIRED)
+add_executable(horopter_py_reference cxx_reference.cpp)
+target_link_libraries(horopter_py_reference PRIVATE horopter::cga nlohmann_json::nlohmann_json)
+horopter_target_warnings(horopter_py_reference)
+
+set(_env
+  "PYTHONPATH=${HOROPTER_PYTHON_DIR}"
+  "PYTHONDONTWRITEBYTECODE=1"
+  "HOROPTER_TEST_DATA_DIR=${PROJECT_SOURCE_DIR}/tests/data"
+  "HOROPTER_DATA_CACHE=${HOROPTER_DATA_CACHE}"
+  "HOROPTER_PY_REFERENCE=$<TARGET_FILE:horopter_py_reference>")
+file(GLOB _tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.py)
+foreach(t IN LISTS _tests)
+  get_filename_component(_name ${t} NAME_WE)
+  add_test(NAME python.${_name}
+    COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${t})
+  set_tests_properties(python.${_name} PROPERTIES LABELS python ENVIRONMENT "${_env}" TIMEOUT 120)
+endforeach()
+
+# The installed package: `cmake --install` (test package.install) put it
+# under the scratch prefix; import it from there, not from the build tree.
+if(NOT HOROPTER_SANITIZE)
+  set(_prefix ${PROJECT_BINARY_DIR}/consumer-test/prefix)
+  add_test(NAME python.installed
+    COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_installed.py
+      ${_prefix} ${_prefix}/${HOROPTER_PYTHON_INSTALL_DIR})
+  set_tests_properties(python.installed PROPERTIES LABELS "python;package"
+    FIXTURES_REQUIRED horopter_installed ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
+endif()
