@@ -1,0 +1,51 @@
+"""No leak per call: the resident set after 1e5 calls of each kind minus the
+resident set after 1e3 calls is at most 1 MB."""
+
+import numpy as np
+
+import horopter
+import horopter.cga as cga
+
+
+def rss_bytes():
+    with open("/proc/self/statm") as f:
+        pages = int(f.read().split()[1])
+    import resource
+    return pages * resource.getpagesize()
+
+
+S1 = cga.sphere([0.0, 0.0, 0.0], 1.0)
+S2 = cga.sphere([1.0, 0.2, 0.0], 1.2)
+M = cga.motor(cga.rotor([0.0, 0.0, 1.0], 0.5), [0.0, 0.0, 1.0])
+X = np.random.default_rng(0).uniform(-1, 1, (16, 3))
+A = cga.Multivector(np.arange(32.0))
+
+
+def calls():
+    c = cga.meet(S1, S2)
+    c.centre()
+    M.apply(c)
+    M.apply_points(X)
+    cga.log(M, jacobian=True)
+    cga.exp(np.zeros(6))
+    (A * A) ^ A
+    repr(c)
+    try:
+        cga.sphere([0.0, 0.0, 0.0], -1.0)
+    except horopter.InvalidArgument:
+        pass
+    try:
+        M.apply_points(X[:, :2])
+    except ValueError:
+        pass
+
+
+def test_rss_growth_over_1e5_calls_is_below_1_mb():
+    for _ in range(1000):
+        calls()
+    before = rss_bytes()
+    for _ in range(100_000):
+        calls()
+    grown = rss_bytes() - before
+    print(f"RSS growth after 1e5 more iterations (10 calls each): {grown / 1024:.0f} KiB")
+    assert grown <= 1 << 20, grown
