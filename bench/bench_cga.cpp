@@ -9,6 +9,8 @@
 
 #include <Eigen/Geometry>
 #include <array>
+#include <cmath>
+#include <memory>
 #include <random>
 #include <vector>
 
@@ -356,6 +358,42 @@ void cga_motor_exp(benchmark::State& st) {
 
 }  // namespace
 
+// ---- the Python package's baselines (bench/bench_python.py) -----------------
+// The C++ side of horopter.cga's batch call Motor.apply_points at N = 1e5: an
+// (N, 3) float64 row-major array in, a newly allocated (N, 3) array out, the
+// motor as a 3x4 matrix once (MotorMatrix), the loop of the binding.
+void cga_transform_points_new_array(benchmark::State& st) {
+  const std::size_t n = static_cast<std::size_t>(st.range(0));
+  std::vector<double> x(3 * n);
+  for (std::size_t i = 0; i < x.size(); ++i) x[i] = std::sin(0.37 * static_cast<double>(i)) * 100.0;
+  const auto& in = inputs();
+  std::size_t k = 0;
+  for (auto _ : st) {
+    const MotorMatrix<double> mm(in.motors[k++ % kN]);
+    std::unique_ptr<double[]> y(new double[3 * n]);
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec3d r = mm(Vec3d{x[3 * i], x[3 * i + 1], x[3 * i + 2]});
+      y[3 * i] = r.x;
+      y[3 * i + 1] = r.y;
+      y[3 * i + 2] = r.z;
+    }
+    benchmark::DoNotOptimize(y.get());
+    benchmark::ClobberMemory();
+  }
+  st.SetItemsProcessed(static_cast<int64_t>(st.iterations()) * st.range(0));
+}
+// One meet of two spheres per iteration, the same two spheres each time (what
+// one call horopter.cga.meet(s1, s2) from Python computes).
+void cga_meet_sphere_sphere_one(benchmark::State& st) {
+  Sphere<double> s1 = sphere(Vec3d{0.1, 0.2, 0.3}, 1.0), s2 = sphere(Vec3d{1.0, 0.5, -0.2}, 1.3);
+  for (auto _ : st) {
+    benchmark::DoNotOptimize(s1);
+    benchmark::DoNotOptimize(s2);
+    auto c = meet(s1, s2);
+    benchmark::DoNotOptimize(c);
+  }
+}
+
 BENCHMARK(cga_motor_compose)->Name("cga/motor_compose");
 BENCHMARK(baseline_quat_translation_compose)->Name("baseline/quat_translation_compose");
 BENCHMARK(baseline_isometry_compose)->Name("baseline/isometry_compose");
@@ -382,5 +420,8 @@ BENCHMARK(cga_meet_plane_sphere_fast)->Name("cga/meet_plane_sphere_fast");
 BENCHMARK(cga_point_pair_points)->Name("cga/point_pair_points");
 BENCHMARK(cga_motor_log)->Name("cga/motor_log");
 BENCHMARK(cga_motor_exp)->Name("cga/motor_exp");
+
+BENCHMARK(cga_transform_points_new_array)->Arg(100000)->Name("cga/transform_points_new_array");
+BENCHMARK(cga_meet_sphere_sphere_one)->Name("cga/meet_sphere_sphere_one");
 
 BENCHMARK_MAIN();
