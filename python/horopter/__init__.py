@@ -10,7 +10,11 @@ examples.
 from . import _horopter
 from ._horopter import Error, InvalidArgument, IoError
 
-__all__ = ["Error", "InvalidArgument", "IoError", "cga"]
+__all__ = ["Error", "InvalidArgument", "IoError", "cga"] + [m for m in ("stereo", "binocular") if hasattr(_horopter, m)]
 __version__ = "0.1.0"
 
 from . import cga  # noqa: E402  (after the errors: cga's functions raise them)
+# horopter.stereo and horopter.binocular import on demand (import
+# horopter.stereo); they exist when the library was built with those modules.
+# horopter.slam, horopter.sim, horopter.recognition and horopter.foveation are
+# not bound yet (docs/python.md).

@@ -136,7 +136,7 @@ void bind_cga_versors(py::module_& m);
 void bind_cga_meets(py::module_& m);
 void bind_cga_multivector(py::module_& m);
 void bind_cga_batch(py::module_& m);
-void bind_stereo(py::module_& m);
-void bind_binocular(py::module_& m);
+void bind_stereo(py::module_ m);
+void bind_binocular(py::module_ m);
 
 }  // namespace horopter::python
