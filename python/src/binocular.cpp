@@ -43,28 +43,28 @@ void bind_binocular(py::module_ m) {
           py::arg("R"), py::arg("T"), "From cv::stereoCalibrate's R (3, 3), T (3,) (X_r = R X_l + T); base = left camera.")
       .def_static("from_extrinsics_file", &rig_from_extrinsics_file, py::arg("path"),
                   "R and T from an OpenCV YAML/XML calibration file; IoError when missing or malformed.")
-      .def("base_T_head", &StereoRig::base_T_head)
-      .def("head_T_base", &StereoRig::head_T_base)
-      .def("head_T_left", &StereoRig::head_T_left)
-      .def("head_T_right", &StereoRig::head_T_right)
-      .def("base_T_left", &StereoRig::base_T_left)
-      .def("base_T_right", &StereoRig::base_T_right)
+      .def("base_T_head", &StereoRig::base_T_head, "The head frame H in the base frame (Motor).")
+      .def("head_T_base", &StereoRig::head_T_base, "The inverse of base_T_head.")
+      .def("head_T_left", &StereoRig::head_T_left, "The left camera in the head frame.")
+      .def("head_T_right", &StereoRig::head_T_right, "The right camera in the head frame.")
+      .def("base_T_left", &StereoRig::base_T_left, "The left camera in the base frame, as given.")
+      .def("base_T_right", &StereoRig::base_T_right, "The right camera in the base frame, as given.")
       .def(
           "head_from_base", [](const StereoRig& r, py::handle p) { return to_array(r.head_from_base(vec3(p, "StereoRig.head_from_base", "p"))); },
-          py::arg("p"))
+          py::arg("p"), "A base-frame point in head coordinates.")
       .def(
           "base_from_head", [](const StereoRig& r, py::handle p) { return to_array(r.base_from_head(vec3(p, "StereoRig.base_from_head", "p"))); },
-          py::arg("p"))
-      .def("left_centre", [](const StereoRig& r) { return to_array(r.left_centre()); })
-      .def("right_centre", [](const StereoRig& r) { return to_array(r.right_centre()); })
-      .def("egocentre", [](const StereoRig& r) { return to_array(r.egocentre()); })
-      .def("forward", [](const StereoRig& r) { return to_array(r.forward()); })
-      .def("left_axis", [](const StereoRig& r) { return to_array(r.left_axis()); })
-      .def("right_axis", [](const StereoRig& r) { return to_array(r.right_axis()); })
-      .def_property_readonly("baseline", &StereoRig::baseline)
-      .def_property_readonly("half_baseline", &StereoRig::half_baseline)
-      .def_property_readonly("vergence", &StereoRig::vergence)
-      .def_property_readonly("version", &StereoRig::version)
+          py::arg("p"), "A head-frame point in base coordinates.")
+      .def("left_centre", [](const StereoRig& r) { return to_array(r.left_centre()); }, "LC (base frame).")
+      .def("right_centre", [](const StereoRig& r) { return to_array(r.right_centre()); }, "RC (base frame).")
+      .def("egocentre", [](const StereoRig& r) { return to_array(r.egocentre()); }, "The midpoint of LC and RC.")
+      .def("forward", [](const StereoRig& r) { return to_array(r.forward()); }, "The head's z axis (base frame).")
+      .def("left_axis", [](const StereoRig& r) { return to_array(r.left_axis()); }, "The left optical axis (unit, base frame).")
+      .def("right_axis", [](const StereoRig& r) { return to_array(r.right_axis()); }, "The right optical axis (unit, base frame).")
+      .def_property_readonly("baseline", &StereoRig::baseline, "B = |RC − LC|.")
+      .def_property_readonly("half_baseline", &StereoRig::half_baseline, "a = ρ0 = B/2.")
+      .def_property_readonly("vergence", &StereoRig::vergence, "ψ_l − ψ_r (radians).")
+      .def_property_readonly("version", &StereoRig::version, "(ψ_l + ψ_r)/2 (radians).")
       .def(
           "fixation_point",
           [](const StereoRig& r) -> py::object {
@@ -79,7 +79,7 @@ void bind_binocular(py::module_ m) {
                                 "model), with checks: σ = angle LC–P–RC, τ = ln(|P − RC|/|P − LC|), κ azimuth about "
                                 "the baseline.");
   bf.def(py::init<const StereoRig&>(), py::arg("rig"))
-      .def_property_readonly("half_baseline", &BinocularFrame::half_baseline)
+      .def_property_readonly("half_baseline", &BinocularFrame::half_baseline, "a = B/2.")
       .def(
           "to_binocular",
           [](const BinocularFrame& f, py::handle p, bool jacobian) -> py::object {
@@ -144,22 +144,22 @@ void bind_binocular(py::module_ m) {
   m.def(
       "inverted_right_centre", [](const StereoRig& r, double k) { return to_array(inverted_right_centre(r, k)); },
       py::arg("rig"), py::arg("k"), "RC′, the image of RC under that inversion (base frame).");
-  m.def("sigma_on_median_line", &sigma_on_median_line<double>, py::arg("depth"), py::arg("a"));
-  m.def("depth_on_median_line", &depth_on_median_line<double>, py::arg("sigma"), py::arg("a"));
+  m.def("sigma_on_median_line", &sigma_on_median_line<double>, py::arg("depth"), py::arg("a"), "σ = 2 atan(a/z) on the median line.");
+  m.def("depth_on_median_line", &depth_on_median_line<double>, py::arg("sigma"), py::arg("a"), "z = a cot(σ/2) on the median line.");
 
   py::class_<HoropterPencil>(m, "HoropterPencil",
                              "The pencil of horopter spheres s(d) = s0 + d e3 of a rig (spheres through LC and RC).")
       .def(py::init<const StereoRig&>(), py::arg("rig"))
       .def("unit_sphere", &HoropterPencil::unit_sphere, "s0: centre the egocentre, radius B/2.")
-      .def("e3_plane", &HoropterPencil::e3_plane)
+      .def("e3_plane", &HoropterPencil::e3_plane, "π0: the plane through the baseline orthogonal to the forward axis.")
       .def("sphere", &HoropterPencil::sphere, py::arg("d"), "s(d): centre egocentre + d·forward, radius √(ρ0² + d²).")
-      .def("radius", &HoropterPencil::radius, py::arg("d"))
+      .def("radius", &HoropterPencil::radius, py::arg("d"), "√(ρ0² + d²).")
       .def(
           "parameter_through",
           [](const HoropterPencil& h, py::handle p) { return h.parameter_through(vec3(p, "HoropterPencil.parameter_through", "p")); },
           py::arg("p"), "d of the pencil sphere through p (base frame), None on the plane π0.")
-      .def("azimuth_plane", &HoropterPencil::azimuth_plane, py::arg("kappa"))
-      .def("horopter_circle", &HoropterPencil::horopter_circle, py::arg("kappa"), py::arg("d"))
+      .def("azimuth_plane", &HoropterPencil::azimuth_plane, py::arg("kappa"), "π_κ: the plane through the baseline at azimuth κ.")
+      .def("horopter_circle", &HoropterPencil::horopter_circle, py::arg("kappa"), py::arg("d"), "The horopter circle π_κ ∧ s(d).")
       .def("vieth_mueller_circle", &HoropterPencil::vieth_mueller_circle,
            "The circle through LC, RC and the fixation point, None without one.");
 }

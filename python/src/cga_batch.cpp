@@ -43,20 +43,28 @@ void put_nan(double* p, py::ssize_t i) {
   for (int k = 0; k < E::Base::size; ++k) p[i * E::Base::size + k] = kNaN;
 }
 
+/// out row i = f(in row i) for an (N, In) array, into a new (N, Out) array,
+/// the GIL released during the loop.
+template <py::ssize_t In, py::ssize_t Out, class F>
+Array map_rows(py::handle obj, const char* func, const char* arg, F&& f) {
+  const Array a = rows(obj, func, arg, In);
+  const py::ssize_t n = a.shape(0);
+  Array r = new_rows(n, Out);
+  const double* in = a.data();
+  double* out = r.mutable_data();
+  {
+    py::gil_scoped_release nogil;
+    for (py::ssize_t i = 0; i < n; ++i) f(in + In * i, out + Out * i);
+  }
+  return r;
+}
+
 /// y_i = M x_i M̃ for an (N, 3) array: the motor as a 3×4 matrix once
 /// (MotorMatrix), then nine multiply-adds and three additions per point.
 Array transform_points_array(const Motor<double>& mo, py::handle points) {
-  const Array x = rows(points, "transform_points", "points", 3);
-  const py::ssize_t n = x.shape(0);
-  Array y = new_rows(n, 3);
-  const double* in = x.data();
-  double* out = y.mutable_data();
-  {
-    py::gil_scoped_release nogil;
-    const MotorMatrix<double> mm(mo);
-    for (py::ssize_t i = 0; i < n; ++i) put3(out, i, mm(row3(in, i)));
-  }
-  return y;
+  const MotorMatrix<double> mm(mo);
+  return map_rows<3, 3>(points, "transform_points", "points",
+                        [&mm](const double* in, double* out) { put3(out, 0, mm(row3(in, 0))); });
 }
 
 /// Conversions between (N, k) entity coefficients and (N, 32) dense rows,
@@ -126,30 +134,17 @@ void bind_cga_batch(py::module_& m) {
   m.def(
       "conformal_points",
       [](py::handle x) {
-        const Array a = rows(x, "conformal_points", "x", 3);
-        const py::ssize_t n = a.shape(0);
-        Array r = new_rows(n, 5);
-        const double* in = a.data();
-        double* out = r.mutable_data();
-        py::gil_scoped_release nogil;
-        for (py::ssize_t i = 0; i < n; ++i) put_entity(out, i, point(row3(in, i)));
-        return r;
+        return map_rows<3, 5>(x, "conformal_points", "x",
+                              [](const double* in, double* out) { put_entity(out, 0, point(row3(in, 0))); });
       },
       py::arg("x"), "The conformal points of the rows of x (N, 3): (N, 5) coefficients [e1, e2, e3, e0, einf].");
   m.def(
       "euclidean_points",
       [](py::handle x) {
-        const Array a = rows(x, "euclidean_points", "points", 5);
-        const py::ssize_t n = a.shape(0);
-        Array r = new_rows(n, 3);
-        const double* in = a.data();
-        double* out = r.mutable_data();
-        py::gil_scoped_release nogil;
-        for (py::ssize_t i = 0; i < n; ++i) {
-          const Point<double> p = row_entity<Point<double>>(in, i);
-          put3(out, i, p.weight() == 0.0 ? Vec3d{kNaN, kNaN, kNaN} : p.euclidean());
-        }
-        return r;
+        return map_rows<5, 3>(x, "euclidean_points", "points", [](const double* in, double* out) {
+          const Point<double> p = row_entity<Point<double>>(in, 0);
+          put3(out, 0, p.weight() == 0.0 ? Vec3d{kNaN, kNaN, kNaN} : p.euclidean());
+        });
       },
       py::arg("points"), "The Euclidean positions (N, 3) of conformal points (N, 5); NaN rows for weight 0.");
   m.def(

@@ -91,14 +91,6 @@ py::class_<E> bind_entity(py::module_& m, const char* cls, const char* doc) {
       .def_property_readonly(
           "coeffs", [](const E& e) { return to_array(e.coeffs()); },
           "The stored coefficients (null basis, the order of `blades`), a new float64 array.")
-      .def_property_readonly_static(
-          "blades",
-          [](py::handle) {
-            py::list l;
-            for (int i = 0; i < E::Base::size; ++i) l.append(slot_name<E>(i));
-            return py::tuple(l);
-          },
-          "Names of the stored blades, in storage order.")
       .def(
           "multivector", [](const E& e) { return to_dense(static_cast<const typename E::Base&>(e)); },
           "The dense Multivector (e± basis) of this element.")
@@ -127,6 +119,9 @@ py::class_<E> bind_entity(py::module_& m, const char* cls, const char* doc) {
       .def(py::pickle([](const E& e) { return py::make_tuple(to_array(e.coeffs())); },
                       [name](py::tuple t) { return entity_from<E>(t[0], name); }));
   c.attr("__hash__") = py::none();
+  py::list names;  // the names of the stored blades, in storage order (a class attribute)
+  for (int i = 0; i < E::Base::size; ++i) names.append(slot_name<E>(i));
+  c.attr("blades") = py::tuple(names);
   return c;
 }
 

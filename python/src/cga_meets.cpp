@@ -10,9 +10,11 @@ namespace {
 template <class X>
 void bind_odd(py::module_& m) {
   m.def(
-      "invert", [](const Sphere<double>& s, const X& x) { return invert(s, x); }, py::arg("sphere"), py::arg("x"));
+      "invert", [](const Sphere<double>& s, const X& x) { return invert(s, x); }, py::arg("sphere"), py::arg("x"),
+      "Inversion of X in the sphere (the sphere as an odd versor).");
   m.def(
-      "reflect", [](const Plane<double>& p, const X& x) { return reflect(p, x); }, py::arg("plane"), py::arg("x"));
+      "reflect", [](const Plane<double>& p, const X& x) { return reflect(p, x); }, py::arg("plane"), py::arg("x"),
+      "Reflection of X in the plane.");
 }
 
 }  // namespace

@@ -58,14 +58,6 @@ void bind_cga_multivector(py::module_& m) {
       .def_static(
           "basis_blade", [](unsigned mask, double v) { return MV::basis_blade(mask, v); }, py::arg("mask"),
           py::arg("c") = 1.0, "c times the basis blade of that mask.")
-      .def_property_readonly_static(
-          "blades",
-          [](py::handle) {
-            py::list l;
-            for (unsigned b = 0; b < 32; ++b) l.append(pm_name(b));
-            return py::tuple(l);
-          },
-          "Names of the 32 blades in storage order.")
       .def_property_readonly(
           "coeffs", [](const MV& x) { return to_array(x.coeffs()); }, "The 32 coefficients, a new float64 array.")
       .def(
@@ -116,6 +108,9 @@ void bind_cga_multivector(py::module_& m) {
       .def(py::pickle([](const MV& x) { return py::make_tuple(to_array(x.coeffs())); },
                       [](py::tuple t) { return from_object(t[0]); }));
   c.attr("__hash__") = py::none();
+  py::list names;  // the names of the 32 blades in storage order (a class attribute)
+  for (unsigned b = 0; b < 32; ++b) names.append(pm_name(b));
+  c.attr("blades") = py::tuple(names);
 }
 
 }  // namespace horopter::python

@@ -23,10 +23,13 @@ using python::to_array;
 /// V.apply(X) and apply(V, X) for every entity type X.
 template <class V, class X>
 void bind_apply(py::class_<V>& c, py::module_& m) {
+  static constexpr const char* doc =
+      "V X V⁻¹ (right for scaled versors too), as the type that holds it: a versor keeps every entity's type; "
+      "points come back with weight 1.";
   c.def(
-      "apply", [](const V& v, const X& x) { return apply(v, x); }, py::arg("x"));
+      "apply", [](const V& v, const X& x) { return apply(v, x); }, py::arg("x"), doc);
   m.def(
-      "apply", [](const V& v, const X& x) { return apply(v, x); }, py::arg("versor"), py::arg("x"));
+      "apply", [](const V& v, const X& x) { return apply(v, x); }, py::arg("versor"), py::arg("x"), doc);
 }
 template <class V>
 void bind_apply_all(py::class_<V>& c, py::module_& m) {

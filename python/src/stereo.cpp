@@ -138,11 +138,12 @@ void bind_stereo(py::module_ m) {
       m, "StereoCalibration",
       "The cv::stereoCalibrate quantities (X_right = R X_left + T): M1 D1 M2 D2 R T E F and the optional "
       "rectification R1 R2 P1 P2 Q, as float64 arrays (None when absent), and image_size (width, height) or None.");
-  cal.def(py::init<>());
+  cal.def(py::init<>(), "An empty calibration (set the fields, then validate()).");
 #define HOROPTER_CAL_FIELD(f)                                                                                    \
   cal.def_property(                                                                                              \
       #f, [](const StereoCalibration& c) { return mat_to_numpy(c.f); },                                          \
-      [](StereoCalibration& c, py::handle v) { c.f = numpy_to_mat(v, #f); })
+      [](StereoCalibration& c, py::handle v) { c.f = numpy_to_mat(v, #f); },                                   \
+      "A float64 matrix of the calibration, or None (set with any real 2-D array; validate() checks shapes).")
   HOROPTER_CAL_FIELD(M1);
   HOROPTER_CAL_FIELD(D1);
   HOROPTER_CAL_FIELD(M2);
@@ -168,7 +169,7 @@ void bind_stereo(py::module_ m) {
            else c.image_size.reset();
          },
          "(width, height) or None.")
-      .def("has_rectification", &StereoCalibration::has_rectification)
+      .def("has_rectification", &StereoCalibration::has_rectification, "True when R1 R2 P1 P2 Q are all set.")
       .def("validate", [](const StereoCalibration& c) { validate(c); },
            "InvalidArgument naming the first matrix of a wrong shape or with a non-finite entry.");
 
@@ -210,11 +211,11 @@ void bind_stereo(py::module_ m) {
            return p;
          }),
          "Keyword arguments: the fields to change from the defaults.")
-      .def_static("paper", &ZnccParams::paper)
-      .def_static("epipolar", &ZnccParams::epipolar)
-      .def_static("middlebury", &ZnccParams::middlebury, py::arg("d_min") = 0, py::arg("d_max") = 63)
-      .def_static("preset", &ZnccParams::preset, py::arg("name"))
-      .def("validate", [](const ZnccParams& p) { validate(p); })
+      .def_static("paper", &ZnccParams::paper, "The paper's matcher (the defaults).")
+      .def_static("epipolar", &ZnccParams::epipolar, "paper() for match_epipolar (parabola only).")
+      .def_static("middlebury", &ZnccParams::middlebury, py::arg("d_min") = 0, py::arg("d_max") = 63, "The settings of the Middlebury comparison (docs/stereo.md).")
+      .def_static("preset", &ZnccParams::preset, py::arg("name"), "paper, epipolar or middlebury; InvalidArgument otherwise.")
+      .def("validate", [](const ZnccParams& p) { validate(p); }, "InvalidArgument naming the first field out of range or set while unused.")
       .def("__repr__", [](const ZnccParams& p) {
         std::string s = "ZnccParams(";
         bool first = true;
@@ -245,7 +246,8 @@ void bind_stereo(py::module_ m) {
             visit_fields(p, [&](const char* n, auto& f) {
               if (name == n) f = py::cast<std::remove_reference_t<decltype(f)>>(v);
             });
-          });
+          },
+          "A field of ZnccParams (its meaning and range: docs/stereo.md, include/horopter/stereo/zncc.hpp).");
     });
   }
 

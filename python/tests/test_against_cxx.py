@@ -19,17 +19,22 @@ def decode(v):
     return v
 
 
+def concat(f, items):
+    """The (kinds, values) of f over items, concatenated."""
+    kinds, vals = [], []
+    for e in items:
+        k, v = f(e)
+        kinds += k
+        vals += v
+    return kinds, vals
+
+
 def flatten(x):
     """A result (entity, array, tuple, None, number) as a flat list of floats, with its structure."""
     if x is None:
         return ["None"], []
     if isinstance(x, (tuple, list)) and not isinstance(x, np.ndarray):
-        kinds, vals = [], []
-        for e in x:
-            k, v = flatten(e)
-            kinds += k
-            vals += v
-        return kinds, vals
+        return concat(flatten, x)
     if hasattr(x, "coeffs"):
         return [type(x).__name__], list(x.coeffs)
     a = np.asarray(x, dtype=np.float64)
@@ -42,12 +47,7 @@ def flatten_expected(v):
     if isinstance(v, dict):
         return [v["type"]], v["coeffs"]
     if isinstance(v, list) and v and (isinstance(v[0], dict) or v[0] is None):
-        kinds, vals = [], []
-        for e in v:
-            k, x = flatten_expected(e)
-            kinds += k
-            vals += x
-        return kinds, vals
+        return concat(flatten_expected, v)
     if isinstance(v, list) and v and isinstance(v[0], list) and v[0] and isinstance(v[0][0], (dict,)):
         raise AssertionError("unexpected nesting")
     a = np.asarray(v, dtype=np.float64)
@@ -66,12 +66,8 @@ def compare(case, got):
     # tuples of (array, matrix...) results are lists of lists in JSON
     res = case["result"]
     if isinstance(got, tuple) and not (len(got) == 2 and all(hasattr(g, "coeffs") for g in got)):
-        ekinds, evals = [], []
-        for g, e in zip(got, res):
-            k, v = flatten_expected(e)
-            ekinds += k
-            evals += v
         assert len(got) == len(res)
+        ekinds, evals = concat(flatten_expected, res)
     else:
         ekinds, evals = flatten_expected(res)
     assert kinds == ekinds, (case["op"], kinds, ekinds)
