@@ -9,6 +9,8 @@ import numpy as np
 import pytest
 
 import horopter
+
+pytest.importorskip("horopter.binocular", reason="the library was built without the binocular module")
 import horopter.binocular as bino
 import horopter.cga as cga
 

@@ -8,6 +8,8 @@ import numpy as np
 import pytest
 
 import horopter
+
+pytest.importorskip("horopter.stereo", reason="the library was built without the stereo module")
 import horopter.stereo as st
 
 F_PX, B, CX, CY = 500.0, 0.1, 160.0, 120.0
