@@ -4,8 +4,13 @@
 # through the library, so that test_against_cxx.py compares the bindings with
 # C++ results.
 find_package(nlohmann_json 3 REQUIRED)
-add_executable(horopter_py_reference cxx_reference.cpp)
+add_executable(horopter_py_reference cxx_reference.cpp cxx_reference_modules.cpp)
 target_link_libraries(horopter_py_reference PRIVATE horopter::cga nlohmann_json::nlohmann_json)
+if("stereo" IN_LIST _python_modules AND "binocular" IN_LIST _python_modules)
+  target_link_libraries(horopter_py_reference PRIVATE horopter::stereo horopter::binocular)
+  target_compile_definitions(horopter_py_reference PRIVATE HOROPTER_REFERENCE_MODULES=1)
+  horopter_eigen_gcc12_workaround(horopter_py_reference)
+endif()
 horopter_target_warnings(horopter_py_reference)
 
 set(_env

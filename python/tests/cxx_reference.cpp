@@ -12,58 +12,16 @@
 #include <utility>
 #include <vector>
 
+#include "cxx_reference.hpp"
 #include "horopter/cga.hpp"
 
 using namespace horopter::cga;
 using nlohmann::json;
+using horopter::pytest_reference::add_module_cases;
 
 namespace {
 
-template <class E>
-json ent(const char* type, const E& e) {
-  json c = json::array();
-  for (int i = 0; i < E::Base::size; ++i) c.push_back(e[i]);
-  return json{{"type", type}, {"coeffs", c}};
-}
-json J(const Point<double>& x) { return ent("Point", x); }
-json J(const Sphere<double>& x) { return ent("Sphere", x); }
-json J(const Plane<double>& x) { return ent("Plane", x); }
-json J(const Line<double>& x) { return ent("Line", x); }
-json J(const Circle<double>& x) { return ent("Circle", x); }
-json J(const PointPair<double>& x) { return ent("PointPair", x); }
-json J(const FlatPoint<double>& x) { return ent("FlatPoint", x); }
-json J(const Rotor<double>& x) { return ent("Rotor", x); }
-json J(const Translator<double>& x) { return ent("Translator", x); }
-json J(const Motor<double>& x) { return ent("Motor", x); }
-json J(double x) { return x; }
-json J(const Vec3d& v) { return json::array({v.x, v.y, v.z}); }
-json J(const Twist<double>& t) {
-  json a = json::array();
-  for (int i = 0; i < 6; ++i) a.push_back(t[i]);
-  return a;
-}
-template <std::size_t N>
-json J(const std::array<double, N>& a) {
-  return json(a);
-}
-template <int R, int C>
-json J(const Mat<double, R, C>& m) {
-  json rows = json::array();
-  for (int i = 0; i < R; ++i) {
-    json r = json::array();
-    for (int j = 0; j < C; ++j) r.push_back(m(i, j));
-    rows.push_back(r);
-  }
-  return rows;
-}
-template <class A, class B>
-json J(const std::pair<A, B>& p) {
-  return json::array({J(p.first), J(p.second)});
-}
-template <class X>
-json J(const std::optional<X>& o) {
-  return o ? J(*o) : json(nullptr);
-}
+using namespace horopter::pytest_reference;  // NOLINT(google-build-using-namespace)
 
 /// Deterministic inputs: a 64-bit LCG, uniform in [lo, hi).
 struct Rng {
@@ -77,7 +35,7 @@ struct Rng {
 
 json cases = json::array();
 void add(const std::string& op, json args, json result) {
-  cases.push_back(json{{"op", op}, {"args", std::move(args)}, {"result", std::move(result)}});
+  horopter::pytest_reference::add(cases, op, std::move(args), std::move(result));
 }
 
 template <class V>
@@ -229,6 +187,7 @@ int main() {
     }
     add("transform_points", {J(mo), pts}, out);
   }
+  add_module_cases(cases);
   std::cout << json{{"cases", cases}}.dump() << "\n";
   return 0;
 }

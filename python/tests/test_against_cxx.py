@@ -1,19 +1,31 @@
-"""Every horopter.cga binding against the C++ library on the same inputs:
-python/tests/cxx_reference.cpp computes each case through the C++ API and
-prints inputs and results; here the same call goes through Python."""
+"""Every horopter.cga binding, and the geometric ones of horopter.binocular
+and horopter.stereo, against the C++ library on the same inputs:
+python/tests/cxx_reference*.cpp compute each case through the C++ API and
+print inputs and results; here the same call goes through Python."""
 
 import math
 
 import numpy as np
 import pytest
 
+import horopter
 import horopter.cga as cga
+
+MODULES = {"cga": cga}
+for _m in ("binocular", "stereo"):
+    if hasattr(horopter._horopter, _m):
+        MODULES[_m] = __import__(f"horopter.{_m}", fromlist=["_"])
 
 
 def decode(v):
     """JSON -> Python argument: entities as their classes, lists as arrays."""
     if isinstance(v, dict):
-        return getattr(cga, v["type"])(v["coeffs"])
+        t = v["type"]
+        if t == "StereoRig":
+            return MODULES["binocular"].StereoRig.from_angles(*v["args"])
+        if t in ("BinocularFrame", "HoropterPencil"):
+            return getattr(MODULES["binocular"], t)(decode(v["rig"]))
+        return getattr(cga, t)(v["coeffs"])
     if isinstance(v, list):
         return np.array(v, dtype=np.float64)
     return v
@@ -55,10 +67,14 @@ def flatten_expected(v):
 
 
 def call(op, args):
+    mod = cga
+    if ":" in op:  # "binocular:f", "stereo:f"
+        name, op = op.split(":")
+        mod = MODULES[name]
     if "." in op:
         cls, meth = op.split(".")
-        return getattr(getattr(cga, cls), meth)(*args)  # a method (first argument self) or a static method
-    return getattr(cga, op)(*args)
+        return getattr(getattr(mod, cls), meth)(*args)  # a method (first argument self) or a static method
+    return getattr(mod, op)(*args)
 
 
 def compare(case, got):
@@ -87,6 +103,11 @@ def test_the_reference_covers_every_bound_function(cxx_cases):
                  "rplus", "rminus", "transform", "interpolate", "orthogonalize", "apply", "transform_points"]:
         assert name in ops, name
     assert len(cxx_cases) > 600
+    if "binocular" in MODULES:
+        for name in ["binocular:BinocularFrame", "binocular:binocular_from_head", "binocular:head_from_binocular",
+                     "binocular:log_polar_image_head", "binocular:StereoRig", "binocular:HoropterPencil",
+                     "binocular:inversion_sphere", "stereo:triangulate_dlt", "stereo:triangulate_disparity"]:
+            assert name in ops, name
 
 
 def test_every_case_agrees_with_cxx(cxx_cases):
