@@ -67,15 +67,15 @@ StereoEkf make_filter(Variant var, const Scene& s) {
 // true stereo projections of the observed features (static head at the origin)
 std::vector<StereoObservation> observations(const StereoEkf& ekf) {
   std::vector<StereoObservation> obs;
-  const StereoRig& rig = ekf.rig();
+  const StereoView rig(ekf.rig());
   for (int i = 0; i < kObserved; ++i) {
     const Feature& f = ekf.features()[i];
     const Vec3 ph = feature_position(f.type, f.y);
     StereoObservation o;
     o.id = f.id;
     o.has_left = o.has_right = true;
-    o.left = rig.left.project(rig.head_T_left.inverse().apply(ph)) + Vec2(0.3, -0.2);
-    o.right = rig.right.project(rig.head_T_right.inverse().apply(ph)) + Vec2(-0.1, 0.25);
+    o.left = rig.camera[0].project(rig.R[0].transpose() * (ph - rig.t[0])) + Vec2(0.3, -0.2);
+    o.right = rig.camera[1].project(rig.R[1].transpose() * (ph - rig.t[1])) + Vec2(-0.1, 0.25);
     obs.push_back(o);
   }
   return obs;
@@ -110,7 +110,7 @@ void BM_dense_frame(benchmark::State& state) {
   MatX P = ekf.covariance();  // full dense n x n
   VecX x = ekf.head_parameters();
   std::vector<Feature> feats = ekf.features();
-  const StereoRig rig = ekf.rig();
+  const StereoView rig(ekf.rig());
   const int n = static_cast<int>(P.rows()), nh = head_dim(var), nf = n - nh, m = 4 * kObserved;
   const FilterOptions opt;
   const auto Qn = impulse_covariance(kDt, opt.sigma_accel, opt.sigma_alpha);

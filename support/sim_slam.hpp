@@ -1,52 +1,20 @@
 #pragma once
 // The sim's rendered frames as the slam module takes them, in memory (the
-// integration tests and the sequence reader's test): the stereo calibration
-// with the matrices that calib.yml holds, the frames with their per-frame rig,
-// the truth as slam poses. No file is written.
+// integration tests and the sequence reader's test): the frames with their
+// per-frame rig, the truth as slam poses. (The calibration is
+// horopter::sim::stereo_calibration, the camera module's type that slam
+// takes.) No file is written.
 #include "horopter/detail/grey.hpp"
 #include "horopter/sim.hpp"
 #include "horopter/slam.hpp"
 #include "horopter/stereo/calibration.hpp"
 
-#include <opencv2/core/eigen.hpp>
-
 #include <vector>
 
 namespace sim_slam {
 
-inline horopter::slam::Pose pose_of(const Eigen::Isometry3d& T) {
-  horopter::slam::Pose p;
-  p.R = T.rotation();
-  p.t = T.translation();
-  return p;
-}
-
-/// What horopter::sim::write_stereo_calibration writes and
-/// horopter::stereo::read_calibration reads back, without the file.
-inline horopter::stereo::StereoCalibration stereo_calibration_of(const horopter::sim::StereoCalibration& c) {
-  horopter::stereo::StereoCalibration s;
-  auto mat = [](const Eigen::MatrixXd& m) {
-    cv::Mat o;
-    cv::eigen2cv(m, o);
-    return o;
-  };
-  auto dist = [](const std::array<double, 5>& d) {
-    cv::Mat_<double> m(1, 5);
-    for (int i = 0; i < 5; ++i) m(0, i) = d[static_cast<std::size_t>(i)];
-    return cv::Mat(m);
-  };
-  s.M1 = mat(c.left.K);
-  s.D1 = dist(c.left.dist);
-  s.M2 = mat(c.right.K);
-  s.D2 = dist(c.right.dist);
-  s.R = mat(c.R);
-  s.T = mat(c.T);
-  s.E = mat(c.E);
-  s.F = mat(c.F);
-  s.image_size = cv::Size(c.left.width, c.left.height);
-  horopter::stereo::validate(s);
-  return s;
-}
+/// A sim pose (Eigen isometry) as a slam pose (checked).
+inline horopter::cga::Motord pose_of(const Eigen::Isometry3d& T) { return horopter::camera::motor_from_isometry(T); }
 
 /// The stereo pair (cameras `left`, `right` of the spec) of a rendered frame,
 /// grey through the project's one conversion, with the frame's rig.

@@ -38,14 +38,9 @@ struct FrameStats {
   double t_update_us = 0;
 };
 
-inline StereoRig sim_rig() {
-  CameraModel c;
-  c.fx = c.fy = 450;
-  c.cx = 320;
-  c.cy = 240;
-  c.k1 = -0.05;
-  c.k2 = 0.01;
-  return StereoRig::from_calibration(c, c, Mat3::Identity(), Vec3(-0.12, 0, 0));
+inline horopter::camera::Rigd sim_rig() {
+  const horopter::camera::PinholeCamerad c(640, 480, {450, 450, 320, 240}, {-0.05, 0.01});
+  return horopter::camera::Rigd::from_stereo_calibration(c, c, Mat3::Identity(), Vec3(-0.12, 0, 0));
 }
 
 inline Eigen::Matrix<double, 12, 12> sim_initial_cov(const SimConfig& c) {
@@ -60,7 +55,8 @@ inline std::vector<FrameStats> run_point_sim(Variant var, const SimConfig& cfg, 
   std::mt19937 g(seed);
   std::normal_distribution<double> N(0, 1);
   auto n3 = [&] { return Vec3(N(g), N(g), N(g)); };
-  const StereoRig rig = sim_rig();
+  const horopter::camera::Rigd rig = sim_rig();
+  const StereoView view(rig);
 
   // landmarks on a shell of radius 2.5..5 m around the start
   std::vector<Vec3> L;
@@ -94,9 +90,9 @@ inline std::vector<FrameStats> run_point_sim(Variant var, const SimConfig& cfg, 
   auto true_head_point = [&](int li) -> Vec3 { return rotation_matrix(tru.q).transpose() * (L[li] - tru.t); };
   auto project_true = [&](int li, Vec2& zl, Vec2& zr, bool& okl, bool& okr) {
     const Vec3 ph = true_head_point(li);
-    const Vec3 pl = rig.head_T_left.inverse().apply(ph), pr = rig.head_T_right.inverse().apply(ph);
-    okl = pl.z() > 0.3 && rig.left.in_image(zl = rig.left.project(pl), 2);
-    okr = pr.z() > 0.3 && rig.right.in_image(zr = rig.right.project(pr), 2);
+    const Vec3 pl = view.R[0].transpose() * (ph - view.t[0]), pr = view.R[1].transpose() * (ph - view.t[1]);
+    okl = pl.z() > 0.3 && view.camera[0].in_image(zl = view.camera[0].project(pl), 2);
+    okr = pr.z() > 0.3 && view.camera[1].in_image(zr = view.camera[1].project(pr), 2);
   };
   auto in_map = [&](int li) {
     for (const Feature& f : ekf.features())
@@ -132,12 +128,12 @@ inline std::vector<FrameStats> run_point_sim(Variant var, const SimConfig& cfg, 
       // triangulation with its first-order covariance (Fisher information of the 4 pixel rows)
       const Vec3 ph = true_head_point(li);
       Eigen::Matrix<double, 4, 3> Hp;
-      const Vec3 pl = rig.head_T_left.inverse().apply(ph), pr = rig.head_T_right.inverse().apply(ph);
+      const Vec3 pl = view.R[0].transpose() * (ph - view.t[0]), pr = view.R[1].transpose() * (ph - view.t[1]);
       Mat23 J;
-      (void)rig.left.project(pl, &J);
-      Hp.topRows<2>() = J * rig.head_T_left.R.transpose();
-      (void)rig.right.project(pr, &J);
-      Hp.bottomRows<2>() = J * rig.head_T_right.R.transpose();
+      (void)view.camera[0].project(pl, &J);
+      Hp.topRows<2>() = J * view.R[0].transpose();
+      (void)view.camera[1].project(pr, &J);
+      Hp.bottomRows<2>() = J * view.R[1].transpose();
       const Mat3 Sigma = (Hp.transpose() * Hp).inverse() * cfg.sigma_pixel * cfg.sigma_pixel;
       const Vec3 sample = ph + Sigma.llt().matrixL() * n3();
       const auto id = ekf.add_feature(sample, Sigma, {}, cfg.feature_type);

@@ -104,7 +104,7 @@ void write_outputs(const fs::path& out, const RunLog& log, const StereoEkf& ekf,
   save_map((out / "map.bin").string(), ekf);
   std::vector<Vec3> truth, map_points;
   for (std::size_t i = 0; i < seq.ground_truth().size() && i < log.trajectory.size(); ++i)
-    truth.push_back(seq.ground_truth()[i].world_T_head.t);
+    truth.push_back(translation_of(seq.ground_truth()[i].world_T_head));
   for (const Feature& f : ekf.features()) map_points.push_back(ekf.feature_position(f.id));
   plot_trajectory_png((out / "trajectory.png").string(), log.frames, truth, map_points, start.world_up);
 }

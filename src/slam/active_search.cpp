@@ -20,10 +20,13 @@ std::optional<Patch> extract_patch(const cv::Mat& grey, const Vec2& uv, int half
   return p;
 }
 
-Eigen::Matrix2d patch_warp_jacobian(const CameraModel& source_camera, const Pose& world_T_source,
-                                    const CameraModel& camera, const Pose& world_T_camera, const Vec3& point_world) {
+Eigen::Matrix2d patch_warp_jacobian(const camera::PinholeCamerad& source_camera, const cga::Motord& world_T_source,
+                                    const camera::PinholeCamerad& camera, const cga::Motord& world_T_camera,
+                                    const Vec3& point_world) {
   if (!point_world.allFinite()) throw InvalidArgument("patch_warp_jacobian: non-finite point");
-  const Vec3 ray = point_world - world_T_source.t;
+  const Mat3 Rs = rotation_of(world_T_source), Rc = rotation_of(world_T_camera);
+  const Vec3 ts = translation_of(world_T_source), tc = translation_of(world_T_camera);
+  const Vec3 ray = point_world - ts;
   if (ray.norm() <= 0) throw InvalidArgument("patch_warp_jacobian: point at the source camera centre");
   // Basis of the plane through the point facing the source camera.
   const Vec3 n = ray.normalized();
@@ -31,14 +34,14 @@ Eigen::Matrix2d patch_warp_jacobian(const CameraModel& source_camera, const Pose
   Eigen::Matrix<double, 3, 2> E;
   E.col(0) = n.cross(a).normalized();
   E.col(1) = n.cross(E.col(0));
-  const Vec3 Xs = world_T_source.inverse().apply(point_world);
-  const Vec3 Xc = world_T_camera.inverse().apply(point_world);
+  const Vec3 Xs = Rs.transpose() * ray;
+  const Vec3 Xc = Rc.transpose() * (point_world - tc);
   if (Xs.z() <= 0 || Xc.z() <= 0) throw InvalidArgument("patch_warp_jacobian: point behind a camera");
   Mat23 Js, Jc;
   (void)source_camera.project(Xs, &Js);
   (void)camera.project(Xc, &Jc);
-  const Eigen::Matrix2d Us = Js * world_T_source.R.transpose() * E;  // d u_source / d(plane coords)
-  const Eigen::Matrix2d Uc = Jc * world_T_camera.R.transpose() * E;  // d u_now / d(plane coords)
+  const Eigen::Matrix2d Us = Js * Rs.transpose() * E;  // d u_source / d(plane coords)
+  const Eigen::Matrix2d Uc = Jc * Rc.transpose() * E;  // d u_now / d(plane coords)
   if (std::abs(Uc.determinant()) < 1e-12 * Uc.squaredNorm())
     throw InvalidArgument("patch_warp_jacobian: the plane is seen edge-on");
   return Us * Uc.inverse();
@@ -172,17 +175,17 @@ std::optional<SearchResult> active_search(const cv::Mat& grey, const Patch& patc
   return SearchResult{Vec2(bx + ox, by + oy), best};
 }
 
-void check_stereo_frame(const StereoRig& rig, const cv::Mat& left, const cv::Mat& right) {
+void check_stereo_frame(const camera::Rigd& rig, const cv::Mat& left, const cv::Mat& right) {
   for (int c = 0; c < 2; ++c) {
     const cv::Mat& im = c == 0 ? left : right;
-    const CameraModel& cam = c == 0 ? rig.left : rig.right;
+    const camera::PinholeCamerad& cam = c == 0 ? rig.left().model : rig.right().model;
     const char* name = c == 0 ? "left" : "right";
     if (im.empty() || im.type() != CV_8UC1)
       throw InvalidArgument(std::string("check_stereo_frame: the ") + name + " image must be 8-bit single-channel");
-    if (im.cols != cam.width || im.rows != cam.height)
+    if (im.cols != cam.width() || im.rows != cam.height())
       throw InvalidArgument(std::string("check_stereo_frame: the ") + name + " image does not match the calibration", {},
-                            std::to_string(im.cols) + "x" + std::to_string(im.rows) + " vs " + std::to_string(cam.width) +
-                                "x" + std::to_string(cam.height));
+                            std::to_string(im.cols) + "x" + std::to_string(im.rows) + " vs " + std::to_string(cam.width()) +
+                                "x" + std::to_string(cam.height()));
   }
 }
 

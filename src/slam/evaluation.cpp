@@ -23,8 +23,7 @@ void check_pair(const std::vector<TimedPose>& est, const std::vector<TimedPose>&
                           std::to_string(est.size()) + " vs " + std::to_string(truth.size()));
   if (est.empty()) throw InvalidArgument(std::string(function) + ": no poses");
   for (std::size_t i = 0; i < est.size(); ++i) {
-    if (!est[i].world_T_head.t.allFinite() || !est[i].world_T_head.R.allFinite() || !truth[i].world_T_head.t.allFinite() ||
-        !truth[i].world_T_head.R.allFinite())
+    if (!is_finite(est[i].world_T_head) || !is_finite(truth[i].world_T_head))
       throw InvalidArgument(std::string(function) + ": a pose is not finite", {}, "frame " + std::to_string(i));
     if (std::abs(est[i].time - truth[i].time) > 1e-6)
       throw InvalidArgument(std::string(function) + ": the time stamps differ at frame " + std::to_string(i), {},
@@ -42,11 +41,11 @@ RelativeErrors rpe(const std::vector<TimedPose>& est, const std::vector<TimedPos
   for (std::size_t i = 0; i < truth.size(); ++i) {
     const std::size_t j = next(i);
     if (j >= truth.size()) continue;
-    const Pose dt = truth[i].world_T_head.inverse() * truth[j].world_T_head;
-    const Pose de = est[i].world_T_head.inverse() * est[j].world_T_head;
-    const Pose E = dt.inverse() * de;
-    st += E.t.squaredNorm();
-    sr += std::pow(angle_of(E.R), 2);
+    const cga::Motord dt = truth[i].world_T_head.inverse() * truth[j].world_T_head;
+    const cga::Motord de = est[i].world_T_head.inverse() * est[j].world_T_head;
+    const cga::Motord E = dt.inverse() * de;
+    st += translation_of(E).squaredNorm();
+    sr += std::pow(angle_of(rotation_of(E)), 2);
     ++r.pairs;
   }
   if (r.pairs > 0) {
@@ -64,8 +63,8 @@ double ate_rmse(const std::vector<TimedPose>& est, const std::vector<TimedPose>&
   const auto n = static_cast<Eigen::Index>(est.size());
   Eigen::Matrix3Xd src(3, n), dst(3, n);
   for (Eigen::Index i = 0; i < n; ++i) {
-    src.col(i) = est[static_cast<std::size_t>(i)].world_T_head.t;
-    dst.col(i) = truth[static_cast<std::size_t>(i)].world_T_head.t;
+    src.col(i) = translation_of(est[static_cast<std::size_t>(i)].world_T_head);
+    dst.col(i) = translation_of(truth[static_cast<std::size_t>(i)].world_T_head);
   }
   Eigen::Matrix4d T = Eigen::Matrix4d::Identity();
   if (alignment != Alignment::None) {
@@ -88,7 +87,7 @@ RelativeErrors rpe_by_distance(const std::vector<TimedPose>& est, const std::vec
   if (!(distance > 0)) throw InvalidArgument("rpe_by_distance: the distance must be > 0", {}, std::to_string(distance));
   std::vector<double> s(truth.size(), 0.0);  // true path length from frame 0
   for (std::size_t i = 1; i < truth.size(); ++i)
-    s[i] = s[i - 1] + (truth[i].world_T_head.t - truth[i - 1].world_T_head.t).norm();
+    s[i] = s[i - 1] + (translation_of(truth[i].world_T_head) - translation_of(truth[i - 1].world_T_head)).norm();
   return rpe(est, truth, [&](std::size_t i) {
     std::size_t j = i + 1;
     while (j < truth.size() && s[j] - s[i] < distance) ++j;
@@ -113,11 +112,11 @@ TrajectoryErrors evaluate_trajectory(const std::vector<TimedPose>& est, const st
   e.poses = est.size();
   double rot = 0;
   for (std::size_t i = 0; i < est.size(); ++i) {
-    if (i > 0) e.path_length += (truth[i].world_T_head.t - truth[i - 1].world_T_head.t).norm();
-    rot += std::pow(angle_of(truth[i].world_T_head.R.transpose() * est[i].world_T_head.R), 2);
+    if (i > 0) e.path_length += (translation_of(truth[i].world_T_head) - translation_of(truth[i - 1].world_T_head)).norm();
+    rot += std::pow(angle_of(rotation_of(truth[i].world_T_head.inverse() * est[i].world_T_head)), 2);
   }
   e.rotation_rmse_deg = std::sqrt(rot / static_cast<double>(est.size())) * kDeg;
-  e.final_position_error = (est.back().world_T_head.t - truth.back().world_T_head.t).norm();
+  e.final_position_error = (translation_of(est.back().world_T_head) - translation_of(truth.back().world_T_head)).norm();
   e.ate_rmse = ate_rmse(est, truth, Alignment::None);
   const double nan = std::numeric_limits<double>::quiet_NaN();
   e.ate_se3_rmse = e.ate_sim3_rmse = e.sim3_scale = nan;
@@ -174,12 +173,12 @@ std::optional<EncoderErrors> compare_with_encoders(const std::vector<TimedPose>&
   auto base_R_head = [](const JointSample& j) {
     return Mat3(Eigen::AngleAxisd(j.pan, Vec3::UnitY()) * Eigen::AngleAxisd(j.tilt, Vec3::UnitX()));
   };
-  const Mat3 world_R_base = truth[0].world_T_head.R * base_R_head(joints[0]).transpose();
+  const Mat3 world_R_base = rotation_of(truth[0].world_T_head) * base_R_head(joints[0]).transpose();
   double turn = 0, sp = 0, st = 0;
   for (std::size_t i = 0; i < truth.size(); ++i) {
-    const Mat3 wRb = truth[i].world_T_head.R * base_R_head(joints[i]).transpose();
+    const Mat3 wRb = rotation_of(truth[i].world_T_head) * base_R_head(joints[i]).transpose();
     turn = std::max(turn, angle_of(world_R_base.transpose() * wRb));
-    const Mat3 B = world_R_base.transpose() * est[i].world_T_head.R;  // base_R_head of the estimate
+    const Mat3 B = world_R_base.transpose() * rotation_of(est[i].world_T_head);  // base_R_head of the estimate
     const double tilt = std::atan2(-B(1, 2), B(1, 1)), pan = std::atan2(-B(2, 0), B(0, 0));
     sp += std::pow(pan - joints[i].pan, 2);
     st += std::pow(tilt - joints[i].tilt, 2);

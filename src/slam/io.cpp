@@ -32,9 +32,11 @@ T get(std::istream& is, const std::string& path) {
   return v;
 }
 constexpr char kMagic[] = "HOROPTER-SLAM-MAP";
-// Version 2 adds each patch's camera pose (Patch::world_T_camera); version 1
-// files still load (no pose).
-constexpr std::uint32_t kVersion = 2;
+// Version 2 adds each patch's camera pose (Patch::world_T_camera) as R
+// (row-major) and t; version 3 stores that pose as the motor's 8 coefficients
+// (cga::Motor order), so that it loads bit for bit. Versions 1 (no pose) and
+// 2 still load.
+constexpr std::uint32_t kVersion = 3;
 
 }  // namespace
 
@@ -84,11 +86,12 @@ void RunLog::add(const StereoSlam& slam, double time, const FrontEndReport& rep)
 
 void write_tum(const std::string& path, const std::vector<TimedPose>& poses) {
   for (const TimedPose& p : poses)
-    if (!std::isfinite(p.time) || !p.world_T_head.t.allFinite() || !p.world_T_head.R.allFinite())
+    if (!std::isfinite(p.time) || !is_finite(p.world_T_head))
       throw InvalidArgument("write_tum: non-finite pose", path);
   std::string text = "# timestamp tx ty tz qx qy qz qw (world_T_head)\n";
   Eigen::Quaterniond prev = Eigen::Quaterniond::Identity();
-  for (const TimedPose& p : poses) text += horopter::detail::tum_line(p.time, p.world_T_head.t, p.world_T_head.R, prev);
+  for (const TimedPose& p : poses)
+    text += horopter::detail::tum_line(p.time, translation_of(p.world_T_head), rotation_of(p.world_T_head), prev);
   horopter::detail::write_stream_atomically(path, [&](std::ostream& os) { os << text; });
 }
 
@@ -97,8 +100,7 @@ std::vector<TimedPose> read_tum(const std::filesystem::path& path) {
   for (const horopter::detail::TumRow& r : horopter::detail::read_tum(path, "read_tum")) {
     TimedPose p;
     p.time = r.time;
-    p.world_T_head.R = r.q.toRotationMatrix();
-    p.world_T_head.t = r.t;
+    p.world_T_head = cga::motor(r.q, r.t);
     out.push_back(p);
   }
   return out;
@@ -113,8 +115,8 @@ void write_frame_log(const std::string& path, const std::vector<FrameRecord>& re
       const Mat3 Pt = r.pose_covariance.bottomRightCorner<3, 3>();
       const Mat3 ax = ellipsoid_axes(Pt);
       const Mat3 ar = ellipsoid_axes(r.pose_covariance.topLeftCorner<3, 3>());
-      os << r.frame << ',' << r.time << ',' << r.world_T_head.t.x() << ',' << r.world_T_head.t.y() << ','
-         << r.world_T_head.t.z() << ',' << Pt.trace() << ',' << ax.col(0).norm() << ',' << ax.col(1).norm() << ','
+      const Vec3 t = translation_of(r.world_T_head);
+      os << r.frame << ',' << r.time << ',' << t.x() << ',' << t.y() << ',' << t.z() << ',' << Pt.trace() << ',' << ax.col(0).norm() << ',' << ax.col(1).norm() << ','
          << ax.col(2).norm() << ',' << ar.col(2).norm() << ',' << r.report.accepted << ',' << r.report.rejected << ','
          << (r.report.too_few_features ? 1 : 0) << ',' << r.motor_error << '\n';
     }
@@ -188,11 +190,8 @@ void save_map(const std::string& path, const StereoEkf& ekf) {
       put(os, f.patch.centre.x());
       put(os, f.patch.centre.y());
       put(os, static_cast<std::int32_t>(f.patch.world_T_camera.has_value()));
-      if (f.patch.world_T_camera) {
-        for (int i = 0; i < 3; ++i)
-          for (int j = 0; j < 3; ++j) put(os, f.patch.world_T_camera->R(i, j));
-        for (int i = 0; i < 3; ++i) put(os, f.patch.world_T_camera->t[i]);
-      }
+      if (f.patch.world_T_camera)
+        for (int i = 0; i < 8; ++i) put(os, (*f.patch.world_T_camera)[i]);
     }
     const auto n = static_cast<std::int32_t>(s.covariance.rows());
     put(os, n);
@@ -243,14 +242,23 @@ FilterSnapshot load_map(const std::string& path) {
         throw IoError("load_map: bad patch centre in the map file", path);
       const auto has_pose = get<std::int32_t>(is, path);
       if (has_pose != 0 && has_pose != 1) throw IoError("load_map: bad patch pose flag in the map file", path);
-      if (has_pose == 1) {
-        Pose c;
-        for (int i = 0; i < 3; ++i)
-          for (int j = 0; j < 3; ++j) c.R(i, j) = get<double>(is, path);
-        for (int i = 0; i < 3; ++i) c.t[i] = get<double>(is, path);
-        if (!c.R.allFinite() || !c.t.allFinite() || (c.R.transpose() * c.R - Mat3::Identity()).norm() > 1e-6)
+      if (has_pose == 1 && version >= 3) {
+        cga::Motord m;
+        for (int i = 0; i < 8; ++i) m[i] = get<double>(is, path);
+        if (!is_finite(m) || !(m.unit_error() <= camera::RigidTolerance<double>::unit))
           throw IoError("load_map: bad patch pose in the map file", path);
-        f.patch.world_T_camera = c;
+        f.patch.world_T_camera = m;
+      } else if (has_pose == 1) {
+        Mat3 R;
+        Vec3 t;
+        for (int i = 0; i < 3; ++i)
+          for (int j = 0; j < 3; ++j) R(i, j) = get<double>(is, path);
+        for (int i = 0; i < 3; ++i) t[i] = get<double>(is, path);
+        try {
+          f.patch.world_T_camera = camera::motor_from_rotation<double>(R, t);  // checks R is a rotation, finite
+        } catch (const InvalidArgument&) {
+          throw IoError("load_map: bad patch pose in the map file", path);
+        }
       }
     } else {
       f.patch.centre = Vec2::Constant(f.patch.size / 2);  // version 1: the centre pixel
@@ -295,7 +303,7 @@ void plot_trajectory_png(const std::string& path, const std::vector<FrameRecord>
     vmin = std::min(vmin, p.y());
     vmax = std::max(vmax, p.y());
   };
-  for (const FrameRecord& r : records) grow(r.world_T_head.t);
+  for (const FrameRecord& r : records) grow(translation_of(r.world_T_head));
   for (const Vec3& p : truth) grow(p);
   for (const Vec3& p : map_points) grow(p);
   const double span = std::max({umax - umin, vmax - vmin, 1e-3}) * 1.1;
@@ -310,7 +318,7 @@ void plot_trajectory_png(const std::string& path, const std::vector<FrameRecord>
   for (std::size_t i = 1; i < truth.size(); ++i)
     cv::line(img, px(truth[i - 1]), px(truth[i]), cv::Scalar(150, 150, 150), 2, cv::LINE_AA);
   for (std::size_t i = 1; i < records.size(); ++i)
-    cv::line(img, px(records[i - 1].world_T_head.t), px(records[i].world_T_head.t), cv::Scalar(200, 60, 20), 2,
+    cv::line(img, px(translation_of(records[i - 1].world_T_head)), px(translation_of(records[i].world_T_head)), cv::Scalar(200, 60, 20), 2,
              cv::LINE_AA);
   const int every = std::max(1, ellipse_every);
   Eigen::Matrix<double, 3, 2> E;
@@ -323,7 +331,7 @@ void plot_trajectory_png(const std::string& path, const std::vector<FrameRecord>
     const double b = 3 * std::sqrt(std::max(0.0, es.eigenvalues()[0])) * s;
     const Eigen::Vector2d e = es.eigenvectors().col(1);
     const double ang = std::atan2(-e.y(), e.x()) * 180.0 / std::numbers::pi;  // image y points down
-    cv::ellipse(img, cv::RotatedRect(cv::Point2f(px(records[i].world_T_head.t)), cv::Size2f(float(2 * a), float(2 * b)), float(ang)),
+    cv::ellipse(img, cv::RotatedRect(cv::Point2f(px(translation_of(records[i].world_T_head))), cv::Size2f(float(2 * a), float(2 * b)), float(ang)),
                 cv::Scalar(30, 30, 220), 1, cv::LINE_AA);
   }
   std::ostringstream legend;

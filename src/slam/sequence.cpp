@@ -27,8 +27,8 @@ std::vector<fs::path> pngs_in(const fs::path& dir) {
   return out;
 }
 
-std::vector<Pose> poses_of(const std::vector<TimedPose>& rows) {
-  std::vector<Pose> out;
+std::vector<cga::Motord> poses_of(const std::vector<TimedPose>& rows) {
+  std::vector<cga::Motord> out;
   out.reserve(rows.size());
   for (const TimedPose& r : rows) out.push_back(r.world_T_head);
   return out;

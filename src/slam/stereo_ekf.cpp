@@ -75,9 +75,9 @@ double chi2_quantile(double p, int dof) {
   return x;
 }
 
-StereoEkf::StereoEkf(const StereoRig& rig, const FilterOptions& options, const HeadState& initial,
+StereoEkf::StereoEkf(const camera::Rigd& rig, const FilterOptions& options, const HeadState& initial,
                      const Eigen::Matrix<double, 12, 12>& initial_covariance)
-    : rig_(rig), opt_(options) {
+    : rig_(rig), view_(rig), opt_(options) {
   validate(opt_);
   for (int m = 1; m <= 4; ++m) gate_[m] = chi2_quantile(opt_.gate_probability, m);
   if (!initial.t.allFinite() || !initial.q.allFinite() || !initial.v.allFinite() || !initial.w.allFinite() ||
@@ -97,8 +97,8 @@ StereoEkf::StereoEkf(const StereoRig& rig, const FilterOptions& options, const H
   P_.topLeftCorner(nh_, nh_) = P0;
 }
 
-StereoEkf::StereoEkf(const StereoRig& rig, const FilterOptions& options, const FilterSnapshot& s)
-    : rig_(rig), opt_(options) {
+StereoEkf::StereoEkf(const camera::Rigd& rig, const FilterOptions& options, const FilterSnapshot& s)
+    : rig_(rig), view_(rig), opt_(options) {
   opt_.variant = s.variant;
   validate(opt_);
   for (int m = 1; m <= 4; ++m) gate_[m] = chi2_quantile(opt_.gate_probability, m);
@@ -137,13 +137,10 @@ void StereoEkf::reserve(int n) {
   P_.swap(Q);
 }
 
-void StereoEkf::set_rig(const StereoRig& rig) {
-  auto ok = [](const Pose& p) {
-    return p.R.allFinite() && p.t.allFinite() && (p.R.transpose() * p.R - Mat3::Identity()).cwiseAbs().maxCoeff() < 1e-6;
-  };
-  if (!ok(rig.head_T_left) || !ok(rig.head_T_right))
-    throw InvalidArgument("StereoEkf::set_rig: head_T_left / head_T_right must be finite rigid transforms");
+void StereoEkf::set_rig(const camera::Rigd& rig) {
+  StereoView view(rig);  // before anything changes
   rig_ = rig;
+  view_ = std::move(view);
 }
 
 MatX StereoEkf::sym_block(int off, int size) const {
@@ -227,7 +224,7 @@ std::optional<int> StereoEkf::add_feature(const Vec3& point_head, const Mat3& co
     throw InvalidArgument("StereoEkf::add_feature: patch size does not match its pixels");
   if (feature_count() >= opt_.max_features) return std::nullopt;
   const auto t0 = Clock::now();
-  const Vec3 anchor = rig_.head_T_left.t;
+  const Vec3 anchor = view_.t[0];
   const FeatureType ft = type ? *type
                               : ((point_head - anchor).norm() > opt_.inverse_depth_beyond ? FeatureType::InverseDepth
                                                                                           : FeatureType::Xyz);
@@ -277,8 +274,7 @@ void StereoEkf::remove_feature(int id) {
 }
 
 bool StereoEkf::in_view(const StereoPrediction& p, int c) const {
-  const CameraModel& cam = c == 0 ? rig_.left : rig_.right;
-  return p.front[c] && cam.in_image(p.z.segment<2>(2 * c), opt_.image_border);
+  return p.front[c] && view_.camera[c].in_image(p.z.segment<2>(2 * c), opt_.image_border);
 }
 
 MatX StereoEkf::feature_innovation_covariance(const MatX& Hh, const MatX& Hf, const Feature& f) const {
@@ -295,7 +291,7 @@ std::optional<MeasurementPrediction> StereoEkf::predict_measurement(int id) cons
   const int k = index_of(id);
   if (k < 0) throw InvalidArgument("StereoEkf::predict_measurement: unknown feature id", {}, std::to_string(id));
   const Feature& f = features_[k];
-  const StereoPrediction p = predict_stereo(opt_.variant, head_, rig_, f.type, f.y);
+  const StereoPrediction p = predict_stereo(opt_.variant, head_, view_, f.type, f.y);
   if (!p.front[0] && !p.front[1]) return std::nullopt;
   MeasurementPrediction m;
   m.z = p.z;
@@ -308,13 +304,13 @@ std::optional<MeasurementPrediction> StereoEkf::predict_measurement(int id) cons
 std::vector<int> StereoEkf::features_in_view() const {
   std::vector<int> ids;
   for (const Feature& f : features_)
-    if (in_view(predict_stereo(opt_.variant, head_, rig_, f.type, f.y, false))) ids.push_back(f.id);
+    if (in_view(predict_stereo(opt_.variant, head_, view_, f.type, f.y, false))) ids.push_back(f.id);
   return ids;
 }
 
 StereoEkf::Linearisation StereoEkf::linearise(const StereoObservation& o, int k) const {
   const Feature& f = features_[static_cast<std::size_t>(k)];
-  const StereoPrediction p = predict_stereo(opt_.variant, head_, rig_, f.type, f.y);
+  const StereoPrediction p = predict_stereo(opt_.variant, head_, view_, f.type, f.y);
   Linearisation r;
   r.k = k;
   int rows[4];  // which of (ul, vl, ur, vr)
@@ -497,7 +493,7 @@ void StereoEkf::count_failures(const std::vector<char>& matched, const std::vect
       ++rep.predicted_in_view;
       continue;
     }
-    if (!in_view(predict_stereo(opt_.variant, head_, rig_, f.type, f.y, false))) continue;  // kept (Sec. 4.4)
+    if (!in_view(predict_stereo(opt_.variant, head_, view_, f.type, f.y, false))) continue;  // kept (Sec. 4.4)
     ++rep.predicted_in_view;
     if (std::find(not_searched.begin(), not_searched.end(), f.id) != not_searched.end()) continue;  // not a failure
     const bool established = opt_.keep_if_matched > 0 && f.times_matched >= opt_.keep_if_matched;
@@ -562,7 +558,7 @@ std::vector<int> StereoEkf::consensus(const std::vector<StereoObservation>& obse
     for (std::size_t i = 0; i < observations.size(); ++i) {
       const Feature& g = features_[static_cast<std::size_t>(idx[i])];
       const Vec6 y = corrected_feature(g, dx, E, Jl);
-      const StereoPrediction q = predict_stereo(opt_.variant, head, rig_, g.type, y, false);
+      const StereoPrediction q = predict_stereo(opt_.variant, head, view_, g.type, y, false);
       if (!within(observations[i], q)) continue;
       support.push_back(static_cast<int>(i));
       if (std::binary_search(hyp_sorted.begin(), hyp_sorted.end(), static_cast<int>(i))) ++nh_support;
@@ -575,12 +571,9 @@ std::vector<int> StereoEkf::consensus(const std::vector<StereoObservation>& obse
   return best;
 }
 
-Pose StereoEkf::world_T_head() const {
+cga::Motord StereoEkf::world_T_head() const {
   const HeadState h = head();
-  Pose p;
-  p.R = rotation_matrix(h.q / h.q.norm());
-  p.t = h.t;
-  return p;
+  return cga::motor(Eigen::Quaterniond(h.q[0], h.q[1], h.q[2], h.q[3]), Eigen::Vector3d(h.t));
 }
 
 Eigen::Matrix<double, 6, 6> StereoEkf::pose_covariance() const {

@@ -7,6 +7,8 @@
 #include "horopter/stereo/triangulation.hpp"
 #include "horopter/stereo/zncc.hpp"
 
+#include "horopter/camera/epipolar.hpp"
+
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -22,66 +24,32 @@ namespace {
 using horopter::detail::Clock;
 using horopter::detail::us_since;
 
-Mat3 mat3_of(const cv::Mat& m) {
-  Mat3 r;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) r(i, j) = m.at<double>(i, j);
-  return r;
-}
-
-CameraModel camera_of(const cv::Mat& K, const cv::Mat& D, cv::Size size, const char* name) {
-  if (K.rows != 3 || K.cols != 3 || K.type() != CV_64F)
-    throw InvalidArgument(std::string("rig_from_calibration: the camera matrix ") + name + " must be 3x3 CV_64F");
-  CameraModel c;
-  c.fx = K.at<double>(0, 0);
-  c.fy = K.at<double>(1, 1);
-  c.cx = K.at<double>(0, 2);
-  c.cy = K.at<double>(1, 2);
-  if (std::abs(K.at<double>(0, 1)) > 1e-12)
-    throw InvalidArgument(std::string("rig_from_calibration: the camera matrix ") + name + " is skewed (not supported)");
-  const cv::Mat d = D.reshape(1, 1);
-  const int n = d.cols;
-  double k[5] = {0, 0, 0, 0, 0};
-  for (int i = 0; i < n; ++i) {
-    const double v = d.at<double>(0, i);
-    if (i < 5)
-      k[i] = v;
-    else if (v != 0.0)
-      throw InvalidArgument(std::string("rig_from_calibration: the distortion ") + name +
-                            " has rational/thin-prism terms; only k1 k2 p1 p2 k3 are modelled");
-  }
-  c.k1 = k[0];
-  c.k2 = k[1];
-  c.p1 = k[2];
-  c.p2 = k[3];
-  c.k3 = k[4];
-  c.width = size.width;
-  c.height = size.height;
-  if (!(c.fx > 0 && c.fy > 0) || c.cx < 0 || c.cy < 0 || c.cx > size.width - 1 || c.cy > size.height - 1)
-    throw InvalidArgument(std::string("rig_from_calibration: the calibration does not match the image size (principal point of ") +
-                              name + " outside the image or non-positive focal length)",
-                          {}, std::to_string(size.width) + "x" + std::to_string(size.height));
-  return c;
+void check_camera(const camera::PinholeCamerad& c, const char* name) {
+  if (c.skew() != 0.0)
+    throw InvalidArgument(std::string("slam::filter_rig: the camera matrix ") + name + " is skewed (not supported)");
+  if (c.cx() < 0 || c.cy() < 0 || c.cx() > c.width() - 1 || c.cy() > c.height() - 1)
+    throw InvalidArgument(std::string("slam::filter_rig: the calibration does not match the image size (principal point of ") +
+                              name + " outside the image)",
+                          {}, std::to_string(c.width()) + "x" + std::to_string(c.height()));
 }
 
 }  // namespace
 
-HeadState head_state_at(const Pose& world_T_head) {
+HeadState head_state_at(const cga::Motord& world_T_head) {
   HeadState h;
-  h.t = world_T_head.t;
-  h.q = to_wxyz(Eigen::Quaterniond(world_T_head.R));
+  h.t = translation_of(world_T_head);
+  h.q = to_wxyz(cga::to_eigen(world_T_head.rotor()).normalized());
   return h;
 }
 
-StereoRig rig_from_calibration(const stereo::StereoCalibration& cal) {
+camera::Rigd filter_rig(const stereo::StereoCalibration& cal) {
   stereo::validate(cal);
   if (!cal.image_size || cal.image_size->width <= 0 || cal.image_size->height <= 0)
-    throw InvalidArgument("rig_from_calibration: the calibration's image size is unknown (stereo::resolve_image_size)");
-  const CameraModel l = camera_of(cal.M1, cal.D1, *cal.image_size, "M1/D1");
-  const CameraModel r = camera_of(cal.M2, cal.D2, *cal.image_size, "M2/D2");
-  const Mat3 R = mat3_of(cal.R);
-  const Vec3 T(cal.T.at<double>(0), cal.T.at<double>(1), cal.T.at<double>(2));
-  return StereoRig::from_calibration(l, r, R, T);
+    throw InvalidArgument("slam::filter_rig: the calibration's image size is unknown (stereo::resolve_image_size)");
+  camera::Rigd rig = camera::rig_from_calibration(cal);
+  check_camera(rig.left().model, "M1/D1");
+  check_camera(rig.right().model, "M2/D2");
+  return rig;
 }
 
 StereoSlam::StereoSlam(const stereo::StereoCalibration& calibration, const SlamOptions& options, const HeadState& initial)
@@ -90,42 +58,46 @@ StereoSlam::StereoSlam(const stereo::StereoCalibration& calibration, const SlamO
 StereoSlam::StereoSlam(const stereo::StereoCalibration& calibration, const SlamOptions& options, const HeadState& initial,
                        const Eigen::Matrix<double, 12, 12>& initial_covariance)
     : cal_(calibration),
-      fixed_rig_((validate(options), rig_from_calibration(calibration))),  // options checked first
+      fixed_rig_((validate(options), filter_rig(calibration))),  // options checked first
       opt_(options.front_end),
       ekf_(fixed_rig_, options.filter, initial, initial_covariance) {
   D1_ = cal_.D1.reshape(1, 1).clone();
   D2_ = cal_.D2.reshape(1, 1).clone();
 }
 
-StereoRig StereoSlam::begin_frame(const cv::Mat& left_in, const cv::Mat& right_in, double dt, cv::Mat& left,
-                                  cv::Mat& right, const std::optional<Pose>& head_T_left,
-                                  const std::optional<Pose>& head_T_right) {
+camera::Rigd StereoSlam::begin_frame(const cv::Mat& left_in, const cv::Mat& right_in, double dt, cv::Mat& left,
+                                     cv::Mat& right, const std::optional<cga::Motord>& head_T_left,
+                                     const std::optional<cga::Motord>& head_T_right) {
   left = horopter::detail::to_grey(left_in, "StereoSlam::process: the left image");
   right = horopter::detail::to_grey(right_in, "StereoSlam::process: the right image");
   check_stereo_frame(fixed_rig_, left, right);
   if (!std::isfinite(dt) || dt < 0) throw InvalidArgument("StereoSlam::process: dt must be finite and >= 0", {}, std::to_string(dt));
   if (head_T_left.has_value() != head_T_right.has_value())
     throw InvalidArgument("StereoSlam::process: give both head_T_left and head_T_right or neither");
-  StereoRig rig = fixed_rig_;
+  camera::Rigd rig = fixed_rig_;
   if (head_T_left) {
-    rig.head_T_left = *head_T_left;
-    rig.head_T_right = *head_T_right;
+    std::vector<cga::Motord> poses{*head_T_left, *head_T_right};
+    try {
+      rig.set_head_T_cameras(poses);  // finite, rigid, non-zero baseline
+    } catch (const InvalidArgument& e) {
+      throw InvalidArgument("StereoSlam::process: the per-frame rig is invalid: " + e.message(), {}, e.value());
+    }
   }
-  ekf_.set_rig(rig);  // validates rigidity; throws before changing anything
+  ekf_.set_rig(rig);  // throws before changing anything
   return rig;
 }
 
-std::optional<Patch> StereoSlam::predicted_template(const Feature& f, const Vec3& X, const StereoRig& rig, int c,
-                                                    const Pose& world_T_cam) const {
+std::optional<Patch> StereoSlam::predicted_template(const Feature& f, const Vec3& X, const camera::Rigd& rig, int c,
+                                                    const cga::Motord& world_T_cam) const {
   if (!f.patch.world_T_camera || f.patch.size == 2 * opt_.patch_half + 1)
     return f.patch;  // stored unwarped (or loaded from an old map)
   const double cos_max = std::cos(opt_.max_view_angle_deg * std::numbers::pi / 180.0);
-  const Pose& src = *f.patch.world_T_camera;
-  const Vec3 r0 = (X - src.t).normalized(), r1 = (X - world_T_cam.t).normalized();
+  const cga::Motord& src = *f.patch.world_T_camera;
+  const Vec3 r0 = (X - translation_of(src)).normalized(), r1 = (X - translation_of(world_T_cam)).normalized();
   if (r0.dot(r1) < cos_max) return std::nullopt;
   Eigen::Matrix2d A;
   try {
-    A = patch_warp_jacobian(rig.left, src, c == 0 ? rig.left : rig.right, world_T_cam, X);
+    A = patch_warp_jacobian(rig.left().model, src, c == 0 ? rig.left().model : rig.right().model, world_T_cam, X);
   } catch (const InvalidArgument&) {
     return std::nullopt;  // behind a camera or seen edge-on: no prediction of the appearance
   }
@@ -134,11 +106,11 @@ std::optional<Patch> StereoSlam::predicted_template(const Feature& f, const Vec3
   return warp_patch(f.patch, A, opt_.patch_half);
 }
 
-StereoSlam::Search StereoSlam::search(const cv::Mat& left, const cv::Mat& right, const StereoRig& rig,
+StereoSlam::Search StereoSlam::search(const cv::Mat& left, const cv::Mat& right, const camera::Rigd& rig,
                                       FrontEndReport& rep) const {
   Search s;
-  const Pose world_T_head = ekf_.world_T_head();
-  const Pose world_T_cam[2] = {world_T_head * rig.head_T_left, world_T_head * rig.head_T_right};
+  const cga::Motord world_T_head = ekf_.world_T_head();
+  const cga::Motord world_T_cam[2] = {world_T_head * rig.left().head_T_camera, world_T_head * rig.right().head_T_camera};
   for (int id : ekf_.features_in_view()) {
     const Feature* f = ekf_.find_feature(id);
     const auto pred = ekf_.predict_measurement(id);
@@ -234,10 +206,11 @@ void StereoSlam::manage_map(FrontEndReport& rep) {
 }
 
 FrontEndReport StereoSlam::process(const cv::Mat& left_in, const cv::Mat& right_in, double dt,
-                                   const std::optional<Pose>& head_T_left, const std::optional<Pose>& head_T_right) {
+                                   const std::optional<cga::Motord>& head_T_left,
+                                   const std::optional<cga::Motord>& head_T_right) {
   const auto t_start = Clock::now();
   cv::Mat left, right;
-  const StereoRig rig = begin_frame(left_in, right_in, dt, left, right, head_T_left, head_T_right);
+  const camera::Rigd rig = begin_frame(left_in, right_in, dt, left, right, head_T_left, head_T_right);
   FrontEndReport rep;
 
   auto t0 = Clock::now();  // 1. predict (Eq. 13)
@@ -266,13 +239,15 @@ FrontEndReport StereoSlam::process(const cv::Mat& left_in, const cv::Mat& right_
 }
 
 int StereoSlam::initialise_features(const cv::Mat& left, const cv::Mat& right, const std::vector<Vec2>& tracked) {
-  const StereoRig& rig = ekf_.rig();
-  const Pose right_T_left = rig.head_T_right.inverse() * rig.head_T_left;
+  const camera::Rigd& rig = ekf_.rig();
+  const cga::Motord right_T_left = rig.right_T_left();
+  const Mat3 R = rotation_of(right_T_left);
+  const Vec3 t = translation_of(right_T_left);
   cv::Mat K1 = cal_.M1, K2 = cal_.M2;
   cv::Mat uL, uR;
   cv::undistort(left, uL, K1, D1_, K1);
   cv::undistort(right, uR, K2, D2_, K2);
-  const Mat3 K1e = mat3_of(K1), K2e = mat3_of(K2);
+  const Mat3 K1e = rig.left().model.K(), K2e = rig.right().model.K();
 
   // Corners away from the tracked features (their positions undistorted like the image).
   cv::Mat mask(left.size(), CV_8U, cv::Scalar(0));
@@ -293,11 +268,7 @@ int StereoSlam::initialise_features(const cv::Mat& left, const cv::Mat& right, c
   for (auto& p : corners) p = cv::Point2f(std::round(p.x), std::round(p.y));
 
   // F of the current rig (verging eyes included): x_r^T F x_l = 0 in undistorted pixels.
-  const Mat3& R = right_T_left.R;
-  const Vec3& t = right_T_left.t;
-  Mat3 tx;
-  tx << 0, -t.z(), t.y(), t.z(), 0, -t.x(), -t.y(), t.x(), 0;
-  const Mat3 F = K2e.inverse().transpose() * tx * R * K1e.inverse();
+  const Mat3 F = camera::fundamental_matrix(rig.left().model, rig.right().model, right_T_left);
   cv::Matx33d Fcv;
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) Fcv(i, j) = F(i, j);
@@ -306,7 +277,7 @@ int StereoSlam::initialise_features(const cv::Mat& left, const cv::Mat& right, c
   std::vector<stereo::Match> matches = matcher.match_epipolar(corners, Fcv);
   std::sort(matches.begin(), matches.end(), [](const auto& a, const auto& c) { return a.score > c.score; });
 
-  const Pose world_T_left = ekf_.world_T_head() * rig.head_T_left;  // adding features does not move the head
+  const cga::Motord world_T_left = ekf_.world_T_head() * rig.left().head_T_camera;  // adding features does not move the head
   Eigen::Matrix<double, 3, 4> P1, P2;
   P1 << K1e, Vec3::Zero();
   P2 << K2e * R, K2e * t;
@@ -320,13 +291,14 @@ int StereoSlam::initialise_features(const cv::Mat& left, const cv::Mat& right, c
     if (Xr.z() < opt_.min_depth) continue;
     // Patch from the raw (distorted) left image at the point's predicted pixel,
     // which is what the measurement model predicts.
-    const Vec2 uv = rig.left.project(X->X);
-    if (!rig.left.in_image(uv, b)) continue;
+    const Vec2 uv = rig.left().model.project(X->X);
+    if (!rig.left().model.in_image(uv, b)) continue;
     auto patch = extract_patch(left, uv, std::max(opt_.patch_half, opt_.patch_source_half));
     if (!patch) continue;
     patch->world_T_camera = world_T_left;
-    const Vec3 p_head = rig.head_T_left.apply(X->X);
-    const Mat3 cov_head = rig.head_T_left.R * X->cov * rig.head_T_left.R.transpose();
+    const Mat3 head_R_left = rotation_of(rig.left().head_T_camera);
+    const Vec3 p_head = head_R_left * X->X + translation_of(rig.left().head_T_camera);
+    const Mat3 cov_head = head_R_left * X->cov * head_R_left.transpose();
     std::optional<int> id;
     try {
       id = ekf_.add_feature(p_head, cov_head, std::move(*patch));

@@ -11,6 +11,6 @@ horopter_add_module(NAME stereo
     zncc.cpp
     triangulation.cpp
     landmark.cpp
-  MODULES cga
+  MODULES cga camera
   LIBS Eigen3::Eigen opencv_core opencv_imgproc opencv_calib3d opencv_imgcodecs
   PACKAGES "Eigen3 3.4 NO_MODULE" "OpenCV 4 COMPONENTS core imgproc calib3d imgcodecs")

@@ -1,10 +1,8 @@
 #include "horopter/stereo/calibration.hpp"
 
-#include "horopter/detail/atomic_file.hpp"
 #include "horopter/detail/grey.hpp"
 
 #include <cmath>
-#include <system_error>
 
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -13,161 +11,42 @@
 #include "horopter/error.hpp"
 
 namespace horopter::stereo {
-namespace {
-
 namespace fs = std::filesystem;
 
-struct Shape {
-  const char* name;
-  int rows;
-  int cols;
-  bool optional;
-};
+namespace {
 
-constexpr Shape kShapes[] = {
-    {"M1", 3, 3, false}, {"M2", 3, 3, false}, {"R", 3, 3, false},  {"T", 3, 1, false},
-    {"E", 3, 3, false},  {"F", 3, 3, false},  {"R1", 3, 3, true},  {"R2", 3, 3, true},
-    {"P1", 3, 4, true},  {"P2", 3, 4, true},  {"Q", 4, 4, true},
-};
-
-cv::Mat* member(StereoCalibration& c, const std::string& n) {
-  if (n == "M1") return &c.M1;
-  if (n == "D1") return &c.D1;
-  if (n == "M2") return &c.M2;
-  if (n == "D2") return &c.D2;
-  if (n == "R") return &c.R;
-  if (n == "T") return &c.T;
-  if (n == "E") return &c.E;
-  if (n == "F") return &c.F;
-  if (n == "R1") return &c.R1;
-  if (n == "R2") return &c.R2;
-  if (n == "P1") return &c.P1;
-  if (n == "P2") return &c.P2;
-  if (n == "Q") return &c.Q;
-  return nullptr;
-}
-
-bool distortion_ok(const cv::Mat& d) {
-  if (d.empty() || (d.rows != 1 && d.cols != 1)) return false;
-  const auto n = d.total();
-  return n == 4 || n == 5 || n == 8 || n == 12 || n == 14;
-}
-
-bool finite(const cv::Mat& m) { return cv::checkRange(m); }
-
-std::string shape_text(const cv::Mat& m) {
-  return std::to_string(m.rows) + "x" + std::to_string(m.cols);
+void check_stereo_rules(const StereoCalibration& c, const char* function) {
+  for (const char* n : {"M1", "D1", "M2", "D2", "R", "T", "E", "F"})
+    if (c.matrix(n)->empty())
+      throw InvalidArgument(std::string(function) + ": the calibration lacks a required matrix", {}, n);
+  const int n_rect = !c.R1.empty() + !c.R2.empty() + !c.P1.empty() + !c.P2.empty() + !c.Q.empty();
+  if (n_rect != 0 && n_rect != 5)
+    throw InvalidArgument(std::string(function) + ": the rectification matrices R1 R2 P1 P2 Q must be given all or none");
 }
 
 }  // namespace
 
 void validate(const StereoCalibration& calib) {
-  auto& c = const_cast<StereoCalibration&>(calib);
-  for (const auto& s : kShapes) {
-    const cv::Mat& m = *member(c, s.name);
-    if (m.empty()) {
-      if (s.optional) continue;
-      throw InvalidArgument("validate: the calibration lacks a required matrix", {}, s.name);
-    }
-    if (m.rows != s.rows || m.cols != s.cols || m.type() != CV_64F)
-      throw InvalidArgument("validate: a calibration matrix has the wrong shape or type (want " +
-                                std::to_string(s.rows) + "x" + std::to_string(s.cols) + " CV_64F)",
-                            {}, std::string(s.name) + " " + shape_text(m));
-    if (!finite(m)) throw InvalidArgument("validate: a calibration matrix is not finite", {}, s.name);
-  }
-  for (const char* n : {"D1", "D2"}) {
-    const cv::Mat& d = *member(c, n);
-    if (!distortion_ok(d) || d.type() != CV_64F || !finite(d))
-      throw InvalidArgument("validate: a distortion vector must be 1xN or Nx1 CV_64F with N in {4,5,8,12,14}",
-                            {}, std::string(n) + " " + shape_text(d));
-  }
-  const int n_rect = !c.R1.empty() + !c.R2.empty() + !c.P1.empty() + !c.P2.empty() + !c.Q.empty();
-  if (n_rect != 0 && n_rect != 5)
-    throw InvalidArgument("validate: the rectification matrices R1 R2 P1 P2 Q must be given all or none");
-  if (c.image_size && (c.image_size->width <= 0 || c.image_size->height <= 0))
-    throw InvalidArgument("validate: the image size must be positive", {},
-                          std::to_string(c.image_size->width) + "x" +
-                              std::to_string(c.image_size->height));
+  check_stereo_rules(calib, "validate");
+  camera::validate(calib);
 }
 
 StereoCalibration read_calibration(const fs::path& file, std::vector<std::string>* notes) {
-  std::error_code ec;
-  if (!fs::is_regular_file(file, ec))
-    throw IoError("read_calibration: the file does not exist", file.string());
-  cv::FileStorage fsr;
+  StereoCalibration c =
+      camera::read_stereo_calibration(file, {"M1", "D1", "M2", "D2", "R", "T", "E", "F"}, notes);
   try {
-    if (!fsr.open(file.string(), cv::FileStorage::READ))
-      throw IoError("read_calibration: the file cannot be opened", file.string());
-  } catch (const cv::Exception& e) {
-    throw IoError("read_calibration: the file cannot be parsed: " + std::string(e.what()),
-                  file.string());
-  }
-  StereoCalibration c;
-  try {
-    for (const char* n : {"M1", "D1", "M2", "D2", "R", "T", "E", "F", "R1", "R2", "P1", "P2", "Q"}) {
-      cv::FileNode node = fsr[n];
-      if (node.empty()) continue;
-      cv::Mat m;
-      node >> m;
-      if (m.empty())
-        throw IoError("read_calibration: an entry is not a matrix", file.string(), n);
-      m.convertTo(*member(c, n), CV_64F);
-    }
-    cv::FileNode w = fsr["image_width"], h = fsr["image_height"];
-    if (!w.empty() && !h.empty()) {
-      if (!w.isInt() || !h.isInt())
-        throw IoError("read_calibration: image_width/image_height must be integers", file.string());
-      c.image_size = cv::Size(static_cast<int>(w), static_cast<int>(h));
-    } else if (!w.empty() || !h.empty()) {
-      throw IoError("read_calibration: the file has only one of image_width/image_height",
-                    file.string());
-    } else if (notes) {
-      notes->push_back("The calibration file " + file.string() +
-                       " lacks image_width/image_height; the size is taken from the first image.");
-    }
-  } catch (const cv::Exception& e) {
-    throw IoError("read_calibration: the file cannot be parsed: " + std::string(e.what()),
-                  file.string());
-  }
-  for (const char* n : {"M1", "D1", "M2", "D2", "R", "T", "E", "F"})
-    if (member(c, n)->empty())
-      throw IoError("read_calibration: the file lacks a required matrix", file.string(), n);
-  try {
-    validate(c);
+    check_stereo_rules(c, "read_calibration");
   } catch (const InvalidArgument& e) {
-    throw IoError("read_calibration: the file is malformed: " + e.message(), file.string(),
-                  e.value());
+    throw IoError("read_calibration: the file is malformed: " + e.message(), file.string(), e.value());
   }
   return c;
 }
 
 void write_calibration(const fs::path& file, const StereoCalibration& calib) {
-  validate(calib);
+  stereo::validate(calib);
   if (!calib.image_size)
-    throw InvalidArgument("write_calibration: the calibration has no image size",
-                          file.string());
-  std::string ext = file.extension().string();
-  for (auto& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-  if (ext != ".xml" && ext != ".yml" && ext != ".yaml")
-    throw InvalidArgument("write_calibration: the file name must end in .xml, .yml or .yaml",
-                          file.string());
-  horopter::detail::write_atomically(file, [&](const fs::path& tmp) {
-    try {
-      cv::FileStorage out(tmp.string(), cv::FileStorage::WRITE);
-      if (!out.isOpened()) throw IoError("write_calibration: the file cannot be written", file.string());
-      out << "image_width" << calib.image_size->width;
-      out << "image_height" << calib.image_size->height;
-      auto& c = const_cast<StereoCalibration&>(calib);
-      for (const char* n : {"M1", "D1", "M2", "D2", "R", "T", "E", "F", "R1", "R2", "P1", "P2", "Q"}) {
-        const cv::Mat& m = *member(c, n);
-        if (!m.empty()) out << n << m;
-      }
-      out.release();
-    } catch (const cv::Exception& e) {
-      throw IoError("write_calibration: the file cannot be written: " + std::string(e.what()), file.string());
-    }
-    return true;
-  });
+    throw InvalidArgument("write_calibration: the calibration has no image size", file.string());
+  camera::write_stereo_calibration(file, calib);
 }
 
 cv::Size resolve_image_size(StereoCalibration& calib, cv::Size first_image) {
@@ -283,7 +162,7 @@ ChessboardCalibration calibrate_chessboard(
   k.D1 = k.D1.reshape(1, 1);
   k.D2 = k.D2.reshape(1, 1);
   k.image_size = *size;
-  validate(k);
+  stereo::validate(k);
   return out;
 }
 

@@ -8,7 +8,7 @@
 namespace horopter::stereo {
 
 Rectification make_rectification(const StereoCalibration& calib, double alpha) {
-  validate(calib);
+  stereo::validate(calib);
   if (!calib.image_size)
     throw InvalidArgument("make_rectification: the calibration has no image size (resolve_image_size)");
   Rectification r;

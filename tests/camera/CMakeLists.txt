@@ -7,11 +7,9 @@ horopter_add_test(NAME test_camera MODULE camera
     test_stereo_calibration.cpp
   LIBS horopter::camera opencv_calib3d)
 
-# The head frame against the constructions binocular and slam had before they
-# used this module (built when both modules are).
-if(TARGET horopter_binocular AND TARGET horopter_slam)
+# The head frame against binocular's construction (built when binocular is).
+if(TARGET horopter_binocular)
   horopter_add_test(NAME test_camera_crosscheck MODULE camera
     SOURCES test_crosscheck.cpp
-    LIBS horopter::camera horopter::binocular horopter::slam)
-  target_compile_options(test_camera_crosscheck PRIVATE ${HOROPTER_SLAM_GCC12_WORKAROUND})
+    LIBS horopter::camera horopter::binocular)
 endif()

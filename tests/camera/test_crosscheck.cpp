@@ -1,7 +1,6 @@
-// The one head-frame construction against the two it replaces: binocular's
-// StereoRig::from_calibration (before it was moved onto camera::HeadFrame) and
-// slam's StereoRig::from_calibration (an independent Eigen implementation), on
-// random cv::stereoCalibrate-like rigs.
+// The one head-frame construction against binocular's
+// StereoRig::from_calibration on random cv::stereoCalibrate-like rigs (slam's
+// own copy is gone: slam builds its rig with camera::Rig).
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -9,13 +8,12 @@
 #include "check.hpp"
 #include "horopter/binocular/rig.hpp"
 #include "horopter/camera.hpp"
-#include "horopter/slam/camera.hpp"
 
 using namespace horopter;
 using namespace horopter::camera::test;
 using cga::Vec3d;
 
-TEST(CameraCrossCheck, HeadFrameEqualsBinocularAndSlamConstructions) {
+TEST(CameraCrossCheck, HeadFrameEqualsBinocularConstruction) {
   Rng rng(51);
   double worst = 0;
   for (int i = 0; i < 40; ++i) {
@@ -28,19 +26,13 @@ TEST(CameraCrossCheck, HeadFrameEqualsBinocularAndSlamConstructions) {
 
     const auto h = camera::HeadFramed::from_stereo_calibration(R, T);
     const auto bino = binocular::StereoRig::from_calibration(R, T);
-    const slam::CameraModel cam;
-    const auto sl = slam::StereoRig::from_calibration(cam, cam, R, T);
-
-    const auto slam_motor = [](const slam::Pose& p) { return camera::motor_from_rotation<double>(p.R, p.t); };
     for (const double d : {pose_diff(h.base_T_head(), bino.base_T_head()), pose_diff(h.head_T_left(), bino.head_T_left()),
-                           pose_diff(h.head_T_right(), bino.head_T_right()),
-                           pose_diff(h.head_T_left(), slam_motor(sl.head_T_left)),
-                           pose_diff(h.head_T_right(), slam_motor(sl.head_T_right))}) {
+                           pose_diff(h.head_T_right(), bino.head_T_right())}) {
       EXPECT_LE(d, 1e-14) << "rig " << i;
       worst = std::fmax(worst, d);
     }
     EXPECT_NEAR(h.baseline(), bino.baseline(), 1e-15);
   }
-  std::cout << "[figures] camera::HeadFrame vs binocular and slam constructions: max pose difference " << worst
+  std::cout << "[figures] camera::HeadFrame vs binocular construction: max pose difference " << worst
             << " over 40 rigs\n";
 }

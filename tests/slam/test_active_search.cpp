@@ -7,7 +7,12 @@
 
 #include <numbers>
 
+#include "poses.hpp"
+
+using namespace horopter;
 using namespace horopter::slam;
+using slamtest::pose;
+using slamtest::vga;
 
 namespace {
 cv::Mat texture(int w, int h, unsigned seed) {
@@ -55,7 +60,7 @@ TEST(SlamActiveSearch, SubPixelPeak) {
 }
 
 TEST(SlamActiveSearch, BadFramesAndInputs) {
-  const StereoRig rig = StereoRig::from_calibration(CameraModel{}, CameraModel{}, Mat3::Identity(), Vec3(-0.1, 0, 0));
+  const camera::Rigd rig = camera::Rigd::from_stereo_calibration(vga(), vga(), Mat3::Identity(), Vec3(-0.1, 0, 0));
   const cv::Mat good(480, 640, CV_8UC1, cv::Scalar(0));
   EXPECT_NO_THROW(check_stereo_frame(rig, good, good));
   EXPECT_THROW(check_stereo_frame(rig, good, cv::Mat(240, 320, CV_8UC1)), horopter::InvalidArgument);
@@ -73,43 +78,32 @@ TEST(SlamActiveSearch, BadFramesAndInputs) {
 }
 
 TEST(SlamPatchWarp, JacobianOfThePlaneMapping) {
-  CameraModel cam;  // f = 500, (320, 240), no distortion
-  Pose src;         // source camera at the origin looking along z
+  const camera::PinholeCamerad cam = vga();  // f = 500, (320, 240), no distortion
+  cga::Motord src;                           // source camera at the origin looking along z
   const Vec3 X(0.0, 0.0, 4.0);
   // 1. moving halfway to the point along the ray: the patch now appears twice as large
-  Pose now;
-  now.t = Vec3(0, 0, 2.0);
+  cga::Motord now = pose(Mat3::Identity(), Vec3(0, 0, 2.0));
   Eigen::Matrix2d A = patch_warp_jacobian(cam, src, cam, now, X);
   EXPECT_NEAR((A - 0.5 * Eigen::Matrix2d::Identity()).cwiseAbs().maxCoeff(), 0.0, 1e-12);
   // 2. rolled by 30 deg about the optical axis: u_source = R(30 deg) u_now
   const double th = 30.0 * std::numbers::pi / 180.0;
-  now = Pose{};
-  now.R = Eigen::AngleAxisd(th, Vec3::UnitZ()).toRotationMatrix();
+  now = pose(Eigen::AngleAxisd(th, Vec3::UnitZ()).toRotationMatrix(), Vec3::Zero());
   A = patch_warp_jacobian(cam, src, cam, now, X);
   Eigen::Matrix2d Rz;
   Rz << std::cos(th), -std::sin(th), std::sin(th), std::cos(th);
   EXPECT_NEAR((A - Rz).cwiseAbs().maxCoeff(), 0.0, 1e-12);
   // 3. general case with distortion: central differences of the two projections
   //    of points on the plane through X facing the source camera.
-  CameraModel c2;
-  c2.fx = 480;
-  c2.fy = 470;
-  c2.cx = 300;
-  c2.cy = 250;
-  c2.k1 = -0.2;
-  c2.k2 = 0.05;
-  c2.p1 = 0.001;
-  c2.p2 = -0.002;
-  src.R = Eigen::AngleAxisd(0.2, Vec3(0.3, 1, 0).normalized()).toRotationMatrix();
-  src.t = Vec3(0.1, -0.2, 0.0);
-  now.R = Eigen::AngleAxisd(-0.3, Vec3(0.1, 0.2, 1).normalized()).toRotationMatrix() * src.R;
-  now.t = Vec3(0.8, 0.1, 1.2);
-  const Vec3 P = src.apply(Vec3(0.4, -0.3, 3.5));
+  const camera::PinholeCamerad c2(640, 480, {480, 470, 300, 250}, {-0.2, 0.05, 0.001, -0.002});
+  const Mat3 src_R = Eigen::AngleAxisd(0.2, Vec3(0.3, 1, 0).normalized()).toRotationMatrix();
+  src = pose(src_R, Vec3(0.1, -0.2, 0.0));
+  now = pose(Eigen::AngleAxisd(-0.3, Vec3(0.1, 0.2, 1).normalized()).toRotationMatrix() * src_R, Vec3(0.8, 0.1, 1.2));
+  const Vec3 P = apply(src, Vec3(0.4, -0.3, 3.5));
   A = patch_warp_jacobian(cam, src, c2, now, P);
-  const Vec3 n = (P - src.t).normalized();
+  const Vec3 n = (P - translation_of(src)).normalized();
   const Vec3 e1 = n.cross(Vec3::UnitY()).normalized(), e2 = n.cross(e1);
-  auto uv = [&](const CameraModel& c, const Pose& T, double a, double b) {
-    return c.project(T.inverse().apply(P + a * e1 + b * e2));
+  auto uv = [&](const camera::PinholeCamerad& c, const cga::Motord& T, double a, double b) {
+    return c.project(apply(T.inverse(), P + a * e1 + b * e2));
   };
   const double h = 1e-5;
   Eigen::Matrix2d Us, Uc;
@@ -120,8 +114,7 @@ TEST(SlamPatchWarp, JacobianOfThePlaneMapping) {
   const Eigen::Matrix2d A_num = Us * Uc.inverse();  // independent of the basis chosen in the plane
   EXPECT_LE((A - A_num).cwiseAbs().maxCoeff(), 1e-6 * std::max(1.0, A.cwiseAbs().maxCoeff()));
   // behind the current camera: error
-  now = Pose{};
-  now.t = Vec3(0, 0, 5.0);
+  now = pose(Mat3::Identity(), Vec3(0, 0, 5.0));
   EXPECT_THROW(patch_warp_jacobian(cam, src, cam, now, X), horopter::InvalidArgument);
 }
 
@@ -157,7 +150,7 @@ TEST(SlamPatchWarp, WarpedPatchMatchesTheScaledView) {
 }
 
 TEST(SlamFilterUpdate, NotSearchedFeaturesDoNotCountAsFailures) {
-  const StereoRig rig = StereoRig::from_calibration(CameraModel{}, CameraModel{}, Mat3::Identity(), Vec3(-0.1, 0, 0));
+  const camera::Rigd rig = camera::Rigd::from_stereo_calibration(vga(), vga(), Mat3::Identity(), Vec3(-0.1, 0, 0));
   StereoEkf ekf(rig, FilterOptions{}, HeadState{}, Eigen::Matrix<double, 12, 12>::Identity() * 1e-6);
   const auto id = ekf.add_feature(Vec3(0.1, 0.0, 2.0), Mat3::Identity() * 1e-4);
   ASSERT_TRUE(id);
@@ -172,7 +165,7 @@ TEST(SlamConsensus, OneObservationHypothesesSeparateAWrongMatch) {
   // A map known in the world while the head was certain; then the head
   // drifts (prediction only: sigma 0.22 m, 1.3 deg) and comes back to see it,
   // 4 cm off its estimate: five correct stereo matches and one 15 px off.
-  const StereoRig rig = StereoRig::from_calibration(CameraModel{}, CameraModel{}, Mat3::Identity(), Vec3(-0.1, 0, 0));
+  const camera::Rigd rig = camera::Rigd::from_stereo_calibration(vga(), vga(), Mat3::Identity(), Vec3(-0.1, 0, 0));
   const Eigen::Matrix<double, 12, 12> P0 = Eigen::Matrix<double, 12, 12>::Identity() * 1e-10;
   FilterOptions fo;
   fo.sigma_pixel = 0.5;
@@ -186,16 +179,15 @@ TEST(SlamConsensus, OneObservationHypothesesSeparateAWrongMatch) {
   ekf.predict(1.0);
   ekf.predict(1.0);
   ASSERT_NEAR(ekf.pose_covariance()(3, 3), 0.05, 1e-3);
-  Pose world_T_head_true;
-  world_T_head_true.t = Vec3(0.04, -0.01, 0.02);
+  const cga::Motord world_T_head_true = pose(Mat3::Identity(), Vec3(0.04, -0.01, 0.02));
   std::vector<StereoObservation> obs;
   for (std::size_t k = 0; k < pts.size(); ++k) {
-    const Vec3 Xh = world_T_head_true.inverse().apply(pts[k]);
+    const Vec3 Xh = apply(world_T_head_true.inverse(), pts[k]);
     StereoObservation o;
     o.id = ids[k];
     o.has_left = o.has_right = true;
-    o.left = rig.left.project(rig.head_T_left.inverse().apply(Xh));
-    o.right = rig.right.project(rig.head_T_right.inverse().apply(Xh));
+    o.left = rig.left().model.project(apply(rig.left().head_T_camera.inverse(), Xh));
+    o.right = rig.right().model.project(apply(rig.right().head_T_camera.inverse(), Xh));
     if (k == 2) {  // the wrong match (e.g. a repeated texture), in both images
       o.left.x() += 15;
       o.right.x() += 15;

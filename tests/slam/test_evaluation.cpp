@@ -17,11 +17,8 @@ namespace {
 
 constexpr double kDeg = 180.0 / std::numbers::pi;
 
-Pose pose(const Vec3& t, const Mat3& R = Mat3::Identity()) {
-  Pose p;
-  p.R = R;
-  p.t = t;
-  return p;
+horopter::cga::Motord pose(const Vec3& t, const Mat3& R = Mat3::Identity()) {
+  return horopter::camera::motor_from_rotation<double>(R, t);
 }
 Mat3 rz(double a) { return Eigen::AngleAxisd(a, Vec3::UnitZ()).toRotationMatrix(); }
 
@@ -36,12 +33,11 @@ std::vector<TimedPose> curve(int n = 60) {
 }
 
 /// world' = A world: every pose premultiplied by A (scale s on the positions).
-std::vector<TimedPose> transformed(const std::vector<TimedPose>& t, const Pose& A, double s = 1.0) {
+std::vector<TimedPose> transformed(const std::vector<TimedPose>& t, const horopter::cga::Motord& A, double s = 1.0) {
   std::vector<TimedPose> out = t;
-  for (TimedPose& p : out) {
-    p.world_T_head.t = s * (A.R * p.world_T_head.t) + A.t;
-    p.world_T_head.R = A.R * p.world_T_head.R;
-  }
+  for (TimedPose& p : out)
+    p.world_T_head = pose(s * (rotation_of(A) * translation_of(p.world_T_head)) + translation_of(A),
+                          rotation_of(A) * rotation_of(p.world_T_head));
   return out;
 }
 
@@ -66,11 +62,11 @@ TEST(SlamEvaluation, ARigidOffsetOfTheWorldIsRemovedBySe3AlignmentAndInvisibleTo
   // Estimate = truth in a world turned by 10 deg about z and shifted by c.
   const auto truth = curve();
   const Vec3 c(0.3, -0.2, 0.1);
-  const Pose A = pose(c, rz(10 / kDeg));
+  const horopter::cga::Motord A = pose(c, rz(10 / kDeg));
   const auto est = transformed(truth, A);
   // Without alignment: the RMS of |A p - p| over the path, computed directly.
   double se = 0;
-  for (const TimedPose& p : truth) se += (A.apply(p.world_T_head.t) - p.world_T_head.t).squaredNorm();
+  for (const TimedPose& p : truth) se += (apply(A, translation_of(p.world_T_head)) - translation_of(p.world_T_head)).squaredNorm();
   const double expected = std::sqrt(se / static_cast<double>(truth.size()));
   EXPECT_NEAR(ate_rmse(est, truth), expected, 1e-12);
   EXPECT_GT(expected, 0.3);
@@ -154,7 +150,7 @@ TEST(SlamEvaluation, ARotationRateErrorIsTheRotationalRpeOverOneSecond) {
   // The head stays at one point: no path, no pair per metre, and no Sim(3)
   // alignment (a scale of 0 would fit any estimate); the SE(3) one is the
   // estimate's spread about its mean, here 0.
-  EXPECT_EQ(e.path_length, 0.0);
+  EXPECT_LT(e.path_length, 1e-13);  // t of a motor (t = 2 R' R~) to rounding
   EXPECT_EQ(e.rpe_1m.pairs, 0u);
   EXPECT_TRUE(std::isnan(e.ate_sim3_rmse) && std::isnan(e.sim3_scale));
   EXPECT_NEAR(e.ate_se3_rmse, 0, 1e-12);
@@ -170,7 +166,7 @@ TEST(SlamEvaluation, BadInputIsRefused) {
   shifted[3].time += 0.01;
   EXPECT_THROW((void)evaluate_trajectory(shifted, t), horopter::InvalidArgument);
   auto nan = t;
-  nan[2].world_T_head.t.x() = std::nan("");
+  nan[2].world_T_head = horopter::cga::motor(Eigen::Quaterniond::Identity(), Vec3(std::nan(""), 0, 0));  // unchecked
   EXPECT_THROW((void)ate_rmse(nan, t), horopter::InvalidArgument);
   EXPECT_THROW((void)rpe_by_distance(t, t, 0.0), horopter::InvalidArgument);
   EXPECT_THROW((void)ate_rmse(curve(2), curve(2), Alignment::SE3), horopter::InvalidArgument);
@@ -200,7 +196,7 @@ TEST(SlamEvaluation, HeadAnglesOnAFixedBaseAgainstTheEncoders) {
   EXPECT_NEAR(e->pan_rms_deg, 1.0, 1e-9);
   EXPECT_NEAR(e->tilt_rms_deg, 0.0, 1e-9);
   // A base that turns: not reported, and the turn is said.
-  truth[10].world_T_head.R = rz(0.1) * truth[10].world_T_head.R;
+  truth[10].world_T_head = pose(translation_of(truth[10].world_T_head), rz(0.1) * rotation_of(truth[10].world_T_head));
   double turn = 0;
   EXPECT_FALSE(compare_with_encoders(est, truth, joints, &turn));
   EXPECT_NEAR(turn, 0.1 * kDeg, 1e-6);

@@ -14,12 +14,12 @@ using namespace horopter::slam;
 namespace {
 
 struct Setup {
-  StereoRig rig = slamtest::sim_rig();
+  horopter::camera::Rigd rig = slamtest::sim_rig();
   std::vector<Vec3> pts_head;
 };
 
 StereoEkf make_filter(Variant var, int nfeat, std::mt19937& g, FilterOptions opt = {}) {
-  const StereoRig rig = slamtest::sim_rig();
+  const horopter::camera::Rigd rig = slamtest::sim_rig();
   opt.variant = var;
   HeadState h;
   h.t = Vec3(0.1, -0.05, 0.2);
@@ -164,7 +164,7 @@ TEST(SlamFilter, InitialisationCrossCovariances) {
     S << 2e-3, 1e-4, 3e-4, 1e-4, 1e-3, 2e-4, 3e-4, 2e-4, 5e-2;
     Eigen::Matrix<double, 6, Eigen::Dynamic> Jh;
     Eigen::Matrix<double, 6, 3> Jp;
-    feature_from_head_point(var, ekf.head_parameters(), p, FeatureType::Xyz, ekf.rig().head_T_left.t, &Jh, &Jp);
+    feature_from_head_point(var, ekf.head_parameters(), p, FeatureType::Xyz, translation_of(ekf.rig().left().head_T_camera), &Jh, &Jp);
     const auto id = ekf.add_feature(p, S, {}, FeatureType::Xyz);
     ASSERT_TRUE(id);
     const MatX P1 = ekf.covariance();
@@ -216,9 +216,12 @@ TEST(SlamFilter, BadInputThrowsAndLeavesTheFilterUnchanged) {
   EXPECT_THROW(ekf.add_feature(Vec3(0, 0, 2), Mat3::Identity() * 1e-3, bad), horopter::InvalidArgument);
   EXPECT_THROW(ekf.predict(std::nan("")), horopter::InvalidArgument);
   EXPECT_THROW(ekf.predict(-0.1), horopter::InvalidArgument);
-  StereoRig r = ekf.rig();
-  r.head_T_left.R(0, 0) = 3;  // not a rotation
-  EXPECT_THROW(ekf.set_rig(r), horopter::InvalidArgument);
+  // A per-frame rig with a pose that is not rigid never reaches the filter:
+  // camera::Rig refuses it (and stays as it was).
+  horopter::camera::Rigd r = ekf.rig();
+  const horopter::cga::Motord not_rigid(horopter::cga::Motord::Base({2, 0, 0, 0, 0, 0, 0, 0}));  // |M M~ - 1| = 3
+  EXPECT_THROW(r.set_head_T_camera(r.left_index(), not_rigid), horopter::InvalidArgument);
+  ekf.set_rig(r);
   unchanged();
   // and a good update still works afterwards
   EXPECT_EQ(ekf.update({good}).accepted, 1);

@@ -12,6 +12,7 @@
 #include <sstream>
 #include <unistd.h>
 
+#include "poses.hpp"
 #include "slam_point_sim.hpp"
 
 using namespace horopter::slam;
@@ -37,10 +38,7 @@ StereoEkf small_filter(Variant var) {
     for (int k = 0; k < 25; ++k) p.pixels.push_back(static_cast<std::uint8_t>(10 * i + k));
     p.centre = Vec2(2.0 + 0.1 * i, 1.75);
     if (i % 2 == 0) {  // half of them with the camera pose they were cut from
-      Pose c;
-      c.R = rotation_matrix(qexp(Vec3(0.1 * i, -0.2, 0.3)));
-      c.t = Vec3(0.5, -0.25 * i, 1.0);
-      p.world_T_camera = c;
+      p.world_T_camera = slamtest::pose(rotation_matrix(qexp(Vec3(0.1 * i, -0.2, 0.3))), Vec3(0.5, -0.25 * i, 1.0));
     }
     (void)ekf.add_feature(Vec3(0.2 * i - 0.5, 0.1, 2.0 + 0.5 * i), Mat3::Identity() * 1e-3, p,
                           i == 5 ? FeatureType::InverseDepth : FeatureType::Xyz);
@@ -66,8 +64,9 @@ TEST(SlamIo, MapSaveLoadRoundTripResumesTheSameFilter) {
       EXPECT_EQ(resumed.features()[i].patch.centre, ekf.features()[i].patch.centre);
       ASSERT_EQ(resumed.features()[i].patch.world_T_camera.has_value(), i % 2 == 0);
       if (i % 2 == 0) {
-        EXPECT_EQ(resumed.features()[i].patch.world_T_camera->R, ekf.features()[i].patch.world_T_camera->R);
-        EXPECT_EQ(resumed.features()[i].patch.world_T_camera->t, ekf.features()[i].patch.world_T_camera->t);
+        const horopter::cga::Motord& a = *resumed.features()[i].patch.world_T_camera;
+        const horopter::cga::Motord& b = *ekf.features()[i].patch.world_T_camera;
+        for (int k = 0; k < 8; ++k) EXPECT_EQ(a[k], b[k]);  // the motor's coefficients, bit for bit
       }
       EXPECT_EQ(resumed.features()[i].type, ekf.features()[i].type);
       EXPECT_EQ((resumed.features()[i].y - ekf.features()[i].y).norm(), 0.0);
@@ -119,10 +118,8 @@ TEST(SlamIo, TumPlyCsvAndPng) {
   double v[8];
   for (double& x : v) ls >> x;
   EXPECT_NEAR(v[0], 0.0, 1e-12);
-  const Eigen::Quaterniond q(ekf.world_T_head().R);
-  (void)q;
-  EXPECT_NEAR(v[1], tum[0].world_T_head.t.x(), 1e-8);
-  const Eigen::Quaterniond q0(tum[0].world_T_head.R);
+  EXPECT_NEAR(v[1], translation_of(tum[0].world_T_head).x(), 1e-8);
+  const Eigen::Quaterniond q0(rotation_of(tum[0].world_T_head));
   EXPECT_NEAR(std::abs(v[4] * q0.x() + v[5] * q0.y() + v[6] * q0.z() + v[7] * q0.w()), 1.0, 1e-8);
   const std::string ply = scratch("map.ply").string();
   write_map_ply(ply, ekf);
@@ -158,10 +155,8 @@ TEST(SlamIo, TumPlyCsvAndPng) {
 TEST(SlamIo, TumReadBackAndFrontEndLogs) {
   std::vector<TimedPose> poses;
   for (int k = 0; k < 5; ++k) {
-    Pose p;
-    p.R = rotation_matrix(qexp(Vec3(0.1 * k, -0.3, 0.2 * k)));  // crosses the quaternion hemisphere
-    p.t = Vec3(0.5 * k, -1.25, 3.0 + k);
-    poses.push_back({0.05 * k, p});
+    // crosses the quaternion hemisphere
+    poses.push_back({0.05 * k, slamtest::pose(rotation_matrix(qexp(Vec3(0.1 * k, -0.3, 0.2 * k))), Vec3(0.5 * k, -1.25, 3.0 + k))});
   }
   const std::string t = scratch("readback.tum").string();
   write_tum(t, poses);
@@ -169,8 +164,8 @@ TEST(SlamIo, TumReadBackAndFrontEndLogs) {
   ASSERT_EQ(back.size(), poses.size());
   for (std::size_t k = 0; k < poses.size(); ++k) {
     EXPECT_NEAR(back[k].time, poses[k].time, 1e-6);
-    EXPECT_LT((back[k].world_T_head.t - poses[k].world_T_head.t).cwiseAbs().maxCoeff(), 1e-9);
-    EXPECT_LT((back[k].world_T_head.R - poses[k].world_T_head.R).cwiseAbs().maxCoeff(), 1e-8);
+    EXPECT_LT((translation_of(back[k].world_T_head) - translation_of(poses[k].world_T_head)).cwiseAbs().maxCoeff(), 1e-9);
+    EXPECT_LT((rotation_of(back[k].world_T_head) - rotation_of(poses[k].world_T_head)).cwiseAbs().maxCoeff(), 1e-8);
   }
   // Malformed files name the line.
   const std::string bad = scratch("bad.tum").string();
@@ -217,7 +212,7 @@ TEST(SlamIo, TrajectoryPlotUsesTheGroundPlaneOfItsWorld) {
   for (int k = 0; k <= 100; ++k) {
     FrameRecord& r = recs[static_cast<std::size_t>(k)];
     r.frame = k;
-    r.world_T_head.t = Vec3(2.0, 0.1 * k, 1.5);
+    r.world_T_head = slamtest::pose(Mat3::Identity(), Vec3(2.0, 0.1 * k, 1.5));
     r.pose_covariance = Eigen::Matrix<double, 6, 6>::Identity() * 1e-6;
   }
   const int size = 500;

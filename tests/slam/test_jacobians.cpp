@@ -46,22 +46,11 @@ VecX boxminus(Variant var, const VecX& x1, const VecX& x0) {
   return d;
 }
 
-StereoRig test_rig() {
-  CameraModel c;
-  c.fx = 520;
-  c.fy = 515;
-  c.cx = 318;
-  c.cy = 242;
-  c.k1 = -0.21;
-  c.k2 = 0.08;
-  c.p1 = 1.2e-3;
-  c.p2 = -8e-4;
-  c.k3 = -0.01;
-  CameraModel r = c;
-  r.fx = 524;
-  r.k1 = -0.18;
+horopter::camera::Rigd test_rig() {
+  const horopter::camera::PinholeCamerad c(640, 480, {520, 515, 318, 242}, {-0.21, 0.08, 1.2e-3, -8e-4, -0.01});
+  const horopter::camera::PinholeCamerad r(640, 480, {524, 515, 318, 242}, {-0.18, 0.08, 1.2e-3, -8e-4, -0.01});
   const Mat3 R = so3_exp(Vec3(0.01, -0.05, 0.004));
-  return StereoRig::from_calibration(c, r, R, Vec3(-0.12, 0.003, 0.002));
+  return horopter::camera::Rigd::from_stereo_calibration(c, r, R, Vec3(-0.12, 0.003, 0.002));
 }
 
 }  // namespace
@@ -101,17 +90,9 @@ TEST(SlamJacobians, QuaternionHelpers) {
   EXPECT_LT((rotation_matrix(q) - from_wxyz(q).toRotationMatrix()).cwiseAbs().maxCoeff(), 1e-15);
 }
 
-TEST(SlamJacobians, CameraProjectionWithDistortion) {
-  const StereoRig rig = test_rig();
-  std::mt19937 g(2);
-  std::uniform_real_distribution<double> u(-0.6, 0.6);
-  for (int trial = 0; trial < 10; ++trial) {
-    const Vec3 X(u(g), u(g), 1.0 + 3 * (u(g) + 0.6));
-    Mat23 J;
-    (void)rig.left.project(X, &J);
-    EXPECT_TRUE(jacobian_matches(J, numdiff([&](const VecX& d) -> VecX { return rig.left.project(X + d); }, 3)));
-  }
-}
+// The projection and its Jacobian are the camera module's
+// (CameraPinhole.JacobiansMatchCentralDifferences); StereoMeasurementModel
+// below checks them inside the measurement model.
 
 TEST(SlamJacobians, MotionModelStateAndNoise) {
   std::mt19937 g(3);
@@ -187,7 +168,7 @@ TEST(SlamJacobians, MotorOrthogonalisationAndTranslation) {
 }
 
 TEST(SlamJacobians, StereoMeasurementModel) {
-  const StereoRig rig = test_rig();
+  const horopter::camera::Rigd rig = test_rig();
   std::mt19937 g(5);
   std::uniform_real_distribution<double> u(-1, 1);
   for (Variant var : kVariants) {
@@ -196,7 +177,7 @@ TEST(SlamJacobians, StereoMeasurementModel) {
         HeadState h = sample_head(g);
         const VecX x = head_to_params(var, h);
         const Vec3 ph(0.4 * u(g), 0.3 * u(g), 2.5 + u(g));  // in front of both cameras
-        const Vec6 y = feature_from_head_point(var, x, ph, ft, rig.head_T_left.t);
+        const Vec6 y = feature_from_head_point(var, x, ph, ft, translation_of(rig.left().head_T_camera));
         const StereoPrediction p = predict_stereo(var, x, rig, ft, y);
         ASSERT_TRUE(p.front[0] && p.front[1]);
         const MatX Hh = numdiff([&](const VecX& d) -> VecX {
@@ -213,15 +194,15 @@ TEST(SlamJacobians, StereoMeasurementModel) {
         }, fd);
         EXPECT_TRUE(jacobian_matches(p.H_feat, Hf)) << to_string(var);
         // the prediction reproduces the point: project p_h directly
-        const Vec3 pl = rig.head_T_left.inverse().apply(ph);
-        EXPECT_LT((p.z.head<2>() - rig.left.project(pl)).norm(), 1e-8);
+        const Vec3 pl = apply(rig.left().head_T_camera.inverse(), ph);
+        EXPECT_LT((p.z.head<2>() - rig.left().model.project(pl)).norm(), 1e-8);
       }
     }
   }
 }
 
 TEST(SlamJacobians, FeatureInitialisation) {
-  const StereoRig rig = test_rig();
+  const horopter::camera::Rigd rig = test_rig();
   std::mt19937 g(6);
   std::uniform_real_distribution<double> u(-1, 1);
   for (Variant var : kVariants) {
@@ -230,10 +211,10 @@ TEST(SlamJacobians, FeatureInitialisation) {
       const Vec3 ph(0.5 * u(g), 0.5 * u(g), 3 + u(g));
       Eigen::Matrix<double, 6, Eigen::Dynamic> Jh;
       Eigen::Matrix<double, 6, 3> Jp;
-      const Vec6 y = feature_from_head_point(var, x, ph, ft, rig.head_T_left.t, &Jh, &Jp);
+      const Vec6 y = feature_from_head_point(var, x, ph, ft, translation_of(rig.left().head_T_camera), &Jh, &Jp);
       const int fd = feature_dim(ft);
       const MatX Jhn = numdiff([&](const VecX& d) -> VecX {
-        Vec6 yn = feature_from_head_point(var, boxplus(var, x, d), ph, ft, rig.head_T_left.t);
+        Vec6 yn = feature_from_head_point(var, boxplus(var, x, d), ph, ft, translation_of(rig.left().head_T_camera));
         // error coordinate of an invariant feature: X - Exp(theta) X_est
         if (feature_is_invariant(var, ft)) yn.head<3>() -= so3_exp(d.segment<3>(3)) * y.head<3>();
         else yn -= y;
@@ -241,7 +222,7 @@ TEST(SlamJacobians, FeatureInitialisation) {
       }, head_dim(var));
       EXPECT_TRUE(jacobian_matches(Jh.topRows(fd), Jhn)) << to_string(var);
       const MatX Jpn = numdiff([&](const VecX& d) -> VecX {
-        return feature_from_head_point(var, x, ph + d, ft, rig.head_T_left.t).head(fd);
+        return feature_from_head_point(var, x, ph + d, ft, translation_of(rig.left().head_T_camera)).head(fd);
       }, 3);
       EXPECT_TRUE(jacobian_matches(Jp.topRows(fd), Jpn)) << to_string(var);
       // Euclidean position round trip and its Jacobian

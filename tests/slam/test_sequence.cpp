@@ -46,13 +46,13 @@ Written write_sequence(const std::string& name) {
     }
     writer.finish();
   }
-  w.calibration = sim_slam::stereo_calibration_of(horopter::sim::stereo_calibration(sim.spec(), 0, 1));
+  w.calibration = horopter::sim::stereo_calibration(sim.spec(), 0, 1);
   return w;
 }
 
-void expect_near(const Pose& a, const Pose& b, double tol) {
-  EXPECT_LT((a.R - b.R).cwiseAbs().maxCoeff(), tol);
-  EXPECT_LT((a.t - b.t).cwiseAbs().maxCoeff(), tol);
+void expect_near(const horopter::cga::Motord& a, const horopter::cga::Motord& b, double tol) {
+  EXPECT_LT((rotation_of(a) - rotation_of(b)).cwiseAbs().maxCoeff(), tol);
+  EXPECT_LT((translation_of(a) - translation_of(b)).cwiseAbs().maxCoeff(), tol);
 }
 
 template <class E, class F>

@@ -72,7 +72,7 @@ Rendered run_scene(const std::string& scene, const std::vector<Variant>& variant
   const auto& spec = sim.spec();
   const int li = spec.stereo_pair[0], ri = spec.stereo_pair[1];
   const horopter::stereo::StereoCalibration cal =
-      sim_slam::stereo_calibration_of(horopter::sim::stereo_calibration(spec, li, ri));
+      horopter::sim::stereo_calibration(spec, li, ri);
   Rendered s;
   double prev_t = 0;
   for (long i = 0; i < spec.frames; ++i) {

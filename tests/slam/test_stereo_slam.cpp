@@ -78,14 +78,14 @@ TEST(SlamStereoFrontEnd, TracksATranslatingHeadOverATexturedPlane) {
       if (k > 0) {
         EXPECT_FALSE(r.update.too_few_features) << "frame " << k;
       }
-      const Pose p = slam.filter().world_T_head();
-      max_err = std::max(max_err, (p.t - Vec3(tx, 0, 0)).norm());
+      const Vec3 p = translation_of(slam.filter().world_T_head());
+      max_err = std::max(max_err, (p - Vec3(tx, 0, 0)).norm());
       EXPECT_GT(r.total_us, 0.0);
     }
-    const Pose p = slam.filter().world_T_head();
-    const Eigen::AngleAxisd rot(p.R);
+    const horopter::cga::Motord p = slam.filter().world_T_head();
+    const Eigen::AngleAxisd rot(rotation_of(p));
     std::printf("variant %d: final position error %.4f m (max %.4f), rotation %.4f deg, accepted %d, new later %d\n",
-                static_cast<int>(var), (p.t - Vec3(0.3 * dt * (frames - 1), 0, 0)).norm(), max_err,
+                static_cast<int>(var), (translation_of(p) - Vec3(0.3 * dt * (frames - 1), 0, 0)).norm(), max_err,
                 rot.angle() * 180 / std::numbers::pi, accepted, initialised_later);
     // 0.885 m travelled; the scale comes from the 20 px disparity (0.5 px noise).
     EXPECT_LT(max_err, 0.03);
@@ -120,12 +120,11 @@ TEST(SlamStereoFrontEnd, BadInputThrowsAndLeavesTheFilterUnchanged) {
   unchanged();
   EXPECT_THROW(slam.process(view(tex, -kB / 2), view(tex, kB / 2), std::nan("")), horopter::InvalidArgument);
   unchanged();
-  Pose bad;
-  bad.R(0, 0) = 2.0;  // not a rotation
-  EXPECT_THROW(slam.process(view(tex, -kB / 2), view(tex, kB / 2), 0.05, bad, slam.filter().rig().head_T_right),
+  const horopter::cga::Motord bad(horopter::cga::Motord::Base({2, 0, 0, 0, 0, 0, 0, 0}));  // not rigid
+  EXPECT_THROW(slam.process(view(tex, -kB / 2), view(tex, kB / 2), 0.05, bad, slam.filter().rig().right().head_T_camera),
                horopter::InvalidArgument);
   unchanged();
-  EXPECT_THROW(slam.process(view(tex, -kB / 2), view(tex, kB / 2), 0.05, slam.filter().rig().head_T_left),
+  EXPECT_THROW(slam.process(view(tex, -kB / 2), view(tex, kB / 2), 0.05, slam.filter().rig().left().head_T_camera),
                horopter::InvalidArgument);  // only one of the two
   unchanged();
   // still works afterwards

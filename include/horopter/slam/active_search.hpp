@@ -27,8 +27,9 @@ std::optional<Patch> extract_patch(const cv::Mat& grey, const Vec2& uv, int half
 /// the projection Jacobian including distortion. sqrt|det A| is the scale
 /// change (> 1: the point is now farther away than when the patch was cut).
 /// @throws horopter::InvalidArgument point behind a camera or plane edge-on.
-Eigen::Matrix2d patch_warp_jacobian(const CameraModel& source_camera, const Pose& world_T_source,
-                                    const CameraModel& camera, const Pose& world_T_camera, const Vec3& point_world);
+Eigen::Matrix2d patch_warp_jacobian(const camera::PinholeCamerad& source_camera, const cga::Motord& world_T_source,
+                                    const camera::PinholeCamerad& camera, const cga::Motord& world_T_camera,
+                                    const Vec3& point_world);
 
 /// The (2h+1)^2 template predicted for the current view: template pixel
 /// (x, y) samples `source` bilinearly at source.centre + A (x - h, y - h).
@@ -53,6 +54,6 @@ std::optional<SearchResult> active_search(const cv::Mat& grey, const Patch& patc
 
 /// Throws InvalidArgument unless both frames are 8-bit single-channel images
 /// of the sizes of the rig's calibration.
-void check_stereo_frame(const StereoRig& rig, const cv::Mat& left, const cv::Mat& right);
+void check_stereo_frame(const camera::Rigd& rig, const cv::Mat& left, const cv::Mat& right);
 
 }  // namespace horopter::slam

@@ -9,7 +9,7 @@
 ///    X = x0 + m(theta, phi) / rho, m = (cos phi sin theta, -sin phi, cos phi cos theta);
 ///    b = rho x0 + m, s = rho (homogeneous: valid for points at infinity, rho -> 0).
 /// A camera c with head_T_c = (Rc, tc) sees p_c = Rc^T (h - s tc), projected
-/// with the distortion model of camera.hpp.
+/// by the camera module's model (camera::PinholeCamerad::project).
 
 #include "horopter/slam/camera.hpp"
 #include "horopter/slam/head_model.hpp"
@@ -89,7 +89,7 @@ struct StereoPrediction {
 
 /// Measurement model of both cameras with analytic Jacobians.
 /// Rows of a camera whose point is behind it (z <= min_depth) are zero.
-inline StereoPrediction predict_stereo(Variant var, const VecX& head_x, const StereoRig& rig, FeatureType type,
+inline StereoPrediction predict_stereo(Variant var, const VecX& head_x, const StereoView& rig, FeatureType type,
                                        const Vec6& y, bool jacobians = true, double min_depth = 1e-6) {
   StereoPrediction p;
   Vec3 b;
@@ -110,9 +110,10 @@ inline StereoPrediction predict_stereo(Variant var, const VecX& head_x, const St
     p.H_feat.setZero(4, feature_dim(type));
   }
   for (int c = 0; c < 2; ++c) {
-    const Pose& hc = c == 0 ? rig.head_T_left : rig.head_T_right;
-    const CameraModel& cam = c == 0 ? rig.left : rig.right;
-    const Vec3 pc = hc.R.transpose() * (h - s * hc.t);
+    const Mat3& Rc = rig.R[c];
+    const Vec3& tc = rig.t[c];
+    const camera::PinholeCamerad& cam = rig.camera[c];
+    const Vec3 pc = Rc.transpose() * (h - s * tc);
     // scale-invariant depth test: s > 0 for a point in front (inverse depth rho > 0)
     if (!(s > 0) || pc.z() <= min_depth * s) continue;
     p.front[c] = true;
@@ -120,9 +121,9 @@ inline StereoPrediction predict_stereo(Variant var, const VecX& head_x, const St
     p.z.segment<2>(2 * c) = cam.project(pc, jacobians ? &Jp : nullptr);
     p.in_image[c] = cam.in_image(p.z.segment<2>(2 * c));
     if (jacobians) {
-      const Mat23 JpR = Jp * hc.R.transpose();
+      const Mat23 JpR = Jp * Rc.transpose();
       p.H_head.middleRows<2>(2 * c) = JpR * Jh_head;
-      p.H_feat.middleRows<2>(2 * c) = JpR * Jh_y - (JpR * hc.t) * Js;
+      p.H_feat.middleRows<2>(2 * c) = JpR * Jh_y - (JpR * tc) * Js;
     }
   }
   return p;

@@ -20,7 +20,7 @@ namespace horopter::slam {
 /// One trajectory sample: time stamp (s) and world_T_head.
 struct TimedPose {
   double time = 0;
-  Pose world_T_head;
+  cga::Motord world_T_head;
 };
 
 /// Principal semi-axes (1 sigma) of a 3x3 covariance: axes.col(i) = sqrt(lambda_i) e_i, ascending.
@@ -30,7 +30,7 @@ Mat3 ellipsoid_axes(const Mat3& cov);
 struct FrameRecord {
   long frame = 0;
   double time = 0;
-  Pose world_T_head;
+  cga::Motord world_T_head;
   Eigen::Matrix<double, 6, 6> pose_covariance = Eigen::Matrix<double, 6, 6>::Zero();  ///< (theta_head, t_world)
   UpdateReport report;
   StageTimings timings;

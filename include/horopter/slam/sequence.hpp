@@ -43,7 +43,7 @@ struct StereoFrame {
   long index = 0;
   double time = 0;    ///< seconds
   cv::Mat left, right;  ///< 8-bit grey (the project's one grey conversion)
-  std::optional<Pose> head_T_left, head_T_right;  ///< the per-frame rig, when the folder has it
+  std::optional<cga::Motord> head_T_left, head_T_right;  ///< the per-frame rig, when the folder has it
 };
 
 class SequenceFolder {
@@ -80,7 +80,7 @@ class SequenceFolder {
   stereo::StereoCalibration calibration_;
   std::vector<std::string> notes_;
   std::vector<TimedPose> ground_truth_;
-  std::vector<Pose> head_T_left_, head_T_right_;
+  std::vector<cga::Motord> head_T_left_, head_T_right_;
   std::vector<double> times_;
   std::vector<JointSample> joints_;
 };

@@ -36,7 +36,7 @@ struct Patch {
   /// then). The front end compares it with the predicted camera to warp the
   /// patch and to skip features seen from too different a viewpoint
   /// (MonoSLAM, Davison et al. 2007, Sec. 3.5). Absent: no such checks.
-  std::optional<Pose> world_T_camera;
+  std::optional<cga::Motord> world_T_camera;
   /// Where the feature's point lies in the patch (pixel coordinates, column x
   /// row y); extract_patch() sets it to the sub-pixel position it was cut at.
   Vec2 centre = Vec2::Zero();
@@ -100,14 +100,16 @@ class StereoEkf {
  public:
   /// Starts at `initial` with the head covariance given in physical
   /// coordinates (theta_head, t_world, v_world, w_head) as a 12x12 matrix.
-  StereoEkf(const StereoRig& rig, const FilterOptions& options, const HeadState& initial,
+  StereoEkf(const camera::Rigd& rig, const FilterOptions& options, const HeadState& initial,
             const Eigen::Matrix<double, 12, 12>& initial_covariance);
   /// Resumes from a snapshot (e.g. a loaded map).
-  StereoEkf(const StereoRig& rig, const FilterOptions& options, const FilterSnapshot& snapshot);
+  StereoEkf(const camera::Rigd& rig, const FilterOptions& options, const FilterSnapshot& snapshot);
 
-  /// Per-frame rig (eyes verging: head_T_left / head_T_right from the joints).
-  void set_rig(const StereoRig& rig);
-  [[nodiscard]] const StereoRig& rig() const { return rig_; }
+  /// Per-frame rig (eyes verging: the primary pair's head_T_camera from the
+  /// joints); the filter uses the rig's primary pair. (camera::Rig checks that
+  /// its poses are finite and rigid.)
+  void set_rig(const camera::Rigd& rig);
+  [[nodiscard]] const camera::Rigd& rig() const { return rig_; }
 
   /// Constant-velocity prediction over dt seconds (Eq. 13).
   void predict(double dt);
@@ -156,7 +158,7 @@ class StereoEkf {
   [[nodiscard]] const FilterOptions& options() const { return opt_; }
   [[nodiscard]] HeadState head() const { return params_to_head(opt_.variant, head_); }
   [[nodiscard]] const VecX& head_parameters() const { return head_; }
-  [[nodiscard]] Pose world_T_head() const;
+  [[nodiscard]] cga::Motord world_T_head() const;
   /// 6x6 covariance of e = (head-frame rotation error, world translation error).
   [[nodiscard]] Eigen::Matrix<double, 6, 6> pose_covariance() const;
   /// |M M~ - 1| of the motor variant's pose (0 for the others).
@@ -230,7 +232,8 @@ class StereoEkf {
   void erase_feature_at(std::size_t k);
   void validate_snapshot(const FilterSnapshot& s) const;
 
-  StereoRig rig_;
+  camera::Rigd rig_;
+  StereoView view_;  ///< rig_'s primary pair as the measurement model takes it
   FilterOptions opt_;
   VecX head_;
   std::vector<Feature> features_;

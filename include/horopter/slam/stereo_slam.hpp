@@ -54,12 +54,15 @@ struct FrontEndReport {
 
 /// The head at rest at a pose (e.g. the first ground-truth pose): t and q of
 /// world_T_head, zero velocities.
-[[nodiscard]] HeadState head_state_at(const Pose& world_T_head);
+[[nodiscard]] HeadState head_state_at(const cga::Motord& world_T_head);
 
 /// The filter's rig from a stereo calibration (X_r = R X_l + T) whose image
-/// size is known (stereo::resolve_image_size).
+/// size is known (stereo::resolve_image_size): camera::rig_from_calibration
+/// (the one head-frame construction) plus slam's rules: no skew (the image
+/// undistortion is OpenCV's, whose K has none) and the principal points
+/// inside the image (the calibration fits the images).
 /// @throws horopter::InvalidArgument invalid calibration or unknown image size.
-StereoRig rig_from_calibration(const stereo::StereoCalibration& calibration);
+camera::Rigd filter_rig(const stereo::StereoCalibration& calibration);
 
 class StereoSlam {
  public:
@@ -78,8 +81,8 @@ class StereoSlam {
   /// head_T_right: the per-frame rig (verging eyes); both or neither.
   /// @throws horopter::InvalidArgument bad input, filter state unchanged.
   FrontEndReport process(const cv::Mat& left, const cv::Mat& right, double dt,
-                         const std::optional<Pose>& head_T_left = std::nullopt,
-                         const std::optional<Pose>& head_T_right = std::nullopt);
+                         const std::optional<cga::Motord>& head_T_left = std::nullopt,
+                         const std::optional<cga::Motord>& head_T_right = std::nullopt);
 
   [[nodiscard]] const StereoEkf& filter() const { return ekf_; }
   [[nodiscard]] StereoEkf& filter() { return ekf_; }
@@ -97,19 +100,20 @@ class StereoSlam {
   // The steps of process(), in order.
   /// Grey images of the calibration's size and the frame's rig, checked;
   /// the filter's rig set (throws before anything changes).
-  StereoRig begin_frame(const cv::Mat& left_in, const cv::Mat& right_in, double dt, cv::Mat& left, cv::Mat& right,
-                        const std::optional<Pose>& head_T_left, const std::optional<Pose>& head_T_right);
+  camera::Rigd begin_frame(const cv::Mat& left_in, const cv::Mat& right_in, double dt, cv::Mat& left, cv::Mat& right,
+                           const std::optional<cga::Motord>& head_T_left,
+                           const std::optional<cga::Motord>& head_T_right);
   /// The template of feature f for camera c: its stored patch warped into
   /// the predicted view; nullopt outside the appearance limits.
-  std::optional<Patch> predicted_template(const Feature& f, const Vec3& X, const StereoRig& rig, int c,
-                                          const Pose& world_T_cam) const;
-  Search search(const cv::Mat& left, const cv::Mat& right, const StereoRig& rig, FrontEndReport& rep) const;
+  std::optional<Patch> predicted_template(const Feature& f, const Vec3& X, const camera::Rigd& rig, int c,
+                                          const cga::Motord& world_T_cam) const;
+  Search search(const cv::Mat& left, const cv::Mat& right, const camera::Rigd& rig, FrontEndReport& rep) const;
   void defer_uncertain(Search& s, FrontEndReport& rep) const;
   void manage_map(FrontEndReport& rep);
   int initialise_features(const cv::Mat& left, const cv::Mat& right, const std::vector<Vec2>& tracked);
 
   stereo::StereoCalibration cal_;
-  StereoRig fixed_rig_;
+  camera::Rigd fixed_rig_;
   FrontEndOptions opt_;
   StereoEkf ekf_;
   cv::Mat D1_, D2_;

@@ -15,26 +15,19 @@
 
 #include <opencv2/core.hpp>
 
+#include "horopter/camera/stereo_calibration.hpp"
+
 namespace horopter::stereo {
 
-/// A stereo calibration with the names cv::stereoCalibrate users have.
-/// All matrices are CV_64F. R1 R2 P1 P2 Q (rectification) are optional:
-/// empty when absent. image_size is empty when the file did not state it
+/// A stereo calibration with the names cv::stereoCalibrate users have: the
+/// camera module's one type (camera/stereo_calibration.hpp). stereo's
+/// functions below require M1 D1 M2 D2 R T E F and the rectification R1 R2
+/// P1 P2 Q all or none; image_size is empty when the file did not state it
 /// (see resolve_image_size()).
-struct StereoCalibration {
-  cv::Mat M1, D1, M2, D2;  ///< camera matrices (3x3) and distortion (1xN, N in 4,5,8,12,14)
-  cv::Mat R, T;            ///< left-to-right rotation (3x3) and translation (3x1)
-  cv::Mat E, F;            ///< essential and fundamental matrices (3x3)
-  cv::Mat R1, R2, P1, P2, Q;  ///< optional rectification (3x3, 3x3, 3x4, 3x4, 4x4)
-  std::optional<cv::Size> image_size;
-
-  [[nodiscard]] bool has_rectification() const {
-    return !R1.empty() && !R2.empty() && !P1.empty() && !P2.empty() && !Q.empty();
-  }
-};
+using StereoCalibration = camera::StereoCalibration;
 
 /// Reads a calibration from an OpenCV FileStorage file (.yml/.yaml/.xml, by
-/// content). Required: M1 D1 M2 D2 R T E F. Optional: R1 R2 P1 P2 Q (all or
+/// content) with camera::read_stereo_calibration. Required: M1 D1 M2 D2 R T E F. Optional: R1 R2 P1 P2 Q (all or
 /// none), image_width/image_height. When the size is missing, a sentence
 /// saying so is appended to *notes (if given) and image_size stays empty, so
 /// that the caller takes it from the first image (resolve_image_size()).
@@ -42,14 +35,16 @@ struct StereoCalibration {
 [[nodiscard]] StereoCalibration read_calibration(const std::filesystem::path& file,
                                                  std::vector<std::string>* notes = nullptr);
 
-/// Writes the calibration (format from the extension: .xml or .yml/.yaml)
-/// through a temporary file that is renamed, so a failure leaves nothing.
+/// Writes the calibration with camera::write_stereo_calibration (format from
+/// the extension: .xml or .yml/.yaml) through a temporary file that is
+/// renamed, so a failure leaves nothing; validate() first.
 /// image_width/image_height are always written.
 /// @throws horopter::InvalidArgument invalid calibration (shapes, missing size);
 ///         horopter::IoError the file cannot be written.
 void write_calibration(const std::filesystem::path& file, const StereoCalibration& calib);
 
-/// Checks shapes and finiteness of the matrices.
+/// camera::validate (shapes and finiteness of the matrices present) plus
+/// stereo's rules: M1 D1 M2 D2 R T E F present, R1 R2 P1 P2 Q all or none.
 /// @throws horopter::InvalidArgument naming the offending matrix.
 void validate(const StereoCalibration& calib);
 
