@@ -34,8 +34,10 @@ T get(std::istream& is, const std::string& path) {
 constexpr char kMagic[] = "HOROPTER-SLAM-MAP";
 // Version 2 adds each patch's camera pose (Patch::world_T_camera) as R
 // (row-major) and t; version 3 stores that pose as the motor's 8 coefficients
-// (cga::Motor order), so that it loads bit for bit. Versions 1 (no pose) and
-// 2 still load.
+// (cga::Motor order), so that it loads bit for bit, and the motor variant's
+// head in the core's coefficients (e_inf slots = -R'; versions 1 and 2 held
+// +R' there, and their motor heads and covariances are converted on loading).
+// Versions 1 (no pose) and 2 still load.
 constexpr std::uint32_t kVersion = 3;
 
 }  // namespace
@@ -270,6 +272,13 @@ FilterSnapshot load_map(const std::string& path) {
   s.covariance.resize(n, n);
   is.read(reinterpret_cast<char*>(s.covariance.data()), static_cast<std::streamsize>(sizeof(double)) * n * n);
   if (!is) throw IoError("load_map: the map file is truncated", path);
+  if (version < 3 && s.variant == Variant::Motor) {  // [R | R'] -> the core's [R | -R']
+    for (int i = 4; i < 8; ++i) {
+      s.head[i] = -s.head[i];
+      s.covariance.row(i) *= -1.0;
+      s.covariance.col(i) *= -1.0;
+    }
+  }
   return s;
 }
 

@@ -131,7 +131,7 @@ TEST(SlamFilter, BlockwisePredictionEqualsDenseProduct) {
 }
 
 TEST(SlamFilter, MotorCoefficientsAgreeWithTheCore) {
-  // our [R | R'] split of M = T R against the core's Motor(Rotor, t)
+  // the filter's motor coefficients of M = T R are the core's Motor(Rotor, t), e_inf slots = -R
   std::mt19937 g(13);
   std::normal_distribution<double> N(0, 1);
   for (int trial = 0; trial < 5; ++trial) {
@@ -140,7 +140,7 @@ TEST(SlamFilter, MotorCoefficientsAgreeWithTheCore) {
     const Vec8 m = motor_from_pose(q, t);
     const horopter::cga::Motor<double> c(horopter::cga::Rotor<double>::from_quaternion(q[0], q[1], q[2], q[3]),
                                          horopter::cga::Vec3<double>{t.x(), t.y(), t.z()});
-    for (int i = 0; i < 8; ++i) EXPECT_NEAR(m[i], (i < 4 ? 1 : -1) * c[i], 1e-14) << i;
+    for (int i = 0; i < 8; ++i) EXPECT_NEAR(m[i], c[i], 1e-14) << i;
     EXPECT_LT((motor_translation(m) - t).norm(), 1e-14);
     EXPECT_LE(motor_constraint_error(m), 1e-14);
     // rotation of the core's motor equals our quaternion rotation

@@ -3,21 +3,21 @@
 /// The head pose as a motor M = R + e_inf R' (paper Eqs. 9-12, signs of
 /// docs/conventions.md "Motor split": R' = 1/2 t R, t = 2 <R' R~>_1).
 ///
-/// Coefficient order of the 8-vector (the motor EKF's pose block):
-///   [ R: scalar, e12, e13, e23 | R': e1, e2, e3, e123 ].
-/// Internally both halves map to (w,x,y,z) quaternions: the even part R to
-/// r = (s, -b23, b13, -b12) (an algebra isomorphism, reverse = conjugate);
-/// the odd part R' = I3 E with E even to o = (p, a1, a2, a3), because in G(3)
-/// the pseudoscalar I3 = e123 is central with I3^2 = -1, so that
+/// The motor EKF's pose block is the algebra core's cga::Motor coefficient
+/// vector, [1, e12, e13, e23, e1inf, e2inf, e3inf, e123inf], whose e_inf
+/// slots hold -R' (cga/motor.hpp). Internally both halves map to (w,x,y,z)
+/// quaternions: the even part R to r = (s, -b23, b13, -b12) (an algebra
+/// isomorphism, reverse = conjugate); the odd part R' = I3 E with E even to
+/// o = (p, a1, a2, a3), because in G(3) the pseudoscalar I3 = e123 is central
+/// with I3^2 = -1, so that
 /// R' = 1/2 t R  <=>  o = 1/2 t (x) r,  t = 2 vec(o (x) r*),
 /// <R' R~>_3 = (o . r) e123, and
 /// M M~ = R R~ + e_inf (R' R~ - R R~') = |r|^2 + 2 (o . r) e_inf I3.
 ///
-/// The orthogonalisation, its Jacobian and |M M~ - 1| come from the algebra
-/// core (cga::orthogonalize, cga::Motor::unit_error); this file only converts
-/// coefficient orders (the core stores -R' in its e_i e_inf slots) and gives
-/// the filter the quaternion form of the bilinear products it differentiates.
+/// The orthogonalisation, its Jacobian and |M M~ - 1| are the core's
+/// (cga::orthogonalize, cga::Motor::unit_error), on the same coefficients.
 
+#include "horopter/cga/eigen.hpp"
 #include "horopter/cga/motor.hpp"
 #include "horopter/slam/rotation.hpp"
 
@@ -36,16 +36,27 @@ inline Mat4 rotor_to_quat_matrix() {
   c(3, 1) = -1;  // z = -b12
   return c;
 }
-/// From dual-rotor coefficients (e1, e2, e3, e123) to o = (p, a1, a2, a3).
+/// From the core's e_inf coefficients (e1inf, e2inf, e3inf, e123inf) = -R' to o = (p, a1, a2, a3).
 inline Mat4 dual_to_quat_matrix() {
   Mat4 c = Mat4::Zero();
-  c(0, 3) = 1;
-  c(1, 0) = 1;
-  c(2, 1) = 1;
-  c(3, 2) = 1;
+  c(0, 3) = -1;
+  c(1, 0) = -1;
+  c(2, 1) = -1;
+  c(3, 2) = -1;
   return c;
 }
 }  // namespace detail
+
+/// The motor of a coefficient vector (the same coefficients).
+inline cga::Motord motor_of(const Vec8& m) {
+  return cga::Motord(cga::Motord::Base({m[0], m[1], m[2], m[3], m[4], m[5], m[6], m[7]}));
+}
+/// The coefficient vector of a motor.
+inline Vec8 coefficients_of(const cga::Motord& m) {
+  Vec8 v;
+  for (int i = 0; i < 8; ++i) v[i] = m[i];
+  return v;
+}
 
 /// Quaternion r of the rotor part of M.
 inline Vec4 motor_rotor_quat(const Vec8& m) { return detail::rotor_to_quat_matrix() * m.head<4>(); }
@@ -77,34 +88,16 @@ inline Vec3 motor_translation(const Vec8& m, Eigen::Matrix<double, 3, 8>* J_out_
   return 2.0 * p.tail<3>();
 }
 
-namespace detail {
-/// The core stores [1, e12, e13, e23, e1inf, e2inf, e3inf, e123inf] with the
-/// e_inf coefficients = -R' (cga/motor.hpp); ours are [R | R'].
-inline cga::Motor<double> to_core(const Vec8& m) {
-  return cga::Motor<double>(cga::Motor<double>::Base({m[0], m[1], m[2], m[3], -m[4], -m[5], -m[6], -m[7]}));
-}
-inline Vec8 from_core(const cga::Motor<double>& c) {
-  Vec8 m;
-  m << c[0], c[1], c[2], c[3], -c[4], -c[5], -c[6], -c[7];
-  return m;
-}
-}  // namespace detail
-
 /// |M M~ - 1| (largest absolute coefficient), computed by the core's G(4,1) product.
-inline double motor_constraint_error(const Vec8& m) { return detail::to_core(m).unit_error(); }
+inline double motor_constraint_error(const Vec8& m) { return motor_of(m).unit_error(); }
 
 /// The orthogonalisation of docs/conventions.md (R <- R/|R|, R' <- R'/|R|, R' <- R' - <R'R~>_3 R)
-/// by the core's cga::orthogonalize; optionally its 8x8 Jacobian in our
-/// coefficient order (used to project P).
+/// by the core's cga::orthogonalize; optionally its 8x8 Jacobian (used to project P).
 inline Vec8 motor_orthogonalise(const Vec8& m, Mat8* J_out_m = nullptr) {
   cga::Mat<double, 8, 8> Jc;
-  const cga::Motor<double> out = cga::orthogonalize(detail::to_core(m), J_out_m ? &Jc : nullptr);
-  if (J_out_m) {
-    // J = D Jc D with D = diag(1,1,1,1,-1,-1,-1,-1)
-    for (int i = 0; i < 8; ++i)
-      for (int j = 0; j < 8; ++j) (*J_out_m)(i, j) = ((i < 4) == (j < 4) ? 1.0 : -1.0) * Jc(i, j);
-  }
-  return detail::from_core(out);
+  const cga::Motord out = cga::orthogonalize(motor_of(m), J_out_m ? &Jc : nullptr);
+  if (J_out_m) *J_out_m = cga::to_eigen(Jc);
+  return coefficients_of(out);
 }
 
 }  // namespace horopter::slam

@@ -13,6 +13,9 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
+#include "horopter/cga/eigen.hpp"
+#include "horopter/cga/motor.hpp"
+
 namespace horopter::slam {
 
 using Vec3 = Eigen::Vector3d;
@@ -112,37 +115,21 @@ inline Vec4 qexp(const Vec3& phi, Mat43* J_out_phi = nullptr) {
   return {c, s * phi.x(), s * phi.y(), s * phi.z()};
 }
 
-/// SO(3) exponential (Rodrigues).
-inline Mat3 so3_exp(const Vec3& phi) {
-  const double th = phi.norm();
-  if (th < 1e-12) return Mat3::Identity() + skew(phi);
-  return Eigen::AngleAxisd(th, phi / th).toRotationMatrix();
-}
+/// SO(3) exponential: the algebra core's rotor of the rotation vector
+/// (cga::exp_rotor) as a matrix.
+inline Mat3 so3_exp(const Vec3& phi) { return cga::to_eigen(cga::exp_rotor(cga::to_vec3(phi)).matrix()); }
 
-/// SO(3) logarithm as a rotation vector.
+/// SO(3) logarithm as a rotation vector (|phi| in [0, pi]): the core's log of
+/// the rotor of r.
 inline Vec3 so3_log(const Mat3& r) {
-  const Eigen::AngleAxisd aa(r);
-  return aa.angle() * aa.axis();
+  return cga::to_eigen(cga::log(cga::Motord::from_matrix(cga::from_eigen(r), {}).rotor()));
 }
 
-/// Right Jacobian of SO(3): Exp(phi + d) ~ Exp(phi) Exp(J_r(phi) d).
-inline Mat3 so3_right_jacobian(const Vec3& phi) {
-  const double th2 = phi.squaredNorm();
-  const double th = std::sqrt(th2);
-  const Mat3 k = skew(phi);
-  double a, b;  // (1-cos)/th^2, (th - sin)/th^3
-  if (th < 1e-4) {
-    a = 0.5 - th2 / 24.0;
-    b = 1.0 / 6.0 - th2 / 120.0;
-  } else {
-    a = (1.0 - std::cos(th)) / th2;
-    b = (th - std::sin(th)) / (th2 * th);
-  }
-  return Mat3::Identity() - a * k + b * k * k;
-}
+/// Left Jacobian of SO(3) (the V matrix of the SE(3) exponential): the core's.
+inline Mat3 so3_left_jacobian(const Vec3& phi) { return cga::to_eigen(cga::detail::so3_left_jacobian(cga::to_vec3(phi))); }
 
-/// Left Jacobian of SO(3) (the V matrix of the SE(3) exponential).
-inline Mat3 so3_left_jacobian(const Vec3& phi) { return so3_right_jacobian(-phi); }
+/// Right Jacobian of SO(3): Exp(phi + d) ~ Exp(phi) Exp(J_r(phi) d); J_r(phi) = J_l(-phi).
+inline Mat3 so3_right_jacobian(const Vec3& phi) { return so3_left_jacobian(-phi); }
 
 /// Derivative of the body-frame rotation error theta = 2 vec(q0* (x) q) with
 /// respect to q at q = q0 (3x4): the map from a quaternion perturbation to the
