@@ -1,8 +1,9 @@
 #pragma once
 // The sim's rendered frames as the slam module takes them, in memory (the
-// integration tests and the sequence reader's test): the stereo calibration
-// with the matrices that calib.yml holds, the frames with their per-frame rig,
-// the truth as slam poses. No file is written.
+// integration tests and the sequence reader's test): the frames with their
+// per-frame rig, the truth as slam poses. (The calibration is
+// horopter::sim::stereo_calibration, the camera module's type that slam
+// takes.) No file is written.
 #include "horopter/detail/grey.hpp"
 #include "horopter/sim.hpp"
 #include "horopter/slam.hpp"
@@ -12,29 +13,8 @@
 
 namespace sim_slam {
 
-inline horopter::slam::Pose pose_of(const Eigen::Isometry3d& T) {
-  horopter::slam::Pose p;
-  p.R = T.rotation();
-  p.t = T.translation();
-  return p;
-}
-
-/// The sim's calibration (what calib.yml holds) as the slam front end takes
-/// it, without the file: the same matrices, the left image size.
-inline horopter::stereo::StereoCalibration stereo_calibration_of(const horopter::camera::StereoCalibration& c) {
-  horopter::stereo::StereoCalibration s;
-  s.M1 = c.M1;
-  s.D1 = c.D1;
-  s.M2 = c.M2;
-  s.D2 = c.D2;
-  s.R = c.R;
-  s.T = c.T;
-  s.E = c.E;
-  s.F = c.F;
-  s.image_size = c.image_size;
-  horopter::stereo::validate(s);
-  return s;
-}
+/// A sim pose (Eigen isometry) as a slam pose (checked).
+inline horopter::cga::Motord pose_of(const Eigen::Isometry3d& T) { return horopter::camera::motor_from_isometry(T); }
 
 /// The stereo pair (cameras `left`, `right` of the spec) of a rendered frame,
 /// grey through the project's one conversion, with the frame's rig.
