@@ -170,7 +170,7 @@ void bind_stereo(py::module_ m) {
          },
          "(width, height) or None.")
       .def("has_rectification", &StereoCalibration::has_rectification, "True when R1 R2 P1 P2 Q are all set.")
-      .def("validate", [](const StereoCalibration& c) { validate(c); },
+      .def("validate", [](const StereoCalibration& c) { horopter::stereo::validate(c); },
            "InvalidArgument naming the first matrix of a wrong shape or with a non-finite entry.");
 
   m.def(
