@@ -28,6 +28,9 @@ horopter_add_module(NAME sim
     camera.cpp
     head.cpp
     trajectory.cpp
+    motion.cpp
+    lighting.cpp
+    actuator.cpp
     scene.cpp
     mesh_io.cpp
     texture.cpp

@@ -103,6 +103,33 @@ cv::Mat downsample_inv_depth(const cv::Mat& inv, int s) {
   return out;
 }
 
+// Id image of an s x s supersampled render: the most frequent id of each
+// block (ties: the smallest id).
+cv::Mat downsample_ids(const cv::Mat& ids, int s) {
+  cv::Mat out(ids.rows / s, ids.cols / s, CV_8U);
+  std::array<unsigned char, 16> v{};
+  for (int y = 0; y < out.rows; ++y)
+    for (int x = 0; x < out.cols; ++x) {
+      std::size_t n = 0;
+      for (int j = 0; j < s; ++j) {
+        const unsigned char* p = ids.ptr<unsigned char>(y * s + j) + x * s;
+        for (int i = 0; i < s; ++i) v[n++] = p[i];
+      }
+      unsigned char best = v[0];
+      int best_count = 0;
+      for (std::size_t a = 0; a < n; ++a) {
+        int c = 0;
+        for (std::size_t b = 0; b < n; ++b) c += v[b] == v[a] ? 1 : 0;
+        if (c > best_count || (c == best_count && v[a] < best)) {
+          best = v[a];
+          best_count = c;
+        }
+      }
+      out.at<unsigned char>(y, x) = best;
+    }
+  return out;
+}
+
 // Bilinear remap of inverse depth (exact for planes: 1/z is affine in the
 // undistorted pixel coordinates); footprints that straddle a discontinuity
 // or background become 0.
@@ -136,7 +163,16 @@ struct Renderer::Impl {
   int bw = 0, bh = 0;
   const unsigned char* current_data = nullptr;
   std::vector<GLuint> textures;
-  std::vector<std::pair<int, GLuint>> lists;  // texture index, display list
+  struct List {
+    int texture;  // index into textures, -1 = untextured
+    int object;   // index into the scene's objects, -1 = static world
+    GLuint list;
+  };
+  std::vector<List> lists;
+  std::vector<Eigen::AlignedBox3d> bounds;  // per object, object frame
+  WorldState default_state;
+  double ambient = 0;
+  std::vector<unsigned char> alpha;
   std::map<CameraKey, Undistortion> undist;
   std::vector<float> depth;
   cv::Mat rgba_hi, inv_hi;  // scratch of draw(), reused between calls
@@ -156,14 +192,72 @@ struct Renderer::Impl {
     bh = nh;
   }
 
-  // Renders an undistorted camera at its own size; returns RGB(A) and inverse depth.
-  void draw(const PinholeCamera& cam, const Eigen::Isometry3d& world_T_cam, cv::Mat& rgba, cv::Mat& inv) {
+  void call_lists(int object, bool textured) {
+    for (const auto& l : lists) {
+      if (l.object != object) continue;
+      if (textured && l.texture >= 0) {
+        glEnable(GL_TEXTURE_2D);
+        glBindTexture(GL_TEXTURE_2D, textures[static_cast<std::size_t>(l.texture)]);
+      } else {
+        glDisable(GL_TEXTURE_2D);
+      }
+      glCallList(l.list);
+    }
+  }
+
+  static void load_pose(const Eigen::Isometry3d& T) {
+    const Eigen::Matrix4d M = T.matrix();
+    glMultMatrixd(M.data());
+  }
+
+  // One-sided Lambert with an ambient term in OpenGL's fixed-function
+  // lighting: colour = a (ambient + sum_i I_i att_i max(0, n . l_i)), clamped
+  // to 1, alpha = the vertex alpha (the object id). Light positions are given
+  // in world coordinates (the modelview is the view matrix when called).
+  void set_lights(const WorldState& state, double ambient) {
+    glEnable(GL_LIGHTING);
+    const GLfloat amb[4] = {static_cast<GLfloat>(ambient), static_cast<GLfloat>(ambient), static_cast<GLfloat>(ambient), 1.f};
+    glLightModelfv(GL_LIGHT_MODEL_AMBIENT, amb);
+    glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_FALSE);
+    glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, GL_FALSE);
+    glEnable(GL_COLOR_MATERIAL);
+    glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
+    const GLfloat zero[4] = {0.f, 0.f, 0.f, 1.f};
+    glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, zero);
+    glMaterialfv(GL_FRONT_AND_BACK, GL_EMISSION, zero);
+    for (int i = 0; i < 8; ++i) {
+      const GLenum L = static_cast<GLenum>(GL_LIGHT0 + i);
+      if (i >= static_cast<int>(state.lights.size())) {
+        glDisable(L);
+        continue;
+      }
+      const LightState& s = state.lights[static_cast<std::size_t>(i)];
+      glEnable(L);
+      const auto I = static_cast<GLfloat>(s.intensity);
+      const GLfloat diff[4] = {I, I, I, 1.f};
+      glLightfv(L, GL_AMBIENT, zero);
+      glLightfv(L, GL_DIFFUSE, diff);
+      glLightfv(L, GL_SPECULAR, zero);
+      const bool point = s.kind == Light::Kind::Point;
+      const GLfloat pos[4] = {static_cast<GLfloat>(s.vector.x()), static_cast<GLfloat>(s.vector.y()),
+                              static_cast<GLfloat>(s.vector.z()), point ? 1.f : 0.f};
+      glLightfv(L, GL_POSITION, pos);
+      glLightf(L, GL_SPOT_CUTOFF, 180.f);
+      glLightf(L, GL_CONSTANT_ATTENUATION, point ? static_cast<GLfloat>(s.attenuation.x()) : 1.f);
+      glLightf(L, GL_LINEAR_ATTENUATION, point ? static_cast<GLfloat>(s.attenuation.y()) : 0.f);
+      glLightf(L, GL_QUADRATIC_ATTENUATION, point ? static_cast<GLfloat>(s.attenuation.z()) : 0.f);
+    }
+  }
+
+  // Renders an undistorted camera at its own size; returns RGBA (alpha = object id) and inverse depth.
+  void draw(const PinholeCamera& cam, const Eigen::Isometry3d& world_T_cam, const WorldState& state, double ambient,
+            cv::Mat& rgba, cv::Mat& inv) {
     const int cw = cam.width(), ch = cam.height();
     make_current(cw, ch);
     glViewport(0, 0, cw, ch);
     glEnable(GL_SCISSOR_TEST);
     glScissor(0, 0, cw, ch);
-    glClearColor(background.x(), background.y(), background.z(), 1.f);
+    glClearColor(background.x(), background.y(), background.z(), 0.f);  // alpha 0 = background id
     glClearDepth(1.0);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glEnable(GL_DEPTH_TEST);
@@ -179,15 +273,14 @@ struct Renderer::Impl {
     const Eigen::Matrix4d V = world_T_cam.inverse(Eigen::Isometry).matrix();
     glMatrixMode(GL_MODELVIEW);
     glLoadMatrixd(V.data());
+    set_lights(state, ambient);
     glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
-    for (const auto& [tex, list] : lists) {
-      if (tex >= 0) {
-        glEnable(GL_TEXTURE_2D);
-        glBindTexture(GL_TEXTURE_2D, textures[static_cast<std::size_t>(tex)]);
-      } else {
-        glDisable(GL_TEXTURE_2D);
-      }
-      glCallList(list);
+    call_lists(-1, true);
+    for (std::size_t o = 0; o < bounds.size(); ++o) {
+      glPushMatrix();
+      load_pose(state.world_T_object.at(o));
+      call_lists(static_cast<int>(o), true);
+      glPopMatrix();
     }
     glFinish();
     // Row v of the drawable is image row v (see gl_projection); rows are bw pixels apart.
@@ -204,6 +297,64 @@ struct Renderer::Impl {
       float* o = inv.ptr<float>(y);
       for (int x = 0; x < cw; ++x) o[x] = d[x] >= 1.f ? 0.f : static_cast<float>(a + b * d[x]);
     }
+  }
+
+  // The id image (CV_8U) of object o drawn alone (nothing occludes it), in
+  // the same undistorted camera as draw(); only the object's projected
+  // bounding box is cleared, drawn and read.
+  cv::Mat draw_alone(const PinholeCamera& cam, const Eigen::Isometry3d& world_T_cam, const WorldState& state,
+                     std::size_t o) {
+    const int cw = cam.width(), ch = cam.height();
+    cv::Mat ids(ch, cw, CV_8U, cv::Scalar(0));
+    // Scissor rectangle: the projected corners of the object's bounding box.
+    const Eigen::Isometry3d cam_T_obj = world_T_cam.inverse(Eigen::Isometry) * state.world_T_object.at(o);
+    int x0 = 0, y0 = 0, x1 = cw, y1 = ch;
+    const Eigen::AlignedBox3d& bb = bounds[o];
+    if (bb.isEmpty()) return ids;
+    bool all_front = true;
+    double umin = 1e300, umax = -1e300, vmin = 1e300, vmax = -1e300;
+    for (int k = 0; k < 8; ++k) {
+      const Eigen::Vector3d X = cam_T_obj * bb.corner(static_cast<Eigen::AlignedBox3d::CornerType>(k));
+      if (!(X.z() > opt.near)) {
+        all_front = false;
+        break;
+      }
+      const Eigen::Vector2d p = cam.project(X);
+      umin = std::min(umin, p.x());
+      umax = std::max(umax, p.x());
+      vmin = std::min(vmin, p.y());
+      vmax = std::max(vmax, p.y());
+    }
+    if (all_front) {
+      if (umax < -1 || vmax < -1 || umin > cw || vmin > ch) return ids;
+      x0 = std::clamp(static_cast<int>(std::floor(umin)) - 2, 0, cw);
+      y0 = std::clamp(static_cast<int>(std::floor(vmin)) - 2, 0, ch);
+      x1 = std::clamp(static_cast<int>(std::ceil(umax)) + 3, 0, cw);
+      y1 = std::clamp(static_cast<int>(std::ceil(vmax)) + 3, 0, ch);
+      if (x1 <= x0 || y1 <= y0) return ids;
+    }
+    make_current(cw, ch);
+    glViewport(0, 0, cw, ch);
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(x0, y0, x1 - x0, y1 - y0);
+    glClearColor(0.f, 0.f, 0.f, 0.f);
+    glClearDepth(1.0);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glDisable(GL_LIGHTING);
+    glDisable(GL_TEXTURE_2D);
+    const Eigen::Matrix4d P = gl_projection(cam, opt.near, opt.far);
+    glMatrixMode(GL_PROJECTION);
+    glLoadMatrixd(P.data());
+    const Eigen::Matrix4d V = world_T_cam.inverse(Eigen::Isometry).matrix();
+    glMatrixMode(GL_MODELVIEW);
+    glLoadMatrixd(V.data());
+    load_pose(state.world_T_object[o]);
+    call_lists(static_cast<int>(o), false);
+    glFinish();
+    alpha.resize(static_cast<std::size_t>(x1 - x0) * static_cast<std::size_t>(y1 - y0));
+    glReadPixels(x0, y0, x1 - x0, y1 - y0, GL_ALPHA, GL_UNSIGNED_BYTE, alpha.data());
+    cv::Mat(y1 - y0, x1 - x0, CV_8U, alpha.data()).copyTo(ids(cv::Rect(x0, y0, x1 - x0, y1 - y0)));
+    return ids;
   }
 };
 
@@ -236,27 +387,41 @@ Renderer::Renderer(const Scene& scene, RenderOptions options) : impl_(std::make_
     if (options.anisotropy > 1)
       glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MAX_ANISOTROPY_EXT, static_cast<float>(options.anisotropy));
   }
-  for (const auto& b : scene.batches()) {
-    if (b.vertices.empty()) continue;
-    const GLuint list = glGenLists(1);
-    glNewList(list, GL_COMPILE);
-    glBegin(GL_TRIANGLES);
-    for (const auto& v : b.vertices) {
-      glColor3f(v.r, v.g, v.b);
-      glTexCoord2f(v.u, v.v);
-      glVertex3f(v.x, v.y, v.z);
+  // Vertex alpha = the object id / 255 (lighting takes the alpha of the
+  // material's diffuse colour, GL_MODULATE with an RGB texture keeps it), so
+  // the alpha channel of the colour buffer is the id image.
+  auto upload = [&](const std::vector<Batch>& batches, int object, int id) {
+    const float a = static_cast<float>(id) / 255.f;
+    for (const auto& b : batches) {
+      if (b.vertices.empty()) continue;
+      const GLuint list = glGenLists(1);
+      glNewList(list, GL_COMPILE);
+      glBegin(GL_TRIANGLES);
+      for (const auto& v : b.vertices) {
+        glColor4f(v.r, v.g, v.b, a);
+        glNormal3f(v.nx, v.ny, v.nz);
+        glTexCoord2f(v.u, v.v);
+        glVertex3f(v.x, v.y, v.z);
+      }
+      glEnd();
+      glEndList();
+      impl_->lists.push_back(Impl::List{b.texture, object, list});
     }
-    glEnd();
-    glEndList();
-    impl_->lists.emplace_back(b.texture, list);
+  };
+  upload(scene.batches(), -1, kStaticId);
+  for (std::size_t o = 0; o < scene.objects().size(); ++o) {
+    upload(scene.objects()[o].batches, static_cast<int>(o), object_id(static_cast<int>(o)));
+    impl_->bounds.push_back(scene.objects()[o].bounds);
   }
+  impl_->default_state = scene.state(0);
+  impl_->ambient = scene.lighting.ambient;
   if (glGetError() != GL_NO_ERROR) throw Error("renderer: OpenGL error while uploading the scene");
 }
 
 Renderer::~Renderer() {
   if (impl_ && impl_->ctx) {
     impl_->make_current(16, 16);
-    for (const auto& l : impl_->lists) glDeleteLists(l.second, 1);
+    for (const auto& l : impl_->lists) glDeleteLists(l.list, 1);
     if (!impl_->textures.empty()) glDeleteTextures(static_cast<GLsizei>(impl_->textures.size()), impl_->textures.data());
     OSMesaDestroyContext(impl_->ctx);
   }
@@ -265,6 +430,14 @@ Renderer::~Renderer() {
 const RenderOptions& Renderer::options() const noexcept { return impl_->opt; }
 
 View Renderer::render(const PinholeCamera& camera, const Eigen::Isometry3d& world_T_cam) {
+  return render(camera, world_T_cam, impl_->default_state, false);
+}
+
+View Renderer::render(const PinholeCamera& camera, const Eigen::Isometry3d& world_T_cam, const WorldState& state,
+                      bool silhouettes) {
+  if (state.world_T_object.size() != impl_->bounds.size())
+    throw InvalidArgument("Renderer::render: the world state has " + std::to_string(state.world_T_object.size()) +
+                              " object poses, the scene " + std::to_string(impl_->bounds.size()) + " objects");
   const Undistortion* und = nullptr;
   PinholeCamera target = camera;
   if (camera.has_distortion()) {
@@ -282,17 +455,28 @@ View Renderer::render(const PinholeCamera& camera, const Eigen::Isometry3d& worl
                           s * (target.cy() + 0.5) - 0.5, s * target.skew()});
   cv::Mat& rgba = impl_->rgba_hi;
   cv::Mat inv;
-  impl_->draw(hi, world_T_cam, rgba, impl_->inv_hi);
+  impl_->draw(hi, world_T_cam, state, impl_->ambient, rgba, impl_->inv_hi);
   inv = impl_->inv_hi;
-  cv::Mat bgr;
+  cv::Mat bgr, ids_hi;
   cv::cvtColor(rgba, bgr, cv::COLOR_RGBA2BGR);
+  cv::extractChannel(rgba, ids_hi, 3);
+  // Id images: majority of each s x s block (supersampling), nearest
+  // neighbour through the distortion map (0 = background outside).
+  auto final_ids = [&](const cv::Mat& hi_ids) {
+    cv::Mat id = s > 1 ? downsample_ids(hi_ids, s) : hi_ids;
+    if (!und) return id.clone();
+    cv::Mat out;
+    cv::remap(id, out, und->map_x, und->map_y, cv::INTER_NEAREST, cv::BORDER_CONSTANT, cv::Scalar(0));
+    return out;
+  };
+  View view;
+  view.ids = final_ids(ids_hi);
   if (s > 1) {
     cv::Mat small;
     cv::resize(bgr, small, cv::Size(target.width(), target.height()), 0, 0, cv::INTER_AREA);
     bgr = small;
     inv = downsample_inv_depth(inv, s);
   }
-  View view;
   if (und) {
     const Eigen::Vector3f& bg = impl_->background;
     const cv::Scalar border(bg.z() * 255.0, bg.y() * 255.0, bg.x() * 255.0);
@@ -306,6 +490,12 @@ View Renderer::render(const PinholeCamera& camera, const Eigen::Isometry3d& worl
     const float* p = inv.ptr<float>(y);
     float* o = view.depth.ptr<float>(y);
     for (int x = 0; x < inv.cols; ++x) o[x] = p[x] > 0 ? 1.f / p[x] : 0.f;
+  }
+  if (silhouettes) {
+    for (std::size_t o = 0; o < impl_->bounds.size(); ++o) {
+      const cv::Mat alone = final_ids(impl_->draw_alone(hi, world_T_cam, state, o));
+      view.silhouette_pixels.push_back(cv::countNonZero(alone == object_id(static_cast<int>(o))));
+    }
   }
   return view;
 }

@@ -23,34 +23,69 @@ int Scene::add_texture(const cv::Mat& rgb) {
 }
 
 Batch& Scene::batch(int texture) {
-  for (auto& b : batches_)
+  std::vector<Batch>& bs = open_ >= 0 ? objects_[static_cast<std::size_t>(open_)].batches : batches_;
+  for (auto& b : bs)
     if (b.texture == texture) return b;
-  batches_.push_back(Batch{texture, {}});
-  return batches_.back();
+  bs.push_back(Batch{texture, {}});
+  return bs.back();
+}
+
+int Scene::begin_object(const std::string& name, ObjectMotion motion) {
+  if (open_ >= 0)
+    throw InvalidArgument("Scene::begin_object: object '" + objects_[static_cast<std::size_t>(open_)].name +
+                              "' is still open (call end_object first)",
+                          {}, name);
+  for (const auto& o : objects_)
+    if (o.name == name) throw InvalidArgument("Scene::begin_object: the object name repeats", {}, name);
+  if (static_cast<int>(objects_.size()) >= kMaxObjects)
+    throw InvalidArgument("Scene::begin_object: too many objects (the id image holds " + std::to_string(kMaxObjects) +
+                              ")",
+                          {}, name);
+  objects_.push_back(SceneObject{name, std::move(motion), {}, {}});
+  open_ = static_cast<int>(objects_.size()) - 1;
+  return open_;
+}
+
+void Scene::end_object() { open_ = -1; }
+
+WorldState Scene::state(double t) const {
+  WorldState w;
+  w.t = t;
+  for (const auto& o : objects_) w.world_T_object.push_back(o.motion.world_T_object(t));
+  w.lights = lighting.at(t);
+  return w;
 }
 
 std::size_t Scene::triangle_count() const noexcept {
   std::size_t n = 0;
   for (const auto& b : batches_) n += b.vertices.size() / 3;
+  for (const auto& o : objects_)
+    for (const auto& b : o.batches) n += b.vertices.size() / 3;
   return n;
 }
 
 void Scene::triangle(const Material& m, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                      const Eigen::Vector3d& c, const Eigen::Vector2d& ta, const Eigen::Vector2d& tb,
-                     const Eigen::Vector2d& tc) {
+                     const Eigen::Vector2d& tc, const Eigen::Vector3d& outward) {
   if (m.texture >= static_cast<int>(textures_.size()))
     throw InvalidArgument("scene: material refers to a texture that does not exist", {}, std::to_string(m.texture));
   Eigen::Vector3d n = (b - a).cross(c - a);
   const double len = n.norm();
   if (!(len > 0)) return;  // degenerate triangle: nothing to draw
   n /= len;
-  const double shade = lighting.ambient + lighting.diffuse * std::abs(n.dot(lighting.direction.normalized()));
-  const float s = static_cast<float>(std::min(1.0, shade));
+  if (n.dot(outward) < 0) n = -n;
   Batch& bt = batch(m.texture);
+  if (open_ >= 0) {
+    Eigen::AlignedBox3d& box = objects_[static_cast<std::size_t>(open_)].bounds;
+    box.extend(a);
+    box.extend(b);
+    box.extend(c);
+  }
   auto push = [&](const Eigen::Vector3d& p, const Eigen::Vector2d& t) {
     bt.vertices.push_back(Vertex{static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z()),
-                                 static_cast<float>(t.x()), static_cast<float>(t.y()), m.color.x() * s,
-                                 m.color.y() * s, m.color.z() * s});
+                                 static_cast<float>(t.x()), static_cast<float>(t.y()), static_cast<float>(n.x()),
+                                 static_cast<float>(n.y()), static_cast<float>(n.z()), m.color.x(), m.color.y(),
+                                 m.color.z()});
   };
   push(a, ta);
   push(b, tb);
@@ -58,6 +93,10 @@ void Scene::triangle(const Material& m, const Eigen::Vector3d& a, const Eigen::V
 }
 
 void Scene::add_quad(const std::array<Eigen::Vector3d, 4>& c, const Material& m) {
+  add_quad(c, m, (c[3] - c[0]).cross(c[1] - c[0]));
+}
+
+void Scene::add_quad(const std::array<Eigen::Vector3d, 4>& c, const Material& m, const Eigen::Vector3d& outward) {
   double su = 1, sv = 1;
   if (m.tile > 0) {
     su = (c[1] - c[0]).norm() / m.tile;
@@ -65,20 +104,21 @@ void Scene::add_quad(const std::array<Eigen::Vector3d, 4>& c, const Material& m)
   }
   // Texture row 0 (image top) is at c0-c1: v grows from c0 toward c3.
   const Eigen::Vector2d t0(0, 0), t1(su, 0), t2(su, sv), t3(0, sv);
-  triangle(m, c[0], c[1], c[2], t0, t1, t2);
-  triangle(m, c[0], c[2], c[3], t0, t2, t3);
+  triangle(m, c[0], c[1], c[2], t0, t1, t2, outward);
+  triangle(m, c[0], c[2], c[3], t0, t2, t3, outward);
 }
 
 void Scene::add_box(const Eigen::Isometry3d& T, const Eigen::Vector3d& size, const Material& m) {
   const Eigen::Vector3d h = size / 2;
   auto P = [&](double x, double y, double z) -> Eigen::Vector3d { return T * Eigen::Vector3d(x * h.x(), y * h.y(), z * h.z()); };
   // Six faces, each seen from outside with its top edge first (z up for the sides).
-  add_quad({P(-1, -1, 1), P(1, -1, 1), P(1, -1, -1), P(-1, -1, -1)}, m);  // -y
-  add_quad({P(1, 1, 1), P(-1, 1, 1), P(-1, 1, -1), P(1, 1, -1)}, m);      // +y
-  add_quad({P(1, -1, 1), P(1, 1, 1), P(1, 1, -1), P(1, -1, -1)}, m);      // +x
-  add_quad({P(-1, 1, 1), P(-1, -1, 1), P(-1, -1, -1), P(-1, 1, -1)}, m);  // -x
-  add_quad({P(-1, 1, 1), P(1, 1, 1), P(1, -1, 1), P(-1, -1, 1)}, m);      // +z
-  add_quad({P(-1, -1, -1), P(1, -1, -1), P(1, 1, -1), P(-1, 1, -1)}, m);  // -z
+  auto face = [&](const std::array<Eigen::Vector3d, 4>& q) { add_quad(q, m, (q[0] + q[2]) / 2 - T.translation()); };
+  face({P(-1, -1, 1), P(1, -1, 1), P(1, -1, -1), P(-1, -1, -1)});  // -y
+  face({P(1, 1, 1), P(-1, 1, 1), P(-1, 1, -1), P(1, 1, -1)});      // +y
+  face({P(1, -1, 1), P(1, 1, 1), P(1, 1, -1), P(1, -1, -1)});      // +x
+  face({P(-1, 1, 1), P(-1, -1, 1), P(-1, -1, -1), P(-1, 1, -1)});  // -x
+  face({P(-1, 1, 1), P(1, 1, 1), P(1, -1, 1), P(-1, -1, 1)});      // +z
+  face({P(-1, -1, -1), P(1, -1, -1), P(1, 1, -1), P(-1, 1, -1)});  // -z
 }
 
 void Scene::add_cylinder(const Eigen::Isometry3d& T, double r, double hgt, int segments, const Material& m) {
@@ -92,12 +132,13 @@ void Scene::add_cylinder(const Eigen::Isometry3d& T, double r, double hgt, int s
     const Eigen::Vector3d t0 = T * Eigen::Vector3d(r * std::cos(a0), r * std::sin(a0), hgt);
     const Eigen::Vector3d t1 = T * Eigen::Vector3d(r * std::cos(a1), r * std::sin(a1), hgt);
     const double u0 = su * i / segments, u1 = su * (i + 1) / segments;
-    triangle(m, t0, t1, b1, {u0, 0}, {u1, 0}, {u1, sv});
-    triangle(m, t0, b1, b0, {u0, 0}, {u1, sv}, {u0, sv});
     const Eigen::Vector3d cb = T * Eigen::Vector3d(0, 0, 0), ct = T * Eigen::Vector3d(0, 0, hgt);
+    const Eigen::Vector3d side = (b0 + b1) / 2 - cb, up = ct - cb;  // outward: radial, +z, -z
+    triangle(m, t0, t1, b1, {u0, 0}, {u1, 0}, {u1, sv}, side);
+    triangle(m, t0, b1, b0, {u0, 0}, {u1, sv}, {u0, sv}, side);
     auto cap_uv = [&](double a) -> Eigen::Vector2d { return {0.5 + 0.5 * std::cos(a), 0.5 + 0.5 * std::sin(a)}; };
-    triangle(m, ct, t0, t1, {0.5, 0.5}, cap_uv(a0), cap_uv(a1));
-    triangle(m, cb, b1, b0, {0.5, 0.5}, cap_uv(a1), cap_uv(a0));
+    triangle(m, ct, t0, t1, {0.5, 0.5}, cap_uv(a0), cap_uv(a1), up);
+    triangle(m, cb, b1, b0, {0.5, 0.5}, cap_uv(a1), cap_uv(a0), -up);
   }
 }
 
@@ -112,8 +153,9 @@ void Scene::add_sphere(const Eigen::Isometry3d& T, double r, int segments, const
   auto UV = [&](int i, int j) -> Eigen::Vector2d { return {su * i / segments, sv * j / rings}; };
   for (int j = 0; j < rings; ++j)
     for (int i = 0; i < segments; ++i) {
-      triangle(m, P(i, j), P(i + 1, j), P(i + 1, j + 1), UV(i, j), UV(i + 1, j), UV(i + 1, j + 1));
-      triangle(m, P(i, j), P(i + 1, j + 1), P(i, j + 1), UV(i, j), UV(i + 1, j + 1), UV(i, j + 1));
+      const Eigen::Vector3d out = (P(i, j) + P(i + 1, j + 1)) / 2 - T.translation();
+      triangle(m, P(i, j), P(i + 1, j), P(i + 1, j + 1), UV(i, j), UV(i + 1, j), UV(i + 1, j + 1), out);
+      triangle(m, P(i, j), P(i + 1, j + 1), P(i, j + 1), UV(i, j), UV(i + 1, j + 1), UV(i, j + 1), out);
     }
 }
 
@@ -127,7 +169,7 @@ void Scene::add_mesh(const TriangleMesh& mesh, const Eigen::Isometry3d& T, doubl
       w[k] = T * l[k];
       t[k] = Eigen::Vector2d(l[k].x(), l[k].z()) / tile;
     }
-    triangle(m, w[0], w[1], w[2], t[0], t[1], t[2]);
+    triangle(m, w[0], w[1], w[2], t[0], t[1], t[2], (w[1] - w[0]).cross(w[2] - w[0]));
   }
 }
 
@@ -147,6 +189,7 @@ void Scene::add_landmark(const Landmark& l, const Material& m) {
   mm.tile = 0;
   add_quad(l.corners, mm);
   landmarks_.push_back(l);
+  landmarks_.back().object = open_;
 }
 
 }  // namespace horopter::sim

@@ -68,7 +68,7 @@ struct Reader {
 
   TextureSpec texture_spec(const Node& n, const std::string& name) {
     n.object({"type", "color_a", "color_b", "size", "cells", "scale", "octaves", "seed", "path", "max_size",
-              "fallback"});
+              "fallback", "name", "motion"});
     TextureSpec t;
     const std::string type = n.at("type").string();
     if (type == "solid") t.kind = TextureSpec::Kind::Solid;
@@ -130,32 +130,188 @@ struct Reader {
     return m;
   }
 
+  Interpolation interpolation(const Node& n) {
+    const std::string in = n.string("interpolation", "cubic");
+    if (in == "linear") return Interpolation::Linear;
+    if (in != "cubic") n.at("interpolation").fail("must be \"linear\" or \"cubic\"");
+    return Interpolation::Cubic;
+  }
+
+  // "motion" of an object: fixed, keyframes or teacher (docs/sim.md, "Moving objects").
+  ObjectMotion motion(const Node& n, const std::string& name) {
+    const std::string type = n.at("type").string();
+    if (type == "fixed") {
+      n.object({"type"});
+      return ObjectMotion{};
+    }
+    if (type == "keyframes") {
+      n.object({"type", "interpolation", "keyframes"});
+      const Interpolation in = interpolation(n);
+      const Node ks = n.at("keyframes");
+      ks.array();
+      if (ks.size() == 0) ks.fail("must hold at least one keyframe");
+      std::vector<PoseKey> keys;
+      for (std::size_t i = 0; i < ks.size(); ++i) {
+        const Node k = ks.item(i);
+        k.object({"t", "position", "rpy_deg"});
+        PoseKey p = keys.empty() ? PoseKey{} : keys.back();  // unspecified channels are held
+        p.t = k.at("t").number();
+        p.position = vec3(k, "position", p.position);
+        p.rpy = vec3(k, "rpy_deg", p.rpy / kDeg) * kDeg;
+        if (!keys.empty() && !(p.t > keys.back().t)) k.at("t").fail("must be larger than the previous keyframe's t");
+        keys.push_back(p);
+      }
+      return ObjectMotion::keyframed(std::move(keys), in);
+    }
+    if (type == "teacher") {
+      n.object({"type", "center", "half_extent", "rpy_deg", "angular_step_deg", "step", "knot_interval", "t_start",
+                "duration", "seed", "name", "motion"});
+      TeacherMotion t;
+      t.center = vec3(n.at("center"));
+      t.half_extent = vec3(n, "half_extent", t.half_extent);
+      if (t.half_extent.minCoeff() < 0) n.at("half_extent").fail("must be >= 0");
+      t.rpy = vec3(n, "rpy_deg", Eigen::Vector3d::Zero()) * kDeg;
+      t.angular_step = n.number("angular_step_deg", t.angular_step / kDeg) * kDeg;
+      if (t.angular_step < 0) n.at("angular_step_deg").fail("must be >= 0");
+      t.step = n.number("step", t.step);
+      if (t.step < 0) n.at("step").fail("must be >= 0");
+      t.knot_interval = n.positive("knot_interval", t.knot_interval);
+      t.t_start = n.number("t_start", 0);
+      t.duration = n.positive("duration", t.duration);
+      if (t.duration / t.knot_interval > 1e6) n.at("duration").fail("must be at most 1e6 knot intervals");
+      const int local = n.integer("seed", 0, 0, 2147483647);
+      t.seed = mix_seed(mix_seed(spec.seed, hash_name(name)), static_cast<std::uint64_t>(local));
+      return ObjectMotion::teacher(t);
+    }
+    n.at("type").fail("must be one of fixed, keyframes, teacher (got '" + type + "')");
+  }
+
+  // "lighting": the short form (direction, diffuse) or a list of lights.
+  void lighting(const Node& l) {
+    l.object({"direction", "ambient", "diffuse", "lights"});
+    Lighting& L = spec.scene.lighting;
+    L.ambient = l.number("ambient", L.ambient);
+    if (L.ambient < 0) l.at("ambient").fail("must be >= 0");
+    if (l.has("lights")) {
+      if (l.has("direction")) l.at("direction").fail("may not be given with \"lights\" (give each light its own)");
+      if (l.has("diffuse")) l.at("diffuse").fail("may not be given with \"lights\" (give each light an intensity)");
+      const Node ls = l.at("lights");
+      ls.array();
+      if (ls.size() == 0 || ls.size() > 8) ls.fail("must hold 1..8 lights");
+      for (std::size_t i = 0; i < ls.size(); ++i) L.lights.push_back(light(ls.item(i)));
+      return;
+    }
+    L.direction = vec3(l, "direction", L.direction);
+    if (L.direction.norm() < 1e-12) l.at("direction").fail("must not be zero");
+    L.diffuse = l.number("diffuse", L.diffuse);
+    if (L.diffuse < 0) l.at("diffuse").fail("must be >= 0");
+  }
+
+  Light light(const Node& n) {
+    n.object({"type", "direction", "position", "intensity", "attenuation", "interpolation", "keyframes"});
+    Light L;
+    const std::string type = n.at("type").string();
+    if (type == "directional") L.kind = Light::Kind::Directional;
+    else if (type == "point") L.kind = Light::Kind::Point;
+    else n.at("type").fail("must be \"directional\" or \"point\" (got '" + type + "')");
+    const bool point = L.kind == Light::Kind::Point;
+    const char* vkey = point ? "position" : "direction";
+    const char* other = point ? "direction" : "position";
+    if (n.has(other)) n.at(other).fail(std::string("is not a key of a ") + type + " light (it has a \"" + vkey + "\")");
+    if (n.has("attenuation") && !point) n.at("attenuation").fail("is a key of point lights only");
+    L.interpolation = n.has("interpolation") ? interpolation(n) : Interpolation::Linear;
+    if (n.has("attenuation")) {
+      L.attenuation = vec3(n.at("attenuation"));
+      if (L.attenuation.minCoeff() < 0 || !(L.attenuation.maxCoeff() > 0))
+        n.at("attenuation").fail("must be 3 numbers >= 0, not all zero");
+    }
+    LightKey first;
+    first.vector = point ? vec3(n, vkey, Eigen::Vector3d(0, 0, 2.5)) : vec3(n, vkey, first.vector);
+    first.intensity = n.number("intensity", first.intensity);
+    auto check = [&](const Node& k, const LightKey& key) {
+      if (!point && key.vector.norm() < 1e-12) k.at(vkey).fail("must not be zero");
+      if (key.intensity < 0) k.at("intensity").fail("must be >= 0");
+    };
+    L.keys.clear();
+    if (n.has("keyframes")) {
+      if (n.has(vkey)) n.at(vkey).fail("may not be given with \"keyframes\" (give it in each keyframe)");
+      if (n.has("intensity")) n.at("intensity").fail("may not be given with \"keyframes\" (give it in each keyframe)");
+      const Node ks = n.at("keyframes");
+      ks.array();
+      if (ks.size() == 0) ks.fail("must hold at least one keyframe");
+      for (std::size_t i = 0; i < ks.size(); ++i) {
+        const Node k = ks.item(i);
+        k.object({"t", vkey, "intensity"});
+        LightKey key = L.keys.empty() ? first : L.keys.back();
+        key.t = k.at("t").number();
+        key.vector = vec3(k, vkey, key.vector);
+        key.intensity = k.number("intensity", key.intensity);
+        if (!L.keys.empty() && !(key.t > L.keys.back().t)) k.at("t").fail("must be larger than the previous keyframe's t");
+        check(k, key);
+        L.keys.push_back(key);
+      }
+    } else {
+      check(n, first);
+      L.keys.push_back(first);
+    }
+    return L;
+  }
+
   void read_object(const Node& n) {
+    if (n.has("motion")) {
+      const std::string type = n.at("type").string();
+      if (type == "mesh" && n.has("path") && !std::filesystem::exists(resolve(n.at("path").string())) &&
+          n.has("optional") && n.at("optional").raw().is_boolean() && n.at("optional").raw().get<bool>()) {
+        spec.warnings.push_back("mesh " + resolve(n.at("path").string()) + " is missing (optional): skipped");
+        return;
+      }
+      std::string name = type + std::to_string(spec.scene.objects().size());
+      if (n.has("name")) name = n.at("name").string();
+      if (name.empty()) n.at("name").fail("must not be empty");
+      for (const auto& o : spec.scene.objects())
+        if (o.name == name) (n.has("name") ? n.at("name") : n).fail("repeats the object name '" + name + "'");
+      if (static_cast<int>(spec.scene.objects().size()) >= kMaxObjects)
+        n.at("motion").fail("is one too many: at most " + std::to_string(kMaxObjects) + " objects may move");
+      spec.scene.begin_object(name, motion(n.at("motion"), name));
+      try {
+        read_geometry(n);
+      } catch (...) {
+        spec.scene.end_object();
+        throw;
+      }
+      spec.scene.end_object();
+      return;
+    }
+    if (n.has("name") && n.at("type").string() != "poster") n.at("name").fail("is only allowed with a \"motion\" (or on a poster)");
+    read_geometry(n);
+  }
+
+  void read_geometry(const Node& n) {
     const std::string type = n.at("type").string();
     Scene& sc = spec.scene;
     if (type == "quad") {
-      n.object({"type", "corners", "material"});
+      n.object({"type", "corners", "material", "name", "motion"});
       const Node c = n.at("corners");
       if (!c.raw().is_array() || c.size() != 4) c.fail("must be an array of 4 points");
       sc.add_quad({vec3(c.item(0)), vec3(c.item(1)), vec3(c.item(2)), vec3(c.item(3))}, material(n));
     } else if (type == "box") {
-      n.object({"type", "center", "size", "rpy_deg", "material"});
+      n.object({"type", "center", "size", "rpy_deg", "material", "name", "motion"});
       const Eigen::Vector3d size = vec3(n.at("size"));
       if (size.minCoeff() <= 0) n.at("size").fail("must be positive");
       sc.add_box(pose(n, "center"), size, material(n));
     } else if (type == "cylinder") {
-      n.object({"type", "base", "radius", "height", "segments", "rpy_deg", "material"});
+      n.object({"type", "base", "radius", "height", "segments", "rpy_deg", "material", "name", "motion"});
       sc.add_cylinder(pose(n, "base"), n.positive("radius", 0.1), n.positive("height", 1.0),
                       n.integer("segments", 32, 3, 1024), material(n));
     } else if (type == "sphere") {
-      n.object({"type", "center", "radius", "segments", "rpy_deg", "material"});
+      n.object({"type", "center", "radius", "segments", "rpy_deg", "material", "name", "motion"});
       sc.add_sphere(pose(n, "center"), n.positive("radius", 0.1), n.integer("segments", 32, 4, 1024), material(n));
     } else if (type == "stairs") {
-      n.object({"type", "position", "rpy_deg", "steps", "run", "rise", "width", "material"});
+      n.object({"type", "position", "rpy_deg", "steps", "run", "rise", "width", "material", "name", "motion"});
       sc.add_stairs(pose(n, "position"), n.integer("steps", 6, 1, 200), n.positive("run", 0.3), n.positive("rise", 0.17),
                     n.positive("width", 1.2), material(n));
     } else if (type == "mesh") {
-      n.object({"type", "path", "position", "rpy_deg", "scale", "material", "optional"});
+      n.object({"type", "path", "position", "rpy_deg", "scale", "material", "optional", "name", "motion"});
       const std::string p = resolve(n.at("path").string());
       const bool optional = n.has("optional") && n.at("optional").raw().is_boolean() && n.at("optional").raw().get<bool>();
       if (!std::filesystem::exists(p)) {
@@ -165,7 +321,7 @@ struct Reader {
       }
       sc.add_mesh(load_mesh(p), pose(n, "position"), n.positive("scale", 1.0), material(n));
     } else if (type == "poster") {
-      n.object({"type", "name", "center", "facing", "width", "height", "corners", "material"});
+      n.object({"type", "name", "center", "facing", "width", "height", "corners", "material", "motion"});
       Landmark l;
       l.name = n.at("name").string();
       if (n.has("corners")) {
@@ -187,7 +343,7 @@ struct Reader {
         if (o.name == l.name) n.at("name").fail("repeats the landmark name '" + l.name + "'");
       sc.add_landmark(l, material(n));
     } else if (type == "room") {
-      n.object({"type", "min", "max", "floor", "ceiling", "walls"});
+      n.object({"type", "min", "max", "floor", "ceiling", "walls", "name", "motion"});
       const Eigen::Vector3d a = vec3(n.at("min")), b = vec3(n.at("max"));
       if ((b - a).minCoeff() <= 0) n.at("max").fail("must be larger than min in x, y and z");
       auto mat = [&](const char* k) { return n.has(k) ? material_node(n.at(k)) : Material{}; };
@@ -264,10 +420,7 @@ struct Reader {
   void trajectory(const Node& n) {
     n.object({"fps", "frames", "interpolation", "keyframes", "shake"});
     spec.fps = n.positive("fps", 20);
-    const std::string in = n.string("interpolation", "cubic");
-    Interpolation interp = Interpolation::Cubic;
-    if (in == "linear") interp = Interpolation::Linear;
-    else if (in != "cubic") n.at("interpolation").fail("must be \"linear\" or \"cubic\"");
+    const Interpolation interp = interpolation(n);
     const Node ks = n.at("keyframes");
     ks.array();
     if (ks.size() == 0) ks.fail("must hold at least one keyframe");
@@ -297,9 +450,41 @@ struct Reader {
     spec.trajectory = Trajectory(std::move(keys), interp, sh, spec.seed);
   }
 
+  // "actuators": per joint (pan, tilt, vergence = both eyes, or vergence_left / vergence_right).
+  void actuators(const Node& n) {
+    n.object({"pan", "tilt", "vergence", "vergence_left", "vergence_right"});
+    if (n.has("vergence") && (n.has("vergence_left") || n.has("vergence_right")))
+      n.at("vergence").fail("may not be given with vergence_left / vergence_right");
+    auto joint = [&](const Node& j, JointActuator& a) {
+      j.object({"max_velocity_deg", "max_acceleration_deg", "delay_frames", "gain_error", "encoder_noise_deg",
+                "encoder_resolution_deg", "min_deg", "max_deg"});
+      a.max_velocity = j.positive("max_velocity_deg", a.max_velocity / kDeg) * kDeg;
+      a.max_acceleration = j.positive("max_acceleration_deg", a.max_acceleration / kDeg) * kDeg;
+      a.delay_frames = j.integer("delay_frames", 0, 0, 1000);
+      a.gain_error = j.number("gain_error", 0);
+      if (std::abs(a.gain_error) >= 1) j.at("gain_error").fail("must be in (-1, 1)");
+      a.encoder_noise = j.number("encoder_noise_deg", 0) * kDeg;
+      if (a.encoder_noise < 0) j.at("encoder_noise_deg").fail("must be >= 0");
+      a.encoder_resolution = j.number("encoder_resolution_deg", 0) * kDeg;
+      if (a.encoder_resolution < 0) j.at("encoder_resolution_deg").fail("must be >= 0");
+      a.min = j.number("min_deg", a.min / kDeg) * kDeg;
+      a.max = j.number("max_deg", a.max / kDeg) * kDeg;
+      if (!(a.max > a.min)) (j.has("max_deg") ? j.at("max_deg") : j).fail("must be larger than min_deg");
+    };
+    auto& js = spec.actuators.joints;
+    if (n.has("pan")) joint(n.at("pan"), js[0]);
+    if (n.has("tilt")) joint(n.at("tilt"), js[1]);
+    if (n.has("vergence")) {
+      joint(n.at("vergence"), js[2]);
+      js[3] = js[2];
+    }
+    if (n.has("vergence_left")) joint(n.at("vergence_left"), js[2]);
+    if (n.has("vergence_right")) joint(n.at("vergence_right"), js[3]);
+  }
+
   void read(const Node& root) {
     root.object({"seed", "description", "render", "background", "lighting", "sensor", "head", "cameras", "stereo_pair",
-                 "textures", "objects", "trajectory"});
+                 "textures", "objects", "trajectory", "actuators"});
     if (root.has("seed") && !seed_fixed) {
       const Node s = root.at("seed");
       if (!s.raw().is_number_unsigned() && !(s.raw().is_number_integer() && s.raw().get<long long>() >= 0))
@@ -320,14 +505,7 @@ struct Reader {
       spec.render.anisotropy = r.integer("anisotropy", spec.render.anisotropy, 1, 16);
     }
     spec.scene.background = color(root, "background", spec.scene.background);
-    if (root.has("lighting")) {
-      const Node l = root.at("lighting");
-      l.object({"direction", "ambient", "diffuse"});
-      spec.scene.lighting.direction = vec3(l, "direction", spec.scene.lighting.direction);
-      if (spec.scene.lighting.direction.norm() < 1e-12) l.at("direction").fail("must not be zero");
-      spec.scene.lighting.ambient = l.number("ambient", spec.scene.lighting.ambient);
-      spec.scene.lighting.diffuse = l.number("diffuse", spec.scene.lighting.diffuse);
-    }
+    if (root.has("lighting")) lighting(root.at("lighting"));
     if (root.has("sensor")) {
       const Node s = root.at("sensor");
       s.object({"blur_sigma", "noise_sigma", "exposure_amplitude", "exposure_period", "exposure_jitter"});
@@ -375,6 +553,17 @@ struct Reader {
     objs.array();
     for (std::size_t i = 0; i < objs.size(); ++i) read_object(objs.item(i));
     trajectory(root.at("trajectory"));
+    if (root.has("actuators")) {
+      actuators(root.at("actuators"));
+      const JointAngles q0 = spec.trajectory.at(spec.trajectory.keys().front().t).joints;
+      const std::array<double, kJoints> q = joint_array(q0);
+      static const char* names[kJoints] = {"pan", "tilt", "vergence_left", "vergence_right"};
+      for (std::size_t j = 0; j < kJoints; ++j) {
+        const JointActuator& a = spec.actuators.joints[j];
+        if (q[j] < a.min || q[j] > a.max)
+          root.fail(std::string("puts the first keyframe's ") + names[j] + " outside its joint limits", "actuators");
+      }
+    }
   }
 };
 

@@ -4,7 +4,9 @@
 #include <cmath>
 #include <string>
 
+#include "horopter/camera/convert.hpp"
 #include "horopter/error.hpp"
+#include "horopter/sim/random.hpp"
 
 namespace horopter::sim {
 
@@ -26,11 +28,16 @@ Simulator::Simulator(SimulationSpec spec) : spec_(std::move(spec)), renderer_(sp
 FrameTruth Simulator::truth(long frame) const {
   if (frame < 0 || frame >= spec_.frames)
     throw InvalidArgument("simulator: frame index out of range", spec_.source, std::to_string(frame));
+  return truth_at(frame, nullptr);
+}
+
+FrameTruth Simulator::truth_at(long frame, const JointAngles* joints) const {
   FrameTruth f;
   f.index = frame;
   const double t0 = spec_.trajectory.keys().empty() ? 0 : spec_.trajectory.keys().front().t;
   f.t = t0 + static_cast<double>(frame) / spec_.fps;
-  const TrajectorySample s = spec_.trajectory.at(f.t);
+  TrajectorySample s = spec_.trajectory.at(f.t);
+  if (joints) s.joints = *joints;
   f.world_T_base = s.world_T_base;
   f.joints = s.joints;
   f.world_T_head = s.world_T_base * base_T_head(spec_.head, s.joints);
@@ -38,30 +45,104 @@ FrameTruth Simulator::truth(long frame) const {
   return f;
 }
 
+cv::Mat object_mask(const View& view, int object) { return view.ids == object_id(object); }
+
+std::vector<ObjectView> object_views(const Scene& scene, const View& view, int camera) {
+  std::vector<ObjectView> out;
+  const int n = static_cast<int>(scene.objects().size());
+  std::vector<int> xmin(static_cast<std::size_t>(n), 1 << 30), ymin(xmin), xmax(static_cast<std::size_t>(n), -1),
+      ymax(xmax), count(static_cast<std::size_t>(n), 0);
+  for (int y = 0; y < view.ids.rows; ++y) {
+    const unsigned char* p = view.ids.ptr<unsigned char>(y);
+    for (int x = 0; x < view.ids.cols; ++x) {
+      const int k = p[x] - object_id(0);
+      if (k < 0 || k >= n) continue;
+      const auto ku = static_cast<std::size_t>(k);
+      xmin[ku] = std::min(xmin[ku], x);
+      xmax[ku] = std::max(xmax[ku], x);
+      ymin[ku] = std::min(ymin[ku], y);
+      ymax[ku] = std::max(ymax[ku], y);
+      ++count[ku];
+    }
+  }
+  for (int k = 0; k < n; ++k) {
+    const auto ku = static_cast<std::size_t>(k);
+    ObjectView o;
+    o.camera = camera;
+    o.object = k;
+    o.name = scene.objects()[ku].name;
+    o.visible_pixels = count[ku];
+    if (count[ku] > 0) {
+      o.x_min = xmin[ku] - 0.5;
+      o.x_max = xmax[ku] + 0.5;
+      o.y_min = ymin[ku] - 0.5;
+      o.y_max = ymax[ku] + 0.5;
+    }
+    if (ku < view.silhouette_pixels.size()) o.silhouette_pixels = view.silhouette_pixels[ku];
+    if (o.silhouette_pixels > 0)
+      o.visible_fraction = std::min(1.0, static_cast<double>(o.visible_pixels) / o.silhouette_pixels);
+    out.push_back(o);
+  }
+  return out;
+}
+
 View Simulator::render_camera(const FrameTruth& truth, int camera) {
   const auto i = static_cast<std::size_t>(camera);
-  View v = renderer_.render(spec_.cameras.at(i).camera, truth.world_T_head * truth.head_T_cam.at(i));
+  View v = renderer_.render(spec_.cameras.at(i).camera, truth.world_T_head * truth.head_T_cam.at(i), world(truth),
+                            !spec_.scene.objects().empty());
   apply_sensor(v.image, spec_.sensor, spec_.seed, truth.index, camera, truth.t);
   return v;
 }
 
-Frame Simulator::render(long frame) {
+const DrivenHead& Simulator::driven_head() {
+  if (!head_) {
+    const double t0 = spec_.trajectory.keys().empty() ? 0 : spec_.trajectory.keys().front().t;
+    head_.emplace(spec_.actuators, spec_.fps, spec_.trajectory.at(t0).joints, mix_seed(spec_.seed, hash_name("actuators")));
+  }
+  return *head_;
+}
+
+Frame Simulator::step(const JointCommand& command) {
+  (void)driven_head();
+  const long n = head_->steps();
+  const HeadStep hs = head_->step(command);
+  Frame f = render_truth(truth_at(n, &hs.joints));
+  f.drive = hs;
+  return f;
+}
+
+Frame Simulator::render(long frame) { return render_truth(truth(frame)); }
+
+Frame Simulator::render_truth(FrameTruth truth) {
   Frame f;
-  f.truth = truth(frame);
+  f.truth = std::move(truth);
   for (int c = 0; c < static_cast<int>(spec_.cameras.size()); ++c) f.views.push_back(render_camera(f.truth, c));
   f.landmarks = landmark_boxes(f.truth, f.views);
+  const WorldState w = world(f.truth);
+  for (std::size_t k = 0; k < w.world_T_object.size(); ++k)
+    f.objects.push_back(ObjectTruth{static_cast<int>(k), spec_.scene.objects()[k].name,
+                                    camera::motor_from_isometry(w.world_T_object[k])});
+  for (int c = 0; c < static_cast<int>(f.views.size()); ++c) {
+    auto ov = object_views(spec_.scene, f.views[static_cast<std::size_t>(c)], c);
+    f.object_views.insert(f.object_views.end(), ov.begin(), ov.end());
+  }
+  f.lights = w.lights;
   return f;
 }
 
 std::vector<LandmarkBox> Simulator::landmark_boxes(const FrameTruth& truth, const std::vector<View>& views) const {
   std::vector<LandmarkBox> out;
   const double near = spec_.render.near;
+  const WorldState w = world(truth);
   for (int c = 0; c < static_cast<int>(spec_.cameras.size()) && c < static_cast<int>(views.size()); ++c) {
     const PinholeCamera& cam = spec_.cameras[static_cast<std::size_t>(c)].camera;
     const Eigen::Isometry3d cam_T_world =
         (truth.world_T_head * truth.head_T_cam[static_cast<std::size_t>(c)]).inverse(Eigen::Isometry);
     const cv::Mat& depth = views[static_cast<std::size_t>(c)].depth;
-    for (const auto& l : spec_.scene.landmarks()) {
+    for (const auto& landmark : spec_.scene.landmarks()) {
+      Landmark l = landmark;  // corners in the world
+      if (l.object >= 0)
+        for (auto& c4 : l.corners) c4 = w.world_T_object.at(static_cast<std::size_t>(l.object)) * c4;
       const Eigen::Vector3d o = l.corners[0], eu = l.corners[1] - l.corners[0], ev = l.corners[3] - l.corners[0];
       // Visible share of a 12 x 12 grid of cell centres.
       int seen = 0;

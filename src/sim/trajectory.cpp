@@ -7,12 +7,13 @@
 #include <string>
 
 #include "horopter/error.hpp"
+#include "horopter/sim/detail/interpolate.hpp"
 #include "horopter/sim/random.hpp"
 
 namespace horopter::sim {
 namespace {
 
-constexpr int kChannels = 10;
+constexpr std::size_t kChannels = 10;
 
 std::array<double, kChannels> channels(const Keyframe& k) {
   return {k.position.x(), k.position.y(), k.position.z(), k.yaw, k.pitch, k.roll,
@@ -36,35 +37,9 @@ Trajectory::Trajectory(std::vector<Keyframe> keys, Interpolation interp, Shake s
 }
 
 TrajectorySample Trajectory::at(double t) const {
-  std::array<double, kChannels> v{};
-  if (keys_.size() == 1 || t <= keys_.front().t) {
-    v = channels(keys_.front());
-  } else if (t >= keys_.back().t) {
-    v = channels(keys_.back());
-  } else {
-    std::size_t i = 1;
-    while (keys_[i].t < t) ++i;  // keys_[i-1].t < t <= keys_[i].t
-    const std::size_t a = i - 1, b = i;
-    const double h = keys_[b].t - keys_[a].t;
-    const double s = (t - keys_[a].t) / h;
-    const auto pa = channels(keys_[a]), pb = channels(keys_[b]);
-    if (interp_ == Interpolation::Linear) {
-      for (int c = 0; c < kChannels; ++c) v[c] = pa[c] + s * (pb[c] - pa[c]);
-    } else {
-      // Catmull–Rom tangents for non-uniform times, zero at the ends.
-      auto tangent = [&](std::size_t k) {
-        std::array<double, kChannels> m{};
-        if (k == 0 || k + 1 == keys_.size()) return m;
-        const auto p0 = channels(keys_[k - 1]), p1 = channels(keys_[k + 1]);
-        for (int c = 0; c < kChannels; ++c) m[c] = (p1[c] - p0[c]) / (keys_[k + 1].t - keys_[k - 1].t);
-        return m;
-      };
-      const auto ma = tangent(a), mb = tangent(b);
-      const double s2 = s * s, s3 = s2 * s;
-      const double h00 = 2 * s3 - 3 * s2 + 1, h10 = s3 - 2 * s2 + s, h01 = -2 * s3 + 3 * s2, h11 = s3 - s2;
-      for (int c = 0; c < kChannels; ++c) v[c] = h00 * pa[c] + h10 * h * ma[c] + h01 * pb[c] + h11 * h * mb[c];
-    }
-  }
+  std::array<double, kChannels> v = interpolate_keys<kChannels>(
+      keys_.size(), [&](std::size_t i) { return keys_[i].t; }, [&](std::size_t i) { return channels(keys_[i]); }, t,
+      interp_);
   if (shake_.enabled && t > shake_.t_start && t < shake_.t_end) {
     double env = 1;
     if (shake_.ramp > 0) {

@@ -55,11 +55,36 @@ struct CornerStats {
 
 // cornerSubPix (window 19 x 19 px) started 1.06 px off the prediction at each
 // of the 9 inner corners; errors against cam.project of the known 3D corner.
-CornerStats corner_errors(bool distorted, int supersampling, double blur_sigma = 0, double skew = 0) {
+// With `moving`, the board is a scene object on a cubic keyframed motion
+// (it turns and shifts between three keyframes) and is rendered at t = 0.63 s
+// through the renderer's world state; the corners are predicted from the
+// motion's world_T_object(0.63) applied to the board's own frame.
+CornerStats corner_errors(bool distorted, int supersampling, double blur_sigma = 0, double skew = 0,
+                          bool moving = false) {
   const PinholeCamera cam = test_camera(distorted, skew);
   const Eigen::Isometry3d world_T_cam = some_pose();
-  const Board b = board_in_front(world_T_cam);
+  Board b = board_in_front(world_T_cam);
   Scene scene;
+  std::array<Eigen::Vector3d, 4> local = b.c;
+  constexpr double t_render = 0.63;
+  if (moving) {
+    // Keyframes: the static board pose shifted by up to 12 cm and turned by up to 9 deg.
+    std::vector<PoseKey> keys;
+    const Eigen::Isometry3d W = world_T_cam;
+    for (int k = 0; k < 3; ++k) {
+      Eigen::Isometry3d cam_T_board = Eigen::Isometry3d::Identity();
+      cam_T_board.linear() = rot_y(0.44 + 0.08 * (k - 1)) * rot_x(-0.26 - 0.15 * (k == 1)) * rot_z(0.1 * k);
+      cam_T_board.translation() = Eigen::Vector3d(0.07 + 0.12 * (k - 1), -0.05 + 0.05 * k, 2.0 - 0.1 * k);
+      const Eigen::Isometry3d T = W * cam_T_board;
+      const Eigen::Vector3d ypr = T.linear().eulerAngles(2, 1, 0);  // R = Rz(y) Ry(p) Rx(r)
+      keys.push_back(PoseKey{0.5 * k, T.translation(), {ypr(2), ypr(1), ypr(0)}});
+    }
+    scene.begin_object("board", ObjectMotion::keyframed(keys, Interpolation::Cubic));
+    local = {Eigen::Vector3d(-0.4, -0.4, 0), Eigen::Vector3d(0.4, -0.4, 0), Eigen::Vector3d(0.4, 0.4, 0),
+             Eigen::Vector3d(-0.4, 0.4, 0)};
+    const Eigen::Isometry3d world_T_board = scene.objects()[0].motion.world_T_object(t_render);
+    for (std::size_t i = 0; i < 4; ++i) b.c[i] = world_T_board * local[i];
+  }
   scene.lighting.ambient = 1;  // flat shading: the corner is a pure texture corner
   scene.lighting.diffuse = 0;
   scene.background = {0.5f, 0.5f, 0.5f};
@@ -71,11 +96,12 @@ CornerStats corner_errors(bool distorted, int supersampling, double blur_sigma =
   t.color_b = {0.05f, 0.05f, 0.05f};
   Material m;
   m.texture = scene.add_texture(t);
-  scene.add_quad(b.c, m);
+  scene.add_quad(local, m);
+  scene.end_object();
   RenderOptions ro;
   ro.supersampling = supersampling;
   Renderer r(scene, ro);
-  const View v = r.render(cam, world_T_cam);
+  const View v = moving ? r.render(cam, world_T_cam, scene.state(t_render)) : r.render(cam, world_T_cam);
   cv::Mat grey = horopter::detail::to_grey(v.image, "test").clone();
   SensorModel optics;
   optics.blur_sigma = blur_sigma;
@@ -145,6 +171,28 @@ TEST(SimRender, SkewedCameraCornersMatchTheModel) {
       EXPECT_LT(std::abs(s.mean_x), 0.02);
       EXPECT_LT(std::abs(s.mean_y), 0.02);
     }
+}
+
+// A moving object (the board on a keyframed motion, rendered through the
+// world state): its projected corners match the image with the static test's
+// settings and limits: 0.1 px with the 0.7 px optical blur, 0.15 px without.
+TEST(SimObjects, MovingBoardCornersMatchTheProjection) {
+  struct Config {
+    bool distorted;
+    int ss;
+    double blur;
+    double limit;
+  };
+  for (const Config c : {Config{false, 3, 0.7, 0.1}, Config{true, 3, 0.7, 0.1}, Config{true, 1, 0.7, 0.1},
+                         Config{false, 3, 0.0, 0.15}, Config{true, 3, 0.0, 0.15}}) {
+    const CornerStats s = corner_errors(c.distorted, c.ss, c.blur, 0.0, true);
+    std::printf("moving board corners (distorted=%d, supersampling %d, blur %.1f): max %.4f px, mean (%.4f, %.4f)\n",
+                c.distorted, c.ss, c.blur, s.max_err, s.mean_x, s.mean_y);
+    EXPECT_EQ(s.n, 9);
+    EXPECT_LT(s.max_err, c.limit) << "distorted=" << c.distorted << " ss=" << c.ss << " blur=" << c.blur;
+    EXPECT_LT(std::abs(s.mean_x), 0.02);
+    EXPECT_LT(std::abs(s.mean_y), 0.02);
+  }
 }
 
 namespace {

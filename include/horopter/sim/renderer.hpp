@@ -6,6 +6,7 @@
 /// lens distortion with cv::remap (docs/sim.md, "Rendering").
 
 #include <memory>
+#include <vector>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -34,6 +35,14 @@ struct View {
   /// length); 0 where nothing is seen or where the pixel straddles a depth
   /// discontinuity of more than 1% (see docs/sim.md).
   cv::Mat depth;
+  /// CV_8U id image: kBackgroundId, kStaticId or object_id(k) of what each
+  /// pixel sees (the majority of a supersampled block; nearest neighbour
+  /// through the distortion), from the alpha channel of the render.
+  cv::Mat ids;
+  /// With silhouettes requested: per scene object, the pixels of its
+  /// unoccluded silhouette inside the image (the object drawn alone, same
+  /// pipeline as `ids`); empty otherwise.
+  std::vector<int> silhouette_pixels;
 };
 
 class Renderer {
@@ -50,6 +59,13 @@ class Renderer {
   /// Renders the scene seen by `camera` at pose world_T_cam (camera frame:
   /// OpenCV convention). Deterministic: the same inputs give the same bytes.
   [[nodiscard]] View render(const PinholeCamera& camera, const Eigen::Isometry3d& world_T_cam);
+  /// The same with the objects and lights of `state` (one pose per scene
+  /// object, else InvalidArgument); with `silhouettes`, every object is also
+  /// drawn alone for View::silhouette_pixels (one extra pass per object,
+  /// scissored to its projected bounding box). The render() above uses the
+  /// scene's state at t = 0 without silhouettes.
+  [[nodiscard]] View render(const PinholeCamera& camera, const Eigen::Isometry3d& world_T_cam, const WorldState& state,
+                            bool silhouettes = false);
 
   [[nodiscard]] const RenderOptions& options() const noexcept;
 

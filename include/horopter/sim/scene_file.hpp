@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "horopter/sim/actuator.hpp"
 #include "horopter/sim/head.hpp"
 #include "horopter/sim/renderer.hpp"
 #include "horopter/sim/scene.hpp"
@@ -30,6 +31,7 @@ struct SimulationSpec {
   std::vector<EyeCamera> cameras;
   std::array<int, 2> stereo_pair{0, 1};  ///< indices into cameras: the pair written as calib.yml
   Trajectory trajectory;
+  ActuatorModel actuators;  ///< the driven head's joints (Simulator::step), scene key "actuators"
   double fps = 20;
   int frames = 1;
   std::vector<std::string> warnings;  ///< e.g. a photo texture that was missing and replaced by its fallback

@@ -3,6 +3,7 @@
 /// The simulator: a SimulationSpec (scene + head + cameras + trajectory +
 /// sensor + seed) turned into per-frame ground truth and rendered views.
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -11,6 +12,8 @@
 
 #include "horopter/camera/rig.hpp"
 #include "horopter/camera/stereo_calibration.hpp"
+#include "horopter/cga/motor.hpp"
+#include "horopter/sim/actuator.hpp"
 #include "horopter/sim/renderer.hpp"
 #include "horopter/sim/scene_file.hpp"
 
@@ -38,11 +41,46 @@ struct LandmarkBox {
   double visible_fraction = 0;
 };
 
+/// Ground truth of a scene object (Scene::objects()) at one frame.
+struct ObjectTruth {
+  int object = 0;  ///< index into Scene::objects(); its pixels in View::ids are object_id(object)
+  std::string name;
+  cga::Motord world_T_object;  ///< maps object coordinates to world coordinates
+};
+
+/// A scene object seen by one camera, from the renderer's id image.
+/// Box = the pixels whose id is the object's, as pixel-edge coordinates
+/// (x_min = leftmost column - 1/2, x_max = rightmost column + 1/2; all 0
+/// when no pixel is visible); visible_fraction = visible_pixels /
+/// silhouette_pixels (the object drawn alone, inside the image; at most 1,
+/// 0 when the silhouette is empty).
+struct ObjectView {
+  int camera = 0;
+  int object = 0;
+  std::string name;
+  double x_min = 0, y_min = 0, x_max = 0, y_max = 0;
+  int visible_pixels = 0;
+  int silhouette_pixels = 0;
+  double visible_fraction = 0;
+};
+
 struct Frame {
   FrameTruth truth;
   std::vector<View> views;  ///< one per camera, sensor model applied to the images
   std::vector<LandmarkBox> landmarks;
+  std::vector<ObjectTruth> objects;       ///< one per scene object
+  std::vector<ObjectView> object_views;   ///< one per camera and object (camera-major)
+  std::vector<LightState> lights;         ///< the lights of the frame
+  /// Set for frames made by Simulator::step: the command, the applied
+  /// command, the true joint state (= truth.joints) and the encoders.
+  std::optional<HeadStep> drive;
 };
+
+/// The mask (CV_8U, 255 where the object is seen) of scene object `object` in a view.
+[[nodiscard]] cv::Mat object_mask(const View& view, int object);
+
+/// Boxes and visible fractions of every scene object in a view (ids + silhouettes).
+[[nodiscard]] std::vector<ObjectView> object_views(const Scene& scene, const View& view, int camera);
 
 /// The head's cameras at joint angles q as the shared rig (head_rig), the
 /// spec's stereo_pair as its primary pair; for a frame, rig(spec, truth.joints).
@@ -63,13 +101,30 @@ class Simulator {
   [[nodiscard]] FrameTruth truth(long frame) const;
   /// Renders every camera of the frame (throws horopter::InvalidArgument for a frame outside 0..frames-1).
   [[nodiscard]] Frame render(long frame);
-  /// Renders one camera (sensor model applied) without the landmark boxes.
+  /// The object poses and lights at the frame's time.
+  [[nodiscard]] WorldState world(const FrameTruth& truth) const { return spec_.scene.state(truth.t); }
+  /// Renders one camera (sensor model applied) without the landmark boxes;
+  /// with silhouettes when the scene has objects.
   [[nodiscard]] View render_camera(const FrameTruth& truth, int camera);
   [[nodiscard]] std::vector<LandmarkBox> landmark_boxes(const FrameTruth& truth, const std::vector<View>& views) const;
 
+  /// The driven head (docs/sim.md, "Driven head"): applies `command` through
+  /// the spec's actuator model, advances one frame and renders it from the
+  /// resulting true joint state; the base pose follows the trajectory (its
+  /// joint channels only give the initial state, at frame 0), held after its
+  /// end. The n-th call renders frame n (any n >= 0). Frame::drive holds the
+  /// command, the encoders and the true state. Independent of render(frame),
+  /// which keeps the open-loop joints.
+  [[nodiscard]] Frame step(const JointCommand& command);
+  /// The driven head's state (created at the first step or here).
+  [[nodiscard]] const DrivenHead& driven_head();
+
  private:
+  FrameTruth truth_at(long frame, const JointAngles* joints) const;
+  Frame render_truth(FrameTruth truth);
   SimulationSpec spec_;
   Renderer renderer_;
+  std::optional<DrivenHead> head_;
 };
 
 }  // namespace horopter::sim

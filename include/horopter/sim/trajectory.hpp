@@ -12,6 +12,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "horopter/sim/detail/interpolate.hpp"
 #include "horopter/sim/head.hpp"
 
 namespace horopter::sim {
@@ -36,7 +37,6 @@ struct Shake {
   double frequency = 3.0;            ///< Hz
 };
 
-enum class Interpolation { Linear, Cubic };
 
 /// What the trajectory gives at one instant: the base pose and the joint angles
 /// (the head pose is world_T_base * base_T_head(joints)).
