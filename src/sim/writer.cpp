@@ -3,8 +3,10 @@
 #include "horopter/detail/atomic_file.hpp"
 #include "horopter/detail/tum.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -14,6 +16,7 @@
 #include <opencv2/core/eigen.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include "horopter/cga/eigen.hpp"
 #include "horopter/error.hpp"
 
 namespace horopter::sim {
@@ -24,6 +27,87 @@ namespace {
 // the previous one of the same stream, so plots stay continuous).
 std::string tum(double t, const Eigen::Isometry3d& T, Eigen::Quaterniond& prev) {
   return horopter::detail::tum_line(t, T.translation(), T.linear(), prev);
+}
+
+const char* const kJointNames[kJoints] = {"pan", "tilt", "vergence_left", "vergence_right"};
+const char* const kObjectsHeader =
+    "frame,t,camera,object,name,tx,ty,tz,qx,qy,qz,qw,x_min,y_min,x_max,y_max,visible_pixels,silhouette_pixels,"
+    "visible_fraction";
+const char* const kLightsHeader = "frame,t,light,kind,x,y,z,intensity";
+const char* const kCommandsHeader = "frame,t,joint,mode,command,applied,position,velocity,encoder";
+
+// Rows of a CSV file with the given header, split at commas.
+std::vector<std::vector<std::string>> read_csv(const std::string& path, const std::string& header) {
+  std::ifstream in(path);
+  if (!in) throw IoError("sim::read_csv: cannot open the file", path);
+  std::string line;
+  if (!std::getline(in, line) || line != header)
+    throw IoError("sim::read_csv: the first line is not the header '" + header + "'", path);
+  std::vector<std::vector<std::string>> rows;
+  const std::size_t n = static_cast<std::size_t>(std::count(header.begin(), header.end(), ',')) + 1;
+  long no = 1;
+  while (std::getline(in, line)) {
+    ++no;
+    if (line.empty()) continue;
+    std::vector<std::string> f;
+    std::stringstream ss(line);
+    std::string x;
+    while (std::getline(ss, x, ',')) f.push_back(x);
+    if (f.size() != n)
+      throw IoError("sim::read_csv: line " + std::to_string(no) + " has " + std::to_string(f.size()) + " fields, not " +
+                        std::to_string(n),
+                    path);
+    rows.push_back(std::move(f));
+  }
+  return rows;
+}
+
+double to_number(const std::string& s, const std::string& path, std::size_t row) {
+  char* end = nullptr;
+  const double v = std::strtod(s.c_str(), &end);
+  if (s.empty() || end != s.c_str() + s.size() || !std::isfinite(v))
+    throw IoError("sim::read_csv: line " + std::to_string(row + 2) + ": '" + s + "' is not a finite number", path);
+  return v;
+}
+
+// The calibration of cameras l, r at zero joint angles. OpenCV's K has no
+// skew: for a camera with skew γ, M1/M2 hold its fx, fy, cx, cy (K(0,1) = 0)
+// and γ goes into the extra key M1_skew / M2_skew, which OpenCV's readers
+// ignore; R, T, E are exact and F = A_r^-T E A_l^-1 (scaled to F(2,2) = 1)
+// uses the true A with γ, so x_r^T F x_l = 0 holds for the rendered pixels.
+void write_pair_calibration(const std::string& path, const SimulationSpec& spec, int l, int r) {
+  const double gl = spec.cameras[static_cast<std::size_t>(l)].camera.skew(),
+               gr = spec.cameras[static_cast<std::size_t>(r)].camera.skew();
+  if (gl == 0 && gr == 0) {
+    write_stereo_calibration(path, stereo_calibration(spec, l, r));
+    return;
+  }
+  std::vector<EyeCamera> cams = spec.cameras;
+  for (auto& c : cams) {
+    camera::Intrinsics<double> k = c.camera.intrinsics();
+    k.skew = 0;
+    c.camera = PinholeCamera(c.camera.width(), c.camera.height(), k, c.camera.distortion());
+  }
+  camera::StereoCalibration cal = camera::stereo_calibration(
+      head_rig(spec.head, cams, {}, static_cast<std::size_t>(spec.stereo_pair[0]), static_cast<std::size_t>(spec.stereo_pair[1])),
+      static_cast<std::size_t>(l), static_cast<std::size_t>(r));
+  cv::Mat Al, Ar;
+  cv::eigen2cv(Eigen::Matrix3d(spec.cameras[static_cast<std::size_t>(l)].camera.K()), Al);
+  cv::eigen2cv(Eigen::Matrix3d(spec.cameras[static_cast<std::size_t>(r)].camera.K()), Ar);
+  cv::Mat F = Ar.inv().t() * cal.E * Al.inv();
+  if (std::abs(F.at<double>(2, 2)) > 1e-12) F /= F.at<double>(2, 2);
+  cal.F = F;
+  const fs::path p(path);
+  const std::string tmp = (p.parent_path() / ("." + p.filename().string() + ".skew.tmp.yml")).string();
+  write_stereo_calibration(tmp, cal);
+  {
+    cv::FileStorage fsw(tmp, cv::FileStorage::APPEND);
+    if (!fsw.isOpened()) throw IoError("SequenceWriter: cannot append the skew to the calibration", tmp);
+    fsw << "M1_skew" << gl << "M2_skew" << gr;
+  }
+  std::error_code ec;
+  fs::rename(tmp, path, ec);
+  if (ec) throw IoError("SequenceWriter: cannot rename the calibration file", path);
 }
 
 std::string frame_name(long i) {
@@ -85,7 +169,7 @@ SequenceWriter::SequenceWriter(std::string dir, const SimulationSpec& spec, Writ
     if (ec) throw IoError("SequenceWriter: cannot create the output folder", (fs::path(dir_) / c.name).string());
   }
   const auto [pl, pr] = spec_.stereo_pair;
-  write_stereo_calibration((fs::path(dir_) / "calib.yml").string(), stereo_calibration(spec_, pl, pr));
+  write_pair_calibration((fs::path(dir_) / "calib.yml").string(), spec_, pl, pr);
   std::vector<int> lefts, rights;
   for (int i = 0; i < static_cast<int>(spec_.cameras.size()); ++i)
     (spec_.cameras[static_cast<std::size_t>(i)].eye == Eye::Left ? lefts : rights).push_back(i);
@@ -93,10 +177,18 @@ SequenceWriter::SequenceWriter(std::string dir, const SimulationSpec& spec, Writ
     if (lefts[k] == pl && rights[k] == pr) continue;
     const std::string name = "calib_" + spec_.cameras[static_cast<std::size_t>(lefts[k])].name + "_" +
                              spec_.cameras[static_cast<std::size_t>(rights[k])].name + ".yml";
-    write_stereo_calibration((fs::path(dir_) / name).string(), stereo_calibration(spec_, lefts[k], rights[k]));
+    write_pair_calibration((fs::path(dir_) / name).string(), spec_, lefts[k], rights[k]);
   }
   joints_ = "frame,t,pan,tilt,vergence_left,vergence_right\n";
   landmarks_ = "frame,t,camera,name,x_min,y_min,x_max,y_max,visible_fraction\n";
+  objects_ = std::string(kObjectsHeader) + "\n";
+  lights_ = std::string(kLightsHeader) + "\n";
+  commands_ = std::string(kCommandsHeader) + "\n";
+  if (!spec_.scene.objects().empty())
+    for (const auto& c : spec_.cameras) {
+      fs::create_directories(fs::path(dir_) / ("ids_" + c.name), ec);
+      if (ec) throw IoError("SequenceWriter: cannot create the output folder", (fs::path(dir_) / ("ids_" + c.name)).string());
+    }
   gt_ = "# world_T_head (TUM: timestamp tx ty tz qx qy qz qw), world z up, head frame x right y down z forward\n";
   for (std::size_t i = 0; i < extr_.size(); ++i)
     extr_[i] = "# head_T_" + spec_.cameras[i].name + " (TUM: timestamp tx ty tz qx qy qz qw)\n";
@@ -118,13 +210,44 @@ void SequenceWriter::write(const Frame& f) {
     } else if (opt_.depth == DepthFormat::Pfm) {
       write_pfm((fs::path(dir_) / ("depth_" + cam) / (n + ".pfm")).string(), f.views[c].depth);
     }
+    if (!spec_.scene.objects().empty() && !f.views[c].ids.empty())
+      write_image_atomic((fs::path(dir_) / ("ids_" + cam) / (n + ".png")).string(), f.views[c].ids);
     extr_[c] += tum(f.truth.t, f.truth.head_T_cam[c], q_prev_[c + 1]);
   }
   gt_ += tum(f.truth.t, f.truth.world_T_head, q_prev_[0]);
   char buf[512];
-  std::snprintf(buf, sizeof buf, "%ld,%.6f,%.12f,%.12f,%.12f,%.12f\n", f.truth.index, f.truth.t, f.truth.joints.pan,
-                f.truth.joints.tilt, f.truth.joints.vergence_left, f.truth.joints.vergence_right);
+  // joints.csv holds what the encoders report: the open-loop joints, or a driven head's encoders.
+  const JointAngles& enc = f.drive ? f.drive->encoders : f.truth.joints;
+  std::snprintf(buf, sizeof buf, "%ld,%.6f,%.12f,%.12f,%.12f,%.12f\n", f.truth.index, f.truth.t, enc.pan, enc.tilt,
+                enc.vergence_left, enc.vergence_right);
   joints_ += buf;
+  for (const auto& o : f.object_views) {
+    const Eigen::Isometry3d T = cga::to_isometry(f.objects.at(static_cast<std::size_t>(o.object)).world_T_object);
+    Eigen::Quaterniond q(T.linear());
+    if (q.w() < 0) q.coeffs() = -q.coeffs();
+    std::snprintf(buf, sizeof buf, "%ld,%.6f,%s,%d,%s,%.9f,%.9f,%.9f,%.12f,%.12f,%.12f,%.12f,%.1f,%.1f,%.1f,%.1f,%d,%d,%.6f\n",
+                  f.truth.index, f.truth.t, spec_.cameras[static_cast<std::size_t>(o.camera)].name.c_str(), o.object,
+                  o.name.c_str(), T.translation().x(), T.translation().y(), T.translation().z(), q.x(), q.y(), q.z(),
+                  q.w(), o.x_min, o.y_min, o.x_max, o.y_max, o.visible_pixels, o.silhouette_pixels, o.visible_fraction);
+    objects_ += buf;
+  }
+  for (std::size_t l = 0; l < f.lights.size(); ++l) {
+    const LightState& L = f.lights[l];
+    std::snprintf(buf, sizeof buf, "%ld,%.6f,%zu,%s,%.9f,%.9f,%.9f,%.9f\n", f.truth.index, f.truth.t, l,
+                  L.kind == Light::Kind::Point ? "point" : "directional", L.vector.x(), L.vector.y(), L.vector.z(),
+                  L.intensity);
+    lights_ += buf;
+  }
+  if (f.drive) {
+    const auto q = joint_array(f.drive->joints), v = joint_array(f.drive->velocity), e = joint_array(f.drive->encoders);
+    for (std::size_t j = 0; j < kJoints; ++j) {
+      std::snprintf(buf, sizeof buf, "%ld,%.6f,%s,%s,%.12f,%.12f,%.12f,%.12f,%.12f\n", f.truth.index, f.truth.t,
+                    kJointNames[j], f.drive->command.mode[j] == CommandMode::Velocity ? "velocity" : "position",
+                    f.drive->command.value[j], f.drive->applied.value[j], q[j], v[j], e[j]);
+      commands_ += buf;
+    }
+    driven_ = true;
+  }
   for (const auto& b : f.landmarks) {
     std::snprintf(buf, sizeof buf, "%ld,%.6f,%s,%s,%.3f,%.3f,%.3f,%.3f,%.4f\n", f.truth.index, f.truth.t,
                   spec_.cameras[static_cast<std::size_t>(b.camera)].name.c_str(), b.name.c_str(), b.x_min, b.y_min,
@@ -139,6 +262,9 @@ void SequenceWriter::finish() {
   write_file_atomic((d / "groundtruth.txt").string(), gt_);
   write_file_atomic((d / "joints.csv").string(), joints_);
   write_file_atomic((d / "landmarks.csv").string(), landmarks_);
+  write_file_atomic((d / "lights.csv").string(), lights_);
+  if (!spec_.scene.objects().empty()) write_file_atomic((d / "objects.csv").string(), objects_);
+  if (driven_) write_file_atomic((d / "commands.csv").string(), commands_);
   for (std::size_t c = 0; c < extr_.size(); ++c)
     write_file_atomic((d / ("head_T_" + spec_.cameras[c].name + ".txt")).string(), extr_[c]);
   nlohmann::json info;
@@ -152,6 +278,81 @@ void SequenceWriter::finish() {
   for (const auto& c : spec_.cameras) info["cameras"].push_back(c.name);
   info["warnings"] = spec_.warnings;
   write_file_atomic((d / "info.json").string(), info.dump(2) + "\n");
+}
+
+std::vector<ObjectRecord> read_objects_csv(const std::string& path) {
+  std::vector<ObjectRecord> out;
+  const auto rows = read_csv(path, kObjectsHeader);
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const auto& f = rows[i];
+    auto num = [&](std::size_t k) { return to_number(f[k], path, i); };
+    ObjectRecord r;
+    r.frame = static_cast<long>(num(0));
+    r.t = num(1);
+    r.camera = f[2];
+    r.object = static_cast<int>(num(3));
+    r.name = f[4];
+    Eigen::Quaterniond q(num(11), num(8), num(9), num(10));
+    if (!(std::abs(q.norm() - 1) < 1e-6))
+      throw IoError("read_objects_csv: line " + std::to_string(i + 2) + ": the quaternion is not a unit quaternion", path);
+    r.world_T_object.linear() = q.normalized().toRotationMatrix();
+    r.world_T_object.translation() = Eigen::Vector3d(num(5), num(6), num(7));
+    r.x_min = num(12);
+    r.y_min = num(13);
+    r.x_max = num(14);
+    r.y_max = num(15);
+    r.visible_pixels = static_cast<int>(num(16));
+    r.silhouette_pixels = static_cast<int>(num(17));
+    r.visible_fraction = num(18);
+    out.push_back(r);
+  }
+  return out;
+}
+
+std::vector<LightRecord> read_lights_csv(const std::string& path) {
+  std::vector<LightRecord> out;
+  const auto rows = read_csv(path, kLightsHeader);
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const auto& f = rows[i];
+    auto num = [&](std::size_t k) { return to_number(f[k], path, i); };
+    LightRecord r;
+    r.frame = static_cast<long>(num(0));
+    r.t = num(1);
+    r.light = static_cast<int>(num(2));
+    if (f[3] == "point") r.kind = Light::Kind::Point;
+    else if (f[3] != "directional")
+      throw IoError("read_lights_csv: line " + std::to_string(i + 2) + ": kind '" + f[3] + "' is not directional or point", path);
+    r.vector = Eigen::Vector3d(num(4), num(5), num(6));
+    r.intensity = num(7);
+    out.push_back(r);
+  }
+  return out;
+}
+
+std::vector<CommandRecord> read_commands_csv(const std::string& path) {
+  std::vector<CommandRecord> out;
+  const auto rows = read_csv(path, kCommandsHeader);
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const auto& f = rows[i];
+    auto num = [&](std::size_t k) { return to_number(f[k], path, i); };
+    CommandRecord r;
+    r.frame = static_cast<long>(num(0));
+    r.t = num(1);
+    r.joint = -1;
+    for (int j = 0; j < kJoints; ++j)
+      if (f[2] == kJointNames[j]) r.joint = j;
+    if (r.joint < 0) throw IoError("read_commands_csv: line " + std::to_string(i + 2) + ": unknown joint '" + f[2] + "'", path);
+    if (f[3] == "velocity") r.mode = CommandMode::Velocity;
+    else if (f[3] != "position")
+      throw IoError("read_commands_csv: line " + std::to_string(i + 2) + ": mode '" + f[3] + "' is not position or velocity", path);
+    r.command = num(4);
+    r.applied = num(5);
+    r.position = num(6);
+    r.velocity = num(7);
+    r.encoder = num(8);
+    out.push_back(r);
+  }
+  return out;
 }
 
 }  // namespace horopter::sim

@@ -9,6 +9,8 @@
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include "horopter/camera/stereo_calibration.hpp"
+#include "horopter/cga/eigen.hpp"
 #include "horopter/sim.hpp"
 #include "sim_test_scene.hpp"
 
@@ -258,7 +260,97 @@ TEST(SimWriter, SameSceneAndSeedWriteIdenticalFiles) {
     EXPECT_EQ(bytes(e.path()), bytes(b / rel)) << rel;
     ++files;
   }
-  EXPECT_EQ(files, 2 * 2 * 2 + 7);  // 2 cameras x (image + depth) x 2 frames + calib, 2 TUM extrinsics, gt, joints, landmarks, info
+  EXPECT_EQ(files, 2 * 2 * 2 + 8);  // 2 cameras x (image + depth) x 2 frames + calib, 2 TUM extrinsics, gt, joints, landmarks, lights, info
   fs::remove_all(a);
   fs::remove_all(b);
+}
+
+// The extra files of a scene with a moving object, two lights and a driven
+// head, read back with the library's readers: one objects.csv row per frame,
+// camera and object with the pose, box and fraction of the frame; lights.csv;
+// commands.csv with the encoders that joints.csv also holds; the id images.
+// A camera with skew is written with OpenCV's K (no skew) plus M1_skew/M2_skew,
+// and F from the true A (x_r^T F x_l = 0 for the rendered pixels).
+TEST(SimWriter, ObjectsLightsCommandsAndSkewKey) {
+  std::string text = sim_test::small_scene(R"(,
+  "lighting": {"ambient": 0.5, "lights": [{"type": "directional", "direction": [0, 0, 1], "intensity": 0.3},
+     {"type": "point", "keyframes": [{"t": 0, "position": [2, 0, 2], "intensity": 0.2}, {"t": 1, "position": [4, 0, 2]}]}]},
+  "actuators": {"pan": {"delay_frames": 1, "encoder_noise_deg": 0.01, "encoder_resolution_deg": 0.01}})");
+  const std::string box = R"({"type": "box", "center": [3, 0.8, 0.3], "size": [0.5, 0.5, 0.6]})";
+  text.replace(text.find(box), box.size(),
+               R"({"type": "box", "name": "crate", "center": [0, 0, 0], "size": [0.4, 0.4, 0.4],
+       "motion": {"type": "teacher", "center": [3, 0.3, 1.4], "half_extent": [0.1, 0.1, 0.1]}})");
+  text.replace(text.find("\"cx\": 80.5"), 10, "\"cx\": 80.5, \"skew\": 1.25");
+  // The small scene's left camera has distortion; F is checked on undistorted points.
+  SimulationSpec spec = parse_scene(text, "test.json", ".");
+  Simulator sim(std::move(spec));
+  const fs::path dir = scratch("objects");
+  std::vector<Frame> frames;
+  {
+    SequenceWriter w(dir.string(), sim.spec());
+    for (int n = 0; n < 4; ++n) {
+      frames.push_back(sim.step(JointCommand::position({0.05 * n, 0, 0.02, 0.02})));
+      w.write(frames.back());
+    }
+    w.finish();
+  }
+  const auto objects = read_objects_csv((dir / "objects.csv").string());
+  ASSERT_EQ(objects.size(), 4u * 2u);
+  for (const auto& o : objects) {
+    const Frame& f = frames[static_cast<std::size_t>(o.frame)];
+    const int c = o.camera == "left" ? 0 : 1;
+    const ObjectView& v = f.object_views[static_cast<std::size_t>(c)];
+    EXPECT_EQ(o.name, "crate");
+    const Eigen::Isometry3d T = horopter::cga::to_isometry(f.objects[0].world_T_object);
+    EXPECT_LT((o.world_T_object.translation() - T.translation()).norm(), 1e-8);
+    EXPECT_LT((o.world_T_object.linear() - T.linear()).norm(), 1e-10);
+    EXPECT_EQ(o.visible_pixels, v.visible_pixels);
+    EXPECT_EQ(o.silhouette_pixels, v.silhouette_pixels);
+    EXPECT_GT(o.visible_pixels, 20);
+    EXPECT_NEAR(o.visible_fraction, v.visible_fraction, 1e-6);
+    EXPECT_EQ(o.x_min, v.x_min);
+    // The id image on disk is the view's.
+    const cv::Mat ids = cv::imread((dir / ("ids_" + o.camera) / "000002.png").string(), cv::IMREAD_UNCHANGED);
+    ASSERT_EQ(ids.type(), CV_8U);
+    EXPECT_EQ(cv::norm(ids, frames[2].views[static_cast<std::size_t>(c)].ids, cv::NORM_INF), 0);
+  }
+  const auto lights = read_lights_csv((dir / "lights.csv").string());
+  ASSERT_EQ(lights.size(), 8u);
+  EXPECT_EQ(lights[3].kind, Light::Kind::Point);
+  EXPECT_NEAR(lights[3].vector.x(), 2.2, 1e-9);  // frame 1 = t 0.1 s: 2 + 2 * 0.1
+  EXPECT_NEAR(lights[3].intensity, 0.2, 1e-9);
+  const auto cmds = read_commands_csv((dir / "commands.csv").string());
+  ASSERT_EQ(cmds.size(), 16u);
+  std::ifstream joints(dir / "joints.csv");
+  std::string line;
+  std::getline(joints, line);
+  for (int n = 0; n < 4; ++n) {
+    const CommandRecord& pan = cmds[static_cast<std::size_t>(4 * n)];
+    EXPECT_EQ(pan.joint, 0);
+    EXPECT_NEAR(pan.command, 0.05 * n, 1e-12);
+    EXPECT_NEAR(pan.position, frames[static_cast<std::size_t>(n)].truth.joints.pan, 1e-12);
+    EXPECT_NEAR(pan.encoder, frames[static_cast<std::size_t>(n)].drive->encoders.pan, 1e-12);
+    std::getline(joints, line);
+    EXPECT_NEAR(std::stod(line.substr(line.find(',', line.find(',') + 1) + 1)), pan.encoder, 1e-12) << line;
+  }
+  // calib.yml: OpenCV's names, K without skew, the skew beside it.
+  cv::FileStorage fsr((dir / "calib.yml").string(), cv::FileStorage::READ);
+  ASSERT_TRUE(fsr.isOpened());
+  cv::Mat M1, M2, F;
+  fsr["M1"] >> M1;
+  fsr["M2"] >> M2;
+  fsr["F"] >> F;
+  EXPECT_EQ(M2.at<double>(0, 1), 0.0);
+  EXPECT_EQ(static_cast<double>(fsr["M2_skew"]), 1.25);
+  EXPECT_EQ(static_cast<double>(fsr["M1_skew"]), 0.0);
+  const auto& cams = sim.spec().cameras;
+  for (const Eigen::Vector3d& X : {Eigen::Vector3d(0.3, -0.2, 3.0), Eigen::Vector3d(-0.5, 0.4, 5.0)}) {
+    // Undistorted pixels of the true cameras at zero joint angles (left at the origin, right at +B).
+    const Eigen::Vector3d xl = cams[0].camera.K() * X, xr = cams[1].camera.K() * (X - Eigen::Vector3d(0.12, 0, 0));
+    cv::Mat a = (cv::Mat_<double>(3, 1) << xl.x() / xl.z(), xl.y() / xl.z(), 1);
+    cv::Mat b = (cv::Mat_<double>(3, 1) << xr.x() / xr.z(), xr.y() / xr.z(), 1);
+    EXPECT_NEAR(cv::Mat(b.t() * F * a).at<double>(0, 0), 0.0, 1e-9);
+  }
+  EXPECT_NO_THROW((void)horopter::camera::read_stereo_calibration((dir / "calib.yml").string()));
+  fs::remove_all(dir);
 }

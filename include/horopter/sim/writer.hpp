@@ -10,6 +10,11 @@
 ///   head_T_<camera>.txt            per-frame camera extrinsics, TUM format
 ///   joints.csv                     frame,t,pan,tilt,vergence_left,vergence_right (radians)
 ///   landmarks.csv                  frame,t,camera,name,x_min,y_min,x_max,y_max,visible_fraction
+///   lights.csv                     frame,t,light,kind,x,y,z,intensity (direction towards the light or position)
+///   objects.csv, ids_<camera>/     scenes with objects: per frame, camera and object the pose, box and
+///                                  visible fraction; the 8-bit id image (mask) of every camera
+///   commands.csv                   driven frames (Simulator::step): frame,t,joint,mode,command,applied,
+///                                  position,velocity,encoder; joints.csv then holds the encoders
 ///   info.json                      source, seed, frames, fps, cameras, warnings
 /// Every file is written to a temporary name in the same folder and renamed,
 /// so no partial file is ever left under its final name.
@@ -41,6 +46,44 @@ void write_pfm(const std::string& path, const cv::Mat& image);
 /// the camera module's one writer.
 using camera::write_stereo_calibration;
 
+/// One row of objects.csv.
+struct ObjectRecord {
+  long frame = 0;
+  double t = 0;
+  std::string camera;
+  int object = 0;
+  std::string name;
+  Eigen::Isometry3d world_T_object = Eigen::Isometry3d::Identity();
+  double x_min = 0, y_min = 0, x_max = 0, y_max = 0;
+  int visible_pixels = 0, silhouette_pixels = 0;
+  double visible_fraction = 0;
+};
+
+/// One row of lights.csv.
+struct LightRecord {
+  long frame = 0;
+  double t = 0;
+  int light = 0;
+  Light::Kind kind = Light::Kind::Directional;
+  Eigen::Vector3d vector = Eigen::Vector3d::Zero();
+  double intensity = 0;
+};
+
+/// One row of commands.csv (joint: pan, tilt, vergence_left, vergence_right).
+struct CommandRecord {
+  long frame = 0;
+  double t = 0;
+  int joint = 0;
+  CommandMode mode = CommandMode::Position;
+  double command = 0, applied = 0, position = 0, velocity = 0, encoder = 0;
+};
+
+/// Readers of the sim's extra sequence files. Throw horopter::IoError for a
+/// missing file, a wrong header or a malformed row (the message names the line).
+[[nodiscard]] std::vector<ObjectRecord> read_objects_csv(const std::string& path);
+[[nodiscard]] std::vector<LightRecord> read_lights_csv(const std::string& path);
+[[nodiscard]] std::vector<CommandRecord> read_commands_csv(const std::string& path);
+
 class SequenceWriter {
  public:
   /// Creates the folders and writes the calibration files right away.
@@ -54,10 +97,11 @@ class SequenceWriter {
   std::string dir_;
   const SimulationSpec& spec_;
   WriterOptions opt_;
-  std::string gt_, joints_, landmarks_;
+  std::string gt_, joints_, landmarks_, objects_, lights_, commands_;
   std::vector<std::string> extr_;
   std::vector<Eigen::Quaterniond> q_prev_;  // [0] world_T_head, [1 + c] head_T_cam
   long frames_ = 0;
+  bool driven_ = false;
 };
 
 }  // namespace horopter::sim
