@@ -77,7 +77,15 @@ ObjectMotion ObjectMotion::teacher(const TeacherMotion& tm) {
   return m;
 }
 
-Eigen::Isometry3d ObjectMotion::world_T_object(double t) const {
+ObjectMotion ObjectMotion::placed(const Eigen::Isometry3d& placement) const {
+  ObjectMotion m = *this;
+  m.placement_ = placement_ * placement;
+  return m;
+}
+
+Eigen::Isometry3d ObjectMotion::world_T_object(double t) const { return unplaced(t) * placement_; }
+
+Eigen::Isometry3d ObjectMotion::unplaced(double t) const {
   if (kind_ == Kind::Fixed) return fixed_;
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
   if (kind_ == Kind::Keyframed) {

@@ -30,7 +30,7 @@ Batch& Scene::batch(int texture) {
   return bs.back();
 }
 
-int Scene::begin_object(const std::string& name, ObjectMotion motion) {
+int Scene::begin_object(const std::string& name, ObjectMotion motion, const Eigen::Isometry3d& object_T_input) {
   if (open_ >= 0)
     throw InvalidArgument("Scene::begin_object: object '" + objects_[static_cast<std::size_t>(open_)].name +
                               "' is still open (call end_object first)",
@@ -43,10 +43,14 @@ int Scene::begin_object(const std::string& name, ObjectMotion motion) {
                           {}, name);
   objects_.push_back(SceneObject{name, std::move(motion), {}, {}});
   open_ = static_cast<int>(objects_.size()) - 1;
+  input_ = object_T_input;
   return open_;
 }
 
-void Scene::end_object() { open_ = -1; }
+void Scene::end_object() {
+  open_ = -1;
+  input_ = Eigen::Isometry3d::Identity();
+}
 
 WorldState Scene::state(double t) const {
   WorldState w;
@@ -64,9 +68,11 @@ std::size_t Scene::triangle_count() const noexcept {
   return n;
 }
 
-void Scene::triangle(const Material& m, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
-                     const Eigen::Vector3d& c, const Eigen::Vector2d& ta, const Eigen::Vector2d& tb,
-                     const Eigen::Vector2d& tc, const Eigen::Vector3d& outward) {
+void Scene::triangle(const Material& m, const Eigen::Vector3d& a_in, const Eigen::Vector3d& b_in,
+                     const Eigen::Vector3d& c_in, const Eigen::Vector2d& ta, const Eigen::Vector2d& tb,
+                     const Eigen::Vector2d& tc, const Eigen::Vector3d& outward_in) {
+  const Eigen::Vector3d a = input_ * a_in, b = input_ * b_in, c = input_ * c_in;
+  const Eigen::Vector3d outward = input_.linear() * outward_in;
   if (m.texture >= static_cast<int>(textures_.size()))
     throw InvalidArgument("scene: material refers to a texture that does not exist", {}, std::to_string(m.texture));
   Eigen::Vector3d n = (b - a).cross(c - a);
@@ -190,6 +196,7 @@ void Scene::add_landmark(const Landmark& l, const Material& m) {
   add_quad(l.corners, mm);
   landmarks_.push_back(l);
   landmarks_.back().object = open_;
+  for (auto& c : landmarks_.back().corners) c = input_ * c;
 }
 
 }  // namespace horopter::sim

@@ -257,6 +257,24 @@ struct Reader {
     return L;
   }
 
+  // The frame of a moving object: its placement keys (center / base /
+  // position and rpy_deg; a poster's or quad's centre; a room's centre).
+  Eigen::Isometry3d placement(const Node& n) {
+    const std::string type = n.at("type").string();
+    if (type == "box" || type == "sphere") return pose(n, "center");
+    if (type == "cylinder") return pose(n, "base");
+    if (type == "stairs" || type == "mesh") return pose(n, "position");
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    if (type == "poster" && n.has("center")) T.translation() = vec3(n.at("center"));
+    if ((type == "quad" || type == "poster") && n.has("corners")) {
+      const Node c = n.at("corners");
+      if (c.raw().is_array() && c.size() == 4)
+        T.translation() = (vec3(c.item(0)) + vec3(c.item(1)) + vec3(c.item(2)) + vec3(c.item(3))) / 4;
+    }
+    if (type == "room" && n.has("min") && n.has("max")) T.translation() = (vec3(n.at("min")) + vec3(n.at("max"))) / 2;
+    return T;
+  }
+
   void read_object(const Node& n) {
     if (n.has("motion")) {
       const std::string type = n.at("type").string();
@@ -272,7 +290,8 @@ struct Reader {
         if (o.name == name) (n.has("name") ? n.at("name") : n).fail("repeats the object name '" + name + "'");
       if (static_cast<int>(spec.scene.objects().size()) >= kMaxObjects)
         n.at("motion").fail("is one too many: at most " + std::to_string(kMaxObjects) + " objects may move");
-      spec.scene.begin_object(name, motion(n.at("motion"), name));
+      const Eigen::Isometry3d P = placement(n);
+      spec.scene.begin_object(name, motion(n.at("motion"), name).placed(P), P.inverse(Eigen::Isometry));
       try {
         read_geometry(n);
       } catch (...) {

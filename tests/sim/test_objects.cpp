@@ -398,3 +398,20 @@ TEST(SimObjects, MalformedMotionAndLightEntriesNameTheKey) {
     EXPECT_NE(t.what.find("'" + c.key + "'"), std::string::npos) << t.what;
   }
 }
+
+// A scene-file object's frame is its placement moved by its motion: a
+// "fixed" box reports its center and rpy as world_T_object, and its geometry
+// sits at ±size/2 in that frame.
+TEST(SimObjects, ObjectFrameIsThePlacement) {
+  const SimulationSpec s = parse_scene(
+      object_scene(R"({"type": "box", "name": "crate", "center": [3, 1, 1], "size": [0.4, 0.2, 0.6], "rpy_deg": [0, 0, 30],
+                       "motion": {"type": "fixed"}})"),
+      "t.json", ".");
+  ASSERT_EQ(s.scene.objects().size(), 1u);
+  const Eigen::Isometry3d T = s.scene.objects()[0].motion.world_T_object(0.7);
+  EXPECT_LT((T.translation() - Eigen::Vector3d(3, 1, 1)).norm(), 1e-15);
+  EXPECT_NEAR(Eigen::AngleAxisd(T.linear()).angle(), std::numbers::pi / 6, 1e-12);
+  const Eigen::AlignedBox3d& b = s.scene.objects()[0].bounds;
+  EXPECT_LT((b.max() - Eigen::Vector3d(0.2, 0.1, 0.3)).norm(), 1e-12);
+  EXPECT_LT((b.min() + Eigen::Vector3d(0.2, 0.1, 0.3)).norm(), 1e-12);
+}

@@ -55,6 +55,10 @@ class ObjectMotion {
   /// Throws InvalidArgument for a non-positive knot interval, negative steps or extents.
   [[nodiscard]] static ObjectMotion teacher(const TeacherMotion& m);
 
+  /// The same motion followed by a fixed placement P: world_T_object(t) = M(t) P
+  /// (the scene file's center/base/position + rpy_deg of a moving object).
+  [[nodiscard]] ObjectMotion placed(const Eigen::Isometry3d& placement) const;
+
   [[nodiscard]] Eigen::Isometry3d world_T_object(double t) const;
   [[nodiscard]] bool moves() const noexcept { return kind_ != Kind::Fixed; }
 
@@ -62,6 +66,8 @@ class ObjectMotion {
   enum class Kind { Fixed, Keyframed, Teacher };
   Kind kind_ = Kind::Fixed;
   Eigen::Isometry3d fixed_ = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d placement_ = Eigen::Isometry3d::Identity();
+  [[nodiscard]] Eigen::Isometry3d unplaced(double t) const;
   std::vector<PoseKey> keys_;
   Interpolation interp_ = Interpolation::Cubic;
   TeacherMotion teacher_;

@@ -99,7 +99,10 @@ class Scene {
   /// object named `name`, given in its own frame, placed by `motion`. Returns
   /// its index. Throws InvalidArgument when an object is already open, the
   /// name repeats or there would be more than kMaxObjects.
-  int begin_object(const std::string& name, ObjectMotion motion);
+  /// Positions (and normals) of the geometry are mapped by object_T_input
+  /// first (e.g. the inverse of a placement the geometry is built at).
+  int begin_object(const std::string& name, ObjectMotion motion,
+                   const Eigen::Isometry3d& object_T_input = Eigen::Isometry3d::Identity());
   void end_object();
 
   /// Object poses and lights at time t.
@@ -124,6 +127,7 @@ class Scene {
   Batch& batch(int texture);
   std::vector<SceneObject> objects_;
   int open_ = -1;
+  Eigen::Isometry3d input_ = Eigen::Isometry3d::Identity();
   std::vector<cv::Mat> textures_;
   std::vector<Batch> batches_;
   std::vector<Landmark> landmarks_;
