@@ -8,3 +8,6 @@ target_compile_definitions(sim_render PRIVATE
   HOROPTER_DEFAULT_DATA_CACHE="${PROJECT_SOURCE_DIR}/.cache/data")
 horopter_target_warnings(sim_render)
 
+add_executable(sim_pursuit sim_pursuit.cpp)
+target_link_libraries(sim_pursuit PRIVATE horopter::sim CLI11::CLI11)
+horopter_target_warnings(sim_pursuit)
