@@ -132,13 +132,9 @@ CornerStats corner_errors(bool distorted, int supersampling, double blur_sigma =
 
 }  // namespace
 
-TEST(SimRender, CheckerCornersMatchPinholeDistortionModel) {
-  // With a 0.7 px Gaussian optical blur (a lens PSF; it is point-symmetric
-  // and does not move an X-junction): every corner within 0.1 px, with and
-  // without distortion, with (3) and without (1) supersampling. Without any
-  // blur the aliased/box-filtered edges leave cornerSubPix about 0.1 px
-  // (checked below at 0.15 px). The mean error (a half-pixel convention
-  // error would show as 0.5 px) stays within 0.02 px in every case.
+// The corner grid of corner_errors in the five settings of the static test
+// (with the 0.7 px blur: limit 0.1 px; without: 0.15 px); mean within 0.02 px.
+static void check_corner_settings(bool moving) {
   struct Config {
     bool distorted;
     int ss;
@@ -147,14 +143,24 @@ TEST(SimRender, CheckerCornersMatchPinholeDistortionModel) {
   };
   for (const Config c : {Config{false, 3, 0.7, 0.1}, Config{true, 3, 0.7, 0.1}, Config{true, 1, 0.7, 0.1},
                          Config{false, 3, 0.0, 0.15}, Config{true, 3, 0.0, 0.15}}) {
-    const CornerStats s = corner_errors(c.distorted, c.ss, c.blur);
-    std::printf("corners (distorted=%d, supersampling %d, blur %.1f): %d corners, max %.4f px, rms %.4f px, mean (%.4f, %.4f)\n",
-                c.distorted, c.ss, c.blur, s.n, s.max_err, s.rms, s.mean_x, s.mean_y);
+    const CornerStats s = corner_errors(c.distorted, c.ss, c.blur, 0.0, moving);
+    std::printf("%scorners (distorted=%d, supersampling %d, blur %.1f): %d corners, max %.4f px, rms %.4f px, mean (%.4f, %.4f)\n",
+                moving ? "moving board " : "", c.distorted, c.ss, c.blur, s.n, s.max_err, s.rms, s.mean_x, s.mean_y);
     EXPECT_EQ(s.n, 9);
     EXPECT_LT(s.max_err, c.limit) << "distorted=" << c.distorted << " ss=" << c.ss << " blur=" << c.blur;
     EXPECT_LT(std::abs(s.mean_x), 0.02);
     EXPECT_LT(std::abs(s.mean_y), 0.02);
   }
+}
+
+TEST(SimRender, CheckerCornersMatchPinholeDistortionModel) {
+  // With a 0.7 px Gaussian optical blur (a lens PSF; it is point-symmetric
+  // and does not move an X-junction): every corner within 0.1 px, with and
+  // without distortion, with (3) and without (1) supersampling. Without any
+  // blur the aliased/box-filtered edges leave cornerSubPix about 0.1 px
+  // (checked below at 0.15 px). The mean error (a half-pixel convention
+  // error would show as 0.5 px) stays within 0.02 px in every case.
+  check_corner_settings(false);
 }
 
 // A camera with skew γ (Ude & Asfour's Eq. 1; OpenCV has none): the renderer's GL
@@ -176,24 +182,7 @@ TEST(SimRender, SkewedCameraCornersMatchTheModel) {
 // A moving object (the board on a keyframed motion, rendered through the
 // world state): its projected corners match the image with the static test's
 // settings and limits: 0.1 px with the 0.7 px optical blur, 0.15 px without.
-TEST(SimObjects, MovingBoardCornersMatchTheProjection) {
-  struct Config {
-    bool distorted;
-    int ss;
-    double blur;
-    double limit;
-  };
-  for (const Config c : {Config{false, 3, 0.7, 0.1}, Config{true, 3, 0.7, 0.1}, Config{true, 1, 0.7, 0.1},
-                         Config{false, 3, 0.0, 0.15}, Config{true, 3, 0.0, 0.15}}) {
-    const CornerStats s = corner_errors(c.distorted, c.ss, c.blur, 0.0, true);
-    std::printf("moving board corners (distorted=%d, supersampling %d, blur %.1f): max %.4f px, mean (%.4f, %.4f)\n",
-                c.distorted, c.ss, c.blur, s.max_err, s.mean_x, s.mean_y);
-    EXPECT_EQ(s.n, 9);
-    EXPECT_LT(s.max_err, c.limit) << "distorted=" << c.distorted << " ss=" << c.ss << " blur=" << c.blur;
-    EXPECT_LT(std::abs(s.mean_x), 0.02);
-    EXPECT_LT(std::abs(s.mean_y), 0.02);
-  }
-}
+TEST(SimObjects, MovingBoardCornersMatchTheProjection) { check_corner_settings(true); }
 
 namespace {
 
