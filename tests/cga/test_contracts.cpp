@@ -5,6 +5,8 @@
 // debug assertions of the unit formulas.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
 #include <numbers>
 #include <optional>
 #include <type_traits>
@@ -16,6 +18,7 @@ using horopter::cga::test::max_diff;
 using horopter::cga::test::Rng;
 
 namespace {
+constexpr double eps = std::numeric_limits<double>::epsilon();
 using S = Sphere<double>;
 using P = Plane<double>;
 using M = Motor<double>;
@@ -105,7 +108,8 @@ TEST(FastPaths, ThePlainWedgeLosesDigitsFarFromTheOriginAndTheLocalOneDoesNot) {
   // a unit sphere through four points 10 km away, in double
   Rng<double> rng(203);
   const Vec3d c = normalized(Vec3d{1, 0.7, -0.4}) * 1e4;
-  double worst_fast = 0, worst_local = 0;
+  double worst_fast = 0, worst_local = 0, worst_plain = 0;
+  using B = Point<double>::Base;
   for (int k = 0; k < 50; ++k) {
     Point<double> p[4];
     for (auto& q : p) q = point(c + rng.unit3());
@@ -114,9 +118,79 @@ TEST(FastPaths, ThePlainWedgeLosesDigitsFarFromTheOriginAndTheLocalOneDoesNot) {
     const Vec3d truth = sl->centre();
     worst_local = std::max(worst_local, norm(truth - c));
     worst_fast = std::max(worst_fast, norm(fast::sphere_through(p[0], p[1], p[2], p[3]).normalized().centre() - c));
+    const S plain(dual(((B(p[0]) ^ B(p[1])) ^ B(p[2])) ^ B(p[3])).template project<blades::vector>());
+    worst_plain = std::max(worst_plain, norm(plain.normalized().centre() - c));
   }
   EXPECT_LT(worst_local, 1e-9);  // 32 ε (|c| + ρ) = 7e-11 for a good shape
-  EXPECT_GT(worst_fast, 1e-4);   // centimetres: ε |c|² / ρ grows with the square of the distance
+  EXPECT_GT(worst_plain, 1e-4);   // centimetres: the term-by-term wedge cancels |x|⁴-sized terms
+  // fast::sphere_through wedges the differences to the first point: it loses
+  // ε |c|²/ρ (2e-8 here), still far more than the local construction
+  EXPECT_LT(worst_fast, 64 * eps * 1e8);
+  EXPECT_GT(worst_fast, 10 * worst_local);
+}
+
+// dual(a ∧ b) and undual(a ∧ b) with the dual folded into the wedge's table:
+// the same sums, each term's sign flipped instead of the sum's.
+TEST(FastPaths, DualOfTheWedgeIsOneProduct) {
+  Rng<double> rng(204);
+  using All = Mv<double, blades::all>;
+  for (int k = 0; k < 20; ++k) {
+    const auto v1 = rng.mv<blades::vector>(), v2 = rng.mv<blades::vector>();
+    const auto b = rng.mv<blades::bivector>();
+    const auto t = rng.mv<blades::trivector>();
+    EXPECT_LE(max_diff(All(dual_outer(v1, v2)), All(dual(v1 ^ v2))), 1e-15);
+    EXPECT_LE(max_diff(All(undual_outer(v1, v2)), All(undual(v1 ^ v2))), 1e-15);
+    EXPECT_LE(max_diff(All(dual_outer(b, v1)), All(dual(b ^ v1))), 1e-15);
+    EXPECT_LE(max_diff(All(undual_outer(t, v2)), All(undual(t ^ v2))), 1e-15);
+    EXPECT_LE(max_diff(All(dual_outer(t, b)), All(dual(t ^ b))), 1e-15);
+  }
+  // a NaN input stays NaN in every slot it reaches
+  auto v = rng.mv<blades::vector>();
+  const auto w = rng.mv<blades::vector>();
+  v[0] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_TRUE(std::isnan(max_diff(All(dual_outer(v, w)), All(dual(v ^ w)))));
+}
+
+// fast::sphere_through takes differences for unit-weight points and the
+// term-by-term wedge otherwise: the same sphere up to the positive scale of
+// the weights, and the plain dual(a∧b∧c∧d) near the origin.
+TEST(FastPaths, SphereThroughPointsOfAnyWeight) {
+  Rng<double> rng(205);
+  using B = Point<double>::Base;
+  for (int k = 0; k < 30; ++k) {
+    const auto a = point(rng.vec3(2)), b = point(rng.vec3(2)), c = point(rng.vec3(2)), d = point(rng.vec3(2));
+    const S unit = fast::sphere_through(a, b, c, d);
+    const S plain(dual(((B(a) ^ B(b)) ^ B(c)) ^ B(d)).template project<blades::vector>());
+    EXPECT_LE(max_diff(unit, plain), 1e-12 * (1 + max_abs(unit)));
+    const Point<double> a2(B(a) * 2.0), c2(B(c) * 0.25);
+    const S weighted = fast::sphere_through(a2, b, c2, d);
+    EXPECT_LE(max_diff(weighted.normalized(), unit.normalized()), 1e-9);
+    EXPECT_GT(weighted.weight() * unit.weight(), 0.0);  // same orientation
+  }
+}
+
+// meet(sphere, sphere) from the centre difference, against the analytic
+// circle: spheres of radius 5 with centres 6 apart meet in the circle of
+// radius 4 at 3 from the first centre, normal toward the second; at every
+// offset, and for spheres of any weight (either sign).
+TEST(MeetOfTwoSpheres, AnalyticCircleAtEveryOffsetAndWeight) {
+  Rng<double> rng(206);
+  for (const double off : {0.0, 1e2, 1e3, 1e4}) {
+    for (int k = 0; k < 10; ++k) {
+      const Vec3d c1 = rng.unit3() * off, u = rng.unit3();
+      const S s1 = sphere(c1, 5.0), s2 = sphere(c1 + u * 6.0, 5.0);
+      for (const double w : {1.0, 3.0, -0.5}) {
+        const auto z = meet(S(S::Base(s1) * w), s2);
+        ASSERT_TRUE(z.has_value());
+        const double tol = 64 * eps * (1 + off * off / 4);
+        EXPECT_LE(norm(z->centre() - (c1 + u * 3.0)), tol) << off << " " << w;
+        EXPECT_NEAR(z->radius(), 4.0, tol) << off << " " << w;
+        EXPECT_LE(max_diff(z->normal(), u), 1e-12) << off << " " << w;
+      }
+    }
+  }
+  EXPECT_FALSE(meet(sphere(Vec3d{1e4, 0, 0}, 1.0), sphere(Vec3d{1e4, 0, 0}, 2.0)).has_value());
+  EXPECT_FALSE(meet(sphere(Vec3d{0, 0, 0}, 1.0), sphere(Vec3d{0, 0, 0}, 1.0)).has_value());
 }
 
 TEST(Orientation, OrderOfThePointPairsOfEveryMeet) {

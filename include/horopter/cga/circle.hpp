@@ -63,6 +63,16 @@ class Circle : public Mv<T, blades::trivector> {
     return Circle(dual(k).template project<blades::trivector>());
   }
 
+  /// The circle whose IPNS form is K = c∧u + e0∧u + (D c − σ u)∧e∞ + D e0∧e∞
+  /// (s∧(u + D e∞) for the sphere s of centre c and σ = ½(|c|² − ρ²)), with
+  /// the dual written out coefficient by coefficient. Its normal is u.
+  static constexpr Circle from_centre_difference(const Vec3<T>& c, const Vec3<T>& u, T sigma, T D) {
+    // dual of K in the trivector slots [e123, e120, e130, e230, e12∞, e13∞, e23∞, e10∞, e20∞, e30∞]:
+    // (D, N.z, −N.y, N.x, M.z, −M.y, M.x, −b.x, −b.y, −b.z) with N = u, M = D c − σ u, b = c × u
+    return Circle(Base({D, u.z, -u.y, u.x, D * c.z - sigma * u.z, sigma * u.y - D * c.y, D * c.x - sigma * u.x,
+                        u.y * c.z - u.z * c.y, u.z * c.x - u.x * c.z, u.x * c.y - u.y * c.x}));
+  }
+
   /// The IPNS form K = undual(C) (a bivector).
   [[nodiscard]] constexpr Mv<T, blades::bivector> ipns() const { return undual(base()).template project<blades::bivector>(); }
 

@@ -74,11 +74,11 @@ namespace fast {
 /// any positive scale.
 template <class T>
 constexpr Circle<T> meet(const Sphere<T>& s1, const Sphere<T>& s2) {
-  return Circle<T>(dual(detail::base(s1) ^ detail::base(s2)).template project<blades::trivector>());
+  return Circle<T>(dual_outer(detail::base(s1), detail::base(s2)).template project<blades::trivector>());
 }
 template <class T>
 constexpr Circle<T> meet(const Plane<T>& p, const Sphere<T>& s) {
-  return Circle<T>(undual(detail::base(p) ^ detail::base(s)).template project<blades::trivector>());
+  return Circle<T>(undual_outer(detail::base(p), detail::base(s)).template project<blades::trivector>());
 }
 template <class T>
 constexpr Line<T> meet(const Plane<T>& p1, const Plane<T>& p2) {
@@ -90,24 +90,24 @@ constexpr FlatPoint<T> meet(const Line<T>& l, const Plane<T>& p) {
 }
 }  // namespace fast
 
-/// Circle where two spheres meet (normal from c1 toward c2), built about c1
-/// and moved back, without a division: with u = c2 − c1 and s1 about c1 the
-/// wedge is e0∧u − σ1′ u∧e∞ + δ e0∧e∞ (δ = ½(|u|² + ρ1² − ρ2²)), and the
-/// translation by c1 (e0 ↦ e0 + c1 + ½|c1|²e∞, eᵢ ↦ eᵢ + c1ᵢ e∞) gives
-/// K = c1∧u + e0∧u + (D c1 − σ1 u)∧e∞ + D e0∧e∞, D = δ + u·c1, with
-/// ρ1² − ρ2² = −u·(c1 + c2) − 2(σ1 − σ2) (σ1 − σ2 exact for nearby spheres).
-/// std::nullopt for concentric spheres (|u| <= 64 ε (|c1| + |c2|)), whose
-/// meet is no circle.
+/// Circle where two spheres meet (normal from c1 toward c2), about c1:
+/// s1∧s2 = s1∧(s2 − s1) with, for normalised spheres, s2 − s1 = u + D e∞,
+/// u = c2 − c1 and D = σ2 − σ1 (both differences, exact for nearby spheres),
+/// so the wedge
+///
+///     K = c1∧u + e0∧u + (D c1 − σ1 u)∧e∞ + D e0∧e∞
+///
+/// has no |c|² cancellation beyond the spheres' own σ: 12 products, the
+/// dual's signs written into each coefficient (no negated sum). Spheres of
+/// weight other than 1 are normalised first (the only division). std::nullopt for
+/// concentric spheres (|u|² <= 3 (64 ε)² |c1|²), whose meet is no circle.
 template <class T>
 constexpr std::optional<Circle<T>> meet(const Sphere<T>& s1, const Sphere<T>& s2) {
   const detail::RoundParts<T> a = detail::round_parts(s1), b = detail::round_parts(s2);
   const Vec3<T> u = b.c - a.c;
-  const T uu = dot(u, u);
   constexpr T k64 = T(64) * std::numeric_limits<T>::epsilon();
-  if (!(uu > k64 * k64 * (dot(a.c, a.c) + dot(b.c, b.c)))) return std::nullopt;
-  const T dr2 = -dot(u, a.c + b.c) - T(2) * (a.sigma - b.sigma);
-  const T D = T(0.5) * (uu + dr2) + dot(u, a.c);
-  return Circle<T>::from_ipns(cross(a.c, u), u, a.c * D - u * a.sigma, D);
+  if (!(dot(u, u) > T(3) * k64 * k64 * dot(a.c, a.c))) return std::nullopt;
+  return Circle<T>::from_centre_difference(a.c, u, a.sigma, b.sigma - a.sigma);
 }
 
 /// Circle where a plane meets a sphere (normal = the plane's normal): the

@@ -211,12 +211,14 @@ constexpr bool operator==(const Mv<T, S>& a, const Mv<T, S>& b) { return a.coeff
 // Bilinear products
 
 namespace detail {
-template <Product P, class T, BladeSet A, BladeSet B>
+template <Product P, class T, BladeSet A, BladeSet B, Post Q = Post::none>
 constexpr auto product(const Mv<T, A>& a, const Mv<T, B>& b) {
-  using Tab = ProductTable<P, Basis::null, A, B>;
-  Mv<T, Tab::result_set> r;
-  if constexpr (Tab::n_slots > 0) expand_product<Tab>(a.data(), b.data(), r.data());
-  return r;
+  using Tab = ProductTable<P, Basis::null, A, B, Q>;
+  if constexpr (Tab::n_slots > 0) {
+    return Mv<T, Tab::result_set>(expand_product<Tab>(a.coeffs(), b.coeffs()));
+  } else {
+    return Mv<T, Tab::result_set>();
+  }
 }
 }  // namespace detail
 
@@ -288,6 +290,18 @@ constexpr auto dual(const Mv<T, S>& a) { return a * blade<31u, T>(T(1)); }
 /// undual(A) = A I.
 template <class T, BladeSet S>
 constexpr auto undual(const Mv<T, S>& a) { return a * pseudoscalar<T>(); }
+
+/// dual(a ∧ b) and undual(a ∧ b) as one product: the dual's signs folded
+/// into the wedge's terms (detail::Post), the same numbers up to the sign of
+/// a zero. Use them where a loop of meets should vectorise.
+template <class T, BladeSet A, BladeSet B>
+constexpr auto dual_outer(const Mv<T, A>& a, const Mv<T, B>& b) {
+  return detail::product<detail::Product::outer, T, A, B, detail::Post::dual>(a, b);
+}
+template <class T, BladeSet A, BladeSet B>
+constexpr auto undual_outer(const Mv<T, A>& a, const Mv<T, B>& b) {
+  return detail::product<detail::Product::outer, T, A, B, detail::Post::undual>(a, b);
+}
 
 /// Squared norm ⟨X X̃⟩₀. Signed: negative for imaginary rounds and for
 /// vectors with a dominant e− part.

@@ -156,11 +156,22 @@ std::optional<Sphere<T>> sphere_through(const Point<T>& a, const Point<T>& b, co
 namespace fast {
 /// The plain construction as the peers compute it: dual(a∧b∧c∧d) about the
 /// global origin, not normalised, not checked (coplanar points give weight 0,
-/// i.e. the plane through them; collinear ones zero). Loses ~ε|x|² far from
-/// the origin.
+/// i.e. the plane through them; collinear ones zero). For unit-weight points
+/// (what point() makes) it is evaluated as a∧(b − a)∧(c − a)∧(d − a), the
+/// same multivector: the differences have no e0 part, which leaves 28
+/// products instead of 70 (the e∞ parts of the differences are still
+/// differences of ½|x|², so it loses ~ε|x|²/ρ far from the origin, less than
+/// the term-by-term wedge but quadratically all the same).
 template <class T>
 constexpr Sphere<T> sphere_through(const Point<T>& a, const Point<T>& b, const Point<T>& c, const Point<T>& d) {
   using B = typename Point<T>::Base;
+  if (a.weight() == T(1) && b.weight() == T(1) && c.weight() == T(1) && d.weight() == T(1)) {
+    using E = Mv<T, blades::plane>;  // e1, e2, e3, e∞
+    const auto diff = [&a](const Point<T>& x) { return E({x[0] - a[0], x[1] - a[1], x[2] - a[2], x[4] - a[4]}); };
+    const auto t = (diff(b) ^ diff(c)) ^ diff(d);  // e123, e12∞, e13∞, e23∞
+    const E ae({a[0], a[1], a[2], a[4]});
+    return Sphere<T>(dual_outer(ae, t) + dual_outer(e0<T>(), t));  // a = ae + e0
+  }
   const auto opns = ((static_cast<const B&>(a) ^ static_cast<const B&>(b)) ^ static_cast<const B&>(c)) ^
                     static_cast<const B&>(d);
   return Sphere<T>(dual(opns).template project<blades::vector>());

@@ -13,6 +13,8 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
+#include <type_traits>
 #include <utility>
 
 #include "horopter/cga/blade.hpp"
@@ -62,7 +64,36 @@ inline constexpr auto kPairTable = [] {
   return t;
 }();
 
-template <Product P, Basis B, BladeSet SA, BladeSet SB>
+/// A signed blade permutation applied to a product's result, folded into its
+/// table: dual (X ↦ X e12345 in the null basis, i.e. X I⁻¹) or undual
+/// (X ↦ −X e12345 = X I). Each null blade maps to one blade with ±1, so
+/// dual(a ∘ b) keeps the term count of a ∘ b, and the sign lands on each
+/// term instead of negating a computed sum (−(x − y) is not y − x for
+/// x = y in IEEE arithmetic, so the compiler must keep the negation, and a
+/// loop that mixes negated and plain lanes is not vectorised across
+/// iterations).
+enum class Post : std::uint8_t { none, dual, undual };
+
+/// The terms of blade pair (a, b) under product P followed by Q.
+template <Product P, Basis B, Post Q>
+constexpr PairTerms pair_terms(unsigned a, unsigned b) {
+  const PairTerms& t = kPairTable<P, B>[a * 32 + b];
+  if constexpr (Q == Post::none) {
+    return t;
+  } else {
+    static_assert(B == Basis::null, "dual folding is defined for the null basis");
+    PairTerms r = t;
+    for (int k = 0; k < t.n; ++k) {
+      const PairTerms& d = kPairTable<Product::geometric, B>[t.blade[static_cast<std::size_t>(k)] * 32u + 31u];
+      if (d.n != 1) throw "dual of a null blade is not one blade";  // not a constant expression: fails to compile
+      r.blade[static_cast<std::size_t>(k)] = d.blade[0];
+      r.coef[static_cast<std::size_t>(k)] = (Q == Post::dual ? 1.0 : -1.0) * d.coef[0] * t.coef[static_cast<std::size_t>(k)];
+    }
+    return r;
+  }
+}
+
+template <Product P, Basis B, BladeSet SA, BladeSet SB, Post Q = Post::none>
 struct ProductTable {
   struct Stats {
     BladeSet set = 0;
@@ -72,7 +103,7 @@ struct ProductTable {
     Stats s{};
     for (int i = 0; i < set_size(SA); ++i) {
       for (int j = 0; j < set_size(SB); ++j) {
-        const PairTerms& pt = kPairTable<P, B>[set_blade(SA, i) * 32 + set_blade(SB, j)];
+        const PairTerms pt = pair_terms<P, B, Q>(set_blade(SA, i), set_blade(SB, j));
         for (int k = 0; k < pt.n; ++k) {
           s.set |= (BladeSet{1} << pt.blade[static_cast<std::size_t>(k)]);
           ++s.n;
@@ -97,7 +128,7 @@ struct ProductTable {
     std::array<int, n_slots + 1> count{};
     for (int i = 0; i < set_size(SA); ++i)
       for (int j = 0; j < set_size(SB); ++j) {
-        const PairTerms& pt = kPairTable<P, B>[set_blade(SA, i) * 32 + set_blade(SB, j)];
+        const PairTerms pt = pair_terms<P, B, Q>(set_blade(SA, i), set_blade(SB, j));
         for (int k = 0; k < pt.n; ++k) ++count[static_cast<std::size_t>(slot_of[pt.blade[static_cast<std::size_t>(k)]] + 1)];
       }
     for (int s = 0; s < n_slots; ++s) count[static_cast<std::size_t>(s + 1)] += count[static_cast<std::size_t>(s)];
@@ -105,7 +136,7 @@ struct ProductTable {
     std::array<int, n_slots + 1> fill = count;
     for (int i = 0; i < set_size(SA); ++i)
       for (int j = 0; j < set_size(SB); ++j) {
-        const PairTerms& pt = kPairTable<P, B>[set_blade(SA, i) * 32 + set_blade(SB, j)];
+        const PairTerms pt = pair_terms<P, B, Q>(set_blade(SA, i), set_blade(SB, j));
         for (int k = 0; k < pt.n; ++k) {
           const int slot = slot_of[pt.blade[static_cast<std::size_t>(k)]];
           l.terms[static_cast<std::size_t>(fill[static_cast<std::size_t>(slot)]++)] =
@@ -120,8 +151,9 @@ struct ProductTable {
 /// constants of a static constexpr table, so the optimiser folds the ±1
 /// coefficients away; indexing the table inside one fold (instead of one
 /// function template per term) keeps compile times low.
-template <class Tab, int Slot, class T, std::size_t... I>
-constexpr T product_slot(const T* a, const T* b, std::index_sequence<I...>) {
+template <class Tab, int Slot, class A, class B, std::size_t... I>
+constexpr auto product_slot(const A& a, const B& b, std::index_sequence<I...>) {
+  using T = std::remove_cvref_t<decltype(a[0])>;
   constexpr int off = Tab::layout.offset[Slot];
   return (... + (static_cast<T>(Tab::layout.terms[off + static_cast<int>(I)].coef) *
                  (a[Tab::layout.terms[off + static_cast<int>(I)].ia] * b[Tab::layout.terms[off + static_cast<int>(I)].ib])));
@@ -134,6 +166,20 @@ constexpr void expand_product(const T* a, const T* b, T* r) {
     ((r[S] = product_slot<Tab, static_cast<int>(S)>(
           a, b, std::make_index_sequence<static_cast<std::size_t>(Tab::layout.offset[S + 1] - Tab::layout.offset[S])>{})),
      ...);
+  }(std::make_index_sequence<static_cast<std::size_t>(Tab::n_slots)>{});
+}
+
+/// The same sums returned by value, the operands taken by reference to their
+/// arrays: a chain of products (a wedge, then a dual) then leaves no
+/// temporary whose address is taken, so GCC keeps the intermediate in
+/// registers and can vectorise a loop of such chains across iterations
+/// (through a pointer to a stack temporary it cannot).
+template <class Tab, class T, std::size_t NA, std::size_t NB>
+constexpr std::array<T, static_cast<std::size_t>(Tab::n_slots)> expand_product(const std::array<T, NA>& a,
+                                                                               const std::array<T, NB>& b) {
+  return [&]<std::size_t... S>(std::index_sequence<S...>) {
+    return std::array<T, sizeof...(S)>{product_slot<Tab, static_cast<int>(S)>(
+        a, b, std::make_index_sequence<static_cast<std::size_t>(Tab::layout.offset[S + 1] - Tab::layout.offset[S])>{})...};
   }(std::make_index_sequence<static_cast<std::size_t>(Tab::n_slots)>{});
 }
 
