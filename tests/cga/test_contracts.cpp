@@ -262,3 +262,28 @@ TEST(DebugAssertions, UnitFormulasRejectScaledVersorsInDebugBuilds) {
   EXPECT_LE(max_diff(apply(m2, point(0.0, 0.0, 0.0)).euclidean(), Vec3d{1, 0, 0}), 1e-15);
   EXPECT_LE(max_diff(orthogonalize(m2).transform(Vec3d{0, 0, 0}), Vec3d{1, 0, 0}), 1e-15);
 }
+
+// PointPair::points() against the points it was made of: both in order,
+// of weight exactly 1, for pairs of any (positive) scale, up to 100 m out.
+// (points() works on the global-origin wedge a∧b, whose coefficients carry
+// ½|x|² x: at 10 km it loses up to 9e-5 m for points 0.5 m apart, more than
+// ε|x|²; not a local-origin construction yet.)
+TEST(PointPairPoints, TheTwoPointsInOrderWithWeightOne) {
+  Rng<double> rng(207);
+  for (const double off : {0.0, 1.0, 1e2}) {
+    for (int k = 0; k < 10; ++k) {
+      const Vec3d x = rng.unit3() * off + rng.vec3(1), y = x + rng.unit3() * (0.5 + rng.uniform(0, 1));
+      for (const double w : {1.0, 1e-3, 1e3}) {
+        const PointPair<double> pp(PointPair<double>::Base(point_pair(point(x), point(y))) * w);
+        const auto ps = pp.points();
+        ASSERT_TRUE(ps.has_value());
+        EXPECT_EQ(ps->first.weight(), 1.0);
+        EXPECT_EQ(ps->second.weight(), 1.0);
+        const double tol = 64 * eps * (1 + off * off);
+        EXPECT_LE(norm(ps->first.euclidean() - x), tol) << off << " " << w;
+        EXPECT_LE(norm(ps->second.euclidean() - y), tol) << off << " " << w;
+        EXPECT_NEAR(ps->first[4], 0.5 * dot(x, x), tol * (1 + off)) << off << " " << w;
+      }
+    }
+  }
+}

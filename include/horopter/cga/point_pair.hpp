@@ -48,7 +48,12 @@ class PointPair : public Mv<T, blades::bivector> {
   /// a circle lying on a sphere, say: e∞⌋P = 0). A tangent pair (P² within
   /// `tangent_tol` of zero relative to (e∞⌋P)⁴) gives the touching point
   /// twice. With c = e∞⌋P and r = √P², the vector parts of (P ∓ r)c are
-  /// P⌊c ∓ r c: one right contraction, no full product.
+  /// P⌊c ∓ r c: one right contraction, no full product. Each point is
+  /// divided by its weight coefficient by coefficient, straight into the
+  /// result: built from whole Points (p *= 1/w, then the pair), GCC assembles
+  /// the 88-byte result on the stack from stores of other widths than the
+  /// loads that copy it out, and the store-forwarding stall tripled the cost
+  /// of a call it does not inline (33 against 10 ns).
   [[nodiscard]] std::optional<std::pair<Point<T>, Point<T>>> points(T tangent_tol = T(0)) const {
     const auto c = carrier();
     const T c2 = scalar_product(c, c);
@@ -63,9 +68,12 @@ class PointPair : public Mv<T, blades::bivector> {
     }
     const T r = std::sqrt(p2);
     const auto pc = rc(base(), c).template project<blades::vector>();
-    const auto rcv = c * r;
-    const Point<T> a(pc - rcv), b(pc + rcv);
-    return std::pair<Point<T>, Point<T>>(a.normalized(), b.normalized());
+    using V = typename Point<T>::Base;
+    const T ia = T(1) / (pc[3] - r * c[3]), ib = T(1) / (pc[3] + r * c[3]);  // the e0 (weight) slot
+    return std::optional<std::pair<Point<T>, Point<T>>>(
+        std::in_place,
+        Point<T>(V({(pc[0] - r * c[0]) * ia, (pc[1] - r * c[1]) * ia, (pc[2] - r * c[2]) * ia, T(1), (pc[4] - r * c[4]) * ia})),
+        Point<T>(V({(pc[0] + r * c[0]) * ib, (pc[1] + r * c[1]) * ib, (pc[2] + r * c[2]) * ib, T(1), (pc[4] + r * c[4]) * ib})));
   }
 
  private:
