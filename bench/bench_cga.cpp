@@ -267,6 +267,28 @@ void cga_sphere_from_points_fast(benchmark::State& st) {
     out[i] = fast::sphere_through(in.points[i], in.points[i + 1], in.points[i + 2], in.points[i + 3]);
   });
 }
+// The term-by-term wedges, as the peers write them (what cga::fast computed
+// before it took differences / folded the dual): context for both.
+void cga_sphere_from_points_wedge(benchmark::State& st) {
+  const auto& in = inputs();
+  using B = Point<double>::Base;
+  std::vector<Sphere<double>> out(kN);
+  run_ops(st, out, [&](std::size_t i) {
+    const B& a = in.points[i];
+    const B& b = in.points[i + 1];
+    const B& c = in.points[i + 2];
+    const B& d = in.points[i + 3];
+    out[i] = Sphere<double>(dual(((a ^ b) ^ c) ^ d).project<blades::vector>());
+  });
+}
+void cga_meet_sphere_sphere_wedge(benchmark::State& st) {
+  const auto& in = inputs();
+  using B = Sphere<double>::Base;
+  std::vector<Circle<double>> out(kN);
+  run_ops(st, out, [&](std::size_t i) {
+    out[i] = Circle<double>(dual(B(in.spheres[i]) ^ B(in.spheres[i + 1])).project<blades::trivector>());
+  });
+}
 void cga_circle_from_points(benchmark::State& st) {
   const auto& in = inputs();
   std::vector<std::optional<Circle<double>>> out(kN);
@@ -333,6 +355,21 @@ void cga_point_pair_points(benchmark::State& st) {
   }
   st.SetItemsProcessed(static_cast<int64_t>(st.iterations() * kN));
 }
+// The same call where the compiler does not inline it (as in a program that
+// calls points() from several places).
+[[gnu::noinline]] std::optional<std::pair<Point<double>, Point<double>>> points_call(const PointPair<double>& p) {
+  return p.points();
+}
+void cga_point_pair_points_call(benchmark::State& st) {
+  const auto& in = inputs();
+  std::vector<std::optional<std::pair<Point<double>, Point<double>>>> out(kN);
+  for (auto _ : st) {
+    for (std::size_t i = 0; i < kN; ++i) out[i] = points_call(in.pairs[i]);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  st.SetItemsProcessed(static_cast<int64_t>(st.iterations() * kN));
+}
 void cga_motor_log(benchmark::State& st) {
   const auto& in = inputs();
   std::vector<Twist<double>> out(kN);
@@ -371,15 +408,18 @@ BENCHMARK(baseline_dense_table_geometric)->Name("baseline/dense_table_geometric"
 BENCHMARK(cga_dense_geometric_unrolled)->Name("cga/dense_geometric_unrolled");
 BENCHMARK(cga_sphere_from_points)->Name("cga/sphere_from_points");
 BENCHMARK(cga_sphere_from_points_fast)->Name("cga/sphere_from_points_fast");
+BENCHMARK(cga_sphere_from_points_wedge)->Name("cga/sphere_from_points_wedge");
 BENCHMARK(cga_circle_from_points)->Name("cga/circle_from_points");
 BENCHMARK(cga_circle_from_points_fast)->Name("cga/circle_from_points_fast");
 BENCHMARK(cga_plane_from_points)->Name("cga/plane_from_points");
 BENCHMARK(cga_plane_from_points_fast)->Name("cga/plane_from_points_fast");
 BENCHMARK(cga_meet_sphere_sphere)->Name("cga/meet_sphere_sphere");
 BENCHMARK(cga_meet_sphere_sphere_fast)->Name("cga/meet_sphere_sphere_fast");
+BENCHMARK(cga_meet_sphere_sphere_wedge)->Name("cga/meet_sphere_sphere_wedge");
 BENCHMARK(cga_meet_plane_sphere)->Name("cga/meet_plane_sphere");
 BENCHMARK(cga_meet_plane_sphere_fast)->Name("cga/meet_plane_sphere_fast");
 BENCHMARK(cga_point_pair_points)->Name("cga/point_pair_points");
+BENCHMARK(cga_point_pair_points_call)->Name("cga/point_pair_points_call");
 BENCHMARK(cga_motor_log)->Name("cga/motor_log");
 BENCHMARK(cga_motor_exp)->Name("cga/motor_exp");
 
