@@ -167,6 +167,23 @@ TEST(FastPaths, SphereThroughPointsOfAnyWeight) {
     EXPECT_LE(max_diff(weighted.normalized(), unit.normalized()), 1e-9);
     EXPECT_GT(weighted.weight() * unit.weight(), 0.0);  // same orientation
   }
+  // in float: the same sphere as the double construction from the same points
+  Rng<float> rf(208);
+  using Bf = Point<float>::Base;
+  for (int k = 0; k < 30; ++k) {
+    const Vec3<float> x[4] = {rf.vec3(2), rf.vec3(2), rf.vec3(2), rf.vec3(2)};
+    const auto sd = sphere_through(point(Vec3d{x[0].x, x[0].y, x[0].z}), point(Vec3d{x[1].x, x[1].y, x[1].z}),
+                                   point(Vec3d{x[2].x, x[2].y, x[2].z}), point(Vec3d{x[3].x, x[3].y, x[3].z}));
+    if (!sd || sd->radius() > 20) continue;  // a badly shaped draw
+    const Sphere<float> sf = fast::sphere_through(point(x[0]), point(x[1]), point(x[2]), point(x[3]));
+    const Sphere<float> sp(dual(((Bf(point(x[0])) ^ Bf(point(x[1]))) ^ Bf(point(x[2]))) ^ Bf(point(x[3])))
+                               .template project<blades::vector>());
+    const Vec3<float> cf = sf.normalized().centre(), cp = sp.normalized().centre();
+    const Vec3d c = sd->centre();
+    const double tol = 1e-4 * (1 + sd->radius() * sd->radius());
+    EXPECT_LE(norm(Vec3d{cf.x, cf.y, cf.z} - c), tol) << k;
+    EXPECT_LE(norm(Vec3d{cp.x, cp.y, cp.z} - c), tol) << k;
+  }
 }
 
 // meet(sphere, sphere) from the centre difference, against the analytic
