@@ -19,8 +19,8 @@ namespace horopter::slam {
 using Vec2 = Eigen::Vector2d;
 using Mat23 = Eigen::Matrix<double, 2, 3>;
 
-/// R of a_T_b (x_a = R x_b + t) as an Eigen matrix.
-[[nodiscard]] inline Mat3 rotation_of(const cga::Motord& a_T_b) { return cga::to_eigen(a_T_b.rotation_matrix()); }
+/// R of a_T_b (x_a = R x_b + t) as an Eigen matrix: the camera module's conversion.
+[[nodiscard]] inline Mat3 rotation_of(const cga::Motord& a_T_b) { return camera::rotation_matrix(a_T_b); }
 /// t of a_T_b as an Eigen vector.
 [[nodiscard]] inline Vec3 translation_of(const cga::Motord& a_T_b) { return cga::to_eigen(a_T_b.translation()); }
 /// x_a = a_T_b x_b.
@@ -28,12 +28,8 @@ using Mat23 = Eigen::Matrix<double, 2, 3>;
   return cga::to_eigen(a_T_b.transform(cga::to_vec3(x_b)));
 }
 
-/// True when every coefficient of the motor is finite.
-[[nodiscard]] inline bool is_finite(const cga::Motord& m) {
-  for (int i = 0; i < 8; ++i)
-    if (!std::isfinite(m[i])) return false;
-  return true;
-}
+/// True when every coefficient of the motor is finite (the core's check).
+[[nodiscard]] inline bool is_finite(const cga::Motord& m) { return cga::is_finite(m); }
 
 /// The primary pair of a rig as the measurement model uses it: the two camera
 /// models and head_T_camera as (R, t), converted once per rig rather than per
