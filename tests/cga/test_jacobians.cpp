@@ -107,6 +107,41 @@ TEST(Jacobians, ExpAndLogRightAndLeft) {
   }
 }
 
+// The public SO(3) Jacobians against the rotors' own numerical derivatives:
+// Exp(ω + δ) ≈ Exp(Jl δ) Exp(ω) ≈ Exp(ω) Exp(Jr δ), small and large angles,
+// both signs of the rotation.
+TEST(Jacobians, So3LeftAndRightJacobians) {
+  Rng<double> rng(45);
+  for (int n = 0; n < 30; ++n) {
+    const double scale = n < 5 ? 1e-5 : (n < 10 ? 1e-2 : 1.5);
+    const Vec3d w = rng.vec3(scale) * (n % 2 == 0 ? 1.0 : -1.0);
+    const Rotor<double> r = exp_rotor(w);
+    Mat3<double> Nl, Nr;
+    for (int k = 0; k < 3; ++k) {
+      Vec3d d{};
+      d[k] = kH;
+      const Vec3d l = (log(exp_rotor(w + d) * r.inverse()) - log(exp_rotor(w - d) * r.inverse())) / (2 * kH);
+      const Vec3d g = (log(r.inverse() * exp_rotor(w + d)) - log(r.inverse() * exp_rotor(w - d))) / (2 * kH);
+      for (int i = 0; i < 3; ++i) {
+        Nl(i, k) = l[i];
+        Nr(i, k) = g[i];
+      }
+    }
+    const Mat3<double> Jl = so3_left_jacobian(w), Jr = so3_right_jacobian(w);
+    expect_jacobian_near(Jl, Nl, "so3 Jl");
+    expect_jacobian_near(Jr, Nr, "so3 Jr");
+    expect_jacobian_near(Jr, transpose(Jl), "Jr = Jl^T");
+    expect_jacobian_near(Jl * so3_left_jacobian_inverse(w), Mat3<double>::identity(), "Jl Jl^-1");
+    expect_jacobian_near(Jr * so3_right_jacobian_inverse(w), Mat3<double>::identity(), "Jr Jr^-1");
+    // the SE(3) Jacobian's diagonal blocks are these
+    const Mat6<double> J6 = left_jacobian(Twist<double>{rng.vec3(1), w});
+    Mat3<double> b;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) b(i, j) = J6(i + 3, j + 3);
+    expect_jacobian_near(b, Jl, "Jl block of the SE(3) Jl");
+  }
+}
+
 TEST(Jacobians, Orthogonalisation) {
   Rng<double> rng(44);
   for (int n = 0; n < 20; ++n) {

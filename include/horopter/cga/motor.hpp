@@ -335,21 +335,6 @@ T so3_jl_inverse_coeff(T theta, T cos_h, T sin_h) {
   return (T(1) - (theta / 2) * cos_h / sin_h) / t2;
 }
 
-template <class T>
-Mat3<T> so3_left_jacobian(const Vec3<T>& w) {
-  const So3Coeffs<T> k = so3_coeffs(norm(w));
-  const Mat3<T> W = hat(w);
-  return Mat3<T>::identity() + W * k.a + (W * W) * k.b;
-}
-
-template <class T>
-Mat3<T> so3_left_jacobian_inverse(const Vec3<T>& w) {
-  const T theta = norm(w);
-  const T c = so3_jl_inverse_coeff(theta, std::cos(theta / 2), std::sin(theta / 2));
-  const Mat3<T> W = hat(w);
-  return Mat3<T>::identity() - W * T(0.5) + (W * W) * c;
-}
-
 /// Barfoot's Q(ρ, ω) block of the SE(3) left Jacobian.
 template <class T>
 Mat3<T> se3_q(const Vec3<T>& rho, const Vec3<T>& w) {
@@ -374,11 +359,43 @@ Mat3<T> se3_q(const Vec3<T>& rho, const Vec3<T>& w) {
 
 }  // namespace detail
 
+/// SO(3) left Jacobian of the rotation vector ω, θ = |ω| (Solà, Deray,
+/// Atchuthan, "A micro Lie theory for state estimation in robotics", 2018,
+/// Eq. 145):
+///
+///     Jl(ω) = I + (1 − cos θ)/θ² ω^ + (θ − sin θ)/θ³ ω^²,
+///
+/// so that Exp(ω + δ) ≈ Exp(Jl(ω) δ) Exp(ω); it is also the V(ω) of the SE(3)
+/// exponential, t = Jl(ω) ρ. Series to θ⁸ below detail::kSeriesThreshold.
+template <class T>
+Mat3<T> so3_left_jacobian(const Vec3<T>& omega) {
+  const detail::So3Coeffs<T> k = detail::so3_coeffs(norm(omega));
+  const Mat3<T> W = hat(omega);
+  return Mat3<T>::identity() + W * k.a + (W * W) * k.b;
+}
+/// SO(3) right Jacobian Jr(ω) = Jl(−ω) = Jl(ω)ᵀ (Solà et al., Eq. 143):
+/// Exp(ω + δ) ≈ Exp(ω) Exp(Jr(ω) δ).
+template <class T>
+Mat3<T> so3_right_jacobian(const Vec3<T>& omega) { return so3_left_jacobian(-omega); }
+/// Jl(ω)⁻¹ = I − ½ ω^ + (1/θ² − (1 + cos θ)/(2θ sin θ)) ω^² (Solà et al.,
+/// Eq. 146; the coefficient as (1 − (θ/2) cot(θ/2))/θ², series below the
+/// threshold). Singular at θ = 2π.
+template <class T>
+Mat3<T> so3_left_jacobian_inverse(const Vec3<T>& omega) {
+  const T theta = norm(omega);
+  const T c = detail::so3_jl_inverse_coeff(theta, std::cos(theta / 2), std::sin(theta / 2));
+  const Mat3<T> W = hat(omega);
+  return Mat3<T>::identity() - W * T(0.5) + (W * W) * c;
+}
+/// Jr(ω)⁻¹ = Jl(−ω)⁻¹.
+template <class T>
+Mat3<T> so3_right_jacobian_inverse(const Vec3<T>& omega) { return so3_left_jacobian_inverse(-omega); }
+
 /// SE(3) left Jacobian Jl(ξ) in (ρ, ω) order: [[Jl(ω), Q(ρ,ω)], [0, Jl(ω)]].
 template <class T>
 Mat6<T> left_jacobian(const Twist<T>& xi) {
   Mat6<T> J;
-  const Mat3<T> Jw = detail::so3_left_jacobian(xi.omega);
+  const Mat3<T> Jw = so3_left_jacobian(xi.omega);
   J.set_block(0, 0, Jw);
   J.set_block(3, 3, Jw);
   J.set_block(0, 3, detail::se3_q(xi.rho, xi.omega));
@@ -391,7 +408,7 @@ Mat6<T> right_jacobian(const Twist<T>& xi) { return left_jacobian(Twist<T>{-xi.r
 template <class T>
 Mat6<T> left_jacobian_inverse(const Twist<T>& xi) {
   Mat6<T> J;
-  const Mat3<T> Ji = detail::so3_left_jacobian_inverse(xi.omega);
+  const Mat3<T> Ji = so3_left_jacobian_inverse(xi.omega);
   J.set_block(0, 0, Ji);
   J.set_block(3, 3, Ji);
   J.set_block(0, 3, -(Ji * detail::se3_q(xi.rho, xi.omega) * Ji));

@@ -125,11 +125,13 @@ inline Vec3 so3_log(const Mat3& r) {
   return cga::to_eigen(cga::log(cga::Motord::from_matrix(cga::from_eigen(r), {}).rotor()));
 }
 
-/// Left Jacobian of SO(3) (the V matrix of the SE(3) exponential): the core's.
-inline Mat3 so3_left_jacobian(const Vec3& phi) { return cga::to_eigen(cga::detail::so3_left_jacobian(cga::to_vec3(phi))); }
+/// Left Jacobian of SO(3) (the V matrix of the SE(3) exponential): the core's
+/// cga::so3_left_jacobian on Eigen types.
+inline Mat3 so3_left_jacobian(const Vec3& phi) { return cga::to_eigen(cga::so3_left_jacobian(cga::to_vec3(phi))); }
 
-/// Right Jacobian of SO(3): Exp(phi + d) ~ Exp(phi) Exp(J_r(phi) d); J_r(phi) = J_l(-phi).
-inline Mat3 so3_right_jacobian(const Vec3& phi) { return so3_left_jacobian(-phi); }
+/// Right Jacobian of SO(3): Exp(phi + d) ~ Exp(phi) Exp(J_r(phi) d); the
+/// core's cga::so3_right_jacobian (J_r(phi) = J_l(-phi)).
+inline Mat3 so3_right_jacobian(const Vec3& phi) { return cga::to_eigen(cga::so3_right_jacobian(cga::to_vec3(phi))); }
 
 /// Derivative of the body-frame rotation error theta = 2 vec(q0* (x) q) with
 /// respect to q at q = q0 (3x4): the map from a quaternion perturbation to the
