@@ -431,6 +431,50 @@ TYPED_TEST(FarFromOrigin, MeetOfTwoSpheres) {
   }
 }
 
+// PointPair::points() of point_pair(a, b), points 0.5 m apart. The centre
+// is read about itself: error <= k ε (|c| + ρ). The half-distance ρ is held
+// by the pair only as the part of m·D beyond |c|²|D|² (point_pair.hpp), so ρ²
+// is fixed to δ = 8 ε (|c|² + ρ²) and ρ to min(δ/ρ, √δ): that part of the
+// bound grows with |c|² for any evaluation (2.8e-6 m at 10 km in double; in
+// float the pair cannot hold ρ = 0.25 m beyond ~1 km, and may be imaginary
+// there: std::nullopt is accepted only where ρ² <= δ). The global-origin
+// reading lost 9e-5 m at 10 km in double.
+TYPED_TEST(FarFromOrigin, PointPairPoints) {
+  using T = TypeParam;
+  Rng<double> rng(110);
+  int resolved = 0;
+  for (double dist : kDistances) {
+    for (int k = 0; k < 50; ++k) {
+      const Vec3<T> x = rounded<T>(L(rng.unit3() * dist) + L(rng.vec3(1)));
+      const Vec3<T> y = rounded<T>(L(x) + L(rng.unit3() * 0.5));
+      const V3L X = L(x), Y = L(y), mid = (X + Y) * 0.5L;
+      const double rho = static_cast<double>(norml(Y - X) / 2), c = static_cast<double>(norml(mid));
+      const PointPair<T> pp = point_pair(point(x), point(y));
+      EXPECT_LE(static_cast<double>(distl(pp.centre(), mid)), kBound * eps<T>() * (c + rho)) << dist;
+      const double delta = 8 * eps<T>() * (c * c + rho * rho);
+      const double tol = kBound * eps<T>() * (c + rho) + std::min(delta / rho, std::sqrt(delta));
+      for (const T scale : {T(1), T(-2)}) {  // a negative scale swaps the order
+        const auto ps = PointPair<T>(typename PointPair<T>::Base(pp) * scale).points();
+        if (!ps) {
+          EXPECT_LE(rho * rho, delta) << dist << ": only a pair that cannot hold its separation may be imaginary";
+          continue;
+        }
+        const V3L& first = scale > T(0) ? X : Y;
+        const V3L& second = scale > T(0) ? Y : X;
+        EXPECT_LE(static_cast<double>(distl(ps->first.euclidean(), first)), tol) << dist;
+        EXPECT_LE(static_cast<double>(distl(ps->second.euclidean(), second)), tol) << dist;
+        EXPECT_EQ(ps->first.weight(), T(1));
+        EXPECT_EQ(ps->second.weight(), T(1));
+        const Vec3<T> a = ps->first.euclidean();
+        EXPECT_NEAR(static_cast<double>(ps->first[4]), 0.5 * static_cast<double>(dot(a, a)),
+                    4 * eps<T>() * static_cast<double>(dot(a, a)));
+        if (rho * rho > delta) ++resolved;
+      }
+    }
+  }
+  EXPECT_GE(resolved, 200);  // double: every distance; float: 1 and 100 m
+}
+
 // ---------------------------------------------------------------------------
 // 4. Degeneracy decided relative to the points' spread
 

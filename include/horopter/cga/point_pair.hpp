@@ -6,9 +6,10 @@
 /// P² is a scalar: (a·b)² > 0 for a real pair, 0 for a tangent (degenerate)
 /// pair, < 0 for an imaginary pair. With e∞⌋P = a − b (unit weights),
 ///
-///     (P − √P²)(e∞⌋P) = −2k a,   (P + √P²)(e∞⌋P) = −2k b,   k = −a·b,
+///     (P − √P²)(e∞⌋P) = −2k a,   (P + √P²)(e∞⌋P) = −2k b,   k = −a·b;
 ///
-/// which points() normalises (derivation in docs/conventions.md).
+/// points() computes the same two points from the coefficients about the
+/// pair's centre instead (derivation in docs/conventions.md).
 
 #include <cmath>
 #include <optional>
@@ -39,26 +40,40 @@ class PointPair : public Mv<T, blades::bivector> {
     return r2 >= T(0) ? std::sqrt(r2) : -std::sqrt(-r2);
   }
   [[nodiscard]] constexpr bool is_imaginary() const { return square() < T(0); }
-  /// Centre (midpoint): P e∞ P, normalised.
+  /// Centre (midpoint), from the pair's coefficients (see points()): no
+  /// product, one division; real, tangent and imaginary pairs alike.
   [[nodiscard]] constexpr Vec3<T> centre() const {
-    return Point<T>(((base() * einf<T>()) * base()).template project<blades::vector>()).euclidean();
+    const Parts k = parts();
+    return (cross(k.beta, k.d) - k.d * k.s) * (T(1) / dot(k.d, k.d));
   }
   /// The two points (P = first ∧ second, up to a positive scale), or
   /// std::nullopt when the pair is imaginary, or zero (the degenerate meet of
   /// a circle lying on a sphere, say: e∞⌋P = 0). A tangent pair (P² within
   /// `tangent_tol` of zero relative to (e∞⌋P)⁴) gives the touching point
-  /// twice. With c = e∞⌋P and r = √P², the vector parts of (P ∓ r)c are
-  /// P⌊c ∓ r c: one right contraction, no full product. Each point is
-  /// divided by its weight coefficient by coefficient, straight into the
-  /// result: built from whole Points (p *= 1/w, then the pair), GCC assembles
-  /// the 88-byte result on the stack from stores of other widths than the
-  /// loads that copy it out, and the store-forwarding stall tripled the cost
-  /// of a call it does not inline (33 against 10 ns).
+  /// twice.
+  ///
+  /// Read about the pair's own centre, not the origin. For P = λ a∧b with
+  /// a, b of Euclidean positions x, y (weight 1), midpoint M and
+  /// h = ½(x − y), the coefficients are
+  ///
+  ///     P = λ [x∧y + (x − y)∧e0 + m∧e∞ + S e0∧e∞],
+  ///     D = λ(x − y) = e∞⌋P's Euclidean part,  β = λ x×y = D×M,
+  ///     S = ½λ(|y|² − |x|²) = −D·M,  m = λ(½|y|²x − ½|x|²y),
+  ///
+  /// so M = (β×D − S D)/|D|² (β×D = |D|²M − (D·M)D) and, with
+  /// P² = S² − |β|² + 2 D·m = λ²|x − y|⁴/4, the points are M ± (√P²/|D|²) D
+  /// (the sign of λ picks the order), weight 1 and e∞ = ½|·|² exactly.
+  /// One division, one square root, no product of the algebra. The centre
+  /// costs ~ε|M|; the half-distance ρ comes from P² alone, and P holds ρ² only
+  /// as the part of m·D beyond |M|²|D|² (m = (|M|² + ρ²)D/2 − (M·D)M), so a
+  /// correctly rounded P fixes ρ to ~ε|M|²/ρ (ρ² to ~ε|M|²) and no evaluation
+  /// does better: in float, points 0.5 m apart are lost near 1 km. The
+  /// global-origin reading (P ∓ √P²)⌊(e∞⌋P) lost 9e-5 m at 10 km instead.
   [[nodiscard]] std::optional<std::pair<Point<T>, Point<T>>> points(T tangent_tol = T(0)) const {
-    const auto c = carrier();
-    const T c2 = scalar_product(c, c);
+    const Parts k = parts();
+    const T c2 = dot(k.d, k.d);
     if (!(c2 > T(0))) return std::nullopt;
-    T p2 = square();
+    T p2 = k.s * k.s - dot(k.beta, k.beta) + T(2) * dot(k.d, k.m);
     if (p2 < T(0)) {
       if (-p2 <= tangent_tol * c2 * c2) {
         p2 = T(0);
@@ -66,24 +81,47 @@ class PointPair : public Mv<T, blades::bivector> {
         return std::nullopt;
       }
     }
-    const T r = std::sqrt(p2);
-    const auto pc = rc(base(), c).template project<blades::vector>();
+    const T ic = T(1) / c2;
+    const Vec3<T> mid = (cross(k.beta, k.d) - k.d * k.s) * ic;
+    const Vec3<T> h = k.d * (std::sqrt(p2) * ic);
+    const Vec3<T> a = mid + h, b = mid - h;
     using V = typename Point<T>::Base;
-    const T ia = T(1) / (pc[3] - r * c[3]), ib = T(1) / (pc[3] + r * c[3]);  // the e0 (weight) slot
     return std::optional<std::pair<Point<T>, Point<T>>>(
-        std::in_place,
-        Point<T>(V({(pc[0] - r * c[0]) * ia, (pc[1] - r * c[1]) * ia, (pc[2] - r * c[2]) * ia, T(1), (pc[4] - r * c[4]) * ia})),
-        Point<T>(V({(pc[0] + r * c[0]) * ib, (pc[1] + r * c[1]) * ib, (pc[2] + r * c[2]) * ib, T(1), (pc[4] + r * c[4]) * ib})));
+        std::in_place, Point<T>(V({a.x, a.y, a.z, T(1), T(0.5) * dot(a, a)})),
+        Point<T>(V({b.x, b.y, b.z, T(1), T(0.5) * dot(b, b)})));
   }
 
  private:
+  /// The coefficients by blade (e12, e13, e23, e10, e20, e30, e1∞, e2∞, e3∞,
+  /// e0∞) as the vectors of points(): β = (e23, −e13, e12), D, m, S.
+  struct Parts {
+    Vec3<T> beta, d, m;
+    T s;
+  };
+  constexpr Parts parts() const {
+    const Base& p = *this;
+    return {{p[2], -p[1], p[0]}, {p[3], p[4], p[5]}, {p[6], p[7], p[8]}, p[9]};
+  }
   constexpr const Base& base() const { return *this; }
 };
 
-/// P = a∧b.
+/// P = a∧b. For points of weight 1 (what point() makes) the coefficients of
+/// PointPair::points() are written from e = y − x about a: β = x×e, D = −e,
+/// S = x·e + ½|e|², m = S x − ½|x|² e (the same multivector; each
+/// coefficient to a few ε of its own size, where the term-by-term wedge
+/// subtracts products of size |x|³). Other weights: the wedge.
 template <class T>
 constexpr PointPair<T> point_pair(const Point<T>& a, const Point<T>& b) {
   using B = typename Point<T>::Base;
+  if (a.weight() == T(1) && b.weight() == T(1)) {
+    const Vec3<T> x{a[0], a[1], a[2]};
+    const Vec3<T> e = Vec3<T>{b[0], b[1], b[2]} - x;
+    const Vec3<T> beta = cross(x, e);
+    const T s = dot(x, e) + T(0.5) * dot(e, e);
+    const Vec3<T> m = x * s - e * a[4];
+    using P = typename PointPair<T>::Base;
+    return PointPair<T>(P({beta.z, -beta.y, beta.x, -e.x, -e.y, -e.z, m.x, m.y, m.z, s}));
+  }
   return PointPair<T>(static_cast<const B&>(a) ^ static_cast<const B&>(b));
 }
 
