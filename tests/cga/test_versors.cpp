@@ -58,6 +58,45 @@ TEST(Motors, BatchFormEqualsPointByPoint) {
   EXPECT_NEAR(outf[4].euclidean().x, 1.0f + std::cos(0.5f) - 2.0f * std::sin(0.5f), 1e-5f);
 }
 
+// The Euclidean batch forms (array of Vec3, and three coordinate arrays)
+// against Eigen's Isometry3d and the sandwich, in place too, and in float.
+TEST(Motors, EuclideanBatchFormsEqualTheIsometryAndTheSandwich) {
+  Rng<double> rng(37);
+  const auto m = rng.motor_(3);
+  const Eigen::Isometry3d iso = to_isometry(m);
+  std::vector<Vec3d> in, out(41);
+  std::vector<double> x, y, z, ox(41), oy(41), oz(41);
+  for (int i = 0; i < 41; ++i) {
+    in.push_back(rng.vec3(4) * (i % 3 == 0 ? 1e3 : 1.0));
+    x.push_back(in.back().x);
+    y.push_back(in.back().y);
+    z.push_back(in.back().z);
+  }
+  transform_points(m, in.data(), out.data(), in.size());
+  transform_points(m, x.data(), y.data(), z.data(), ox.data(), oy.data(), oz.data(), x.size());
+  for (std::size_t i = 0; i < in.size(); ++i) {
+    const Vec3d ref = to_vec3(iso * to_eigen(in[i]));
+    const double tol = 1e-14 * (1 + norm(in[i]));
+    EXPECT_LE(max_diff(out[i], ref), tol) << i;
+    EXPECT_LE(max_diff(out[i], apply(m, point(in[i])).euclidean()), 4 * tol) << i;
+    EXPECT_LE(max_diff(Vec3d{ox[i], oy[i], oz[i]}, ref), tol) << i;
+  }
+  std::vector<Vec3d> same = in;  // in place
+  transform_points(m, same.data(), same.data(), same.size());
+  transform_points(m, x.data(), y.data(), z.data(), x.data(), y.data(), z.data(), x.size());
+  for (std::size_t i = 0; i < in.size(); ++i) {
+    EXPECT_EQ(max_diff(same[i], out[i]), 0.0) << i;
+    EXPECT_EQ(max_diff(Vec3d{x[i], y[i], z[i]}, Vec3d{ox[i], oy[i], oz[i]}), 0.0) << i;
+  }
+  const Motor<float> mf(rotor(Vec3f{0, 0, 1}, 0.5f), Vec3f{1, 0, 0});
+  std::vector<Vec3f> inf(3, Vec3f{1.0f, 2.0f, 3.0f}), outf(3);
+  transform_points(mf, inf.data(), outf.data(), 3);
+  EXPECT_NEAR(outf[2].x, 1.0f + std::cos(0.5f) - 2.0f * std::sin(0.5f), 1e-5f);
+  EXPECT_NEAR(outf[2].z, 3.0f, 1e-6f);
+  std::vector<Vec3d> none;  // n = 0 touches nothing
+  transform_points(m, none.data(), none.data(), 0);
+}
+
 TEST(Motors, SplitMatchesTheGenericProduct) {
   // R′ = ½ t R computed by the generic product, vs dual_rotor()
   Rng<double> rng(32);

@@ -637,4 +637,34 @@ void transform_points(const Motor<T>& m, const Point<T>* in, Point<T>* out, std:
   for (std::size_t i = 0; i < n; ++i) out[i] = mm(in[i]);
 }
 
+/// Applies one motor to n Euclidean points, out[i] = R in[i] + t (the same
+/// motion as M x M̃): the batch form for positions. The motor is converted
+/// once (MotorMatrix), then each point is the work of Eigen's
+/// Isometry3d × Vector3d: nine multiply-adds and three additions. in and
+/// out may be the same array (each point is read before it is written).
+template <class T>
+void transform_points(const Motor<T>& m, const Vec3<T>* in, Vec3<T>* out, std::size_t n) {
+  const MotorMatrix<T> mm(m);
+  for (std::size_t i = 0; i < n; ++i) out[i] = mm(in[i]);
+}
+
+/// The same for points stored as three coordinate arrays (structure of
+/// arrays): out_x[i], out_y[i], out_z[i] = R (x[i], y[i], z[i]) + t. Each
+/// coordinate is a contiguous run, so the loop vectorises across points (4
+/// doubles per AVX2 register, 8 with AVX-512). The outputs may be the inputs.
+template <class T>
+void transform_points(const Motor<T>& m, const T* x, const T* y, const T* z, T* out_x, T* out_y, T* out_z,
+                      std::size_t n) {
+  const MotorMatrix<T> mm(m);
+  const T r00 = mm.r(0, 0), r01 = mm.r(0, 1), r02 = mm.r(0, 2), r10 = mm.r(1, 0), r11 = mm.r(1, 1),
+          r12 = mm.r(1, 2), r20 = mm.r(2, 0), r21 = mm.r(2, 1), r22 = mm.r(2, 2);
+  const T tx = mm.t.x, ty = mm.t.y, tz = mm.t.z;
+  for (std::size_t i = 0; i < n; ++i) {
+    const T a = x[i], b = y[i], c = z[i];
+    out_x[i] = r00 * a + r01 * b + r02 * c + tx;
+    out_y[i] = r10 * a + r11 * b + r12 * c + ty;
+    out_z[i] = r20 * a + r21 * b + r22 * c + tz;
+  }
+}
+
 }  // namespace horopter::cga
