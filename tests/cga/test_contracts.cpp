@@ -144,6 +144,11 @@ TEST(FastPaths, DualOfTheWedgeIsOneProduct) {
     EXPECT_LE(max_diff(All(dual_outer(b, v1)), All(dual(b ^ v1))), 1e-15);
     EXPECT_LE(max_diff(All(undual_outer(t, v2)), All(undual(t ^ v2))), 1e-15);
     EXPECT_LE(max_diff(All(dual_outer(t, b)), All(dual(t ^ b))), 1e-15);
+    // Circle::from_ipns writes dual(K) slot by slot
+    const Vec3d bm = rng.vec3(2), N = rng.vec3(2), M = rng.vec3(2);
+    const double D = rng.uniform(-2, 2);
+    const Mv<double, blades::bivector> K({bm.z, -bm.y, bm.x, -N.x, -N.y, -N.z, M.x, M.y, M.z, D});
+    EXPECT_EQ(max_diff(All(Circle<double>::from_ipns(bm, N, M, D)), All(dual(K))), 0.0);
   }
   // a NaN input stays NaN in every slot it reaches
   auto v = rng.mv<blades::vector>();

@@ -57,10 +57,15 @@ class Circle : public Mv<T, blades::trivector> {
   /// The circle whose IPNS form is K = B + e0∧N + M∧e∞ + D e0∧e∞, the
   /// Euclidean bivector B given by its moment vector b (B = b I₃: b = c × n
   /// for B = c∧n). K is λ s∧π for N = λn.
+  /// The dual is written out slot by slot (as in from_centre_difference):
+  /// through the generic dual() GCC kept the negation of each negated sum
+  /// and the result went through a temporary (tested equal to
+  /// dual(k) in FastPaths.DualOfTheWedgeIsOneProduct).
   static constexpr Circle from_ipns(const Vec3<T>& b, const Vec3<T>& N, const Vec3<T>& M, T D) {
     // K = undual(C) in the null basis, slots [e12, e13, e23, e10, e20, e30, e1∞, e2∞, e3∞, e0∞]
-    const Mv<T, blades::bivector> k({b.z, -b.y, b.x, -N.x, -N.y, -N.z, M.x, M.y, M.z, D});
-    return Circle(dual(k).template project<blades::trivector>());
+    // = (b.z, −b.y, b.x, −N.x, −N.y, −N.z, M.x, M.y, M.z, D); its dual in the trivector slots
+    // [e123, e120, e130, e230, e12∞, e13∞, e23∞, e10∞, e20∞, e30∞]:
+    return Circle(Base({D, N.z, -N.y, N.x, M.z, -M.y, M.x, -b.x, -b.y, -b.z}));
   }
 
   /// The circle whose IPNS form is K = c∧u + e0∧u + (D c − σ u)∧e∞ + D e0∧e∞
