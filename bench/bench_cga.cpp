@@ -31,6 +31,8 @@ struct Inputs {
   std::vector<Eigen::Isometry3d> isos;
   std::vector<Point<double>> points;
   std::vector<Eigen::Vector3d> vecs;
+  std::vector<Vec3d> xs;              // the same points as Vec3d
+  std::vector<double> sx, sy, sz;     // and as three coordinate arrays
   std::vector<Sphere<double>> spheres;
   std::vector<Plane<double>> planes;
   std::vector<PointPair<double>> pairs;
@@ -50,6 +52,10 @@ struct Inputs {
       const Vec3d x = v3(3);
       points.push_back(point(x));
       vecs.push_back(to_eigen(x));
+      xs.push_back(x);
+      sx.push_back(x.x);
+      sy.push_back(x.y);
+      sz.push_back(x.z);
       spheres.push_back(sphere(v3(1), 1.0 + 0.5 * u(g)));
       planes.push_back(plane(normalized(v3(1) + Vec3d{0, 0, 1e-3}), 0.5 * u(g)));
       pairs.push_back(point_pair(point(v3(2)), point(v3(2))));
@@ -176,6 +182,33 @@ void cga_motor_apply_point_batch(benchmark::State& st) {
   }
   st.SetItemsProcessed(static_cast<int64_t>(st.iterations() * kBatch));
 }
+// The Euclidean batch forms: Vec3 in, Vec3 out (Isometry3d's work), and
+// three coordinate arrays.
+void cga_motor_apply_point_batch_vec3(benchmark::State& st) {
+  const auto& in = inputs();
+  std::vector<Vec3d> out(kBatch);
+  std::size_t k = 0;
+  for (auto _ : st) {
+    transform_points(in.motors[k++ % kN], in.xs.data(), out.data(), kBatch);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  st.SetItemsProcessed(static_cast<int64_t>(st.iterations() * kBatch));
+}
+void cga_motor_apply_point_batch_soa(benchmark::State& st) {
+  const auto& in = inputs();
+  std::vector<double> ox(kBatch), oy(kBatch), oz(kBatch);
+  std::size_t k = 0;
+  for (auto _ : st) {
+    transform_points(in.motors[k++ % kN], in.sx.data(), in.sy.data(), in.sz.data(), ox.data(), oy.data(), oz.data(),
+                     kBatch);
+    benchmark::DoNotOptimize(ox.data());
+    benchmark::DoNotOptimize(oy.data());
+    benchmark::DoNotOptimize(oz.data());
+    benchmark::ClobberMemory();
+  }
+  st.SetItemsProcessed(static_cast<int64_t>(st.iterations() * kBatch));
+}
 void baseline_isometry_apply_point_batch(benchmark::State& st) {
   const auto& in = inputs();
   std::vector<Eigen::Vector3d> out(kBatch);
@@ -255,6 +288,40 @@ void run_ops(benchmark::State& st, std::vector<Out>& out, F f) {
   }
   st.SetItemsProcessed(static_cast<int64_t>(st.iterations() * kN));
 }
+// The same constructions one at a time: each result passes through
+// benchmark::DoNotOptimize before the next is computed, which keeps GCC
+// from vectorising the loop across iterations (it does for the branch-free
+// fast forms, not for the checked ones with an optional result): the cost
+// of one call in scalar code, for the checked and the fast form alike.
+template <class F>
+void run_each(benchmark::State& st, F f) {
+  for (auto _ : st) {
+    for (std::size_t i = 0; i < kN; ++i) {
+      auto r = f(i);
+      benchmark::DoNotOptimize(r);
+    }
+  }
+  st.SetItemsProcessed(static_cast<int64_t>(st.iterations() * kN));
+}
+#define HOROPTER_BENCH_EACH(name, expr)                                  \
+  void name(benchmark::State& st) {                                      \
+    const auto& in = inputs();                                           \
+    run_each(st, [&](std::size_t i) { return expr; });                   \
+  }
+HOROPTER_BENCH_EACH(each_sphere, sphere_through(in.points[i], in.points[i + 1], in.points[i + 2], in.points[i + 3]))
+HOROPTER_BENCH_EACH(each_sphere_fast,
+                    fast::sphere_through(in.points[i], in.points[i + 1], in.points[i + 2], in.points[i + 3]))
+HOROPTER_BENCH_EACH(each_circle, circle_through(in.points[i], in.points[i + 1], in.points[i + 2]))
+HOROPTER_BENCH_EACH(each_circle_fast, fast::circle_through(in.points[i], in.points[i + 1], in.points[i + 2]))
+HOROPTER_BENCH_EACH(each_plane, plane_through(in.points[i], in.points[i + 1], in.points[i + 2]))
+HOROPTER_BENCH_EACH(each_plane_fast, fast::plane_through(in.points[i], in.points[i + 1], in.points[i + 2]))
+HOROPTER_BENCH_EACH(each_meet_ss, meet(in.spheres[i], in.spheres[i + 1]))
+HOROPTER_BENCH_EACH(each_meet_ss_fast, fast::meet(in.spheres[i], in.spheres[i + 1]))
+HOROPTER_BENCH_EACH(each_meet_ps, meet(in.planes[i], in.spheres[i]))
+HOROPTER_BENCH_EACH(each_meet_ps_fast, fast::meet(in.planes[i], in.spheres[i]))
+HOROPTER_BENCH_EACH(each_point_pair_points, in.pairs[i].points())
+#undef HOROPTER_BENCH_EACH
+
 void cga_sphere_from_points(benchmark::State& st) {
   const auto& in = inputs();
   std::vector<std::optional<Sphere<double>>> out(kN);
@@ -440,6 +507,8 @@ BENCHMARK(cga_motor_apply_point_varying)->Name("cga/motor_apply_point_varying");
 BENCHMARK(baseline_quat_apply_point_varying)->Name("baseline/quat_apply_point_varying");
 BENCHMARK(cga_motor_apply_point_sandwich)->Name("cga/motor_apply_point_sandwich");
 BENCHMARK(cga_motor_apply_point_batch)->Name("cga/motor_apply_point_batch");
+BENCHMARK(cga_motor_apply_point_batch_vec3)->Name("cga/motor_apply_point_batch_vec3");
+BENCHMARK(cga_motor_apply_point_batch_soa)->Name("cga/motor_apply_point_batch_soa");
 BENCHMARK(baseline_isometry_apply_point_batch)->Name("baseline/isometry_apply_point_batch");
 BENCHMARK(cga_dense_geometric)->Name("cga/dense_geometric");
 BENCHMARK(baseline_dense_table_geometric)->Name("baseline/dense_table_geometric");
@@ -456,6 +525,17 @@ BENCHMARK(cga_meet_sphere_sphere_fast)->Name("cga/meet_sphere_sphere_fast");
 BENCHMARK(cga_meet_sphere_sphere_wedge)->Name("cga/meet_sphere_sphere_wedge");
 BENCHMARK(cga_meet_plane_sphere)->Name("cga/meet_plane_sphere");
 BENCHMARK(cga_meet_plane_sphere_fast)->Name("cga/meet_plane_sphere_fast");
+BENCHMARK(each_sphere)->Name("cga/each/sphere_from_points");
+BENCHMARK(each_sphere_fast)->Name("cga/each/sphere_from_points_fast");
+BENCHMARK(each_circle)->Name("cga/each/circle_from_points");
+BENCHMARK(each_circle_fast)->Name("cga/each/circle_from_points_fast");
+BENCHMARK(each_plane)->Name("cga/each/plane_from_points");
+BENCHMARK(each_plane_fast)->Name("cga/each/plane_from_points_fast");
+BENCHMARK(each_meet_ss)->Name("cga/each/meet_sphere_sphere");
+BENCHMARK(each_meet_ss_fast)->Name("cga/each/meet_sphere_sphere_fast");
+BENCHMARK(each_meet_ps)->Name("cga/each/meet_plane_sphere");
+BENCHMARK(each_meet_ps_fast)->Name("cga/each/meet_plane_sphere_fast");
+BENCHMARK(each_point_pair_points)->Name("cga/each/point_pair_points");
 BENCHMARK(cga_point_pair_points)->Name("cga/point_pair_points");
 BENCHMARK(cga_point_pair_points_call)->Name("cga/point_pair_points_call");
 BENCHMARK(cga_motor_log)->Name("cga/motor_log");
