@@ -286,6 +286,26 @@ TEST(DebugAssertions, UnitFormulasRejectScaledVersorsInDebugBuilds) {
   EXPECT_LE(max_diff(orthogonalize(m2).transform(Vec3d{0, 0, 0}), Vec3d{1, 0, 0}), 1e-15);
 }
 
+// PointPair::centre() reads the coefficients (no product): the same point
+// as the normalised P e∞ P for the real and the imaginary pairs that three
+// spheres meet in.
+TEST(PointPairPoints, CentreOfRealAndImaginaryPairsIsPeinfP) {
+  Rng<double> rng(208);
+  int imaginary = 0, real = 0;
+  for (int k = 0; k < 400; ++k) {
+    const auto s1 = sphere(rng.vec3(2), 0.5 + rng.uniform(0, 1));
+    const auto s2 = sphere(rng.vec3(2), 0.5 + rng.uniform(0, 1));
+    const auto s3 = sphere(rng.vec3(2), 0.5 + rng.uniform(0, 1));
+    const PointPair<double> p = meet(s1, s2, s3);
+    const PointPair<double>::Base& b = p;
+    const Vec3d want = Point<double>(((b * einf<double>()) * b).project<blades::vector>()).euclidean();
+    EXPECT_LE(max_diff(p.centre(), want), 1e-12 * (1 + norm(want))) << k;
+    (p.is_imaginary() ? imaginary : real) += 1;
+  }
+  EXPECT_GT(imaginary, 10);
+  EXPECT_GT(real, 10);
+}
+
 // PointPair::points() against the points it was made of: both in order,
 // of weight exactly 1, for pairs of any (positive) scale, up to 100 m out.
 // (points() works on the global-origin wedge a∧b, whose coefficients carry
