@@ -55,6 +55,12 @@ FILES=(
   "python3-skimage|usr/lib/python3/dist-packages/skimage/data/brick.png|sim/textures/brick.png"
   "python3-skimage|usr/lib/python3/dist-packages/skimage/data/grass.png|sim/textures/grass.png"
   "python3-skimage|usr/lib/python3/dist-packages/skimage/data/gravel.png|sim/textures/gravel.png"
+  # CGAL's demo meshes (LGPL-3+/GPL-3+, see docs/sim.md) sit in a tarball inside the package: path:member
+  "libcgal-demo|usr/share/doc/libcgal-dev/data.tar.gz:data/meshes/elephant.off|sim/meshes/elephant.off"
+  "libcgal-demo|usr/share/doc/libcgal-dev/data.tar.gz:data/meshes/triceratops.off|sim/meshes/triceratops.off"
+  "libcgal-demo|usr/share/doc/libcgal-dev/data.tar.gz:data/meshes/bull.off|sim/meshes/bull.off"
+  "libcgal-demo|usr/share/doc/libcgal-dev/data.tar.gz:data/meshes/mushroom.off|sim/meshes/mushroom.off"
+  "libcgal-demo|usr/share/doc/libcgal-dev/data.tar.gz:data/meshes/cow.off|sim/meshes/cow.off"
   # --- end sim ---
   # --- slam ---
   # --- end slam ---
@@ -96,6 +102,11 @@ for entry in "${need[@]}"; do
     fetched[$pkg]=1
   fi
   mkdir -p "$(dirname "$CACHE/$name")"
-  cp "$work/$pkg/$path" "$CACHE/$name.tmp" && mv "$CACHE/$name.tmp" "$CACHE/$name"
+  if [[ "$path" == *:* ]]; then
+    # a member of a tarball inside the package
+    tar -xzOf "$work/$pkg/${path%%:*}" "${path#*:}" >"$CACHE/$name.tmp" && mv "$CACHE/$name.tmp" "$CACHE/$name"
+  else
+    cp "$work/$pkg/$path" "$CACHE/$name.tmp" && mv "$CACHE/$name.tmp" "$CACHE/$name"
+  fi
 done
 echo "horopter: test data in $CACHE"

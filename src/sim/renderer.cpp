@@ -43,7 +43,52 @@ CameraKey key_of(const PinholeCamera& c) {
 struct Undistortion {
   PinholeCamera render;  // undistorted camera that is rendered
   cv::Mat map_x, map_y;  // CV_32F, output pixel -> render pixel (-1e6 where undefined)
+  // Output tiles of kTile x kTile pixels and the box of the render pixels
+  // they map to (x0, y0, x1, y1; empty when no pixel of the tile is defined):
+  // which output pixels can see a render-pixel box, without a full-frame pass.
+  static constexpr int kTile = 16;
+  int tiles_x = 0, tiles_y = 0;
+  std::vector<std::array<float, 4>> tile_bounds;
 };
+
+// The render-pixel boxes of the output tiles (Undistortion::tile_bounds).
+void make_tile_bounds(Undistortion& u) {
+  const int T = Undistortion::kTile, w = u.map_x.cols, h = u.map_x.rows;
+  u.tiles_x = (w + T - 1) / T;
+  u.tiles_y = (h + T - 1) / T;
+  u.tile_bounds.assign(static_cast<std::size_t>(u.tiles_x) * static_cast<std::size_t>(u.tiles_y),
+                       {1e30f, 1e30f, -1e30f, -1e30f});
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const float fx = u.map_x.at<float>(y, x), fy = u.map_y.at<float>(y, x);
+      if (fx < 0 || fy < 0) continue;
+      auto& b = u.tile_bounds[static_cast<std::size_t>(y / T) * static_cast<std::size_t>(u.tiles_x) +
+                              static_cast<std::size_t>(x / T)];
+      b = {std::min(b[0], fx), std::min(b[1], fy), std::max(b[2], fx), std::max(b[3], fy)};
+    }
+}
+
+// The output pixels (a rectangle, possibly empty) whose map may point into
+// the render-pixel box [x0, x1) x [y0, y1): the union of the tiles whose
+// render box comes within one pixel of it (nearest-neighbour rounding).
+cv::Rect output_rect_seeing(const Undistortion& u, int x0, int y0, int x1, int y1) {
+  const int T = Undistortion::kTile;
+  int ox0 = 1 << 30, oy0 = 1 << 30, ox1 = -1, oy1 = -1;
+  for (int ty = 0; ty < u.tiles_y; ++ty)
+    for (int tx = 0; tx < u.tiles_x; ++tx) {
+      const auto& b = u.tile_bounds[static_cast<std::size_t>(ty) * static_cast<std::size_t>(u.tiles_x) +
+                                    static_cast<std::size_t>(tx)];
+      if (b[2] < static_cast<float>(x0) - 1 || b[0] > static_cast<float>(x1) || b[3] < static_cast<float>(y0) - 1 ||
+          b[1] > static_cast<float>(y1))
+        continue;
+      ox0 = std::min(ox0, tx * T);
+      oy0 = std::min(oy0, ty * T);
+      ox1 = std::max(ox1, std::min((tx + 1) * T, u.map_x.cols));
+      oy1 = std::max(oy1, std::min((ty + 1) * T, u.map_x.rows));
+    }
+  if (ox1 < 0) return {};
+  return {ox0, oy0, ox1 - ox0, oy1 - oy0};
+}
 
 Undistortion make_undistortion(const PinholeCamera& c) {
   std::vector<Eigen::Vector2d> und(static_cast<std::size_t>(c.width()) * static_cast<std::size_t>(c.height()));
@@ -69,7 +114,7 @@ Undistortion make_undistortion(const PinholeCamera& c) {
   vmax = std::min(vmax, 2.0 * c.height());
   const double ox = std::floor(umin) - 2, oy = std::floor(vmin) - 2;
   const int rw = static_cast<int>(std::ceil(umax) - ox) + 3, rh = static_cast<int>(std::ceil(vmax) - oy) + 3;
-  Undistortion u{PinholeCamera(rw, rh, {c.fx(), c.fy(), c.cx() - ox, c.cy() - oy, c.skew()}), {}, {}};
+  Undistortion u{PinholeCamera(rw, rh, {c.fx(), c.fy(), c.cx() - ox, c.cy() - oy, c.skew()}), {}, {}, 0, 0, {}};
   u.map_x.create(c.height(), c.width(), CV_32F);
   u.map_y.create(c.height(), c.width(), CV_32F);
   for (int v = 0; v < c.height(); ++v)
@@ -80,6 +125,7 @@ Undistortion make_undistortion(const PinholeCamera& c) {
       u.map_x.at<float>(v, x) = in ? static_cast<float>(und[i].x() - ox) : -1e6f;
       u.map_y.at<float>(v, x) = in ? static_cast<float>(und[i].y() - oy) : -1e6f;
     }
+  make_tile_bounds(u);
   return u;
 }
 
@@ -176,6 +222,7 @@ struct Renderer::Impl {
   std::map<CameraKey, Undistortion> undist;
   std::vector<float> depth;
   cv::Mat rgba_hi, inv_hi;  // scratch of draw(), reused between calls
+  cv::Mat sil_scratch;      // render-size id image of silhouette_pixels(), zero between calls
 
   // The drawable only grows: cameras of different sizes render into its
   // lower-left corner (viewport + scissor), so Mesa never reallocates its
@@ -299,18 +346,18 @@ struct Renderer::Impl {
     }
   }
 
-  // The id image (CV_8U) of object o drawn alone (nothing occludes it), in
-  // the same undistorted camera as draw(); only the object's projected
-  // bounding box is cleared, drawn and read.
-  cv::Mat draw_alone(const PinholeCamera& cam, const Eigen::Isometry3d& world_T_cam, const WorldState& state,
-                     std::size_t o) {
+  // The scissor box of object o in camera `cam` (widened to multiples of
+  // `align`, the supersampling factor, inside the image): the projected
+  // corners of its bounding box with a 2-3 pixel margin, or the whole image
+  // when a corner is not in front of the near plane (`in_front` false).
+  // Empty when the object is not in the view.
+  cv::Rect object_box(const PinholeCamera& cam, const Eigen::Isometry3d& cam_T_obj, std::size_t o, int align,
+                      bool& in_front) const {
     const int cw = cam.width(), ch = cam.height();
-    cv::Mat ids(ch, cw, CV_8U, cv::Scalar(0));
-    // Scissor rectangle: the projected corners of the object's bounding box.
-    const Eigen::Isometry3d cam_T_obj = world_T_cam.inverse(Eigen::Isometry) * state.world_T_object.at(o);
     int x0 = 0, y0 = 0, x1 = cw, y1 = ch;
     const Eigen::AlignedBox3d& bb = bounds[o];
-    if (bb.isEmpty()) return ids;
+    in_front = false;
+    if (bb.isEmpty()) return {};
     bool all_front = true;
     double umin = 1e300, umax = -1e300, vmin = 1e300, vmax = -1e300;
     for (int k = 0; k < 8; ++k) {
@@ -326,17 +373,72 @@ struct Renderer::Impl {
       vmax = std::max(vmax, p.y());
     }
     if (all_front) {
-      if (umax < -1 || vmax < -1 || umin > cw || vmin > ch) return ids;
+      if (umax < -1 || vmax < -1 || umin > cw || vmin > ch) return {};
       x0 = std::clamp(static_cast<int>(std::floor(umin)) - 2, 0, cw);
       y0 = std::clamp(static_cast<int>(std::floor(vmin)) - 2, 0, ch);
       x1 = std::clamp(static_cast<int>(std::ceil(umax)) + 3, 0, cw);
       y1 = std::clamp(static_cast<int>(std::ceil(vmax)) + 3, 0, ch);
-      if (x1 <= x0 || y1 <= y0) return ids;
+      if (x1 <= x0 || y1 <= y0) return {};
     }
+    in_front = all_front;
+    x0 -= x0 % align;  // whole supersampling blocks (cw, ch are multiples of align)
+    y0 -= y0 % align;
+    x1 = std::min(cw, x1 + (align - x1 % align) % align);
+    y1 = std::min(ch, y1 + (align - y1 % align) % align);
+    return {x0, y0, x1 - x0, y1 - y0};
+  }
+
+  // Whether nothing in the full render occludes object o inside box r: every
+  // pixel there that shows something else (neither o nor the background)
+  // shows it no nearer than where the pixel's ray leaves o's bounding box (or
+  // the ray misses the box). Then o drawn alone covers exactly its visible
+  // pixels in r, and the silhouette pass can be skipped. ids_hi / inv_hi: the
+  // full render's id image and inverse depth (0 = background).
+  bool unoccluded(const PinholeCamera& cam, const Eigen::Isometry3d& cam_T_obj, std::size_t o, const cv::Rect& r,
+                  const cv::Mat& ids_hi, const cv::Mat& inv_hi) const {
+    const Eigen::AlignedBox3d& bb = bounds[o];
+    const auto id = static_cast<unsigned char>(object_id(static_cast<int>(o)));
+    const Eigen::Isometry3d obj_T_cam = cam_T_obj.inverse(Eigen::Isometry);
+    const Eigen::Vector3d org = obj_T_cam.translation();
+    const Eigen::Matrix3d R = obj_T_cam.linear();
+    for (int y = r.y; y < r.y + r.height; ++y) {
+      const unsigned char* pid = ids_hi.ptr<unsigned char>(y);
+      const float* pinv = inv_hi.ptr<float>(y);
+      for (int x = r.x; x < r.x + r.width; ++x) {
+        if (pid[x] == 0 || pid[x] == id) continue;
+        // Ray of pixel (x, y) with direction z = 1 (parameter = camera z): A^-1 (x, y, 1).
+        const double yn = (y - cam.cy()) / cam.fy();
+        const double xn = (x - cam.cx() - cam.skew() * yn) / cam.fx();
+        const Eigen::Vector3d d = R * Eigen::Vector3d(xn, yn, 1.0);
+        double t_in = -1e300, t_out = 1e300;
+        for (int a = 0; a < 3; ++a) {
+          if (std::abs(d[a]) < 1e-15) {
+            if (org[a] < bb.min()[a] || org[a] > bb.max()[a]) t_out = -1e300;  // parallel, outside the slab
+            continue;
+          }
+          double t1 = (bb.min()[a] - org[a]) / d[a], t2 = (bb.max()[a] - org[a]) / d[a];
+          if (t1 > t2) std::swap(t1, t2);
+          t_in = std::max(t_in, t1);
+          t_out = std::min(t_out, t2);
+        }
+        if (t_in > t_out || t_out <= 0) continue;  // the ray misses the box
+        // the pixel's surface must lie at or beyond the exit (z = 1 / inv)
+        if (static_cast<double>(pinv[x]) * t_out > 1.0 + 1e-6) return false;
+      }
+    }
+    return true;
+  }
+
+  // Object o drawn alone (nothing occludes it) inside box r, in the same
+  // undistorted camera as draw(): only r is cleared, drawn and read. Returns
+  // r's id image (CV_8U; it points into a scratch buffer valid until the next call).
+  cv::Mat draw_alone(const PinholeCamera& cam, const Eigen::Isometry3d& world_T_cam, const WorldState& state,
+                     std::size_t o, const cv::Rect& r) {
+    const int cw = cam.width(), ch = cam.height();
     make_current(cw, ch);
     glViewport(0, 0, cw, ch);
     glEnable(GL_SCISSOR_TEST);
-    glScissor(x0, y0, x1 - x0, y1 - y0);
+    glScissor(r.x, r.y, r.width, r.height);
     glClearColor(0.f, 0.f, 0.f, 0.f);
     glClearDepth(1.0);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -351,10 +453,49 @@ struct Renderer::Impl {
     load_pose(state.world_T_object[o]);
     call_lists(static_cast<int>(o), false);
     glFinish();
-    alpha.resize(static_cast<std::size_t>(x1 - x0) * static_cast<std::size_t>(y1 - y0));
-    glReadPixels(x0, y0, x1 - x0, y1 - y0, GL_ALPHA, GL_UNSIGNED_BYTE, alpha.data());
-    cv::Mat(y1 - y0, x1 - x0, CV_8U, alpha.data()).copyTo(ids(cv::Rect(x0, y0, x1 - x0, y1 - y0)));
-    return ids;
+    alpha.resize(static_cast<std::size_t>(r.width) * static_cast<std::size_t>(r.height));
+    glReadPixels(r.x, r.y, r.width, r.height, GL_ALPHA, GL_UNSIGNED_BYTE, alpha.data());
+    return cv::Mat(r.height, r.width, CV_8U, alpha.data());
+  }
+
+  // Pixels of object o's unoccluded silhouette in the output image: the
+  // object drawn alone, through the same pipeline as View::ids (block
+  // majority, nearest neighbour through the distortion), restricted to its
+  // box: the same count as the full-frame pipeline, since every pixel
+  // outside the box is background.
+  int silhouette_pixels(const PinholeCamera& hi, const Eigen::Isometry3d& world_T_cam, const WorldState& state,
+                        std::size_t o, int s, const Undistortion* und, const cv::Mat& ids_hi, const cv::Mat& inv_hi) {
+    const Eigen::Isometry3d cam_T_obj = world_T_cam.inverse(Eigen::Isometry) * state.world_T_object.at(o);
+    bool in_front = false;
+    const cv::Rect r = object_box(hi, cam_T_obj, o, s, in_front);
+    if (r.empty()) return 0;
+    const auto id = static_cast<unsigned char>(object_id(static_cast<int>(o)));
+    cv::Mat box_hi;
+    if (opt.silhouette_shortcut && in_front && unoccluded(hi, cam_T_obj, o, r, ids_hi, inv_hi)) {
+      // o alone = its visible pixels of the full render (its id where the full render shows it, else 0)
+      alpha.resize(static_cast<std::size_t>(r.width) * static_cast<std::size_t>(r.height));
+      box_hi = cv::Mat(r.height, r.width, CV_8U, alpha.data());
+      cv::Mat mask = ids_hi(r) == id;
+      box_hi.setTo(0);
+      box_hi.setTo(id, mask);
+    } else {
+      box_hi = draw_alone(hi, world_T_cam, state, o, r);
+    }
+    const cv::Mat box = s > 1 ? downsample_ids(box_hi, s) : box_hi;
+    const cv::Rect lo(r.x / s, r.y / s, box.cols, box.rows);  // in render pixels
+    if (!und) return cv::countNonZero(box == id);
+    const cv::Rect out = output_rect_seeing(*und, lo.x, lo.y, lo.x + lo.width, lo.y + lo.height);
+    if (out.empty()) return 0;
+    // The render-size id image is background but for the box (a scratch
+    // kept zero between calls), remapped over the output pixels that see it.
+    const int rw = und->render.width(), rh = und->render.height();
+    if (sil_scratch.rows != rh || sil_scratch.cols != rw) sil_scratch = cv::Mat(rh, rw, CV_8U, cv::Scalar(0));
+    box.copyTo(sil_scratch(lo));
+    cv::Mat ids;
+    cv::remap(sil_scratch, ids, und->map_x(out), und->map_y(out), cv::INTER_NEAREST, cv::BORDER_CONSTANT,
+              cv::Scalar(0));
+    sil_scratch(lo).setTo(0);
+    return cv::countNonZero(ids == id);
   }
 };
 
@@ -492,10 +633,8 @@ View Renderer::render(const PinholeCamera& camera, const Eigen::Isometry3d& worl
     for (int x = 0; x < inv.cols; ++x) o[x] = p[x] > 0 ? 1.f / p[x] : 0.f;
   }
   if (silhouettes) {
-    for (std::size_t o = 0; o < impl_->bounds.size(); ++o) {
-      const cv::Mat alone = final_ids(impl_->draw_alone(hi, world_T_cam, state, o));
-      view.silhouette_pixels.push_back(cv::countNonZero(alone == object_id(static_cast<int>(o))));
-    }
+    for (std::size_t o = 0; o < impl_->bounds.size(); ++o)
+      view.silhouette_pixels.push_back(impl_->silhouette_pixels(hi, world_T_cam, state, o, s, und, ids_hi, impl_->inv_hi));
   }
   return view;
 }

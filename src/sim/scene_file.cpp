@@ -330,7 +330,8 @@ struct Reader {
       sc.add_stairs(pose(n, "position"), n.integer("steps", 6, 1, 200), n.positive("run", 0.3), n.positive("rise", 0.17),
                     n.positive("width", 1.2), material(n));
     } else if (type == "mesh") {
-      n.object({"type", "path", "position", "rpy_deg", "scale", "material", "optional", "name", "motion"});
+      n.object({"type", "path", "position", "rpy_deg", "scale", "fit", "material", "optional", "name", "motion"});
+      if (n.has("scale") && n.has("fit")) n.at("fit").fail("may not be given with \"scale\"");
       const std::string p = resolve(n.at("path").string());
       const bool optional = n.has("optional") && n.at("optional").raw().is_boolean() && n.at("optional").raw().get<bool>();
       if (!std::filesystem::exists(p)) {
@@ -338,7 +339,20 @@ struct Reader {
         spec.warnings.push_back("mesh " + p + " is missing (optional): skipped");
         return;
       }
-      sc.add_mesh(load_mesh(p), pose(n, "position"), n.positive("scale", 1.0), material(n));
+      TriangleMesh mesh = load_mesh(p);
+      double scale = n.positive("scale", 1.0);
+      if (n.has("fit")) {
+        // "fit": the mesh's bounding box centred on its frame's origin, its largest side scaled to fit metres.
+        const double fit = n.positive("fit", 1.0);
+        Eigen::AlignedBox3f box;
+        for (const auto& v : mesh.vertices) box.extend(v);
+        const double side = box.isEmpty() ? 0.0 : static_cast<double>(box.sizes().maxCoeff());
+        if (!(side > 0)) n.at("path").fail("names a mesh without extent, which \"fit\" cannot scale (" + p + ")");
+        const Eigen::Vector3f c = box.center();
+        for (auto& v : mesh.vertices) v -= c;
+        scale = fit / side;
+      }
+      sc.add_mesh(mesh, pose(n, "position"), scale, material(n));
     } else if (type == "poster") {
       n.object({"type", "name", "center", "facing", "width", "height", "corners", "material", "motion"});
       Landmark l;
@@ -437,7 +451,7 @@ struct Reader {
   }
 
   void trajectory(const Node& n) {
-    n.object({"fps", "frames", "interpolation", "keyframes", "shake"});
+    n.object({"fps", "frames", "interpolation", "keyframes", "shake", "kidnaps"});
     spec.fps = n.positive("fps", 20);
     const Interpolation interp = interpolation(n);
     const Node ks = n.at("keyframes");
@@ -463,10 +477,40 @@ struct Reader {
       sh.amplitude_angle = s.number("amplitude_angle_deg", sh.amplitude_angle / kDeg) * kDeg;
       sh.frequency = s.positive("frequency", sh.frequency);
     }
-    const double dur = keys.back().t - keys.front().t;
+    if (n.has("kidnaps")) kidnaps(n.at("kidnaps"));
+    double skipped = 0;
+    for (const auto& k : spec.kidnaps) skipped += k.skip;
+    const double dur = keys.back().t - keys.front().t - skipped;
+    if (!(dur >= 0)) n.at("kidnaps").fail("skip more time than the trajectory lasts");
     const int def_frames = static_cast<int>(std::floor(dur * spec.fps + 1e-9)) + 1;
     spec.frames = n.integer("frames", def_frames, 1, 10000000);
+    for (std::size_t i = 0; i < spec.kidnaps.size(); ++i)
+      if (spec.kidnaps[i].frame >= spec.frames)
+        n.at("kidnaps").item(i).at("frame").fail("must be a frame of the sequence (< " + std::to_string(spec.frames) + ")");
     spec.trajectory = Trajectory(std::move(keys), interp, sh, spec.seed);
+  }
+
+  // "kidnaps": events that lose tracking (docs/sim.md, "Kidnap events").
+  void kidnaps(const Node& ks) {
+    ks.array();
+    for (std::size_t i = 0; i < ks.size(); ++i) {
+      const Node k = ks.item(i);
+      k.object({"frame", "black_frames", "skip_s"});
+      Kidnap e;
+      e.frame = static_cast<long>(k.at("frame").integer(0, 10000000));
+      e.black_frames = k.integer("black_frames", 0, 0, 10000000);
+      e.skip = k.number("skip_s", 0);
+      if (!(e.skip >= 0) || !std::isfinite(e.skip)) k.at("skip_s").fail("must be a finite number >= 0");
+      if (e.black_frames == 0 && e.skip == 0) k.fail("needs black_frames > 0 or skip_s > 0 (it does nothing)");
+      if (e.skip > 0 && e.frame == 0) k.at("frame").fail("must be >= 1 for a jump (skip_s > 0): frame 0 has no previous frame");
+      if (!spec.kidnaps.empty()) {
+        const Kidnap& p = spec.kidnaps.back();
+        if (e.frame < p.frame + std::max(1L, p.black_frames))
+          k.at("frame").fail("must come after the previous kidnap's black frames (>= " +
+                             std::to_string(p.frame + std::max(1L, p.black_frames)) + ")");
+      }
+      spec.kidnaps.push_back(e);
+    }
   }
 
   // "actuators": per joint (pan, tilt, vergence = both eyes, or vergence_left / vergence_right).

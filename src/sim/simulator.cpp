@@ -36,6 +36,11 @@ FrameTruth Simulator::truth_at(long frame, const JointAngles* joints) const {
   f.index = frame;
   const double t0 = spec_.trajectory.keys().empty() ? 0 : spec_.trajectory.keys().front().t;
   f.t = t0 + static_cast<double>(frame) / spec_.fps;
+  for (const Kidnap& k : spec_.kidnaps) {
+    if (frame >= k.frame) f.t += k.skip;
+    if (frame >= k.frame && frame < k.frame + k.black_frames) f.black = true;
+    if (frame == k.frame && k.skip > 0) f.jumped = true;
+  }
   TrajectorySample s = spec_.trajectory.at(f.t);
   if (joints) s.joints = *joints;
   f.world_T_base = s.world_T_base;
@@ -88,6 +93,15 @@ std::vector<ObjectView> object_views(const Scene& scene, const View& view, int c
 
 View Simulator::render_camera(const FrameTruth& truth, int camera) {
   const auto i = static_cast<std::size_t>(camera);
+  if (truth.black) {  // a kidnap's black frame: nothing is rendered, every pixel is 0
+    const PinholeCamera& c = spec_.cameras.at(i).camera;
+    View v;
+    v.image = cv::Mat(c.height(), c.width(), CV_8UC3, cv::Scalar::all(0));
+    v.depth = cv::Mat(c.height(), c.width(), CV_32F, cv::Scalar(0));
+    v.ids = cv::Mat(c.height(), c.width(), CV_8U, cv::Scalar(0));
+    if (!spec_.scene.objects().empty()) v.silhouette_pixels.assign(spec_.scene.objects().size(), 0);
+    return v;
+  }
   View v = renderer_.render(spec_.cameras.at(i).camera, truth.world_T_head * truth.head_T_cam.at(i), world(truth),
                             !spec_.scene.objects().empty());
   apply_sensor(v.image, spec_.sensor, spec_.seed, truth.index, camera, truth.t);
@@ -132,6 +146,7 @@ Frame Simulator::render_truth(FrameTruth truth) {
 
 std::vector<LandmarkBox> Simulator::landmark_boxes(const FrameTruth& truth, const std::vector<View>& views) const {
   std::vector<LandmarkBox> out;
+  if (truth.black) return out;  // nothing is seen in a black frame
   const double near = spec_.render.near;
   const WorldState w = world(truth);
   for (int c = 0; c < static_cast<int>(spec_.cameras.size()) && c < static_cast<int>(views.size()); ++c) {

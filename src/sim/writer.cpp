@@ -35,6 +35,7 @@ const char* const kObjectsHeader =
     "visible_fraction";
 const char* const kLightsHeader = "frame,t,light,kind,x,y,z,intensity";
 const char* const kCommandsHeader = "frame,t,joint,mode,command,applied,position,velocity,encoder";
+const char* const kEventsHeader = "frame,t,black,jump";
 
 // Rows of a CSV file with the given header, split at commas.
 std::vector<std::vector<std::string>> read_csv(const std::string& path, const std::string& header) {
@@ -184,6 +185,7 @@ SequenceWriter::SequenceWriter(std::string dir, const SimulationSpec& spec, Writ
   objects_ = std::string(kObjectsHeader) + "\n";
   lights_ = std::string(kLightsHeader) + "\n";
   commands_ = std::string(kCommandsHeader) + "\n";
+  events_ = std::string(kEventsHeader) + "\n";
   if (!spec_.scene.objects().empty())
     for (const auto& c : spec_.cameras) {
       fs::create_directories(fs::path(dir_) / ("ids_" + c.name), ec);
@@ -248,6 +250,11 @@ void SequenceWriter::write(const Frame& f) {
     }
     driven_ = true;
   }
+  if (f.truth.black || f.truth.jumped) {
+    std::snprintf(buf, sizeof buf, "%ld,%.6f,%d,%d\n", f.truth.index, f.truth.t, f.truth.black ? 1 : 0,
+                  f.truth.jumped ? 1 : 0);
+    events_ += buf;
+  }
   for (const auto& b : f.landmarks) {
     std::snprintf(buf, sizeof buf, "%ld,%.6f,%s,%s,%.3f,%.3f,%.3f,%.3f,%.4f\n", f.truth.index, f.truth.t,
                   spec_.cameras[static_cast<std::size_t>(b.camera)].name.c_str(), b.name.c_str(), b.x_min, b.y_min,
@@ -265,6 +272,7 @@ void SequenceWriter::finish() {
   write_file_atomic((d / "lights.csv").string(), lights_);
   if (!spec_.scene.objects().empty()) write_file_atomic((d / "objects.csv").string(), objects_);
   if (driven_) write_file_atomic((d / "commands.csv").string(), commands_);
+  if (!spec_.kidnaps.empty()) write_file_atomic((d / "events.csv").string(), events_);
   for (std::size_t c = 0; c < extr_.size(); ++c)
     write_file_atomic((d / ("head_T_" + spec_.cameras[c].name + ".txt")).string(), extr_[c]);
   nlohmann::json info;
@@ -350,6 +358,26 @@ std::vector<CommandRecord> read_commands_csv(const std::string& path) {
     r.position = num(6);
     r.velocity = num(7);
     r.encoder = num(8);
+    out.push_back(r);
+  }
+  return out;
+}
+
+std::vector<EventRecord> read_events_csv(const std::string& path) {
+  std::vector<EventRecord> out;
+  const auto rows = read_csv(path, kEventsHeader);
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const auto& f = rows[i];
+    auto flag = [&](std::size_t k) {
+      if (f[k] != "0" && f[k] != "1")
+        throw IoError("read_events_csv: line " + std::to_string(i + 2) + ": '" + f[k] + "' is not 0 or 1", path);
+      return f[k] == "1";
+    };
+    EventRecord r;
+    r.frame = static_cast<long>(to_number(f[0], path, i));
+    r.t = to_number(f[1], path, i);
+    r.black = flag(2);
+    r.jump = flag(3);
     out.push_back(r);
   }
   return out;

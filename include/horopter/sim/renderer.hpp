@@ -26,6 +26,11 @@ struct RenderOptions {
   /// faster in llvmpipe; with supersampling the level seams are hardly visible).
   bool trilinear = true;
   int anisotropy = 1;     ///< texture anisotropic filtering (1 = off; 8 costs about 5x in llvmpipe)
+  /// Silhouettes (View::silhouette_pixels): skip an object's alone pass when
+  /// the full render shows that nothing occludes it (every other pixel of its
+  /// box lies at or beyond where the pixel's ray leaves its bounding box);
+  /// false always draws it alone (the tests compare the two).
+  bool silhouette_shortcut = true;
 };
 
 /// One rendered view.

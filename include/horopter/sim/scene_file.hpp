@@ -21,6 +21,18 @@
 
 namespace horopter::sim {
 
+/// A kidnap event of a tour (scene key trajectory.kidnaps; docs/sim.md,
+/// "Kidnap events"): the `black_frames` frames from `frame` on are black
+/// (lens covered: every image, depth and id pixel 0, no landmark or object
+/// seen), and from `frame` on the tour's clock runs `skip` seconds ahead:
+/// the head (and every moving object and light) jumps to where the
+/// trajectory is `skip` seconds later. FrameTruth::black / jumped tell.
+struct Kidnap {
+  long frame = 0;
+  long black_frames = 0;
+  double skip = 0;  ///< seconds
+};
+
 struct SimulationSpec {
   std::string source;  ///< file (or name) the spec was read from
   std::uint64_t seed = 0;
@@ -34,6 +46,9 @@ struct SimulationSpec {
   ActuatorModel actuators;  ///< the driven head's joints (Simulator::step), scene key "actuators"
   double fps = 20;
   int frames = 1;
+  /// Sorted by frame, not overlapping; frame t = first keyframe t + frame / fps
+  /// + the skips of every kidnap at or before the frame.
+  std::vector<Kidnap> kidnaps;
   std::vector<std::string> warnings;  ///< e.g. a photo texture that was missing and replaced by its fallback
 };
 

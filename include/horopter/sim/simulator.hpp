@@ -22,7 +22,14 @@ namespace horopter::sim {
 /// Exact ground truth of one frame.
 struct FrameTruth {
   long index = 0;
-  double t = 0;  ///< seconds: first keyframe time + index / fps
+  double t = 0;  ///< seconds: first keyframe time + index / fps + the skips of the kidnaps at or before it
+  /// A kidnap's black frame (SimulationSpec::kidnaps): every view is black
+  /// (image, depth and ids 0), no landmark box, no object pixel; the poses
+  /// below are still the true ones.
+  bool black = false;
+  /// The first frame of a kidnap's jump (skip > 0): its pose does not follow
+  /// from the previous frame's (the clock ran `skip` seconds ahead).
+  bool jumped = false;
   Eigen::Isometry3d world_T_base = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d world_T_head = Eigen::Isometry3d::Identity();
   JointAngles joints;

@@ -78,11 +78,20 @@ struct CommandRecord {
   double command = 0, applied = 0, position = 0, velocity = 0, encoder = 0;
 };
 
+/// One row of events.csv (scenes with kidnaps: one row per black or jump frame).
+struct EventRecord {
+  long frame = 0;
+  double t = 0;
+  bool black = false;
+  bool jump = false;
+};
+
 /// Readers of the sim's extra sequence files. Throw horopter::IoError for a
 /// missing file, a wrong header or a malformed row (the message names the line).
 [[nodiscard]] std::vector<ObjectRecord> read_objects_csv(const std::string& path);
 [[nodiscard]] std::vector<LightRecord> read_lights_csv(const std::string& path);
 [[nodiscard]] std::vector<CommandRecord> read_commands_csv(const std::string& path);
+[[nodiscard]] std::vector<EventRecord> read_events_csv(const std::string& path);
 
 class SequenceWriter {
  public:
@@ -97,7 +106,7 @@ class SequenceWriter {
   std::string dir_;
   const SimulationSpec& spec_;
   WriterOptions opt_;
-  std::string gt_, joints_, landmarks_, objects_, lights_, commands_;
+  std::string gt_, joints_, landmarks_, objects_, lights_, commands_, events_;
   std::vector<std::string> extr_;
   std::vector<Eigen::Quaterniond> q_prev_;  // [0] world_T_head, [1 + c] head_T_cam
   long frames_ = 0;
