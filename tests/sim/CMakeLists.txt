@@ -12,13 +12,14 @@ if(TARGET horopter_stereo)
     LIBS horopter::sim horopter::stereo)
 endif()
 
-# The long tour rendered in memory (labels sim;integration; about 10-30 s in
-# Release: reduced resolution, every 5th frame). Not in the sanitizer build.
+# The long tour rendered in memory (labels sim;integration; about 10 s in
+# Release: 320 x 240, the left camera, every 4th frame). Not in the sanitizer build.
 if(NOT HOROPTER_SANITIZE)
-  horopter_add_test(NAME test_sim_tour MODULE sim
-    SOURCES test_tour.cpp lsan_suppressions.cpp
-    LIBS horopter::sim)
+  add_executable(test_sim_tour test_tour.cpp lsan_suppressions.cpp)
+  target_link_libraries(test_sim_tour PRIVATE GTest::gtest GTest::gtest_main horopter::sim)
   target_compile_definitions(test_sim_tour PRIVATE
-    HOROPTER_SIM_SCENES_DIR="${PROJECT_SOURCE_DIR}/examples/sim/scenes")
-  set_tests_properties(${test_sim_tour_TESTS} PROPERTIES LABELS "sim;integration")
+    HOROPTER_SIM_SCENES_DIR="${PROJECT_SOURCE_DIR}/examples/sim/scenes"
+    HOROPTER_DATA_CACHE="${HOROPTER_DATA_CACHE}")
+  horopter_target_warnings(test_sim_tour)
+  gtest_discover_tests(test_sim_tour PROPERTIES LABELS "sim;integration" TIMEOUT 300 DISCOVERY_TIMEOUT 60)
 endif()

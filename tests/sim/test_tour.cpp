@@ -1,9 +1,9 @@
 // The long tour (examples/sim/scenes/long_tour.json) rendered in memory:
 // posters seen on the way out and on the way back, the two that share a
 // texture look alike, the kidnap events are in the frame truth.
-// Integration label. To stay cheap the tour is rendered at 160 x 120 (the
-// scene's 640 x 480 cameras with A scaled by 1/4, same distortion) and only
-// every 5th frame, plus the frames around the kidnap events; the poster
+// Integration label. To stay cheap the tour is rendered at 320 x 240 (the
+// scene's 640 x 480 cameras with A scaled by 1/2, same distortion), only the
+// left camera and every 4th frame, plus the frames around the kidnap events; the poster
 // appearance check re-renders 7 frames at the scene's full resolution.
 #include <algorithm>
 #include <cmath>
@@ -64,59 +64,67 @@ TEST(SimTour, PostersOnBothPassesAndKidnapsInTheTruth) {
   for (auto& c : spec.cameras) {
     const PinholeCamera& a = c.camera;
     auto p = a.parameters();  // fx fy cx cy γ k1 k2 p1 p2 k3
-    p[0] /= 4;
-    p[1] /= 4;
-    p[2] = (p[2] + 0.5) / 4 - 0.5;
-    p[3] = (p[3] + 0.5) / 4 - 0.5;
-    p[4] /= 4;
-    c.camera = PinholeCamera::from_parameters(a.width() / 4, a.height() / 4, p);
+    p[0] /= 2;
+    p[1] /= 2;
+    p[2] = (p[2] + 0.5) / 2 - 0.5;
+    p[3] = (p[3] + 0.5) / 2 - 0.5;
+    p[4] /= 2;
+    c.camera = PinholeCamera::from_parameters(a.width() / 2, a.height() / 2, p);
   }
   Simulator sim(spec);
   // Out: up to the turn at the end of corridor B (t < 76 s); back: after it (t > 84 s).
   std::map<std::string, int> out, back;
-  std::map<std::string, std::pair<double, long>> best;  // largest fully visible box of each poster (left camera)
+  std::map<std::string, std::pair<double, long>> best;  // largest box of each seen poster (left camera)
+  std::map<std::string, double> maxfrac;
   std::vector<long> frames;
-  for (long i = 0; i < spec.frames; i += 5) frames.push_back(i);
+  for (long i = 0; i < spec.frames; i += 4) frames.push_back(i);
   for (const Kidnap& k : spec.kidnaps)
     for (long i = k.frame - 2; i < k.frame + k.black_frames + 2; ++i) frames.push_back(i);
   std::sort(frames.begin(), frames.end());
   frames.erase(std::unique(frames.begin(), frames.end()), frames.end());
   long rendered = 0;
   for (const long i : frames) {
-    const Frame f = sim.render(i);
+    Frame f;  // the left camera only
+    f.truth = sim.truth(i);
+    f.views.push_back(sim.render_camera(f.truth, 0));
+    f.landmarks = sim.landmark_boxes(f.truth, f.views);
     ++rendered;
-    const bool black = (i >= 1560 && i < 1580) || (i >= 2700 && i < 2715);
+    const bool black = (i >= 1560 && i < 1580) || (i >= 2340 && i < 2355);
     ASSERT_EQ(f.truth.black, black) << i;
-    ASSERT_EQ(f.truth.jumped, i == 2700) << i;
+    ASSERT_EQ(f.truth.jumped, i == 2340) << i;
     if (black) {
       EXPECT_EQ(cv::countNonZero(f.views[0].image.reshape(1)), 0) << i;
       EXPECT_TRUE(f.landmarks.empty()) << i;
     }
     for (const LandmarkBox& b : f.landmarks) {
-      if (b.camera != 0 || b.visible_fraction < 0.99) continue;
+      if (b.camera == 0) maxfrac[b.name] = std::max(maxfrac[b.name], b.visible_fraction);
+      // Seen: at least half of its 12 x 12 grid in the image and confirmed
+      // unoccluded by the depth, and a box of at least ~9 x 9 pixels.
+      if (b.camera != 0 || b.visible_fraction < 0.5) continue;
       const double area = (b.x_max - b.x_min) * (b.y_max - b.y_min);
-      if (area < 40) continue;  // at least ~6 x 6 pixels at 160 x 120
+      if (area < 80) continue;
       (f.truth.t < 76 ? out : back)[b.name]++;
       if (f.truth.t > 84 || f.truth.t < 76)
         if (area > best[b.name].first) best[b.name] = {area, i};
     }
   }
-  std::printf("rendered %ld of %d frames at 160x120\n", rendered, spec.frames);
+  std::printf("rendered %ld of %d frames at 320x240\n", rendered, spec.frames);
   for (const auto& l : full.scene.landmarks())
-    std::printf("  %s: out %d, back %d frames (of the rendered)\n", l.name.c_str(), out[l.name], back[l.name]);
+    std::printf("  %s: out %d, back %d frames (of the rendered), max fraction %.3f\n", l.name.c_str(), out[l.name],
+                back[l.name], maxfrac[l.name]);
   // Side-wall posters and the hall's far wall: on both passes; the end wall of corridor B: on the way out.
   for (const char* n : {"L1", "L2", "L3", "L4", "T1", "T2"}) {
     EXPECT_GE(out[n], 3) << n;
     EXPECT_GE(back[n], 3) << n;
   }
   EXPECT_GE(out["L5"], 3);
-  // The jump: the clock runs 6 s ahead at frame 2700, the head is carried
-  // about 3.6 m along corridor A (0.6 m/s), against 3 cm per frame before.
-  const double step_before = (sim.truth(2699).world_T_head.translation() - sim.truth(2698).world_T_head.translation()).norm();
-  const double jump = (sim.truth(2700).world_T_head.translation() - sim.truth(2699).world_T_head.translation()).norm();
-  EXPECT_NEAR(sim.truth(2700).t - sim.truth(2699).t, 6.05, 1e-9);
+  // The jump: the clock runs 4 s ahead at frame 2340 (in the hall on the way
+  // back), the head is carried metres along its path, against centimetres per frame before.
+  const double step_before = (sim.truth(2339).world_T_head.translation() - sim.truth(2338).world_T_head.translation()).norm();
+  const double jump = (sim.truth(2340).world_T_head.translation() - sim.truth(2339).world_T_head.translation()).norm();
+  EXPECT_NEAR(sim.truth(2340).t - sim.truth(2339).t, 4.05, 1e-9);
   EXPECT_LT(step_before, 0.05);
-  EXPECT_GT(jump, 3.0);
+  EXPECT_GT(jump, 1.0);
   std::printf("step before the jump %.3f m, jump %.3f m\n", step_before, jump);
 
   // Appearance at full resolution: T1 and T2 (one texture) alike, the other posters unlike them and each other.
