@@ -258,3 +258,37 @@ TEST(SimObjects, SilhouetteShortcutMatchesTheAlonePass) {
       std::printf("%s ss %d: %d silhouettes compared, %d of them occluded\n", file, ss, compared, occluded);
     }
 }
+
+// A mesh with "fit": its bounding box centred on the object's frame, the
+// largest side scaled to `fit` metres; with "scale" as well it is an error.
+TEST(SimSceneFile, MeshFitCentresAndScales) {
+  const auto off = std::filesystem::temp_directory_path() / "horopter_fit.off";
+  {
+    std::FILE* f = std::fopen(off.string().c_str(), "w");
+    ASSERT_NE(f, nullptr);
+    std::fputs("OFF\n4 4 0\n10 20 30\n14 20 30\n10 22 30\n10 20 31\n3 0 1 2\n3 0 1 3\n3 0 2 3\n3 1 2 3\n", f);
+    std::fclose(f);
+  }
+  auto scene = [&](const std::string& keys) {
+    return R"({"cameras": [{"name": "l", "eye": "left"}, {"name": "r", "eye": "right"}],
+      "objects": [{"type": "mesh", "name": "m", "path": ")" + off.string() + R"(", )" + keys +
+           R"(, "motion": {"type": "fixed"}}],
+      "trajectory": {"keyframes": [{"t": 0}]}})";
+  };
+  const SimulationSpec s = parse_scene(scene(R"("fit": 0.5)"), "f.json", ".");
+  ASSERT_EQ(s.scene.objects().size(), 1u);
+  const Eigen::AlignedBox3d& b = s.scene.objects()[0].bounds;
+  EXPECT_NEAR(b.min().x(), -0.25, 1e-6);  // x side 4 -> 0.5
+  EXPECT_NEAR(b.max().x(), 0.25, 1e-6);
+  EXPECT_NEAR(b.min().y(), -0.125, 1e-6);  // y side 2 -> 0.25
+  EXPECT_NEAR(b.max().y(), 0.125, 1e-6);
+  EXPECT_NEAR(b.min().z(), -0.0625, 1e-6);  // z side 1 -> 0.125
+  EXPECT_NEAR(b.max().z(), 0.0625, 1e-6);
+  for (const auto& [keys, key] : {std::pair{std::string(R"("fit": 0.5, "scale": 2)"), std::string("objects[0].fit")},
+                                  std::pair{std::string(R"("fit": 0)"), std::string("objects[0].fit")}}) {
+    const test_util::Thrown t =
+        test_util::error_of<horopter::InvalidArgument>([&] { (void)parse_scene(scene(keys), "f.json", "."); });
+    EXPECT_EQ(t.value, key) << t.what;
+  }
+  std::filesystem::remove(off);
+}
