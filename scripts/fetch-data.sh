@@ -55,7 +55,7 @@ FILES=(
   "python3-skimage|usr/lib/python3/dist-packages/skimage/data/brick.png|sim/textures/brick.png"
   "python3-skimage|usr/lib/python3/dist-packages/skimage/data/grass.png|sim/textures/grass.png"
   "python3-skimage|usr/lib/python3/dist-packages/skimage/data/gravel.png|sim/textures/gravel.png"
-  # CGAL's demo meshes (LGPL-3+/GPL-3+, see docs/sim.md) sit in a tarball inside the package: path:member
+  # CGAL demo meshes (CC0-1.0, see docs/sim.md) sit in a tarball inside the package: path:member
   "libcgal-demo|usr/share/doc/libcgal-dev/data.tar.gz:data/meshes/elephant.off|sim/meshes/elephant.off"
   "libcgal-demo|usr/share/doc/libcgal-dev/data.tar.gz:data/meshes/triceratops.off|sim/meshes/triceratops.off"
   "libcgal-demo|usr/share/doc/libcgal-dev/data.tar.gz:data/meshes/bull.off|sim/meshes/bull.off"
