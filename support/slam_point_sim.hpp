@@ -25,6 +25,7 @@ struct SimConfig {
   FeatureType feature_type = FeatureType::Xyz;
   int blackout_begin = -1, blackout_end = -1;  // frames without any measurement
   Vec3 v0 = Vec3(0.05, 0, 0.1), w0 = Vec3(0, 0.35, 0);  // nominal start velocities (turning about the down axis)
+  Vec3 world_offset = Vec3::Zero();  // the whole world (start, landmarks) translated by this (same draws)
 };
 
 struct FrameStats {
@@ -32,6 +33,7 @@ struct FrameStats {
   double nis = 0;      // nu^T S^-1 nu
   int rows = 0;        // measurement dimension
   double pos_err2 = 0;  // |t_est - t_true|^2
+  Vec3 t_est = Vec3::Zero();  // estimated head position (world)
   double cov_trace = 0; // trace of the translation covariance
   bool too_few = false;
   double motor_err = 0;  // |M M~ - 1| (motor variant)
@@ -66,8 +68,10 @@ inline std::vector<FrameStats> run_point_sim(Variant var, const SimConfig& cfg, 
     d.y() *= 0.5;  // flatter: more points near the horizon
     L.push_back(d.normalized() * (2.5 + 2.5 * U(g)));
   }
+  for (Vec3& l : L) l += cfg.world_offset;
   // estimate start and truth start = estimate perturbed by the initial covariance
   HeadState est0;
+  est0.t = cfg.world_offset;
   est0.w = cfg.w0;
   est0.v = cfg.v0;
   HeadState tru = est0;
@@ -185,6 +189,7 @@ inline std::vector<FrameStats> run_point_sim(Variant var, const SimConfig& cfg, 
     const Eigen::Matrix<double, 6, 6> Pe = ekf.pose_covariance();
     s.nees = err.dot(Pe.ldlt().solve(err));
     s.pos_err2 = err.tail<3>().squaredNorm();
+    s.t_est = e.t;
     s.cov_trace = Pe.bottomRightCorner<3, 3>().trace();
     s.motor_err = ekf.motor_constraint_error();
     out.push_back(s);

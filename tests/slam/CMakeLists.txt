@@ -1,6 +1,6 @@
 horopter_add_test(NAME test_slam MODULE slam
   SOURCES test_jacobians.cpp test_consistency.cpp test_filter.cpp test_io.cpp test_active_search.cpp
-    test_stereo_slam.cpp test_options.cpp test_evaluation.cpp
+    test_stereo_slam.cpp test_options.cpp test_evaluation.cpp test_gauge.cpp
   LIBS horopter::slam horopter_support_slam)
 horopter_eigen_gcc12_workaround(test_slam)
 
@@ -21,6 +21,15 @@ if(TARGET horopter::sim AND NOT HOROPTER_SANITIZE)
     horopter_support_sim_slam)
   target_compile_definitions(test_slam_integration PRIVATE HOROPTER_SIM_SCENES_DIR="${PROJECT_SOURCE_DIR}/examples/sim/scenes"
     HOROPTER_DATA_CACHE="${HOROPTER_DATA_CACHE}")
+  find_package(nlohmann_json 3 REQUIRED)
+  target_link_libraries(test_slam_integration PRIVATE nlohmann_json::nlohmann_json)
+  if(HOROPTER_BUILD_EXAMPLES)
+    # The corridor loop also through the programs: sim_render writes the
+    # folder, slam_run reads it (defined after tests/, in examples/).
+    target_compile_definitions(test_slam_integration PRIVATE HOROPTER_SIM_RENDER="$<TARGET_FILE:sim_render>"
+      HOROPTER_SLAM_RUN="$<TARGET_FILE:slam_run>")
+    add_dependencies(test_slam_integration sim_render slam_run)
+  endif()
   horopter_eigen_gcc12_workaround(test_slam_integration)
   horopter_target_warnings(test_slam_integration)
   gtest_discover_tests(test_slam_integration PROPERTIES LABELS "slam;integration" TIMEOUT 600 DISCOVERY_TIMEOUT 60)

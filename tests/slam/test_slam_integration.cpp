@@ -15,11 +15,16 @@
 #include "horopter/slam.hpp"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cstdlib>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -30,11 +35,31 @@
 namespace {
 
 using namespace horopter::slam;
+namespace fs = std::filesystem;
+
+/// A pose of the sim's world frame in a world frame translated by `offset`.
+TimedPose shifted(const TimedPose& p, const Eigen::Vector3d& offset) {
+  return {p.time, horopter::cga::Motord(horopter::cga::Rotord{}, horopter::cga::to_vec3(offset)) * p.world_T_head};
+}
+
+/// One filter on the sequence: its variant and the translation of the world
+/// frame it runs in (the filter starts at the first true pose moved by
+/// `world_offset`, and is compared with the truth moved likewise; the images
+/// are the same, so a filter whose estimate does not depend on where the
+/// world's origin is gives the same ATE for every offset).
+/// `start_error` moves the filter's start only (a start that is off the
+/// truth by that much).
+struct RunSpec {
+  Variant variant;
+  Eigen::Vector3d world_offset = Eigen::Vector3d::Zero();
+  Eigen::Vector3d start_error = Eigen::Vector3d::Zero();
+};
 
 struct VariantRun {
-  Variant variant;
+  RunSpec spec;
   std::unique_ptr<StereoSlam> slam;
   RunLog log;
+  std::vector<TimedPose> truth;  // in this run's world frame
   [[nodiscard]] double trace(std::size_t i) const { return log.frames[i].pose_covariance.bottomRightCorner<3, 3>().trace(); }
   [[nodiscard]] std::size_t peak() const {
     std::size_t k = 0;
@@ -47,19 +72,33 @@ struct VariantRun {
     for (const FrameRecord& r : log.frames) m = std::max(m, r.motor_error);
     return m;
   }
+  [[nodiscard]] TrajectoryErrors errors() const { return evaluate_trajectory(log.trajectory, truth); }
 };
 
 struct Rendered {
   std::vector<TimedPose> truth;
   std::vector<JointSample> joints;
   std::vector<VariantRun> runs;
+  double max_speed = 0;  // m/s, of the true head
 };
 
+std::vector<RunSpec> specs_of(const std::vector<Variant>& variants) {
+  std::vector<RunSpec> r;
+  for (Variant v : variants) r.push_back({v});
+  return r;
+}
+
+const std::vector<Variant> kAllVariants = {Variant::ErrorState, Variant::Quaternion, Variant::Motor};
+
 // Renders `scene` (its photo textures from the data cache, as sim_render
-// does) and runs one StereoSlam per variant on it (the default options).
-Rendered run_scene(const std::string& scene, const std::vector<Variant>& variants) {
+// does) with the sensor seed `seed` (the file's when empty), at most
+// `frames` frames (all when negative), and runs one StereoSlam per spec on it
+// (the default options).
+Rendered run_scene(const std::string& scene, const std::vector<RunSpec>& specs,
+                   std::optional<std::uint64_t> seed = std::nullopt, long frames = -1) {
   horopter::sim::SceneFileOptions so;
   so.data_cache = HOROPTER_DATA_CACHE;
+  so.seed = seed;
   horopter::sim::SimulationSpec spec0 = horopter::sim::load_scene_file(scene, so);
   for (const std::string& w : spec0.warnings) {
     // A missing photo falls back to a procedural texture: another sequence.
@@ -71,43 +110,75 @@ Rendered run_scene(const std::string& scene, const std::vector<Variant>& variant
   horopter::sim::Simulator sim(std::move(spec0));
   const auto& spec = sim.spec();
   const int li = spec.stereo_pair[0], ri = spec.stereo_pair[1];
-  const horopter::stereo::StereoCalibration cal =
-      horopter::sim::stereo_calibration(spec, li, ri);
+  const horopter::stereo::StereoCalibration cal = horopter::sim::stereo_calibration(spec, li, ri);
   Rendered s;
   double prev_t = 0;
-  for (long i = 0; i < spec.frames; ++i) {
+  const long n = frames < 0 ? spec.frames : std::min<long>(frames, spec.frames);
+  for (long i = 0; i < n; ++i) {
     const horopter::sim::Frame f = sim.render(i);
     const StereoFrame frame = sim_slam::stereo_frame_of(f, li, ri);
     s.truth.push_back(sim_slam::truth_of(f.truth));
     s.joints.push_back(sim_slam::joints_of(f.truth));
     if (i == 0)
-      for (Variant v : variants) {
+      for (const RunSpec& r : specs) {
         SlamOptions o;
-        o.filter.variant = v;
-        s.runs.push_back({v, std::make_unique<StereoSlam>(cal, o, head_state_at(s.truth[0].world_T_head)), {}});
+        o.filter.variant = r.variant;
+        VariantRun run{r, nullptr, {}, {}};
+        run.slam = std::make_unique<StereoSlam>(cal, o, head_state_at(shifted(s.truth[0], r.world_offset + r.start_error).world_T_head));
+        s.runs.push_back(std::move(run));
       }
     const double dt = i == 0 ? 0.0 : frame.time - prev_t;
+    if (i > 0)
+      s.max_speed = std::max(s.max_speed, (translation_of(s.truth[i].world_T_head) -
+                                           translation_of(s.truth[i - 1].world_T_head)).norm() / dt);
     prev_t = frame.time;
-    for (VariantRun& r : s.runs)
+    for (VariantRun& r : s.runs) {
+      r.truth.push_back(shifted(s.truth.back(), r.spec.world_offset));
       r.log.add(*r.slam, frame.time, r.slam->process(frame.left, frame.right, dt, frame.head_T_left, frame.head_T_right));
+    }
   }
   return s;
 }
 
+
+// One line per run, the figures docs/results.md records.
+TrajectoryErrors report(const std::string& scene, const std::string& seed, const VariantRun& r) {
+  const TrajectoryErrors e = r.errors();
+  std::printf("[slam] %s seed %s %s offset (%g %g %g): ATE RMSE %.4f m = %.3f %% of %.2f m, final error %.4f m, "
+              "rotation %.3f deg, max |M M~ - 1| %.2g\n",
+              scene.c_str(), seed.c_str(), to_string(r.spec.variant), r.spec.world_offset.x(), r.spec.world_offset.y(),
+              r.spec.world_offset.z(), e.ate_rmse, 100 * e.ate_rmse / e.path_length, e.path_length,
+              e.final_position_error, e.rotation_rmse_deg, r.max_motor_error());
+  return e;
+}
+
+// The scene's properties every variant run must show: the error-state filter
+// within 1 % of the path, the motor variant on its constraint and within
+// 1.10 x the quaternion variant's ATE. runs = {error_state, quaternion, motor}.
+void expect_scene_targets(const std::string& scene, const std::string& seed, const Rendered& s) {
+  ASSERT_EQ(s.runs.size(), 3u);
+  const TrajectoryErrors es = report(scene, seed, s.runs[0]), q = report(scene, seed, s.runs[1]),
+                         m = report(scene, seed, s.runs[2]);
+  std::printf("[slam] %s seed %s: motor / quaternion ATE %.3f, peak speed %.2f m/s\n", scene.c_str(), seed.c_str(),
+              m.ate_rmse / q.ate_rmse, s.max_speed);
+  EXPECT_LE(es.ate_rmse, 0.01 * es.path_length) << scene << " seed " << seed;
+  EXPECT_LE(s.runs[2].max_motor_error(), 1e-12) << scene << " seed " << seed;
+  EXPECT_LE(m.ate_rmse, 1.10 * q.ate_rmse) << scene << " seed " << seed;
+}
+
 }  // namespace
 
-TEST(SlamIntegration, CorridorLoopAteAndLoopClosure) {
-  const Rendered s = run_scene(HOROPTER_SIM_SCENES_DIR "/corridor_loop.json",
-                               {Variant::ErrorState, Variant::Quaternion, Variant::Motor});
+TEST(SlamIntegration, CorridorLoopAteLoopClosureAndFolderRun) {
+  const Rendered s = run_scene(HOROPTER_SIM_SCENES_DIR "/corridor_loop.json", specs_of(kAllVariants));
   ASSERT_GE(s.truth.size(), 600u);
   TrajectoryErrors e[3];
   for (std::size_t k = 0; k < 3; ++k) {
     const VariantRun& r = s.runs[k];
-    e[k] = evaluate_trajectory(r.log.trajectory, s.truth);
+    e[k] = r.errors();
     std::printf("[slam] corridor %s: ATE RMSE %.4f m = %.3f %% of %.2f m (SE(3) %.4f m, Sim(3) %.4f m), final error "
                 "%.4f m, RPE 1 m %.4f m / %.3f deg, position covariance trace max %.3g m^2 at frame %zu, final %.3g "
                 "m^2, max |M M~ - 1| %.2g\n",
-                to_string(r.variant), e[k].ate_rmse, 100 * e[k].ate_rmse / e[k].path_length, e[k].path_length,
+                to_string(r.spec.variant), e[k].ate_rmse, 100 * e[k].ate_rmse / e[k].path_length, e[k].path_length,
                 e[k].ate_se3_rmse, e[k].ate_sim3_rmse, e[k].final_position_error, e[k].rpe_1m.translation_rmse,
                 e[k].rpe_1m.rotation_rmse_deg, r.trace(r.peak()), r.peak(), r.trace(r.log.frames.size() - 1),
                 r.max_motor_error());
@@ -126,10 +197,106 @@ TEST(SlamIntegration, CorridorLoopAteAndLoopClosure) {
   // Motor variant: constraint every frame, ATE within 10 % of the quaternion variant's or better.
   EXPECT_LE(s.runs[2].max_motor_error(), 1e-12);
   EXPECT_LE(e[2].ate_rmse, 1.10 * e[1].ate_rmse);
+#if defined(HOROPTER_SIM_RENDER) && defined(HOROPTER_SLAM_RUN)
+  // The programs on the folder sim_render writes (PNG images, calib.yml, TUM
+  // rig and truth) agree with the in-memory runs within 10 % of their ATE.
+  const fs::path dir = fs::temp_directory_path() / ("horopter_slam_folder_" + std::to_string(::getpid()));
+  const std::string render = std::string(HOROPTER_SIM_RENDER) + " --scene " HOROPTER_SIM_SCENES_DIR
+                             "/corridor_loop.json --depth none --data-cache " HOROPTER_DATA_CACHE " --out " +
+                             (dir / "seq").string() + " > " + (dir / "render.log").string();
+  fs::create_directories(dir);
+  ASSERT_EQ(std::system(render.c_str()), 0) << render;
+  for (std::size_t k = 0; k < 3; ++k) {
+    const fs::path out = dir / to_string(s.runs[k].spec.variant);
+    const std::string run = std::string(HOROPTER_SLAM_RUN) + " --sequence " + (dir / "seq").string() + " --out " +
+                            out.string() + " --variant " + to_string(s.runs[k].spec.variant) + " > " +
+                            (dir / "run.log").string();
+    ASSERT_EQ(std::system(run.c_str()), 0) << run;
+    std::ifstream in(out / "evaluation.json");
+    const double ate = nlohmann::json::parse(in).at("ate_rmse_m").get<double>();
+    std::printf("[slam] corridor %s: slam_run on the folder ATE %.4f m, in memory %.4f m (%+.1f %%)\n",
+                to_string(s.runs[k].spec.variant), ate, e[k].ate_rmse, 100 * (ate / e[k].ate_rmse - 1));
+    EXPECT_NEAR(ate, e[k].ate_rmse, 0.10 * e[k].ate_rmse) << to_string(s.runs[k].spec.variant);
+  }
+  fs::remove_all(dir);
+#endif
+}
+
+// The three scenes of docs/results.md at the scene files' sensor seed (1);
+// the other seeds are in the sweep below (DISABLED_, run by
+// scripts/slam_sweep.sh).
+TEST(SlamIntegration, RoomLoopTargets) {
+  const Rendered s = run_scene(HOROPTER_SIM_SCENES_DIR "/room_loop.json", specs_of(kAllVariants));
+  ASSERT_GE(s.truth.size(), 600u);
+  expect_scene_targets("room_loop", "1", s);
+}
+
+TEST(SlamIntegration, FastCorridorTargets) {
+  const Rendered s = run_scene(HOROPTER_SIM_SCENES_DIR "/fast_corridor.json", specs_of(kAllVariants));
+  EXPECT_GE(s.max_speed, 1.2);
+  EXPECT_GE(s.runs[0].errors().path_length, 30.0);
+  expect_scene_targets("fast_corridor", "1", s);
+}
+
+TEST(SlamIntegration, Figure8HallTargets) {
+  const Rendered s = run_scene(HOROPTER_SIM_SCENES_DIR "/figure8_hall.json", specs_of(kAllVariants));
+  expect_scene_targets("figure8_hall", "1", s);
+}
+
+// The full sweep of docs/results.md: every scene with sensor seeds 1-3, all
+// three variants (about 10 minutes in Release on an idle core; not in the
+// default run; scripts/slam_sweep.sh). HOROPTER_SLAM_SCENE (one scene) and
+// HOROPTER_SLAM_SEEDS (e.g. "2,3") narrow it.
+TEST(SlamIntegration, DISABLED_SceneSweep) {
+  std::vector<std::string> scenes = {"room_loop", "fast_corridor", "figure8_hall"};
+  std::vector<std::uint64_t> seeds = {1, 2, 3};
+  if (const char* e = std::getenv("HOROPTER_SLAM_SCENE")) scenes = {e};
+  if (const char* e = std::getenv("HOROPTER_SLAM_SEEDS")) {
+    seeds.clear();
+    for (const char* c = e; *c; ++c)
+      if (*c >= '0' && *c <= '9') seeds.push_back(static_cast<std::uint64_t>(*c - '0'));
+  }
+  for (const std::string& scene : scenes)
+    for (std::uint64_t seed : seeds) {
+      const Rendered s = run_scene(std::string(HOROPTER_SIM_SCENES_DIR "/") + scene + ".json", specs_of(kAllVariants), seed);
+      expect_scene_targets(scene, std::to_string(seed), s);
+    }
+}
+
+// Where the motor and quaternion variants part (docs/slam.md, "Motor and
+// quaternion variants"): the same images with the world frame translated by
+// 10 and 30 m, and with the start moved by 1 nm and 1 um, for scene
+// HOROPTER_SLAM_SCENE (default room_loop). Prints, per run, the ATE and the
+// first frames at which its position is 1 um, 1 mm and 1 cm from the
+// quaternion run's in the original frame.
+TEST(SlamIntegration, DISABLED_Sensitivity) {
+  const char* env = std::getenv("HOROPTER_SLAM_SCENE");
+  const std::string scene = env ? env : "room_loop";
+  const Eigen::Vector3d dir = Eigen::Vector3d(1.0, -0.6, 0.3).normalized();
+  std::vector<RunSpec> specs = {{Variant::Quaternion}, {Variant::Motor}};
+  for (double d : {10.0, 30.0})
+    for (Variant v : {Variant::Quaternion, Variant::Motor}) specs.push_back({v, d * dir});
+  for (double e : {1e-9, 1e-6})
+    for (Variant v : {Variant::Quaternion, Variant::Motor}) specs.push_back({v, Eigen::Vector3d::Zero(), e * dir});
+  const Rendered s = run_scene(std::string(HOROPTER_SIM_SCENES_DIR "/") + scene + ".json", specs);
+  const VariantRun& ref = s.runs[0];
+  for (const VariantRun& r : s.runs) {
+    (void)report(scene, "1", r);
+    long first[3] = {-1, -1, -1};
+    const double level[3] = {1e-6, 1e-3, 1e-2};
+    for (std::size_t i = 0; i < r.log.trajectory.size(); ++i) {
+      const double d = (translation_of(r.log.trajectory[i].world_T_head) - r.spec.world_offset -
+                        translation_of(ref.log.trajectory[i].world_T_head)).norm();
+      for (int k = 0; k < 3; ++k)
+        if (first[k] < 0 && d > level[k]) first[k] = static_cast<long>(i);
+    }
+    std::printf("[slam]   %s offset %.0f m start error %.0e m: 1 um / 1 mm / 1 cm from the quaternion run at frames %ld / %ld / %ld\n",
+                to_string(r.spec.variant), r.spec.world_offset.norm(), r.spec.start_error.norm(), first[0], first[1], first[2]);
+  }
 }
 
 TEST(SlamIntegration, Fig9CameraAnglesFollowTheEncoders) {
-  const Rendered s = run_scene(HOROPTER_SIM_SCENES_DIR "/fig9_tilt_vergence.json", {Variant::ErrorState});
+  const Rendered s = run_scene(HOROPTER_SIM_SCENES_DIR "/fig9_tilt_vergence.json", specs_of({Variant::ErrorState}));
   ASSERT_GE(s.truth.size(), 300u);
   // Head angles relative to the fixed base, base_R_head = Ry(pan) Rx(tilt)
   // (docs/sim.md), from the estimate against the encoder angles of the frame.
