@@ -12,9 +12,11 @@ if(TARGET horopter::sim)
   horopter_eigen_gcc12_workaround(test_slam_sequence)
 endif()
 
-# Integration tests (labels slam;integration): render the sim's corridor loop
-# and Fig. 9 sequences in memory and run the image front end on them (about
-# 1.5 min in Release). Not built for the sanitizer build (too slow there).
+# Integration tests (labels slam;integration): render the sim's corridor loop,
+# room loop, fast corridor, figure-of-eight hall and Fig. 9 sequences in
+# memory and run the image front end on them; the corridor loop also through
+# sim_render + slam_run (docs/slam.md, "Tests", for the times). Not built for
+# the sanitizer build (too slow there).
 if(TARGET horopter::sim AND NOT HOROPTER_SANITIZE)
   add_executable(test_slam_integration test_slam_integration.cpp)
   target_link_libraries(test_slam_integration PRIVATE GTest::gtest GTest::gtest_main horopter_support_slam

@@ -4,7 +4,12 @@
 //    ATE RMSE <= 1 % of the path for the error_state filter, the pose
 //    covariance trace shrinks when the start's features are re-observed at
 //    the end of the loop, the motor variant keeps |M M~ - 1| <= 1e-12 and its
-//    ATE is within 10 % of the quaternion variant's;
+//    ATE is within 10 % of the quaternion variant's; and sim_render + slam_run
+//    on the written folder give every variant's ATE within 10 % of the
+//    in-memory run's (when the examples are built);
+//  - room loop, fast corridor, figure-of-eight hall (examples/sim/scenes),
+//    sensor seed 1: error_state ATE <= 1 % of the path, motor ATE <= 1.10 x
+//    quaternion ATE (seeds 1-3: DISABLED_SceneSweep, scripts/slam_sweep.sh);
 //  - Fig. 9 head tilt with verging eyes: the estimated camera angles follow
 //    the encoder angles within 1 deg RMS.
 // Each sequence is rendered once in memory and every variant processes the
