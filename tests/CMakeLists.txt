@@ -24,6 +24,19 @@ function(horopter_add_test)
     DISCOVERY_TIMEOUT 60)
 endfunction()
 
+# horopter_discover_tests(<exe> TIMEOUT <s> LABELS <a> <b> ...)
+# gtest_discover_tests for a test executable whose tests carry several labels.
+# gtest_discover_tests flattens a list given in PROPERTIES (LABELS "a;b"
+# becomes LABELS a plus a property named b), so the labels are set by a script
+# that ctest includes after the discovered tests.
+function(horopter_discover_tests target)
+  cmake_parse_arguments(HD "" "TIMEOUT" "LABELS" ${ARGN})
+  gtest_discover_tests(${target} PROPERTIES TIMEOUT ${HD_TIMEOUT} DISCOVERY_TIMEOUT 60)
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/${target}_labels.cmake
+    "set_tests_properties(\${${target}_TESTS} PROPERTIES LABELS \"${HD_LABELS}\")\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/${target}_labels.cmake)
+endfunction()
+
 foreach(m IN LISTS HOROPTER_MODULES)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${m}/CMakeLists.txt)
     add_subdirectory(${m})

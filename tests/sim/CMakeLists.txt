@@ -21,11 +21,5 @@ if(NOT HOROPTER_SANITIZE)
     HOROPTER_SIM_SCENES_DIR="${PROJECT_SOURCE_DIR}/examples/sim/scenes"
     HOROPTER_DATA_CACHE="${HOROPTER_DATA_CACHE}")
   horopter_target_warnings(test_sim_tour)
-  gtest_discover_tests(test_sim_tour PROPERTIES TIMEOUT 300 DISCOVERY_TIMEOUT 60)
-  # Two labels: gtest_discover_tests flattens a list given in PROPERTIES (LABELS
-  # "a;b" becomes LABELS a plus a property named b), so they are set after the
-  # discovered tests are included.
-  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/test_sim_tour_labels.cmake
-    "set_tests_properties(\${test_sim_tour_TESTS} PROPERTIES LABELS \"sim;integration\")\n")
-  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/test_sim_tour_labels.cmake)
+  horopter_discover_tests(test_sim_tour TIMEOUT 300 LABELS sim integration)
 endif()
