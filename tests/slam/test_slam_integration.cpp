@@ -5,8 +5,9 @@
 //    covariance trace shrinks when the start's features are re-observed at
 //    the end of the loop, the motor variant keeps |M M~ - 1| <= 1e-12 and its
 //    ATE is within 10 % of the quaternion variant's; and sim_render + slam_run
-//    on the written folder give every variant's ATE within 10 % of the
-//    in-memory run's (when the examples are built);
+//    on the written folder (its first 240 frames) give every variant's ATE
+//    within 10 % of the in-memory run's over the same frames (when the
+//    examples are built);
 //  - room loop, fast corridor, figure-of-eight hall (examples/sim/scenes),
 //    sensor seed 1: error_state ATE <= 1 % of the path, motor ATE <= 1.10 x
 //    quaternion ATE (seeds 1-3: DISABLED_SceneSweep, scripts/slam_sweep.sh);
@@ -207,10 +208,16 @@ TEST(SlamIntegration, CorridorLoopAteLoopClosureAndFolderRun) {
   EXPECT_LE(e[2].ate_rmse, 1.10 * e[1].ate_rmse);
 #if defined(HOROPTER_SIM_RENDER) && defined(HOROPTER_SLAM_RUN)
   // The programs on the folder sim_render writes (PNG images, calib.yml, TUM
-  // rig and truth) agree with the in-memory runs within 10 % of their ATE.
+  // rig and truth) agree with the in-memory runs within 10 % of their ATE, on
+  // the first kFolderFrames frames (the whole loop through the files took
+  // most of the integration label's time; the filters are causal, so the
+  // in-memory figure is its run's ATE over the same frames, and over the
+  // whole loop the two were measured equal to 0.05 %, docs/results.md).
+  constexpr long kFolderFrames = 240;
   const fs::path dir = fs::temp_directory_path() / ("horopter_slam_folder_" + std::to_string(::getpid()));
   const std::string render = std::string(HOROPTER_SIM_RENDER) + " --scene " HOROPTER_SIM_SCENES_DIR
-                             "/corridor_loop.json --depth none --data-cache " HOROPTER_DATA_CACHE " --out " +
+                             "/corridor_loop.json --depth none --frames " + std::to_string(kFolderFrames) +
+                             " --data-cache " HOROPTER_DATA_CACHE " --out " +
                              (dir / "seq").string() + " > " + (dir / "render.log").string();
   fs::create_directories(dir);
   ASSERT_EQ(std::system(render.c_str()), 0) << render;
@@ -222,9 +229,13 @@ TEST(SlamIntegration, CorridorLoopAteLoopClosureAndFolderRun) {
     ASSERT_EQ(std::system(run.c_str()), 0) << run;
     std::ifstream in(out / "evaluation.json");
     const double ate = nlohmann::json::parse(in).at("ate_rmse_m").get<double>();
-    std::printf("[slam] corridor %s: slam_run on the folder ATE %.4f m, in memory %.4f m (%+.1f %%)\n",
-                to_string(s.runs[k].spec.variant), ate, e[k].ate_rmse, 100 * (ate / e[k].ate_rmse - 1));
-    EXPECT_NEAR(ate, e[k].ate_rmse, 0.10 * e[k].ate_rmse) << to_string(s.runs[k].spec.variant);
+    const VariantRun& r = s.runs[k];
+    const std::vector<TimedPose> est(r.log.trajectory.begin(), r.log.trajectory.begin() + kFolderFrames);
+    const std::vector<TimedPose> truth(r.truth.begin(), r.truth.begin() + kFolderFrames);
+    const double memory = evaluate_trajectory(est, truth).ate_rmse;
+    std::printf("[slam] corridor %s, first %ld frames: slam_run on the folder ATE %.4f m, in memory %.4f m (%+.1f %%)\n",
+                to_string(r.spec.variant), kFolderFrames, ate, memory, 100 * (ate / memory - 1));
+    EXPECT_NEAR(ate, memory, 0.10 * memory) << to_string(r.spec.variant);
   }
   fs::remove_all(dir);
 #endif
