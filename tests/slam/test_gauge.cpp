@@ -29,6 +29,10 @@ constexpr unsigned kSeeds = 2;  // keep the sanitizer build quick
 #else
 constexpr unsigned kSeeds = 10;
 #endif
+// The motor/quaternion comparison is a statement about these 10 seeds (the
+// RMSEs 1.4 % apart); a subset is another statement (seeds 1000-1001 alone,
+// in the sanitizer build: 3.3 % apart), so every build runs all of them.
+constexpr unsigned kCompareSeeds = 10;
 }  // namespace
 
 TEST(SlamVariants, EveryVariantIsTranslationEquivariant) {
@@ -54,7 +58,7 @@ TEST(SlamVariants, EveryVariantIsTranslationEquivariant) {
 
 TEST(SlamVariants, MotorFollowsTheQuaternionVariant) {
   double worst = 0, err_q = 0, err_m = 0;
-  for (unsigned s = 0; s < kSeeds; ++s) {
+  for (unsigned s = 0; s < kCompareSeeds; ++s) {
     const auto q = run_point_sim(Variant::Quaternion, SimConfig{}, 1000 + s);
     const auto m = run_point_sim(Variant::Motor, SimConfig{}, 1000 + s);
     ASSERT_EQ(q.size(), m.size());
@@ -66,7 +70,7 @@ TEST(SlamVariants, MotorFollowsTheQuaternionVariant) {
     }
   }
   std::printf("[variants] motor vs quaternion: max |t_motor - t_quaternion| %.3g m; position RMSE %.5f / %.5f m\n",
-              worst, std::sqrt(err_m / (kSeeds * 300.0)), std::sqrt(err_q / (kSeeds * 300.0)));
+              worst, std::sqrt(err_m / (kCompareSeeds * 300.0)), std::sqrt(err_q / (kCompareSeeds * 300.0)));
   EXPECT_LE(worst, 0.02);
   EXPECT_NEAR(std::sqrt(err_m), std::sqrt(err_q), 0.03 * std::sqrt(err_q));
 }
