@@ -404,10 +404,10 @@ struct Renderer::Impl {
     for (int y = r.y; y < r.y + r.height; ++y) {
       const unsigned char* pid = ids_hi.ptr<unsigned char>(y);
       const float* pinv = inv_hi.ptr<float>(y);
+      // Ray of pixel (x, y) with direction z = 1 (parameter = camera z): A^-1 (x, y, 1).
+      const double yn = (y - cam.cy()) / cam.fy();
       for (int x = r.x; x < r.x + r.width; ++x) {
         if (pid[x] == 0 || pid[x] == id) continue;
-        // Ray of pixel (x, y) with direction z = 1 (parameter = camera z): A^-1 (x, y, 1).
-        const double yn = (y - cam.cy()) / cam.fy();
         const double xn = (x - cam.cx() - cam.skew() * yn) / cam.fx();
         const Eigen::Vector3d d = R * Eigen::Vector3d(xn, yn, 1.0);
         double t_in = -1e300, t_out = 1e300;
