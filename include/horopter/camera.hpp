@@ -7,4 +7,5 @@
 #include "horopter/camera/head_frame.hpp"
 #include "horopter/camera/pinhole.hpp"
 #include "horopter/camera/rig.hpp"
+#include "horopter/camera/sequence_files.hpp"
 #include "horopter/camera/stereo_calibration.hpp"

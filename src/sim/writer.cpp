@@ -29,47 +29,11 @@ std::string tum(double t, const Eigen::Isometry3d& T, Eigen::Quaterniond& prev) 
   return horopter::detail::tum_line(t, T.translation(), T.linear(), prev);
 }
 
-const char* const kJointNames[kJoints] = {"pan", "tilt", "vergence_left", "vergence_right"};
-const char* const kObjectsHeader =
-    "frame,t,camera,object,name,tx,ty,tz,qx,qy,qz,qw,x_min,y_min,x_max,y_max,visible_pixels,silhouette_pixels,"
-    "visible_fraction";
-const char* const kLightsHeader = "frame,t,light,kind,x,y,z,intensity";
-const char* const kCommandsHeader = "frame,t,joint,mode,command,applied,position,velocity,encoder";
-const char* const kEventsHeader = "frame,t,black,jump";
-
-// Rows of a CSV file with the given header, split at commas.
-std::vector<std::vector<std::string>> read_csv(const std::string& path, const std::string& header) {
-  std::ifstream in(path);
-  if (!in) throw IoError("sim::read_csv: cannot open the file", path);
-  std::string line;
-  if (!std::getline(in, line) || line != header)
-    throw IoError("sim::read_csv: the first line is not the header '" + header + "'", path);
-  std::vector<std::vector<std::string>> rows;
-  const std::size_t n = static_cast<std::size_t>(std::count(header.begin(), header.end(), ',')) + 1;
-  long no = 1;
-  while (std::getline(in, line)) {
-    ++no;
-    if (line.empty()) continue;
-    std::vector<std::string> f;
-    std::stringstream ss(line);
-    std::string x;
-    while (std::getline(ss, x, ',')) f.push_back(x);
-    if (f.size() != n)
-      throw IoError("sim::read_csv: line " + std::to_string(no) + " has " + std::to_string(f.size()) + " fields, not " +
-                        std::to_string(n),
-                    path);
-    rows.push_back(std::move(f));
-  }
-  return rows;
-}
-
-double to_number(const std::string& s, const std::string& path, std::size_t row) {
-  char* end = nullptr;
-  const double v = std::strtod(s.c_str(), &end);
-  if (s.empty() || end != s.c_str() + s.size() || !std::isfinite(v))
-    throw IoError("sim::read_csv: line " + std::to_string(row + 2) + ": '" + s + "' is not a finite number", path);
-  return v;
-}
+const auto& kJointNames = camera::kSequenceJointNames;
+const char* const kObjectsHeader = camera::kObjectsCsvHeader;
+const char* const kLightsHeader = camera::kLightsCsvHeader;
+const char* const kCommandsHeader = camera::kCommandsCsvHeader;
+const char* const kEventsHeader = camera::kEventsCsvHeader;
 
 // The calibration of cameras l, r at zero joint angles. OpenCV's K has no
 // skew: for a camera with skew γ, M1/M2 hold its fx, fy, cx, cy (K(0,1) = 0)
@@ -286,101 +250,6 @@ void SequenceWriter::finish() {
   for (const auto& c : spec_.cameras) info["cameras"].push_back(c.name);
   info["warnings"] = spec_.warnings;
   write_file_atomic((d / "info.json").string(), info.dump(2) + "\n");
-}
-
-std::vector<ObjectRecord> read_objects_csv(const std::string& path) {
-  std::vector<ObjectRecord> out;
-  const auto rows = read_csv(path, kObjectsHeader);
-  for (std::size_t i = 0; i < rows.size(); ++i) {
-    const auto& f = rows[i];
-    auto num = [&](std::size_t k) { return to_number(f[k], path, i); };
-    ObjectRecord r;
-    r.frame = static_cast<long>(num(0));
-    r.t = num(1);
-    r.camera = f[2];
-    r.object = static_cast<int>(num(3));
-    r.name = f[4];
-    Eigen::Quaterniond q(num(11), num(8), num(9), num(10));
-    if (!(std::abs(q.norm() - 1) < 1e-6))
-      throw IoError("read_objects_csv: line " + std::to_string(i + 2) + ": the quaternion is not a unit quaternion", path);
-    r.world_T_object.linear() = q.normalized().toRotationMatrix();
-    r.world_T_object.translation() = Eigen::Vector3d(num(5), num(6), num(7));
-    r.x_min = num(12);
-    r.y_min = num(13);
-    r.x_max = num(14);
-    r.y_max = num(15);
-    r.visible_pixels = static_cast<int>(num(16));
-    r.silhouette_pixels = static_cast<int>(num(17));
-    r.visible_fraction = num(18);
-    out.push_back(r);
-  }
-  return out;
-}
-
-std::vector<LightRecord> read_lights_csv(const std::string& path) {
-  std::vector<LightRecord> out;
-  const auto rows = read_csv(path, kLightsHeader);
-  for (std::size_t i = 0; i < rows.size(); ++i) {
-    const auto& f = rows[i];
-    auto num = [&](std::size_t k) { return to_number(f[k], path, i); };
-    LightRecord r;
-    r.frame = static_cast<long>(num(0));
-    r.t = num(1);
-    r.light = static_cast<int>(num(2));
-    if (f[3] == "point") r.kind = Light::Kind::Point;
-    else if (f[3] != "directional")
-      throw IoError("read_lights_csv: line " + std::to_string(i + 2) + ": kind '" + f[3] + "' is not directional or point", path);
-    r.vector = Eigen::Vector3d(num(4), num(5), num(6));
-    r.intensity = num(7);
-    out.push_back(r);
-  }
-  return out;
-}
-
-std::vector<CommandRecord> read_commands_csv(const std::string& path) {
-  std::vector<CommandRecord> out;
-  const auto rows = read_csv(path, kCommandsHeader);
-  for (std::size_t i = 0; i < rows.size(); ++i) {
-    const auto& f = rows[i];
-    auto num = [&](std::size_t k) { return to_number(f[k], path, i); };
-    CommandRecord r;
-    r.frame = static_cast<long>(num(0));
-    r.t = num(1);
-    r.joint = -1;
-    for (int j = 0; j < kJoints; ++j)
-      if (f[2] == kJointNames[j]) r.joint = j;
-    if (r.joint < 0) throw IoError("read_commands_csv: line " + std::to_string(i + 2) + ": unknown joint '" + f[2] + "'", path);
-    if (f[3] == "velocity") r.mode = CommandMode::Velocity;
-    else if (f[3] != "position")
-      throw IoError("read_commands_csv: line " + std::to_string(i + 2) + ": mode '" + f[3] + "' is not position or velocity", path);
-    r.command = num(4);
-    r.applied = num(5);
-    r.position = num(6);
-    r.velocity = num(7);
-    r.encoder = num(8);
-    out.push_back(r);
-  }
-  return out;
-}
-
-std::vector<EventRecord> read_events_csv(const std::string& path) {
-  std::vector<EventRecord> out;
-  const auto rows = read_csv(path, kEventsHeader);
-  for (std::size_t i = 0; i < rows.size(); ++i) {
-    const auto& f = rows[i];
-    auto flag = [&](std::size_t k) {
-      if (f[k] != "0" && f[k] != "1")
-        throw IoError("read_events_csv: line " + std::to_string(i + 2) + ": '" + f[k] + "' is not 0 or 1", path);
-      return f[k] == "1";
-    };
-    EventRecord r;
-    r.frame = static_cast<long>(to_number(f[0], path, i));
-    r.t = to_number(f[1], path, i);
-    r.black = flag(2);
-    r.jump = flag(3);
-    out.push_back(r);
-  }
-  return out;
 }
 
 }  // namespace horopter::sim

@@ -11,11 +11,13 @@
 #include <cstdint>
 #include <deque>
 
+#include "horopter/camera/sequence_files.hpp"
 #include "horopter/sim/head.hpp"
 
 namespace horopter::sim {
 
 inline constexpr int kJoints = 4;
+static_assert(camera::kSequenceJointNames.size() == kJoints);
 
 [[nodiscard]] inline std::array<double, kJoints> joint_array(const JointAngles& q) {
   return {q.pan, q.tilt, q.vergence_left, q.vergence_right};
@@ -50,7 +52,8 @@ struct ActuatorModel {
   std::array<JointActuator, kJoints> joints{};
 };
 
-enum class CommandMode { Position, Velocity };
+/// Position or velocity command (the type of commands.csv's mode column).
+using CommandMode = camera::CommandMode;
 
 /// A command for every joint (radians or rad/s).
 struct JointCommand {

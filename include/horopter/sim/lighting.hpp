@@ -14,6 +14,7 @@
 
 #include <Eigen/Core>
 
+#include "horopter/camera/sequence_files.hpp"
 #include "horopter/sim/detail/interpolate.hpp"
 
 namespace horopter::sim {
@@ -27,7 +28,7 @@ struct LightKey {
 };
 
 struct Light {
-  enum class Kind { Directional, Point };
+  using Kind = camera::LightKind;  ///< Directional or Point (the type of lights.csv's kind column)
   Kind kind = Kind::Directional;
   std::vector<LightKey> keys{LightKey{}};  ///< at least one; strictly increasing t
   Interpolation interpolation = Interpolation::Linear;

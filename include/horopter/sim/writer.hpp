@@ -25,6 +25,7 @@
 #include <Eigen/Geometry>
 #include <opencv2/core.hpp>
 
+#include "horopter/camera/sequence_files.hpp"
 #include "horopter/sim/simulator.hpp"
 
 namespace horopter::sim {
@@ -46,52 +47,18 @@ void write_pfm(const std::string& path, const cv::Mat& image);
 /// the camera module's one writer.
 using camera::write_stereo_calibration;
 
-/// One row of objects.csv.
-struct ObjectRecord {
-  long frame = 0;
-  double t = 0;
-  std::string camera;
-  int object = 0;
-  std::string name;
-  Eigen::Isometry3d world_T_object = Eigen::Isometry3d::Identity();
-  double x_min = 0, y_min = 0, x_max = 0, y_max = 0;
-  int visible_pixels = 0, silhouette_pixels = 0;
-  double visible_fraction = 0;
-};
-
-/// One row of lights.csv.
-struct LightRecord {
-  long frame = 0;
-  double t = 0;
-  int light = 0;
-  Light::Kind kind = Light::Kind::Directional;
-  Eigen::Vector3d vector = Eigen::Vector3d::Zero();
-  double intensity = 0;
-};
-
-/// One row of commands.csv (joint: pan, tilt, vergence_left, vergence_right).
-struct CommandRecord {
-  long frame = 0;
-  double t = 0;
-  int joint = 0;
-  CommandMode mode = CommandMode::Position;
-  double command = 0, applied = 0, position = 0, velocity = 0, encoder = 0;
-};
-
-/// One row of events.csv (scenes with kidnaps: one row per black or jump frame).
-struct EventRecord {
-  long frame = 0;
-  double t = 0;
-  bool black = false;
-  bool jump = false;
-};
-
-/// Readers of the sim's extra sequence files. Throw horopter::IoError for a
-/// missing file, a wrong header or a malformed row (the message names the line).
-[[nodiscard]] std::vector<ObjectRecord> read_objects_csv(const std::string& path);
-[[nodiscard]] std::vector<LightRecord> read_lights_csv(const std::string& path);
-[[nodiscard]] std::vector<CommandRecord> read_commands_csv(const std::string& path);
-[[nodiscard]] std::vector<EventRecord> read_events_csv(const std::string& path);
+/// The records of objects.csv, lights.csv, commands.csv and events.csv and
+/// their readers: the camera module's (camera/sequence_files.hpp), shared
+/// with slam::SequenceFolder. They throw horopter::IoError for a missing
+/// file, a wrong header or a malformed row (the message names the line).
+using camera::CommandRecord;
+using camera::EventRecord;
+using camera::LightRecord;
+using camera::ObjectRecord;
+using camera::read_commands_csv;
+using camera::read_events_csv;
+using camera::read_lights_csv;
+using camera::read_objects_csv;
 
 class SequenceWriter {
  public:
