@@ -4,6 +4,8 @@
 #include "horopter/detail/tum.hpp"
 #include "horopter/error.hpp"
 
+#include <opencv2/imgcodecs.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -129,6 +131,42 @@ SequenceFolder::SequenceFolder(const fs::path& dir) : dir_(dir) {
     if (!(times_[i] >= times_[i - 1]))
       throw InvalidArgument("SequenceFolder: the times decrease at frame " + std::to_string(i), dir.string(),
                             std::to_string(times_[i - 1]) + " -> " + std::to_string(times_[i]));
+
+  // The sim's record files: any number of rows, each of a frame of the folder
+  // at that frame's time (when the folder has times).
+  auto read_records = [&](const char* file, auto reader, auto& out) {
+    if (!fs::exists(dir / file, ec)) return;
+    auto rows = reader(dir / file);
+    for (std::size_t k = 0; k < rows.size(); ++k) {
+      const long f = rows[k].frame;
+      if (f < 0 || f >= static_cast<long>(n))
+        throw InvalidArgument("SequenceFolder: " + std::string(file) + " row " + std::to_string(k + 1) +
+                                  " names a frame the folder does not have",
+                              (dir / file).string(), std::to_string(f));
+      if (!clocks.empty() && std::abs(rows[k].t - times_[static_cast<std::size_t>(f)]) > kTimeTolerance)
+        throw InvalidArgument("SequenceFolder: the time of " + std::string(file) + " row " + std::to_string(k + 1) +
+                                  " is not that of its frame " + std::to_string(f),
+                              (dir / file).string(),
+                              std::to_string(rows[k].t) + " vs " + std::to_string(times_[static_cast<std::size_t>(f)]));
+    }
+    out = std::move(rows);
+  };
+  read_records("objects.csv", camera::read_objects_csv, objects_);
+  read_records("lights.csv", camera::read_lights_csv, lights_);
+  read_records("commands.csv", camera::read_commands_csv, commands_);
+  read_records("events.csv", camera::read_events_csv, events_);
+
+  const bool il = fs::is_directory(dir / "ids_left", ec), ir = fs::is_directory(dir / "ids_right", ec);
+  if (il != ir)
+    throw IoError("SequenceFolder: give both ids_left/ and ids_right/ or neither", dir.string(),
+                  il ? "ids_right missing" : "ids_left missing");
+  has_ids_ = il;
+  if (has_ids_)
+    for (const fs::path& l : lefts_)
+      for (const char* side : {"ids_left", "ids_right"})
+        if (!fs::is_regular_file(dir / side / l.filename(), ec))
+          throw IoError("SequenceFolder: a left image has no id image of the same name",
+                        (dir / side / l.filename()).string());
 }
 
 double SequenceFolder::time(long i) const {
@@ -147,6 +185,17 @@ StereoFrame SequenceFolder::frame(long i) const {
   if (has_rig()) {
     f.head_T_left = head_T_left_[k];
     f.head_T_right = head_T_right_[k];
+  }
+  if (has_ids_) {
+    for (auto [side, out] : {std::pair{"ids_left", &f.left_ids}, std::pair{"ids_right", &f.right_ids}}) {
+      const fs::path p = dir_ / side / lefts_[k].filename();
+      *out = cv::imread(p.string(), cv::IMREAD_UNCHANGED);
+      if (out->empty() || out->type() != CV_8UC1)
+        throw IoError("SequenceFolder::frame: the id image is not an 8-bit one-channel PNG", p.string());
+      if (out->size() != f.left.size())
+        throw InvalidArgument("SequenceFolder::frame: the id image is not of the image's size", p.string(),
+                              std::to_string(out->cols) + "x" + std::to_string(out->rows));
+    }
   }
   return f;
 }

@@ -7,11 +7,16 @@
 ///   head_T_left.txt, head_T_right.txt   optional, both or neither: the per-frame rig (TUM)
 ///   groundtruth.txt                     optional: world_T_head per frame (TUM)
 ///   joints.csv                          optional: frame,t,pan,tilt,vergence_left,vergence_right (radians)
-/// Every optional file, when present, must hold one row per image, and the
-/// times of the files must agree (1e-6 s). Images are read when a frame is
+///   objects.csv, lights.csv,            optional: the sim's record files (camera/sequence_files.hpp),
+///   commands.csv, events.csv              any number of rows per frame (events: only black or jump frames)
+///   ids_left/NNNNNN.png, ids_right/…    optional, both or neither: the 8-bit object id image of every frame
+/// The pose and joint files, when present, must hold one row per image, and
+/// the times of the files must agree (1e-6 s); every row of a record file
+/// must name a frame of the folder and carry that frame's time (1e-6 s). Images are read when a frame is
 /// asked for; everything else when the folder is opened, so a malformed
 /// folder is refused before any processing.
 
+#include "horopter/camera/sequence_files.hpp"
 #include "horopter/slam/camera.hpp"
 #include "horopter/slam/io.hpp"
 #include "horopter/stereo/calibration.hpp"
@@ -44,6 +49,7 @@ struct StereoFrame {
   double time = 0;    ///< seconds
   cv::Mat left, right;  ///< 8-bit grey (the project's one grey conversion)
   std::optional<cga::Motord> head_T_left, head_T_right;  ///< the per-frame rig, when the folder has it
+  cv::Mat left_ids, right_ids;  ///< 8-bit object id images (0 = no object), empty when the folder has none
 };
 
 class SequenceFolder {
@@ -51,9 +57,10 @@ class SequenceFolder {
   /// Opens and checks the folder; the calibration's image size is resolved
   /// from the first left image (stereo::resolve_image_size).
   /// @throws horopter::IoError missing folder, images or calibration, a
-  ///         left image without its right one, malformed text files;
+  ///         left image without its right one (or its id images), malformed
+  ///         text files (the record files: the reader, line and file);
   ///         horopter::InvalidArgument files that disagree (row counts,
-  ///         times, image size).
+  ///         times, image size; a record row of an unknown frame or time).
   explicit SequenceFolder(const std::filesystem::path& dir);
 
   [[nodiscard]] const std::filesystem::path& dir() const { return dir_; }
@@ -73,6 +80,18 @@ class SequenceFolder {
   [[nodiscard]] const std::vector<TimedPose>& ground_truth() const { return ground_truth_; }
   /// Encoder angles per frame (empty when the folder has no joints.csv).
   [[nodiscard]] const std::vector<JointSample>& joints() const { return joints_; }
+  /// The sim's record files, in file order; each is empty when the folder
+  /// lacks the file (a scene without objects, a head not driven, no kidnaps).
+  /// objects.csv: per frame, camera and object the pose, box and visible fraction.
+  [[nodiscard]] const std::vector<camera::ObjectRecord>& objects() const { return objects_; }
+  /// lights.csv: per frame and light its kind, vector and intensity.
+  [[nodiscard]] const std::vector<camera::LightRecord>& lights() const { return lights_; }
+  /// commands.csv: per driven frame and joint the command, the applied command, the true state and the encoder.
+  [[nodiscard]] const std::vector<camera::CommandRecord>& commands() const { return commands_; }
+  /// events.csv: one row per black (kidnap) or jump frame.
+  [[nodiscard]] const std::vector<camera::EventRecord>& events() const { return events_; }
+  /// True when the folder has ids_left/ and ids_right/ (then frame() fills left_ids, right_ids).
+  [[nodiscard]] bool has_ids() const { return has_ids_; }
 
  private:
   std::filesystem::path dir_;
@@ -83,6 +102,11 @@ class SequenceFolder {
   std::vector<cga::Motord> head_T_left_, head_T_right_;
   std::vector<double> times_;
   std::vector<JointSample> joints_;
+  std::vector<camera::ObjectRecord> objects_;
+  std::vector<camera::LightRecord> lights_;
+  std::vector<camera::CommandRecord> commands_;
+  std::vector<camera::EventRecord> events_;
+  bool has_ids_ = false;
 };
 
 }  // namespace horopter::slam
