@@ -32,4 +32,19 @@ inline std::string small_scene(const std::string& extra_root = {}) {
   })" + extra_root + "\n}\n";
 }
 
+// The small scene with a moving object (the box becomes "crate", moved by the
+// teacher motion), a directional and a keyframed point light (x = 2 + 2 t,
+// intensity 0.2) and a pan actuator with one frame of delay and encoder noise.
+inline std::string crate_lights_actuators_scene() {
+  std::string text = small_scene(R"(,
+  "lighting": {"ambient": 0.5, "lights": [{"type": "directional", "direction": [0, 0, 1], "intensity": 0.3},
+     {"type": "point", "keyframes": [{"t": 0, "position": [2, 0, 2], "intensity": 0.2}, {"t": 1, "position": [4, 0, 2]}]}]},
+  "actuators": {"pan": {"delay_frames": 1, "encoder_noise_deg": 0.01, "encoder_resolution_deg": 0.01}})");
+  const std::string box = R"({"type": "box", "center": [3, 0.8, 0.3], "size": [0.5, 0.5, 0.6]})";
+  text.replace(text.find(box), box.size(),
+               R"({"type": "box", "name": "crate", "center": [0, 0, 0], "size": [0.4, 0.4, 0.4],
+       "motion": {"type": "teacher", "center": [3, 0.3, 1.4], "half_extent": [0.1, 0.1, 0.1]}})");
+  return text;
+}
+
 }  // namespace sim_test

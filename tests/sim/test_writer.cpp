@@ -272,14 +272,7 @@ TEST(SimWriter, SameSceneAndSeedWriteIdenticalFiles) {
 // A camera with skew is written with OpenCV's K (no skew) plus M1_skew/M2_skew,
 // and F from the true A (x_r^T F x_l = 0 for the rendered pixels).
 TEST(SimWriter, ObjectsLightsCommandsAndSkewKey) {
-  std::string text = sim_test::small_scene(R"(,
-  "lighting": {"ambient": 0.5, "lights": [{"type": "directional", "direction": [0, 0, 1], "intensity": 0.3},
-     {"type": "point", "keyframes": [{"t": 0, "position": [2, 0, 2], "intensity": 0.2}, {"t": 1, "position": [4, 0, 2]}]}]},
-  "actuators": {"pan": {"delay_frames": 1, "encoder_noise_deg": 0.01, "encoder_resolution_deg": 0.01}})");
-  const std::string box = R"({"type": "box", "center": [3, 0.8, 0.3], "size": [0.5, 0.5, 0.6]})";
-  text.replace(text.find(box), box.size(),
-               R"({"type": "box", "name": "crate", "center": [0, 0, 0], "size": [0.4, 0.4, 0.4],
-       "motion": {"type": "teacher", "center": [3, 0.3, 1.4], "half_extent": [0.1, 0.1, 0.1]}})");
+  std::string text = sim_test::crate_lights_actuators_scene();
   text.replace(text.find("\"cx\": 80.5"), 10, "\"cx\": 80.5, \"skew\": 1.25");
   // The small scene's left camera has distortion; F is checked on undistorted points.
   SimulationSpec spec = parse_scene(text, "test.json", ".");

@@ -164,14 +164,7 @@ struct WrittenRecords {
 };
 
 WrittenRecords write_record_sequence(const std::string& name) {
-  std::string text = sim_test::small_scene(R"(,
-  "lighting": {"ambient": 0.5, "lights": [{"type": "directional", "direction": [0, 0, 1], "intensity": 0.3},
-     {"type": "point", "keyframes": [{"t": 0, "position": [2, 0, 2], "intensity": 0.2}, {"t": 1, "position": [4, 0, 2]}]}]},
-  "actuators": {"pan": {"delay_frames": 1, "encoder_noise_deg": 0.01, "encoder_resolution_deg": 0.01}})");
-  const std::string box = R"({"type": "box", "center": [3, 0.8, 0.3], "size": [0.5, 0.5, 0.6]})";
-  text.replace(text.find(box), box.size(),
-               R"({"type": "box", "name": "crate", "center": [0, 0, 0], "size": [0.4, 0.4, 0.4],
-       "motion": {"type": "teacher", "center": [3, 0.3, 1.4], "half_extent": [0.1, 0.1, 0.1]}})");
+  std::string text = sim_test::crate_lights_actuators_scene();
   const std::string fps = R"("fps": 10,)";
   text.replace(text.find(fps), fps.size(),
                R"("fps": 10, "kidnaps": [{"frame": 2, "black_frames": 1}, {"frame": 4, "skip_s": 0.2}],)");
@@ -346,6 +339,12 @@ TEST(SlamSequence, MalformedRecordFilesNameTheFileAndLine) {
   EXPECT_NE(error_of<horopter::InvalidArgument>([&] { SequenceFolder s(d); }).find("the time of lights.csv row 3"),
             std::string::npos);
   write(d / "lights.csv", lights);
+  // The line number counts blank lines (the file's line, not the row's index).
+  const std::string events = text_of(d / "events.csv");
+  write(d / "events.csv", "frame,t,black,jump\n\n2,0.200000,2,0\n");
+  EXPECT_NE(error_of<horopter::IoError>([&] { SequenceFolder s(d); }).find("read_events_csv: line 3: '2' is not 0 or 1"),
+            std::string::npos);
+  write(d / "events.csv", events);
   // One id folder without the other.
   fs::rename(d / "ids_right", d / "ids_r");
   EXPECT_NE(error_of<horopter::IoError>([&] { SequenceFolder s(d); }).find("ids_left/ and ids_right/"), std::string::npos);
