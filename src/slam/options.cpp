@@ -80,6 +80,7 @@ void validate(const FrontEndOptions& o) {
   at_least(t, "max_search_radius", o.max_search_radius, 1);
   at_least(t, "target_in_view", o.target_in_view, 0);
   at_least(t, "max_new_per_frame", o.max_new_per_frame, 0);
+  at_least(t, "evict_unseen_after", o.evict_unseen_after, 0);
   at_least(t, "corner_candidates", o.corner_candidates, 1);
   non_negative(t, "corner_min_distance", o.corner_min_distance);
   at_least(t, "border", o.border, 0);

@@ -187,7 +187,8 @@ void StereoSlam::defer_uncertain(Search& s, FrontEndReport& rep) const {
 void StereoSlam::manage_map(FrontEndReport& rep) {
   // Bounded map full: make room by evicting the least established features
   // that are not in view now (fewest accepted measurements, then the longest
-  // unseen), so that the ones the loop needs stay (Sec. 4.4).
+  // unseen), so that the ones the loop needs stay (Sec. 4.4); with
+  // evict_unseen_after > 0, the features unseen for longer than that go first.
   const int room = ekf_.options().max_features - ekf_.feature_count();
   if (room >= opt_.max_new_per_frame) return;
   std::vector<int> in_view = ekf_.features_in_view();
@@ -195,7 +196,12 @@ void StereoSlam::manage_map(FrontEndReport& rep) {
   std::vector<const Feature*> cand;
   for (const Feature& f : ekf_.features())
     if (!std::binary_search(in_view.begin(), in_view.end(), f.id)) cand.push_back(&f);
-  std::sort(cand.begin(), cand.end(), [](const Feature* a, const Feature* b) {
+  const long now = ekf_.frame();
+  const long horizon = opt_.evict_unseen_after;
+  const auto stale = [&](const Feature* f) { return horizon > 0 && now - f->last_matched > horizon; };
+  std::sort(cand.begin(), cand.end(), [&](const Feature* a, const Feature* b) {
+    if (stale(a) != stale(b)) return stale(a);
+    if (stale(a)) return a->last_matched < b->last_matched;
     return a->times_matched != b->times_matched ? a->times_matched < b->times_matched : a->last_matched < b->last_matched;
   });
   std::vector<int> evict;

@@ -36,6 +36,7 @@ TEST(SlamOptions, DefaultsAreTheSettingsTheResultsWereMeasuredWith) {
   EXPECT_EQ(o.filter.max_failures, 6);      // the front end's former delete_after_failures
   EXPECT_EQ(o.filter.keep_if_matched, 15);  // the front end's former keep_if_matched
   EXPECT_EQ(o.filter.max_features, 400);
+  EXPECT_EQ(o.front_end.evict_unseen_after, 0);  // off: the established features stay (the loop's)
   EXPECT_EQ(o.front_end.matcher.d_min, -110);
   EXPECT_EQ(o.front_end.matcher.d_max, 150);
   EXPECT_EQ(o.front_end.matcher.min_score, 0.9);
@@ -119,6 +120,9 @@ TEST(SlamOptions, ValuesOutOfRangeAreRefusedWithTheFieldNamed) {
             std::string::npos)
       << message(R"({"filter": {"max_failures": 0}})");
   EXPECT_NE(message(R"({"filter": {"gate_probability": 1.5}})").find("gate_probability"), std::string::npos);
+  EXPECT_NE(message(R"({"front_end": {"evict_unseen_after": -1}})").find("evict_unseen_after must be >= 0 (-1)"),
+            std::string::npos)
+      << message(R"({"front_end": {"evict_unseen_after": -1}})");
   EXPECT_NE(message(R"({"front_end": {"max_depth": 0.1}})").find("max_depth must be > min_depth"), std::string::npos);
   // The front end's matcher is an epipolar one: the rectified-only fields are refused.
   const std::string m = message(R"({"front_end": {"matcher": {"shiftable_windows": 1}}})");

@@ -13,6 +13,8 @@
 //    quaternion ATE (seeds 1-3: DISABLED_SceneSweep, scripts/slam_sweep.sh);
 //  - Fig. 9 head tilt with verging eyes: the estimated camera angles follow
 //    the encoder angles within 1 deg RMS.
+//  - long tour: with front_end.evict_unseen_after = 600 the bounded map holds
+//    none of corridor A's features when the head returns to it.
 // Each sequence is rendered once in memory and every variant processes the
 // same frames with the default options (SlamOptions{}, as slam_run); no
 // alignment: the filters start at the first true pose.
@@ -363,4 +365,53 @@ TEST(SlamIntegration, ErrorStateNeesOverSixSeedBlocks) {
   std::printf("[slam] NEES over 300 runs: frame mean %.3f (initial draw %.3f)\n", pooled, pooled_prior);
   EXPECT_GE(pooled, 5.5);
   EXPECT_LE(pooled, 6.5);
+}
+
+// The long tour (examples/sim/scenes/long_tour.json): corridor A (frames
+// 0-620, t <= 31 s), the hall, corridor B and back; the head re-enters
+// corridor A at t = 126 s (frame 2520). A map bounded in size alone keeps its
+// established features for ever: with the default options 88 of the 399
+// features alive when the head leaves corridor A were still in the map at
+// frame 2600 (scripts/slam_sweep.sh's machine, one run). With
+// FrontEndOptions::evict_unseen_after = 600 frames (30 s) every one of them
+// is gone before the head returns: the scene the landmark tests need (point
+// features of the first pass evicted, the posters left to bound the error).
+// Runs the error-state filter over the first 2521 frames (about 2.5 minutes).
+TEST(SlamIntegration, LongTourForgetsTheFirstPassBeforeTheReturn) {
+  horopter::sim::SceneFileOptions so;
+  so.data_cache = HOROPTER_DATA_CACHE;
+  horopter::sim::Simulator sim(horopter::sim::load_scene_file(std::string(HOROPTER_SIM_SCENES_DIR) + "/long_tour.json", so));
+  const auto& spec = sim.spec();
+  const int li = spec.stereo_pair[0], ri = spec.stereo_pair[1];
+  const horopter::stereo::StereoCalibration cal = horopter::sim::stereo_calibration(spec, li, ri);
+  SlamOptions o;
+  o.front_end.evict_unseen_after = 600;
+  constexpr long kLeavesA = 620, kReturnsToA = 2520;
+  ASSERT_GT(spec.frames, kReturnsToA);
+  std::unique_ptr<StereoSlam> slam;
+  double prev_t = 0;
+  std::vector<int> corridor_a;  // ids of the features alive when the head leaves corridor A
+  int evicted = 0;
+  for (long i = 0; i <= kReturnsToA; ++i) {
+    const horopter::sim::Frame f = sim.render(i);
+    const StereoFrame frame = sim_slam::stereo_frame_of(f, li, ri);
+    if (i == 0) slam = std::make_unique<StereoSlam>(cal, o, head_state_at(sim_slam::truth_of(f.truth).world_T_head));
+    const FrontEndReport rep =
+        slam->process(frame.left, frame.right, i == 0 ? 0.0 : frame.time - prev_t, frame.head_T_left, frame.head_T_right);
+    prev_t = frame.time;
+    evicted += rep.evicted;
+    if (i == kLeavesA)
+      for (const Feature& ft : slam->filter().features()) corridor_a.push_back(ft.id);
+  }
+  std::sort(corridor_a.begin(), corridor_a.end());
+  int alive = 0;
+  for (const Feature& ft : slam->filter().features())
+    if (std::binary_search(corridor_a.begin(), corridor_a.end(), ft.id)) ++alive;
+  std::printf("[slam] long tour: %zu features when the head leaves corridor A, %d of them left at frame %ld; "
+              "%d evicted, %zu in the map\n",
+              corridor_a.size(), alive, kReturnsToA, evicted, slam->filter().features().size());
+  // The bounded map was full on the way (else nothing was evicted for room).
+  EXPECT_GE(corridor_a.size(), static_cast<std::size_t>(o.filter.max_features) - 2 * o.front_end.max_new_per_frame);
+  EXPECT_GT(evicted, 0);
+  EXPECT_EQ(alive, 0);
 }

@@ -92,6 +92,14 @@ struct FrontEndOptions {
   int max_search_radius = 60;    ///< px cap of the search region
   int target_in_view = 24;       ///< initialise new features when fewer are matched
   int max_new_per_frame = 12;    ///< features added per initialisation
+  /// The bounded map's eviction order (StereoSlam, when FilterOptions::max_features
+  /// leaves no room for new features): features out of view go, the least
+  /// established first (fewest accepted measurements, then the longest unseen),
+  /// so that the ones a loop closure needs stay. With `evict_unseen_after` = N > 0,
+  /// features unmatched for more than N frames go before all others (the longest
+  /// unseen first): a map bounded in time as well as in size, for long tours
+  /// whose first pass should be forgotten before the return. 0 = off.
+  int evict_unseen_after = 0;
   int corner_candidates = 200;   ///< Shi-Tomasi corners detected per initialisation
   double corner_min_distance = 20;  ///< px between new corners and tracked features
   int border = 12;               ///< px kept free at the image border for new corners
@@ -157,6 +165,7 @@ void visit_fields(P& p, V&& v) {
   v("max_search_radius", p.max_search_radius);
   v("target_in_view", p.target_in_view);
   v("max_new_per_frame", p.max_new_per_frame);
+  v("evict_unseen_after", p.evict_unseen_after);
   v("corner_candidates", p.corner_candidates);
   v("corner_min_distance", p.corner_min_distance);
   v("border", p.border);
