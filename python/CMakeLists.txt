@@ -24,10 +24,17 @@ set(_sources src/module.cpp src/arrays.cpp src/cga_entities.cpp src/cga_meets.cp
   src/cga_multivector.cpp src/cga_batch.cpp)
 set(_libs horopter::cga)
 set(_python_modules "")
-foreach(m IN ITEMS stereo binocular)
+# sim and slam take and return stereo.StereoCalibration: bound only with stereo
+foreach(m IN ITEMS stereo binocular sim slam)
+  if((m STREQUAL "sim" OR m STREQUAL "slam") AND NOT "stereo" IN_LIST _python_modules)
+    continue()
+  endif()
   if(m IN_LIST HOROPTER_MODULES AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/${m}.cpp)
     list(APPEND _python_modules ${m})
     list(APPEND _sources src/${m}.cpp)
+    if(m STREQUAL "stereo")
+      list(APPEND _sources src/images.cpp)  # NumPy <-> cv::Mat, shared with sim and slam
+    endif()
     list(APPEND _libs horopter::${m})
   endif()
 endforeach()

@@ -133,5 +133,7 @@ void bind_cga_multivector(py::module_& m);
 void bind_cga_batch(py::module_& m);
 void bind_stereo(py::module_ m);
 void bind_binocular(py::module_ m);
+void bind_sim(py::module_ m);
+void bind_slam(py::module_ m);
 
 }  // namespace horopter::python

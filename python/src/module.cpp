@@ -19,4 +19,10 @@ PYBIND11_MODULE(_horopter, m) {
 #if HOROPTER_PYTHON_BINOCULAR
   bind_binocular(m.def_submodule("binocular", "Stereo rig, horopter spheres, 3D log-polar coordinates."));
 #endif
+#if HOROPTER_PYTHON_SIM
+  bind_sim(m.def_submodule("sim", "Scene files, rendering into NumPy arrays, ground truth, the driven head."));
+#endif
+#if HOROPTER_PYTHON_SLAM
+  bind_slam(m.def_submodule("slam", "The stereo EKF SLAM frame by frame on NumPy images."));
+#endif
 }

@@ -5,6 +5,7 @@
 #include <opencv2/core.hpp>
 
 #include "cga_bind.hpp"
+#include "images.hpp"
 #include "horopter/stereo.hpp"
 
 namespace horopter::python {
@@ -12,27 +13,6 @@ namespace horopter::python {
 namespace {
 
 using namespace horopter::stereo;  // NOLINT(google-build-using-namespace)
-
-/// A grey image (H, W) of dtype uint8, uint16, float32 or float64 as a cv::Mat
-/// sharing the array's memory (made C-contiguous first when it is not); the
-/// returned array keeps that memory alive.
-std::pair<cv::Mat, py::array> image_of(py::handle obj, const char* func, const char* arg) {
-  const std::string where = std::string(func) + ": argument '" + arg + "' must be a grey image, an array of shape (H, W) and dtype uint8, uint16, float32 or float64";
-  if (!py::isinstance<py::array>(obj)) throw InvalidArgument(where, {}, "got " + std::string(py::str(obj.get_type())));
-  py::array a = py::reinterpret_borrow<py::array>(obj);
-  const py::dtype dt = a.dtype();
-  int type = -1;
-  if (dt.is(py::dtype::of<std::uint8_t>())) type = CV_8U;
-  else if (dt.is(py::dtype::of<std::uint16_t>())) type = CV_16U;
-  else if (dt.is(py::dtype::of<float>())) type = CV_32F;
-  else if (dt.is(py::dtype::of<double>())) type = CV_64F;
-  if (type < 0) throw InvalidArgument(where, {}, "got dtype " + std::string(py::str(a.dtype())));
-  if (a.ndim() != 2) throw InvalidArgument(where, {}, "got " + std::to_string(a.ndim()) + " dimensions");
-  if (!(a.flags() & py::array::c_style)) a = py::array::ensure(a, py::array::c_style);
-  cv::Mat m(static_cast<int>(a.shape(0)), static_cast<int>(a.shape(1)), type, const_cast<void*>(a.data()),
-            static_cast<std::size_t>(a.strides(0)));
-  return {m, a};
-}
 
 /// (N, 2) pixel positions as cv::Point2f.
 std::vector<cv::Point2f> points_of(py::handle obj, const char* func, const char* arg) {

@@ -19,11 +19,15 @@ set(_env
   "HOROPTER_TEST_DATA_DIR=${PROJECT_SOURCE_DIR}/tests/data"
   "HOROPTER_DATA_CACHE=${HOROPTER_DATA_CACHE}"
   "HOROPTER_PY_REFERENCE=$<TARGET_FILE:horopter_py_reference>")
+if(TARGET sim_render)
+  list(APPEND _env "HOROPTER_SIM_RENDER=$<TARGET_FILE:sim_render>")
+endif()
 file(GLOB _tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.py)
 # the tests of a module that was not built are left out (test_example needs stereo and binocular)
 set(_needs_test_stereo stereo)
 set(_needs_test_binocular binocular)
 set(_needs_test_example stereo binocular)
+set(_needs_test_sim_slam sim slam)
 foreach(t IN LISTS _tests)
   get_filename_component(_name ${t} NAME_WE)
   set(_missing OFF)

@@ -96,7 +96,7 @@ def test_zncc_finds_a_known_shift():
 def test_zncc_bad_input():
     left, right = shifted_pair(3)
     pts = np.array([[50.0, 50.0]])
-    with pytest.raises(ValueError, match=r"match_rectified: argument 'left' must be a grey image.*got 3 dimensions"):
+    with pytest.raises(ValueError, match=r"match_rectified: argument 'left' must be a grey image.*got shape \(10, 10, 3\) of dtype uint8"):
         st.match_rectified(np.zeros((10, 10, 3), np.uint8), right, pts)
     with pytest.raises(ValueError, match="got dtype complex128"):
         st.match_rectified(left.astype(complex), right, pts)
