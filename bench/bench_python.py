@@ -9,11 +9,20 @@ of Motor.apply_points) and cga/meet_sphere_sphere_one (one meet of two
 spheres), then the same calls from Python: m.apply_points(x) on an (N, 3)
 float64 array and cga.meet(s1, s2). Medians over the repetitions; prints the
 ratios Python / C++ and the per-call overhead.
+
+With horopter.sim and horopter.slam built, also the SLAM filter in two
+threads: the corridor loop's first --slam-frames frames rendered once, then
+two StereoSlam filters run one after the other and then at the same time in
+two Python threads (process() releases the GIL); the ratio threaded / serial
+(target <= 0.7 on two cores; 0.5 is perfect).
 """
 
 import argparse
 import json
+import os
 import platform
+import threading
+import time
 import statistics
 import subprocess
 import timeit
@@ -40,10 +49,46 @@ def py_median(stmt, reps, number):
     return statistics.median(min(timeit.repeat(stmt, number=number, repeat=3)) / number * 1e9 for _ in range(reps))
 
 
+def slam_threads(frames, reps):
+    """Median over reps of (two filters in two threads) / (the two one after the other), wall clock."""
+    import horopter.sim as sim
+    import horopter.slam as slam
+    scene = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "examples", "sim", "scenes",
+                         "corridor_loop.json")
+    world = sim.Simulator(scene)
+    li, ri = world.stereo_pair
+    seq = [world.render(i) for i in range(frames)]
+    seq = [(f.time, f.images[li], f.images[ri], f.head_T_cameras[li], f.head_T_cameras[ri]) for f in seq]
+    cal, start = world.stereo_calibration(), world.render(0).world_T_head
+
+    def one():
+        f, prev = slam.StereoSlam(cal, world_T_head=start), seq[0][0]
+        for t, left, right, hl, hr in seq:
+            f.process(left, right, t - prev, head_T_left=hl, head_T_right=hr)
+            prev = t
+
+    ratios = []
+    for _ in range(reps):
+        t0 = time.perf_counter()
+        one()
+        one()
+        serial = time.perf_counter() - t0
+        threads = [threading.Thread(target=one) for _ in range(2)]
+        t0 = time.perf_counter()
+        for t in threads:
+            t.start()
+        for t in threads:
+            t.join()
+        ratios.append((time.perf_counter() - t0) / serial)
+        print(f"  serial {serial:.2f} s, threaded {ratios[-1] * serial:.2f} s: {ratios[-1]:.2f}")
+    return statistics.median(ratios)
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("bench_cga")
     ap.add_argument("--repetitions", type=int, default=5)
+    ap.add_argument("--slam-frames", type=int, default=60)
     a = ap.parse_args()
     cxx = cxx_medians(a.bench_cga, a.repetitions)
     n = 100_000
@@ -58,6 +103,13 @@ def main():
     print("|---|---|---|---|---|")
     print(f"| Motor.apply_points, (1e5, 3) float64 -> new (1e5, 3) | {batch:.0f} | {cb:.0f} | {batch / cb:.2f} | <= 2 |")
     print(f"| meet(Sphere, Sphere), one call | {one:.0f} | {co:.1f} | {one / co:.0f} | overhead {one - co:.0f} ns/call |")
+    try:
+        import horopter.slam  # noqa: F401
+    except ImportError:
+        return
+    print(f"two StereoSlam filters on the corridor loop's first {a.slam_frames} frames, os.cpu_count() = {os.cpu_count()}:")
+    r = slam_threads(a.slam_frames, a.repetitions)
+    print(f"| two filters in two threads / one after the other (wall) | median {r:.2f} | target <= 0.7 |")
 
 
 if __name__ == "__main__":

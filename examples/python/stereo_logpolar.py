@@ -5,8 +5,7 @@ the 3D log-polar model; writes a PNG with matplotlib.
 
   PYTHONPATH=build/python /usr/bin/python3 examples/python/stereo_logpolar.py --out stereo_logpolar.png
 
-(The SLAM-on-a-sim-sequence example waits for horopter.slam and horopter.sim:
-docs/python.md.)
+(examples/python/sim_slam.py runs the SLAM on a sim sequence.)
 """
 
 import argparse

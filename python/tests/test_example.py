@@ -24,3 +24,19 @@ def test_stereo_logpolar_example(tmp_path):
     assert int(m.group(1)) >= 200 and int(m.group(2)) == int(m.group(1))
     assert float(m.group(3)) < 0.01
     assert out.stat().st_size > 10_000
+
+
+def test_sim_slam_example(tmp_path):
+    pytest.importorskip("horopter.sim", reason="the library was built without the sim module")
+    pytest.importorskip("horopter.slam", reason="the library was built without the slam module")
+    script = os.path.join(HERE, "..", "..", "examples", "python", "sim_slam.py")
+    out = tmp_path / "sim_slam.png"
+    r = subprocess.run([sys.executable, script, "--frames", "80", "--out", str(out)], check=True, capture_output=True,
+                       text=True)
+    m = re.search(r"80 frames, ([0-9.]+) m: ATE RMSE ([0-9.]+) cm \(([0-9.]+) % of the path\).* (\d+) features in the map",
+                  r.stdout)
+    assert m, r.stdout
+    assert float(m.group(1)) > 3.0  # 4 s of the corridor loop
+    assert float(m.group(3)) < 1.0  # the error-state filter's target, 1 % of the path
+    assert int(m.group(4)) >= 40
+    assert out.stat().st_size > 20_000
