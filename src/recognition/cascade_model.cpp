@@ -1,0 +1,123 @@
+#include "horopter/recognition/cascade_model.hpp"
+
+#include <cmath>
+#include <string>
+#include <utility>
+
+#include "horopter/error.hpp"
+
+namespace horopter::recognition {
+
+bool CascadeModel::uses_tilted() const noexcept {
+  if (type != CascadeFeatureType::Haar) return false;
+  for (const auto& f : haar)
+    if (f.tilted) return true;
+  return false;
+}
+
+void CascadeModel::validate() const {
+  if (window.width < 3 || window.height < 3)
+    throw InvalidArgument("CascadeModel::validate: the window must be at least 3x3",
+                          {}, std::to_string(window.width) + "x" + std::to_string(window.height));
+  const std::size_t nf = feature_count();
+  for (std::size_t i = 0; i < haar.size() && type == CascadeFeatureType::Haar; ++i)
+    if (!fits_window(haar[i], window))
+      throw InvalidArgument("CascadeModel::validate: a Haar feature does not fit the window", {}, std::to_string(i));
+  for (std::size_t i = 0; i < lbp.size() && type == CascadeFeatureType::Lbp; ++i)
+    if (!fits_window(lbp[i], window))
+      throw InvalidArgument("CascadeModel::validate: an LBP feature does not fit the window", {}, std::to_string(i));
+  for (std::size_t s = 0; s < stages.size(); ++s) {
+    if (!std::isfinite(stages[s].threshold))
+      throw InvalidArgument("CascadeModel::validate: non-finite stage threshold", {}, std::to_string(s));
+    if (stages[s].weak.empty())
+      throw InvalidArgument("CascadeModel::validate: a stage without weak classifiers", {}, std::to_string(s));
+    for (const auto& w : stages[s].weak) {
+      if (w.feature < 0 || static_cast<std::size_t>(w.feature) >= nf)
+        throw InvalidArgument("CascadeModel::validate: feature index out of range", {}, std::to_string(w.feature));
+      if (!std::isfinite(w.threshold) || !std::isfinite(w.left) || !std::isfinite(w.right))
+        throw InvalidArgument("CascadeModel::validate: non-finite stump value", {}, std::to_string(s));
+    }
+  }
+}
+
+CascadeEvaluator::CascadeEvaluator(CascadeModel model) : model_(std::move(model)) { model_.validate(); }
+
+void CascadeEvaluator::compile(int step) {
+  if (step == step_) return;
+  step_ = step;
+  haar_.clear();
+  lbp_.clear();
+  if (model_.type == CascadeFeatureType::Haar)
+    for (const auto& f : model_.haar) haar_.push_back(detail::compile(f, step));
+  else
+    for (const auto& f : model_.lbp) lbp_.push_back(detail::compile(f, step));
+}
+
+void CascadeEvaluator::set_image(const cv::Mat& gray) {
+  ii_ = compute_integrals(gray, model_.uses_tilted());
+  compile(static_cast<int>(ii_.sum.step1()));
+}
+
+int CascadeEvaluator::run_window(const cv::Mat& window) {
+  set_image(window);
+  return run({0, 0});
+}
+
+double CascadeEvaluator::stage_sum(cv::Point origin, std::size_t stage) const {
+  const cv::Size w = model_.window;
+  const int* s = ii_.sum.ptr<int>(origin.y) + origin.x;
+  double tmp = 0;
+  const auto& st = model_.stages.at(stage);
+  if (model_.type == CascadeFeatureType::Haar) {
+    const double* q = ii_.sqsum.ptr<double>(origin.y) + origin.x;
+    const WindowNorm n = detail::window_norm(s, step_, q, static_cast<int>(ii_.sqsum.step1()), w);
+    const int* t = ii_.tilted.empty() ? s : ii_.tilted.ptr<int>(origin.y) + origin.x;
+    for (const Stump& k : st.weak) {
+      const float value = detail::raw_value(haar_[static_cast<std::size_t>(k.feature)], s, t) * n.factor;
+      tmp += value < k.threshold ? k.left : k.right;
+    }
+  } else {
+    for (const Stump& k : st.weak) {
+      const int c = detail::code(lbp_[static_cast<std::size_t>(k.feature)], s);
+      tmp += (k.subset[static_cast<std::size_t>(c >> 5)] & (1 << (c & 31))) ? k.left : k.right;
+    }
+  }
+  return tmp;
+}
+
+int CascadeEvaluator::run(cv::Point origin) const {
+  if (step_ < 0) throw InvalidArgument("CascadeEvaluator::run: no image set (call set_image first)");
+  const cv::Size w = model_.window;
+  if (origin.x < 0 || origin.y < 0 || origin.x + w.width >= ii_.sum.cols || origin.y + w.height >= ii_.sum.rows)
+    throw InvalidArgument("CascadeEvaluator::run: the window does not lie inside the image",
+                          {}, std::to_string(origin.x) + "," + std::to_string(origin.y));
+  const int* s = ii_.sum.ptr<int>(origin.y) + origin.x;
+  if (model_.type == CascadeFeatureType::Haar) {
+    const double* q = ii_.sqsum.ptr<double>(origin.y) + origin.x;
+    const WindowNorm n = detail::window_norm(s, step_, q, static_cast<int>(ii_.sqsum.step1()), w);
+    if (!n.accepted) return kGateRejected;
+    const int* t = ii_.tilted.empty() ? s : ii_.tilted.ptr<int>(origin.y) + origin.x;
+    for (std::size_t si = 0; si < model_.stages.size(); ++si) {
+      const auto& st = model_.stages[si];
+      double tmp = 0;
+      for (const Stump& k : st.weak) {
+        const float value = detail::raw_value(haar_[static_cast<std::size_t>(k.feature)], s, t) * n.factor;
+        tmp += value < k.threshold ? k.left : k.right;
+      }
+      if (tmp < effective_stage_threshold(st.threshold)) return static_cast<int>(si);
+    }
+  } else {
+    for (std::size_t si = 0; si < model_.stages.size(); ++si) {
+      const auto& st = model_.stages[si];
+      double tmp = 0;
+      for (const Stump& k : st.weak) {
+        const int c = detail::code(lbp_[static_cast<std::size_t>(k.feature)], s);
+        tmp += (k.subset[static_cast<std::size_t>(c >> 5)] & (1 << (c & 31))) ? k.left : k.right;
+      }
+      if (tmp < effective_stage_threshold(st.threshold)) return static_cast<int>(si);
+    }
+  }
+  return static_cast<int>(model_.stages.size());
+}
+
+}  // namespace horopter::recognition

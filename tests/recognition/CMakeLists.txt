@@ -1,0 +1,14 @@
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs objdetect)
+# The cascade trainer: features against brute-force pixel sums, the booster
+# on hand-made sets, and cv::CascadeClassifier loading the XML it writes.
+add_executable(test_cascade
+  test_cascade_features.cpp
+  test_cascade_boost.cpp)
+target_link_libraries(test_cascade PRIVATE GTest::gtest GTest::gtest_main horopter::recognition opencv_objdetect)
+target_include_directories(test_cascade PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_compile_definitions(test_cascade PRIVATE
+  HOROPTER_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
+  HOROPTER_DATA_CACHE="${HOROPTER_DATA_CACHE}")
+target_compile_options(test_cascade PRIVATE -ffp-contract=off)
+horopter_target_warnings(test_cascade)
+horopter_discover_tests(test_cascade TIMEOUT 120 LABELS recognition)
