@@ -81,6 +81,21 @@ FILES=(
   "opencv-doc|usr/share/doc/opencv-doc/examples/data/left06.jpg|binocular/chessboard/left06.jpg"
   "opencv-doc|usr/share/doc/opencv-doc/examples/data/right06.jpg|binocular/chessboard/right06.jpg"
   # --- end binocular ---
+  # --- recognition ---
+  # OpenCV's stock cascades (the cascade reader/evaluator is checked against them)
+  "opencv-data|usr/share/opencv4/haarcascades/haarcascade_frontalface_default.xml|recognition/haarcascade_frontalface_default.xml"
+  "opencv-data|usr/share/opencv4/lbpcascades/lbpcascade_frontalface_improved.xml|recognition/lbpcascade_frontalface_improved.xml"
+  # scikit-image's LFW subset: 200 x 25 x 25 float64 in [0, 1], 100 faces then 100 non-faces
+  "python3-skimage|usr/lib/python3/dist-packages/skimage/data/lfw_subset.npy|recognition/lfw_subset.npy"
+  # backgrounds for negative bootstrapping and sample synthesis
+  "python3-skimage|usr/lib/python3/dist-packages/skimage/data/brick.png|recognition/backgrounds/brick.png"
+  "python3-skimage|usr/lib/python3/dist-packages/skimage/data/grass.png|recognition/backgrounds/grass.png"
+  "python3-skimage|usr/lib/python3/dist-packages/skimage/data/gravel.png|recognition/backgrounds/gravel.png"
+  "opencv-doc|usr/share/doc/opencv-doc/examples/data/building.jpg|recognition/backgrounds/building.jpg"
+  "opencv-doc|usr/share/doc/opencv-doc/examples/data/starry_night.jpg|recognition/backgrounds/starry_night.jpg"
+  "opencv-doc|usr/share/doc/opencv-doc/examples/data/graf1.png|recognition/backgrounds/graf1.png"
+  "opencv-doc|usr/share/doc/opencv-doc/examples/data/box.png|recognition/landmarks/box.png"
+  # --- end recognition ---
 )
 
 need=()
@@ -88,7 +103,29 @@ for entry in "${FILES[@]}"; do
   IFS='|' read -r pkg path name <<<"$entry"
   [ -e "$CACHE/$name" ] || need+=("$entry")
 done
-((${#need[@]})) || exit 0
+
+# scikit-image's LFW subset (.npy, float64 in [0, 1]) as 8-bit PGM files:
+# recognition/lfw/faces/000.pgm ... 099.pgm and recognition/lfw/nonfaces/000.pgm ...
+# (grey = round(255 v); needs Debian's python3-numpy).
+convert_lfw() {
+  local npy="$CACHE/recognition/lfw_subset.npy" out="$CACHE/recognition/lfw"
+  [ -e "$npy" ] && [ ! -e "$out/nonfaces/099.pgm" ] || return 0
+  /usr/bin/python3 - "$npy" "$out" <<'PY' || echo "horopter: python3-numpy is missing: the LFW windows were not converted" >&2
+import os, sys
+import numpy as np
+a = np.load(sys.argv[1])
+assert a.shape == (200, 25, 25), a.shape
+for i, img in enumerate(a):
+    d = os.path.join(sys.argv[2], "faces" if i < 100 else "nonfaces")
+    os.makedirs(d, exist_ok=True)
+    g = np.clip(np.rint(img * 255.0), 0, 255).astype(np.uint8)
+    tmp = os.path.join(d, ".%03d.pgm" % (i % 100))
+    with open(tmp, "wb") as f:
+        f.write(b"P5\n25 25\n255\n" + g.tobytes())
+    os.replace(tmp, os.path.join(d, "%03d.pgm" % (i % 100)))
+PY
+}
+((${#need[@]})) || { convert_lfw; exit 0; }
 
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
@@ -109,4 +146,5 @@ for entry in "${need[@]}"; do
     cp "$work/$pkg/$path" "$CACHE/$name.tmp" && mv "$CACHE/$name.tmp" "$CACHE/$name"
   fi
 done
+convert_lfw
 echo "horopter: test data in $CACHE"

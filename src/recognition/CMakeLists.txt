@@ -7,7 +7,10 @@ find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs objdetect)
 set(_cascade_sources
   cascade_features.cpp
   cascade_model.cpp
-  cascade_boost.cpp)
+  cascade_boost.cpp
+  cascade_trainer.cpp
+  cascade_xml.cpp
+  cascade_samples.cpp)
 horopter_add_module(NAME recognition
   SOURCES ${_cascade_sources}
   LIBS opencv_core opencv_imgproc opencv_imgcodecs opencv_objdetect

@@ -65,9 +65,15 @@ int CascadeEvaluator::run_window(const cv::Mat& window) {
 
 double CascadeEvaluator::stage_sum(cv::Point origin, std::size_t stage) const {
   const cv::Size w = model_.window;
+  if (step_ < 0) throw InvalidArgument("CascadeEvaluator::stage_sum: no image set (call set_image first)");
+  if (origin.x < 0 || origin.y < 0 || origin.x + w.width >= ii_.sum.cols || origin.y + w.height >= ii_.sum.rows)
+    throw InvalidArgument("CascadeEvaluator::stage_sum: the window does not lie inside the image",
+                          {}, std::to_string(origin.x) + "," + std::to_string(origin.y));
+  if (stage >= model_.stages.size())
+    throw InvalidArgument("CascadeEvaluator::stage_sum: no such stage", {}, std::to_string(stage));
   const int* s = ii_.sum.ptr<int>(origin.y) + origin.x;
   double tmp = 0;
-  const auto& st = model_.stages.at(stage);
+  const auto& st = model_.stages[stage];
   if (model_.type == CascadeFeatureType::Haar) {
     const double* q = ii_.sqsum.ptr<double>(origin.y) + origin.x;
     const WindowNorm n = detail::window_norm(s, step_, q, static_cast<int>(ii_.sqsum.step1()), w);

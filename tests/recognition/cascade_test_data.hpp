@@ -1,0 +1,58 @@
+#pragma once
+// Shared data of the cascade tests: background images from the data cache
+// (scripts/fetch-data.sh), a drawn landmark, window sets.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+namespace cascade_test {
+
+inline std::filesystem::path cache(const std::string& rel) {
+  return std::filesystem::path(HOROPTER_DATA_CACHE) / "recognition" / rel;
+}
+
+inline bool have_backgrounds() { return std::filesystem::exists(cache("backgrounds/brick.png")); }
+
+#define CASCADE_NEED_DATA(path)                                                        \
+  do {                                                                                 \
+    if (!std::filesystem::exists(path))                                                \
+      GTEST_SKIP() << "missing test data " << (path) << " (run scripts/fetch-data.sh)"; \
+  } while (0)
+
+inline std::vector<cv::Mat> backgrounds() {
+  std::vector<cv::Mat> out;
+  for (const char* n : {"brick.png", "grass.png", "gravel.png", "building.jpg", "starry_night.jpg", "graf1.png"}) {
+    cv::Mat m = cv::imread(cache(std::string("backgrounds/") + n).string(), cv::IMREAD_GRAYSCALE);
+    if (!m.empty()) out.push_back(m);
+  }
+  return out;
+}
+
+// scikit-image's LFW windows (25x25): faces or non-faces, index 0..99.
+inline std::vector<cv::Mat> lfw(bool faces, int from = 0, int to = 100) {
+  std::vector<cv::Mat> out;
+  for (int i = from; i < to; ++i) {
+    char name[32];
+    std::snprintf(name, sizeof name, "lfw/%s/%03d.pgm", faces ? "faces" : "nonfaces", i);
+    cv::Mat m = cv::imread(cache(name).string(), cv::IMREAD_GRAYSCALE);
+    if (!m.empty()) out.push_back(m);
+  }
+  return out;
+}
+
+// A drawn landmark: a dark disc with a bright cross on a mid-grey square.
+inline cv::Mat drawn_landmark() {
+  cv::Mat m(64, 64, CV_8UC1, cv::Scalar(150));
+  cv::circle(m, {32, 32}, 26, cv::Scalar(30), cv::FILLED, cv::LINE_AA);
+  cv::line(m, {14, 32}, {50, 32}, cv::Scalar(240), 6, cv::LINE_AA);
+  cv::line(m, {32, 14}, {32, 50}, cv::Scalar(240), 6, cv::LINE_AA);
+  return m;
+}
+
+}  // namespace cascade_test
