@@ -32,8 +32,21 @@ void check(const SampleSynthesisOptions& o) {
 std::vector<cv::Mat> synthesize_positives(const cv::Mat& landmark, const std::vector<cv::Mat>& backgrounds,
                                           std::size_t count, const SampleSynthesisOptions& o) {
   check(o);
-  const cv::Mat lm = horopter::detail::to_grey(landmark, "synthesize_positives");
+  cv::Mat lm = horopter::detail::to_grey(landmark, "synthesize_positives");
   if (lm.depth() != CV_8U) throw InvalidArgument("synthesize_positives: the landmark must be an 8-bit image");
+  {
+    // shrink the landmark once to about its largest size in the samples (area
+    // averaging), so that the perspective warp does not alias
+    const double largest = o.fill * std::min(o.window.width, o.window.height) * (1.0 + o.scale_jitter);
+    const double f = largest / std::max(lm.cols, lm.rows);
+    if (f < 1.0) {
+      cv::Mat small;
+      cv::resize(lm, small, cv::Size(std::max(1, static_cast<int>(std::lround(lm.cols * f))),
+                                     std::max(1, static_cast<int>(std::lround(lm.rows * f)))),
+                 0, 0, cv::INTER_AREA);
+      lm = small;
+    }
+  }
   if (backgrounds.empty()) throw InvalidArgument("synthesize_positives: no background image");
   std::vector<cv::Mat> bgs;
   for (const auto& b : backgrounds) {

@@ -4,7 +4,8 @@ find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs objdetect)
 add_executable(test_cascade
   test_cascade_features.cpp
   test_cascade_boost.cpp
-  test_cascade_opencv.cpp)
+  test_cascade_opencv.cpp
+  test_cascade_trainer.cpp)
 target_link_libraries(test_cascade PRIVATE GTest::gtest GTest::gtest_main horopter::recognition opencv_objdetect)
 target_include_directories(test_cascade PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(test_cascade PRIVATE
