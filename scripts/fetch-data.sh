@@ -104,25 +104,27 @@ for entry in "${FILES[@]}"; do
   [ -e "$CACHE/$name" ] || need+=("$entry")
 done
 
-# scikit-image's LFW subset (.npy, float64 in [0, 1]) as 8-bit PGM files:
-# recognition/lfw/faces/000.pgm ... 099.pgm and recognition/lfw/nonfaces/000.pgm ...
-# (grey = round(255 v); needs Debian's python3-numpy).
+# scikit-image's LFW subset (.npy, float64 in [0, 1]) as 8-bit PGM files,
+# split in halves: recognition/lfw/train/{faces,nonfaces}/000.pgm ... 049.pgm
+# (images 0-49 of each class) and recognition/lfw/test/{faces,nonfaces}/050.pgm
+# ... 099.pgm (grey = round(255 v); needs Debian's python3-numpy).
 convert_lfw() {
   local npy="$CACHE/recognition/lfw_subset.npy" out="$CACHE/recognition/lfw"
-  [ -e "$npy" ] && [ ! -e "$out/nonfaces/099.pgm" ] || return 0
+  [ -e "$npy" ] && [ ! -e "$out/test/nonfaces/099.pgm" ] || return 0
   /usr/bin/python3 - "$npy" "$out" <<'PY' || echo "horopter: python3-numpy is missing: the LFW windows were not converted" >&2
 import os, sys
 import numpy as np
 a = np.load(sys.argv[1])
 assert a.shape == (200, 25, 25), a.shape
 for i, img in enumerate(a):
-    d = os.path.join(sys.argv[2], "faces" if i < 100 else "nonfaces")
+    k = i % 100
+    d = os.path.join(sys.argv[2], "train" if k < 50 else "test", "faces" if i < 100 else "nonfaces")
     os.makedirs(d, exist_ok=True)
     g = np.clip(np.rint(img * 255.0), 0, 255).astype(np.uint8)
-    tmp = os.path.join(d, ".%03d.pgm" % (i % 100))
+    tmp = os.path.join(d, ".%03d.pgm" % k)
     with open(tmp, "wb") as f:
         f.write(b"P5\n25 25\n255\n" + g.tobytes())
-    os.replace(tmp, os.path.join(d, "%03d.pgm" % (i % 100)))
+    os.replace(tmp, os.path.join(d, "%03d.pgm" % k))
 PY
 }
 ((${#need[@]})) || { convert_lfw; exit 0; }

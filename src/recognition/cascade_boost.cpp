@@ -61,6 +61,11 @@ FeatureResponses FeatureResponses::haar(const std::vector<cv::Mat>& windows, con
   r.order_.resize(pool.size() * S);
   const int step = win.width + 1;
   const std::size_t F = pool.size();
+  std::vector<const int*> sum_of(S), tilted_of(S);
+  for (std::size_t s = 0; s < S; ++s) {
+    sum_of[s] = ii[s].sum.ptr<int>();
+    tilted_of[s] = tilted ? ii[s].tilted.ptr<int>() : sum_of[s];
+  }
   cv::parallel_for_(cv::Range(0, kChunks), [&](const cv::Range& range) {
     std::vector<std::uint16_t> idx(S);
     for (int c = range.start; c < range.end; ++c) {
@@ -68,11 +73,7 @@ FeatureResponses FeatureResponses::haar(const std::vector<cv::Mat>& windows, con
       for (std::size_t f = f0; f < f1; ++f) {
         const auto o = detail::compile(pool[f], step);
         float* v = r.values_.data() + f * S;
-        for (std::size_t s = 0; s < S; ++s) {
-          const int* sb = ii[s].sum.ptr<int>();
-          const int* tb = tilted ? ii[s].tilted.ptr<int>() : sb;
-          v[s] = detail::raw_value(o, sb, tb) * norm[s];
-        }
+        for (std::size_t s = 0; s < S; ++s) v[s] = detail::raw_value(o, sum_of[s], tilted_of[s]) * norm[s];
         std::iota(idx.begin(), idx.end(), std::uint16_t{0});
         std::sort(idx.begin(), idx.end(), [v](std::uint16_t a, std::uint16_t b) { return v[a] < v[b] || (v[a] == v[b] && a < b); });
         std::copy(idx.begin(), idx.end(), r.order_.begin() + static_cast<std::ptrdiff_t>(f * S));

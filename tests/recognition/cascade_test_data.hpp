@@ -38,8 +38,8 @@ inline std::vector<cv::Mat> backgrounds() {
 inline std::vector<cv::Mat> lfw(bool faces, int from = 0, int to = 100) {
   std::vector<cv::Mat> out;
   for (int i = from; i < to; ++i) {
-    char name[32];
-    std::snprintf(name, sizeof name, "lfw/%s/%03d.pgm", faces ? "faces" : "nonfaces", i);
+    char name[48];
+    std::snprintf(name, sizeof name, "lfw/%s/%s/%03d.pgm", i < 50 ? "train" : "test", faces ? "faces" : "nonfaces", i);
     cv::Mat m = cv::imread(cache(name).string(), cv::IMREAD_GRAYSCALE);
     if (!m.empty()) out.push_back(m);
   }
