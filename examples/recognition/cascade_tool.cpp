@@ -10,7 +10,7 @@
 //        --min-hit-rate 0.995 --max-false-alarm 0.5 --weight-trim-rate 0.95 --max-weak-count 100
 //        --negatives-per-stage 0 --max-features 0 --seed 1 --threads 0 --resize --mirror]
 //       per stage: weak classifiers, positives, negatives, hit rate, false alarms, time
-//   cascade_tool evaluate --cascade cascade.xml --positives DIR --negatives DIR [--resize]
+//   cascade_tool evaluate --cascade cascade.xml --positives DIR --negatives DIR [--resize] [--stages N]
 //       window-level hit rate and false-alarm rate, by Horopter's evaluator and by
 //       cv::CascadeClassifier (detectMultiScale at the window size), and their agreement
 //   cascade_tool detect --cascade cascade.xml --image IMG [--out annotated.png]
@@ -25,6 +25,8 @@
 #include <iostream>
 #include <string>
 #include <vector>
+
+#include <unistd.h>
 
 #include <CLI/CLI.hpp>
 #include <opencv2/core/ocl.hpp>
@@ -174,7 +176,9 @@ int main(int argc, char** argv) {
     auto* ev = app.add_subcommand("evaluate", "Window-level hit rate and false alarms of a cascade");
     fs::path cascade_in, eval_pos, eval_neg;
     bool eval_resize = false;
+    int eval_stages = 0;
     ev->add_option("--cascade", cascade_in, "Cascade XML")->required();
+    ev->add_option("--stages", eval_stages, "Use only the first N stages (0: all)")->capture_default_str();
     ev->add_option("--positives", eval_pos, "Folder of positive windows")->required();
     ev->add_option("--negatives", eval_neg, "Folder of negative windows")->required();
     ev->add_flag("--resize", eval_resize, "Resize windows to the cascade's window size");
@@ -251,8 +255,22 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*ev) {
-      const CascadeModel m = read_cascade_xml(cascade_in);
-      cv::CascadeClassifier cc = load_opencv(cascade_in);
+      CascadeModel m = read_cascade_xml(cascade_in);
+      if (eval_stages < 0 || eval_stages > static_cast<int>(m.stages.size()))
+        throw horopter::InvalidArgument("cascade_tool: --stages must be in [0, " + std::to_string(m.stages.size()) + "]", {},
+                                        std::to_string(eval_stages));
+      fs::path cascade_file = cascade_in;
+      fs::path tmp;
+      if (eval_stages > 0 && eval_stages < static_cast<int>(m.stages.size())) {
+        // OpenCV reads the first N stages from a file of its own
+        m.stages.resize(static_cast<std::size_t>(eval_stages));
+        tmp = fs::temp_directory_path() / ("cascade_tool_" + std::to_string(::getpid()) + ".xml");
+        write_cascade_xml(m, tmp);
+        cascade_file = tmp;
+      }
+      cv::CascadeClassifier cc = load_opencv(cascade_file);
+      if (!tmp.empty()) fs::remove(tmp);
+      std::printf("%zu stages\n", m.stages.size());
       CascadeEvaluator ours(m);
       const int all = static_cast<int>(m.stages.size());
       std::size_t agree = 0, total = 0;
