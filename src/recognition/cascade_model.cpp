@@ -63,23 +63,13 @@ int CascadeEvaluator::run_window(const cv::Mat& window) {
   return run({0, 0});
 }
 
-double CascadeEvaluator::stage_sum(cv::Point origin, std::size_t stage) const {
-  const cv::Size w = model_.window;
-  if (step_ < 0) throw InvalidArgument("CascadeEvaluator::stage_sum: no image set (call set_image first)");
-  if (origin.x < 0 || origin.y < 0 || origin.x + w.width >= ii_.sum.cols || origin.y + w.height >= ii_.sum.rows)
-    throw InvalidArgument("CascadeEvaluator::stage_sum: the window does not lie inside the image",
-                          {}, std::to_string(origin.x) + "," + std::to_string(origin.y));
-  if (stage >= model_.stages.size())
-    throw InvalidArgument("CascadeEvaluator::stage_sum: no such stage", {}, std::to_string(stage));
-  const int* s = ii_.sum.ptr<int>(origin.y) + origin.x;
+double CascadeEvaluator::sum_at(const CascadeStage& st, const int* s, const int* t, float factor) const {
+  // OpenCV's predictOrderedStump / predictCategoricalStump: float values and
+  // leaves, the sum in a double
   double tmp = 0;
-  const auto& st = model_.stages[stage];
   if (model_.type == CascadeFeatureType::Haar) {
-    const double* q = ii_.sqsum.ptr<double>(origin.y) + origin.x;
-    const WindowNorm n = detail::window_norm(s, step_, q, static_cast<int>(ii_.sqsum.step1()), w);
-    const int* t = ii_.tilted.empty() ? s : ii_.tilted.ptr<int>(origin.y) + origin.x;
     for (const Stump& k : st.weak) {
-      const float value = detail::raw_value(haar_[static_cast<std::size_t>(k.feature)], s, t) * n.factor;
+      const float value = detail::raw_value(haar_[static_cast<std::size_t>(k.feature)], s, t) * factor;
       tmp += value < k.threshold ? k.left : k.right;
     }
   } else {
@@ -91,38 +81,38 @@ double CascadeEvaluator::stage_sum(cv::Point origin, std::size_t stage) const {
   return tmp;
 }
 
-int CascadeEvaluator::run(cv::Point origin) const {
-  if (step_ < 0) throw InvalidArgument("CascadeEvaluator::run: no image set (call set_image first)");
+void CascadeEvaluator::check_window(cv::Point origin, const char* who) const {
   const cv::Size w = model_.window;
+  if (step_ < 0) throw InvalidArgument(std::string(who) + ": no image set (call set_image first)");
   if (origin.x < 0 || origin.y < 0 || origin.x + w.width >= ii_.sum.cols || origin.y + w.height >= ii_.sum.rows)
-    throw InvalidArgument("CascadeEvaluator::run: the window does not lie inside the image",
-                          {}, std::to_string(origin.x) + "," + std::to_string(origin.y));
+    throw InvalidArgument(std::string(who) + ": the window does not lie inside the image", {},
+                          std::to_string(origin.x) + "," + std::to_string(origin.y));
+}
+
+WindowNorm CascadeEvaluator::norm_at(cv::Point origin) const {
+  if (model_.type != CascadeFeatureType::Haar) return {true, 1.f};
+  return detail::window_norm(ii_.sum.ptr<int>(origin.y) + origin.x, step_, ii_.sqsum.ptr<double>(origin.y) + origin.x,
+                             static_cast<int>(ii_.sqsum.step1()), model_.window);
+}
+
+double CascadeEvaluator::stage_sum(cv::Point origin, std::size_t stage) const {
+  check_window(origin, "CascadeEvaluator::stage_sum");
+  if (stage >= model_.stages.size())
+    throw InvalidArgument("CascadeEvaluator::stage_sum: no such stage", {}, std::to_string(stage));
   const int* s = ii_.sum.ptr<int>(origin.y) + origin.x;
-  if (model_.type == CascadeFeatureType::Haar) {
-    const double* q = ii_.sqsum.ptr<double>(origin.y) + origin.x;
-    const WindowNorm n = detail::window_norm(s, step_, q, static_cast<int>(ii_.sqsum.step1()), w);
-    if (!n.accepted) return kGateRejected;
-    const int* t = ii_.tilted.empty() ? s : ii_.tilted.ptr<int>(origin.y) + origin.x;
-    for (std::size_t si = 0; si < model_.stages.size(); ++si) {
-      const auto& st = model_.stages[si];
-      double tmp = 0;
-      for (const Stump& k : st.weak) {
-        const float value = detail::raw_value(haar_[static_cast<std::size_t>(k.feature)], s, t) * n.factor;
-        tmp += value < k.threshold ? k.left : k.right;
-      }
-      if (tmp < effective_stage_threshold(st.threshold)) return static_cast<int>(si);
-    }
-  } else {
-    for (std::size_t si = 0; si < model_.stages.size(); ++si) {
-      const auto& st = model_.stages[si];
-      double tmp = 0;
-      for (const Stump& k : st.weak) {
-        const int c = detail::code(lbp_[static_cast<std::size_t>(k.feature)], s);
-        tmp += (k.subset[static_cast<std::size_t>(c >> 5)] & (1 << (c & 31))) ? k.left : k.right;
-      }
-      if (tmp < effective_stage_threshold(st.threshold)) return static_cast<int>(si);
-    }
-  }
+  const int* t = ii_.tilted.empty() ? s : ii_.tilted.ptr<int>(origin.y) + origin.x;
+  return sum_at(model_.stages[stage], s, t, norm_at(origin).factor);
+}
+
+int CascadeEvaluator::run(cv::Point origin) const {
+  check_window(origin, "CascadeEvaluator::run");
+  const WindowNorm n = norm_at(origin);
+  if (!n.accepted) return kGateRejected;
+  const int* s = ii_.sum.ptr<int>(origin.y) + origin.x;
+  const int* t = ii_.tilted.empty() ? s : ii_.tilted.ptr<int>(origin.y) + origin.x;
+  for (std::size_t si = 0; si < model_.stages.size(); ++si)
+    if (sum_at(model_.stages[si], s, t, n.factor) < effective_stage_threshold(model_.stages[si].threshold))
+      return static_cast<int>(si);
   return static_cast<int>(model_.stages.size());
 }
 

@@ -24,7 +24,7 @@ if "$TOOL" train --positives "$W/pos" --backgrounds "$W/bg" --width 16 --height 
    && grep -q "^    1 " "$W/log" && grep -q "wrote .*c.xml: 2 stages" "$W/log"; then ok "train: 2 stages with per-stage figures"; else bad "train"; cat "$W/log"; fi
 if "$TOOL" evaluate --cascade "$W/c.xml" --positives "$W/pos" --negatives "$W/pos" >"$W/log" 2>&1 \
    && grep -q "agreement: 80 / 80 windows" "$W/log"; then ok "evaluate: Horopter and OpenCV agree"; else bad "evaluate"; cat "$W/log"; fi
-if "$TOOL" detect --cascade "$W/c.xml" --image "$CACHE/backgrounds/brick.png" --out "$W/det.png" >"$W/log" 2>&1 \
+if "$TOOL" detect --cascade "$W/c.xml" --image "$CACHE/landmarks/box.png" --min-size 24 --out "$W/det.png" >"$W/log" 2>&1 \
    && grep -q "detections" "$W/log" && [ -s "$W/det.png" ]; then ok "detect"; else bad "detect"; cat "$W/log"; fi
 
 # --- error paths: non-zero exit, one line, the expected words ---

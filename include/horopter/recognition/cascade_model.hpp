@@ -96,6 +96,9 @@ class CascadeEvaluator {
 
  private:
   void compile(int step);
+  void check_window(cv::Point origin, const char* who) const;
+  [[nodiscard]] WindowNorm norm_at(cv::Point origin) const;
+  [[nodiscard]] double sum_at(const CascadeStage& stage, const int* sum, const int* tilted, float factor) const;
   CascadeModel model_;
   IntegralImages ii_;
   int step_ = -1;
