@@ -14,3 +14,12 @@ target_compile_definitions(test_cascade PRIVATE
 target_compile_options(test_cascade PRIVATE -ffp-contract=off)
 horopter_target_warnings(test_cascade)
 horopter_discover_tests(test_cascade TIMEOUT 120 LABELS recognition)
+
+# A real-data training run (LFW, 24x24, all 162 336 Haar features per stage):
+# about 40 s on the 2-core machine, so it carries a label of its own.
+add_executable(test_cascade_lfw test_cascade_lfw.cpp)
+target_link_libraries(test_cascade_lfw PRIVATE GTest::gtest GTest::gtest_main horopter::recognition opencv_objdetect)
+target_include_directories(test_cascade_lfw PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_compile_definitions(test_cascade_lfw PRIVATE HOROPTER_DATA_CACHE="${HOROPTER_DATA_CACHE}")
+horopter_target_warnings(test_cascade_lfw)
+horopter_discover_tests(test_cascade_lfw TIMEOUT 600 LABELS recognition recognition_long)

@@ -25,11 +25,16 @@ inline bool have_backgrounds() { return std::filesystem::exists(cache("backgroun
       GTEST_SKIP() << "missing test data " << (path) << " (run scripts/fetch-data.sh)"; \
   } while (0)
 
+// The background images as cascade_tool reads its --backgrounds folder:
+// sorted by name, decoded as BGR and converted with cv::cvtColor.
 inline std::vector<cv::Mat> backgrounds() {
   std::vector<cv::Mat> out;
-  for (const char* n : {"brick.png", "grass.png", "gravel.png", "building.jpg", "starry_night.jpg", "graf1.png"}) {
-    cv::Mat m = cv::imread(cache(std::string("backgrounds/") + n).string(), cv::IMREAD_GRAYSCALE);
-    if (!m.empty()) out.push_back(m);
+  for (const char* n : {"brick.png", "building.jpg", "graf1.png", "grass.png", "gravel.png", "starry_night.jpg"}) {
+    const cv::Mat bgr = cv::imread(cache(std::string("backgrounds/") + n).string(), cv::IMREAD_COLOR);
+    if (bgr.empty()) continue;
+    cv::Mat g;
+    cv::cvtColor(bgr, g, cv::COLOR_BGR2GRAY);
+    out.push_back(g);
   }
   return out;
 }
