@@ -9,7 +9,8 @@
 //       [--feature haar|lbp --mode basic|core|all --width 24 --height 24 --stages 10
 //        --min-hit-rate 0.995 --max-false-alarm 0.5 --weight-trim-rate 0.95 --max-weak-count 100
 //        --negatives-per-stage 0 --max-features 0 --seed 1 --threads 0 --resize --mirror]
-//       per stage: weak classifiers, positives, negatives, hit rate, false alarms, time
+//       per stage: weak classifiers, positives, negatives, hit rate, false alarms, time;
+//       the XML is rewritten after every stage (an interrupted run keeps its stages)
 //   cascade_tool evaluate --cascade cascade.xml --positives DIR --negatives DIR [--resize] [--stages N]
 //       window-level hit rate and false-alarm rate, by Horopter's evaluator and by
 //       cv::CascadeClassifier (detectMultiScale at the window size), and their agreement
@@ -238,10 +239,11 @@ int main(int argc, char** argv) {
                 << to.stages << " stages, window " << to.window.width << "x" << to.window.height << ", " << pos.size()
                 << " positives, " << cv::getNumThreads() << " threads\n";
       std::cout << "stage  weak  positives  negatives  hit_rate  false_alarm  cum_hit_rate  neg_acceptance  features  seconds\n";
-      to.on_stage = [](const StageReport& r) {
+      to.on_stage = [&cascade_out](const StageReport& r, const CascadeModel& so_far) {
         std::printf("%5d  %4d  %9zu  %9zu  %8.4f  %11.4f  %12.4f  %14.3g  %8zu  %7.2f\n", r.stage, r.weak_count, r.positives,
                     r.negatives, r.hit_rate, r.false_alarm, r.cumulative_hit_rate, r.negative_acceptance, r.features, r.seconds);
         std::fflush(stdout);
+        write_cascade_xml(so_far, cascade_out);  // the stages so far, complete or not at all
       };
       const auto t0 = std::chrono::steady_clock::now();
       const auto res = train_cascade(pos, negs, to);

@@ -209,7 +209,7 @@ CascadeTrainingResult train_cascade(const std::vector<cv::Mat>& positives, Negat
     r.seconds_boosting = seconds_since(tb);
     r.seconds = seconds_since(t0);
     result.stages.push_back(r);
-    if (options.on_stage) options.on_stage(r);
+    if (options.on_stage) options.on_stage(r, model);
   }
   return result;
 }

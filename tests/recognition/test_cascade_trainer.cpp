@@ -38,9 +38,15 @@ TEST(CascadeTrainer, StagesMeetTheirTargetsAndNegativesAreFalseAlarmsOfTheStages
   so.window = {16, 16};
   const auto pos = synthesize_positives(cascade_test::drawn_landmark(), bgs, 60, so);
   NegativeSource negs(bgs, {}, 3);
-  const auto opt = small_options();
+  auto opt = small_options();
+  std::vector<std::size_t> seen;  // the callback gets each stage's report and the cascade so far
+  opt.on_stage = [&](const StageReport& r, const CascadeModel& m) {
+    EXPECT_EQ(m.stages.size(), static_cast<std::size_t>(r.stage) + 1);
+    seen.push_back(m.stages.size());
+  };
   const auto res = train_cascade(pos, negs, opt);
   ASSERT_EQ(res.stages.size(), 3u) << res.stopped_early;
+  EXPECT_EQ(seen, (std::vector<std::size_t>{1, 2, 3}));
   double cum = 1.0;
   for (const auto& r : res.stages) {
     EXPECT_GE(r.hit_rate, opt.params.min_hit_rate);

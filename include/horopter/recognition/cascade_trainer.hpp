@@ -73,8 +73,10 @@ struct CascadeTrainingOptions {
   std::size_t max_draws_per_negative = 2000;  ///< bootstrapping gives up after negatives_per_stage times this
   std::size_t max_features = 0;  ///< 0: every feature; else a random subset of this size per stage
   std::uint64_t seed = 1;
-  /// Called after every stage (progress output).
-  std::function<void(const StageReport&)> on_stage;
+  /// Called after every stage with its figures and the cascade so far
+  /// (progress output; cascade_tool writes the XML there, so that an
+  /// interrupted training keeps its stages).
+  std::function<void(const StageReport&, const CascadeModel&)> on_stage;
 };
 
 struct CascadeTrainingResult {
