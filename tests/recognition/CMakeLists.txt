@@ -1,0 +1,25 @@
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs objdetect)
+# The cascade trainer: features against brute-force pixel sums, the booster
+# on hand-made sets, and cv::CascadeClassifier loading the XML it writes.
+add_executable(test_cascade
+  test_cascade_features.cpp
+  test_cascade_boost.cpp
+  test_cascade_opencv.cpp
+  test_cascade_trainer.cpp)
+target_link_libraries(test_cascade PRIVATE GTest::gtest GTest::gtest_main horopter::recognition opencv_objdetect)
+target_include_directories(test_cascade PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_compile_definitions(test_cascade PRIVATE
+  HOROPTER_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
+  HOROPTER_DATA_CACHE="${HOROPTER_DATA_CACHE}")
+target_compile_options(test_cascade PRIVATE -ffp-contract=off)
+horopter_target_warnings(test_cascade)
+horopter_discover_tests(test_cascade TIMEOUT 120 LABELS recognition)
+
+# A real-data training run (LFW, 24x24, all 162 336 Haar features per stage):
+# about 40 s on the 2-core machine, so it carries a label of its own.
+add_executable(test_cascade_lfw test_cascade_lfw.cpp)
+target_link_libraries(test_cascade_lfw PRIVATE GTest::gtest GTest::gtest_main horopter::recognition opencv_objdetect)
+target_include_directories(test_cascade_lfw PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_compile_definitions(test_cascade_lfw PRIVATE HOROPTER_DATA_CACHE="${HOROPTER_DATA_CACHE}")
+horopter_target_warnings(test_cascade_lfw)
+horopter_discover_tests(test_cascade_lfw TIMEOUT 600 LABELS recognition recognition_long)
