@@ -67,11 +67,17 @@ endif()
 # in include/horopter/<module>/ (docs/architecture.md). A new module is added
 # to this list when its folder is.
 set(HOROPTER_ALL_MODULES cga camera binocular stereo sim slam recognition)
-set(HOROPTER_ENABLE_MODULES "${HOROPTER_ALL_MODULES}" CACHE STRING
-  "Modules to build (a subset of: ${HOROPTER_ALL_MODULES}); e.g. -DHOROPTER_ENABLE_MODULES=cga for the algebra alone")
+# "all" (the default) stays all when modules are added: a build folder
+# configured before a module existed gets it on its next configure.
+set(HOROPTER_ENABLE_MODULES "all" CACHE STRING
+  "Modules to build: all, or a subset of: ${HOROPTER_ALL_MODULES}; e.g. -DHOROPTER_ENABLE_MODULES=cga for the algebra alone")
+if(HOROPTER_ENABLE_MODULES STREQUAL "all")
+  set(_horopter_enabled ${HOROPTER_ALL_MODULES})
+else()
+  set(_horopter_enabled ${HOROPTER_ENABLE_MODULES})
+endif()
 # camera (the camera model and rig) lies below every module but cga: it is
 # built whenever one of them is, also with a module list cached before it existed.
-set(_horopter_enabled ${HOROPTER_ENABLE_MODULES})
 foreach(m IN LISTS _horopter_enabled)
   if(NOT m STREQUAL "cga" AND NOT m STREQUAL "camera" AND NOT "camera" IN_LIST _horopter_enabled)
     list(APPEND _horopter_enabled camera)
