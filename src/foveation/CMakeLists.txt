@@ -1,0 +1,13 @@
+# Foveation: the wide/narrow camera geometry of Ude & Asfour (2008, Sec. 2,
+# Eqs. 1-8) on camera's model, the narrow depth from the wide stereo pair
+# (stereo's triangulation), the object window of constant size (Sec. 3) and
+# the wide-view tracker (docs/foveation.md). OpenCV (imgproc for the warp,
+# video for CamShift) + Eigen; it does not depend on sim.
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc video)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+horopter_add_module(NAME foveation
+  SOURCES
+    stereo_depth.cpp
+  MODULES cga camera stereo
+  LIBS Eigen3::Eigen opencv_core opencv_imgproc opencv_video
+  PACKAGES "Eigen3 3.4 NO_MODULE" "OpenCV 4 COMPONENTS core imgproc video")
