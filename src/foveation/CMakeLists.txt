@@ -8,6 +8,8 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 horopter_add_module(NAME foveation
   SOURCES
     stereo_depth.cpp
+    ellipse.cpp
+    window.cpp
   MODULES cga camera stereo
   LIBS Eigen3::Eigen opencv_core opencv_imgproc opencv_video
   PACKAGES "Eigen3 3.4 NO_MODULE" "OpenCV 4 COMPONENTS core imgproc video")
