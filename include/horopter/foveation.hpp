@@ -8,3 +8,4 @@
 #include "horopter/foveation/stereo_depth.hpp"
 #include "horopter/foveation/ellipse.hpp"
 #include "horopter/foveation/window.hpp"
+#include "horopter/foveation/tracker.hpp"

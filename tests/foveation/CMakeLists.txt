@@ -1,7 +1,8 @@
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc calib3d)
 add_executable(test_foveation
   test_wide_narrow.cpp
-  test_window.cpp)
+  test_window.cpp
+  test_tracker.cpp)
 target_link_libraries(test_foveation PRIVATE GTest::gtest GTest::gtest_main horopter::foveation opencv_calib3d)
 target_include_directories(test_foveation PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 horopter_target_warnings(test_foveation)
