@@ -9,3 +9,4 @@
 #include "horopter/foveation/ellipse.hpp"
 #include "horopter/foveation/window.hpp"
 #include "horopter/foveation/tracker.hpp"
+#include "horopter/foveation/gaze.hpp"

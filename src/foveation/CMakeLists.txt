@@ -11,6 +11,7 @@ horopter_add_module(NAME foveation
     ellipse.cpp
     window.cpp
     tracker.cpp
+    gaze.cpp
   MODULES cga camera stereo
   LIBS Eigen3::Eigen opencv_core opencv_imgproc
   PACKAGES "Eigen3 3.4 NO_MODULE" "OpenCV 4 COMPONENTS core imgproc")

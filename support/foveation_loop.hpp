@@ -1,0 +1,204 @@
+#pragma once
+// The gaze loop of horopter::foveation on the sim's driven head (DrivenHead:
+// the actuator model without rendering): an object moving in the base frame,
+// its wide-view pixels measured (the true projection plus Gaussian noise,
+// standing in for the tracker), Z from the wide pair at the encoder angles,
+// the wide targets of Eqs. 7–8, the angular errors, the law, the velocity
+// commands. Records the true distance of the object from each narrow
+// principal point per frame. Shared by the tests and the benchmark.
+#include <array>
+#include <cmath>
+#include <numbers>
+#include <optional>
+#include <random>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "horopter/cga/eigen.hpp"
+#include "horopter/foveation.hpp"
+#include "horopter/sim/actuator.hpp"
+#include "horopter/sim/head.hpp"
+
+namespace fov_loop {
+
+using horopter::foveation::GazeOptions;
+
+/// The fixed scenario: 1.5 m ahead, crossing at 0.3 m/s, delay 2 frames,
+/// gain error 10 %, 20 fps.
+struct Scenario {
+  double depth = 1.5;           ///< m, base z
+  double x0 = -0.25;            ///< m, base x at t = 0 (the object starts 9.5° left)
+  double y = -0.08;             ///< m, base y (above the head: the tilt has work)
+  double speed = 0.3;           ///< m/s along base x
+  double accelerate_at = 1e9;   ///< s: from then on the object accelerates
+  double acceleration = 0.3;    ///< m/s²
+  double fps = 20;
+  int delay_frames = 2;
+  double gain_error = 0.1;
+  double noise_px = 0.2;        ///< wide-view measurement noise (standard deviation per coordinate)
+  double seconds = 4.0;
+  unsigned seed = 1;
+};
+
+struct Record {
+  double t = 0;
+  double narrow_left_px = 0, narrow_right_px = 0;   ///< true distance from each narrow principal point
+  double signed_left_u = 0;                          ///< signed horizontal offset, left narrow (px)
+  double tilt_residual = 0;                          ///< rad
+  std::array<double, 4> command{}, encoder{}, joint{};
+  bool seen = false;
+};
+
+inline std::vector<horopter::sim::EyeCamera> cameras() {
+  using horopter::camera::Distortion;
+  using horopter::camera::Intrinsics;
+  using horopter::sim::EyeCamera;
+  using horopter::sim::Eye;
+  const horopter::camera::PinholeCamerad wide(640, 480, Intrinsics<double>{400, 400, 319.5, 239.5, 0},
+                                              Distortion<double>{-0.1, 0.02, 0, 0, 0});
+  const horopter::camera::PinholeCamerad narrow(640, 480, Intrinsics<double>{1600, 1600, 319.5, 239.5, 0});
+  Eigen::Isometry3d above = Eigen::Isometry3d::Identity();
+  above.translation() = Eigen::Vector3d(0, -0.03, 0);
+  return {EyeCamera{"left_wide", Eye::Left, wide, Eigen::Isometry3d::Identity()},
+          EyeCamera{"right_wide", Eye::Right, wide, Eigen::Isometry3d::Identity()},
+          EyeCamera{"left_narrow", Eye::Left, narrow, above}, EyeCamera{"right_narrow", Eye::Right, narrow, above}};
+}
+
+inline horopter::sim::HeadGeometry geometry() {
+  horopter::sim::HeadGeometry g;
+  g.baseline = 0.14;
+  return g;
+}
+
+inline Eigen::Vector3d object_in_base(const Scenario& s, double t) {
+  double x = s.x0 + s.speed * t;
+  if (t > s.accelerate_at) x += 0.5 * s.acceleration * (t - s.accelerate_at) * (t - s.accelerate_at);
+  return {x, s.y, s.depth};
+}
+
+inline Eigen::Vector3d in_camera(const horopter::camera::Rigd& rig, std::size_t i, const Eigen::Vector3d& head_point) {
+  return horopter::cga::to_eigen(rig.camera(i).head_T_camera.inverse().transform(horopter::cga::to_vec3(head_point)));
+}
+
+/// One control step's work (the benchmarked part, tracker excluded): Z from
+/// the wide pair, the targets, the errors, the law.
+inline horopter::foveation::GazeCommand control_step(horopter::foveation::GazeController& ctl,
+                                                     const horopter::camera::Rigd& rig_enc,
+                                                     const std::optional<Eigen::Vector2d>& uv_l,
+                                                     const std::optional<Eigen::Vector2d>& uv_r,
+                                                     const std::array<double, 4>& measured_velocity) {
+  horopter::foveation::GazeErrors err;
+  if (uv_l && uv_r) {
+    for (const std::size_t eye : {std::size_t(0), std::size_t(1)}) {
+      const std::size_t narrow = eye + 2;
+      const double Z = horopter::foveation::narrow_depth_from_stereo(rig_enc, 0, 1, *uv_l, *uv_r, eye, narrow);
+      const auto pair = horopter::foveation::WideNarrowPair<double>::from_rig(rig_enc, eye, narrow);
+      const Eigen::Vector2d target = pair.wide_target(Z);
+      (eye == 0 ? err.left : err.right) =
+          horopter::foveation::angular_error(rig_enc.camera(eye).model, eye == 0 ? *uv_l : *uv_r, target);
+    }
+  }
+  return ctl.step(err, measured_velocity);
+}
+
+inline std::vector<Record> run(const GazeOptions& options, const Scenario& s) {
+  using namespace horopter;
+  const auto cams = cameras();
+  const auto g = geometry();
+  sim::ActuatorModel model;
+  for (auto& j : model.joints) {
+    j.max_velocity = 3.5;        // 200°/s
+    j.max_acceleration = 35.0;   // 2000°/s²
+    j.delay_frames = s.delay_frames;
+    j.gain_error = s.gain_error;
+    j.encoder_resolution = 0.01 * std::numbers::pi / 180;
+  }
+  sim::JointAngles q0;
+  q0.vergence_left = q0.vergence_right = sim::vergence_for_distance(g, s.depth);
+  sim::DrivenHead head(model, s.fps, q0, s.seed);
+  GazeOptions o = options;
+  o.dt = 1.0 / s.fps;
+  foveation::GazeController ctl(o);
+  std::mt19937 rng(s.seed);
+  std::normal_distribution<double> noise(0.0, s.noise_px);
+  std::array<double, 4> enc = sim::joint_array(q0), prev_enc = enc;
+  sim::JointAngles q = q0;
+  std::vector<Record> out;
+  const long frames = std::lround(s.seconds * s.fps);
+  for (long n = 0; n < frames; ++n) {
+    const double t = n / s.fps;
+    const camera::Rigd rig_true = sim::head_rig(g, cams, q);
+    const Eigen::Isometry3d head_T_base = sim::base_T_head(g, q).inverse();
+    const Eigen::Vector3d X = head_T_base * object_in_base(s, t);
+    std::optional<Eigen::Vector2d> uv[2];
+    for (std::size_t i = 0; i < 2; ++i) {
+      const Eigen::Vector3d Xc = in_camera(rig_true, i, X);
+      if (rig_true.camera(i).model.visible(Xc))
+        uv[i] = rig_true.camera(i).model.project(Xc) + Eigen::Vector2d(noise(rng), noise(rng));
+    }
+    const camera::Rigd rig_enc = sim::head_rig(g, cams, sim::joint_angles(enc));
+    std::array<double, 4> vel{};
+    for (int k = 0; k < 4; ++k) vel[k] = n == 0 ? 0.0 : (enc[k] - prev_enc[k]) * s.fps;
+    const auto cmd = control_step(ctl, rig_enc, uv[0], uv[1], vel);
+    Record r;
+    r.t = t;
+    r.seen = uv[0] && uv[1];
+    for (std::size_t i : {std::size_t(2), std::size_t(3)}) {
+      const Eigen::Vector3d Xn = in_camera(rig_true, i, X);
+      const Eigen::Vector2d d = rig_true.camera(i).model.project(Xn) -
+                                Eigen::Vector2d(rig_true.camera(i).model.cx(), rig_true.camera(i).model.cy());
+      (i == 2 ? r.narrow_left_px : r.narrow_right_px) = Xn.z() > 0 ? d.norm() : 1e9;
+      if (i == 2) r.signed_left_u = d.x();
+    }
+    r.tilt_residual = cmd.tilt_residual;
+    r.command = cmd.velocity;
+    r.encoder = enc;
+    r.joint = sim::joint_array(q);
+    out.push_back(r);
+    const sim::HeadStep st = head.step(sim::JointCommand::velocity(sim::joint_angles(cmd.velocity)));
+    prev_enc = enc;
+    enc = sim::joint_array(st.encoders);
+    q = st.joints;
+  }
+  return out;
+}
+
+/// Figures of a run.
+struct Figures {
+  double rms_left = 0, rms_right = 0;  ///< px, over [from, to)
+  double max_left = 0;
+  double settling = -1;                ///< s: from then on the left error stays below `band` (-1: never)
+  double overshoot = 0;                ///< px: the largest signed offset past zero, opposite to the initial one
+};
+
+inline Figures figures(const std::vector<Record>& r, double from, double to, double band) {
+  Figures f;
+  double sl = 0, sr = 0;
+  int n = 0;
+  for (const auto& x : r)
+    if (x.t >= from && x.t < to) {
+      sl += x.narrow_left_px * x.narrow_left_px;
+      sr += x.narrow_right_px * x.narrow_right_px;
+      f.max_left = std::max(f.max_left, x.narrow_left_px);
+      ++n;
+    }
+  f.rms_left = n > 0 ? std::sqrt(sl / n) : std::nan("");
+  f.rms_right = n > 0 ? std::sqrt(sr / n) : std::nan("");
+  // settling: the first time from which the error stays inside the band up to `to` (-1: never)
+  f.settling = -1;
+  for (const auto& x : r) {
+    if (x.t >= to) break;
+    if (x.narrow_left_px > band) {
+      f.settling = -1;
+    } else if (f.settling < 0) {
+      f.settling = x.t;
+    }
+  }
+  const double sign0 = r.empty() ? 0 : (r.front().signed_left_u < 0 ? -1.0 : 1.0);
+  for (const auto& x : r)
+    if (x.t < from) f.overshoot = std::max(f.overshoot, -sign0 * x.signed_left_u);
+  return f;
+}
+
+}  // namespace fov_loop
