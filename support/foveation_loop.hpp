@@ -5,20 +5,27 @@
 // standing in for the tracker), Z from the wide pair at the encoder angles,
 // the wide targets of Eqs. 7–8, the angular errors, the law, the velocity
 // commands. Records the true distance of the object from each narrow
-// principal point per frame. Shared by the tests and the benchmark.
+// principal point per frame. run_rendered() is the same loop on rendered
+// frames (Simulator::step) with the ColourTracker. Shared by the tests, the
+// benchmark and the example.
 #include <array>
 #include <cmath>
+#include <functional>
+#include <string>
 #include <numbers>
 #include <optional>
 #include <random>
 #include <vector>
 
 #include <Eigen/Core>
+#include <opencv2/imgproc.hpp>
 
 #include "horopter/cga/eigen.hpp"
 #include "horopter/foveation.hpp"
 #include "horopter/sim/actuator.hpp"
 #include "horopter/sim/head.hpp"
+#include "horopter/sim/scene_file.hpp"
+#include "horopter/sim/simulator.hpp"
 
 namespace fov_loop {
 
@@ -199,6 +206,114 @@ inline Figures figures(const std::vector<Record>& r, double from, double to, dou
   for (const auto& x : r)
     if (x.t < from) f.overshoot = std::max(f.overshoot, -sign0 * x.signed_left_u);
   return f;
+}
+
+}  // namespace fov_loop
+
+// --- the same loop on rendered frames: Simulator::step and the ColourTracker ---
+
+namespace fov_loop {
+
+/// What one rendered frame of the loop gives the caller (the example writes it).
+struct RenderedFrame {
+  const horopter::sim::Frame* frame = nullptr;
+  std::optional<horopter::foveation::Ellipse> wide_left;     ///< the tracker's ellipse (left wide view)
+  std::optional<horopter::foveation::Ellipse> narrow_left;   ///< its prediction in the left narrow view
+  Record record;
+};
+
+/// The index of scene object `name`; throws when there is none.
+inline int object_index(const horopter::sim::SimulationSpec& spec, const std::string& name) {
+  const auto& objs = spec.scene.objects();
+  for (std::size_t k = 0; k < objs.size(); ++k)
+    if (objs[k].name == name) return static_cast<int>(k);
+  throw horopter::InvalidArgument("fov_loop: the scene has no object of that name", {}, name);
+}
+
+/// Runs the loop on the scene's frames (cameras 0, 1 wide, 2, 3 narrow, as
+/// in examples/foveation/scenes/fixed_scenario.json). The trackers start
+/// from the object's true mask in frame 0 (moments of the id image); from
+/// then on only the images and the encoders are used.
+inline std::vector<Record> run_rendered(const GazeOptions& options, horopter::sim::SimulationSpec spec,
+                                        const std::string& object = "ball",
+                                        const std::function<void(const RenderedFrame&)>& on_frame = {}) {
+  using namespace horopter;
+  const int target = object_index(spec, object);
+  const double fps = spec.fps;
+  GazeOptions o = options;
+  o.dt = 1.0 / fps;
+  foveation::GazeController ctl(o);
+  sim::Simulator simulator(std::move(spec));
+  const auto& sp = simulator.spec();
+  std::optional<foveation::ColourTracker> trackers[2];
+  sim::JointCommand cmd = sim::JointCommand::velocity({});
+  std::array<double, 4> prev_enc{};
+  std::vector<Record> out;
+  for (long n = 0; n < sp.frames; ++n) {
+    const sim::Frame f = simulator.step(cmd);
+    const std::array<double, 4> enc = sim::joint_array(f.drive->encoders);
+    std::optional<Eigen::Vector2d> uv[2];
+    std::optional<foveation::Ellipse> ell[2];
+    for (int i = 0; i < 2; ++i) {
+      const cv::Mat& img = f.views[static_cast<std::size_t>(i)].image;
+      if (!trackers[i]) {
+        const cv::Moments m = cv::moments(sim::object_mask(f.views[static_cast<std::size_t>(i)], target), true);
+        if (m.m00 > 0) trackers[i].emplace(img, foveation::Ellipse::from_moments(m));
+        continue;
+      }
+      const auto r = trackers[i]->track(img);
+      if (r.found) {
+        uv[i] = r.ellipse.centre;
+        ell[i] = r.ellipse;
+      }
+    }
+    std::array<double, 4> vel{};
+    for (int k = 0; k < 4; ++k) vel[k] = n == 0 ? 0.0 : (enc[k] - prev_enc[k]) * fps;
+    prev_enc = enc;
+    const camera::Rigd rig_enc = sim::rig(sp, sim::joint_angles(enc));
+    const auto c = control_step(ctl, rig_enc, uv[0], uv[1], vel);
+    cmd = sim::JointCommand::velocity(sim::joint_angles(c.velocity));
+    // truth: the object's centre in the narrow cameras at the true joint angles
+    const camera::Rigd rig_true = sim::rig(sp, f.truth.joints);
+    const Eigen::Vector3d X_world = cga::to_eigen(f.objects[static_cast<std::size_t>(target)].world_T_object.translation());
+    const Eigen::Vector3d X = f.truth.world_T_head.inverse() * X_world;
+    Record r;
+    r.t = f.truth.t;
+    r.seen = uv[0] && uv[1];
+    for (std::size_t i : {std::size_t(2), std::size_t(3)}) {
+      const Eigen::Vector3d Xn = in_camera(rig_true, i, X);
+      const Eigen::Vector2d d = rig_true.camera(i).model.project(Xn) -
+                                Eigen::Vector2d(rig_true.camera(i).model.cx(), rig_true.camera(i).model.cy());
+      (i == 2 ? r.narrow_left_px : r.narrow_right_px) = Xn.z() > 0 ? d.norm() : 1e9;
+      if (i == 2) r.signed_left_u = d.x();
+    }
+    r.tilt_residual = c.tilt_residual;
+    r.command = c.velocity;
+    r.encoder = enc;
+    r.joint = sim::joint_array(f.truth.joints);
+    out.push_back(r);
+    if (on_frame) {
+      RenderedFrame rf;
+      rf.frame = &f;
+      rf.wide_left = ell[0];
+      rf.record = r;
+      if (uv[0] && uv[1]) {
+        // the narrow-view ellipse: the triangulated centre projected into the
+        // narrow camera, the axes scaled by the focal lengths' ratio (the
+        // cameras are near-parallel), the same angle
+        const auto p = foveation::triangulate_wide(rig_enc, 0, 1, *uv[0], *uv[1]);
+        const Eigen::Vector3d Xn = in_camera(rig_enc, 2, p.head_point);
+        foveation::Ellipse e = *ell[0];
+        const double s = rig_enc.camera(2).model.fx() / rig_enc.camera(0).model.fx();
+        e.centre = rig_enc.camera(2).model.project(Xn);
+        e.a *= s;
+        e.b *= s;
+        rf.narrow_left = e;
+      }
+      on_frame(rf);
+    }
+  }
+  return out;
 }
 
 }  // namespace fov_loop

@@ -14,3 +14,16 @@ if(TARGET horopter_support_foveation)
   horopter_target_warnings(test_foveation_gaze)
   horopter_discover_tests(test_foveation_gaze TIMEOUT 120 LABELS foveation)
 endif()
+if(TARGET horopter_support_foveation)
+  # The closed loop on rendered frames: 4 s of the fixed scenario with both
+  # laws in the default suite (about 11 s), the full 6 s with PD without
+  # feed-forward as well under label foveation_long (about 30 s).
+  foreach(_t IN ITEMS rendered rendered_long)
+    add_executable(test_foveation_${_t} test_gaze_${_t}.cpp)
+    target_link_libraries(test_foveation_${_t} PRIVATE GTest::gtest GTest::gtest_main horopter_support_foveation)
+    target_compile_definitions(test_foveation_${_t} PRIVATE HOROPTER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    horopter_target_warnings(test_foveation_${_t})
+  endforeach()
+  horopter_discover_tests(test_foveation_rendered TIMEOUT 300 LABELS foveation)
+  horopter_discover_tests(test_foveation_rendered_long TIMEOUT 600 LABELS foveation_long)
+endif()
