@@ -28,3 +28,9 @@ if(TARGET horopter::cga)
   target_link_libraries(cga_all_ops PRIVATE horopter::cga)
   horopter_target_warnings(cga_all_ops)
 endif()
+# bench_foveation renders its frames with the sim (support/foveation_loop.hpp).
+if(TARGET bench_foveation)
+  target_link_libraries(bench_foveation PRIVATE horopter_support_foveation)
+  target_compile_definitions(bench_foveation PRIVATE
+    HOROPTER_FOVEATION_SCENE="${PROJECT_SOURCE_DIR}/examples/foveation/scenes/fixed_scenario.json")
+endif()
