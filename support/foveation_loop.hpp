@@ -109,6 +109,28 @@ inline horopter::foveation::GazeCommand control_step(horopter::foveation::GazeCo
   return ctl.step(err, measured_velocity);
 }
 
+/// The frame's record: the true distance of the object (head point X) from
+/// the narrow principal points (cameras 2, 3) at the true joint angles.
+inline Record record(double t, bool seen, const horopter::camera::Rigd& rig_true, const Eigen::Vector3d& X,
+                     const horopter::foveation::GazeCommand& cmd, const std::array<double, 4>& encoder,
+                     const std::array<double, 4>& joint) {
+  Record r;
+  r.t = t;
+  r.seen = seen;
+  for (std::size_t i : {std::size_t(2), std::size_t(3)}) {
+    const auto& model = rig_true.camera(i).model;
+    const Eigen::Vector3d Xn = in_camera(rig_true, i, X);
+    const Eigen::Vector2d d = model.project(Xn) - Eigen::Vector2d(model.cx(), model.cy());
+    (i == 2 ? r.narrow_left_px : r.narrow_right_px) = Xn.z() > 0 ? d.norm() : 1e9;
+    if (i == 2) r.signed_left_u = d.x();
+  }
+  r.tilt_residual = cmd.tilt_residual;
+  r.command = cmd.velocity;
+  r.encoder = encoder;
+  r.joint = joint;
+  return r;
+}
+
 inline std::vector<Record> run(const GazeOptions& options, const Scenario& s) {
   using namespace horopter;
   const auto cams = cameras();
@@ -148,21 +170,7 @@ inline std::vector<Record> run(const GazeOptions& options, const Scenario& s) {
     std::array<double, 4> vel{};
     for (int k = 0; k < 4; ++k) vel[k] = n == 0 ? 0.0 : (enc[k] - prev_enc[k]) * s.fps;
     const auto cmd = control_step(ctl, rig_enc, uv[0], uv[1], vel);
-    Record r;
-    r.t = t;
-    r.seen = uv[0] && uv[1];
-    for (std::size_t i : {std::size_t(2), std::size_t(3)}) {
-      const Eigen::Vector3d Xn = in_camera(rig_true, i, X);
-      const Eigen::Vector2d d = rig_true.camera(i).model.project(Xn) -
-                                Eigen::Vector2d(rig_true.camera(i).model.cx(), rig_true.camera(i).model.cy());
-      (i == 2 ? r.narrow_left_px : r.narrow_right_px) = Xn.z() > 0 ? d.norm() : 1e9;
-      if (i == 2) r.signed_left_u = d.x();
-    }
-    r.tilt_residual = cmd.tilt_residual;
-    r.command = cmd.velocity;
-    r.encoder = enc;
-    r.joint = sim::joint_array(q);
-    out.push_back(r);
+    out.push_back(record(t, uv[0] && uv[1], rig_true, X, cmd, enc, sim::joint_array(q)));
     const sim::HeadStep st = head.step(sim::JointCommand::velocity(sim::joint_angles(cmd.velocity)));
     prev_enc = enc;
     enc = sim::joint_array(st.encoders);
@@ -277,20 +285,7 @@ inline std::vector<Record> run_rendered(const GazeOptions& options, horopter::si
     const camera::Rigd rig_true = sim::rig(sp, f.truth.joints);
     const Eigen::Vector3d X_world = cga::to_eigen(f.objects[static_cast<std::size_t>(target)].world_T_object.translation());
     const Eigen::Vector3d X = f.truth.world_T_head.inverse() * X_world;
-    Record r;
-    r.t = f.truth.t;
-    r.seen = uv[0] && uv[1];
-    for (std::size_t i : {std::size_t(2), std::size_t(3)}) {
-      const Eigen::Vector3d Xn = in_camera(rig_true, i, X);
-      const Eigen::Vector2d d = rig_true.camera(i).model.project(Xn) -
-                                Eigen::Vector2d(rig_true.camera(i).model.cx(), rig_true.camera(i).model.cy());
-      (i == 2 ? r.narrow_left_px : r.narrow_right_px) = Xn.z() > 0 ? d.norm() : 1e9;
-      if (i == 2) r.signed_left_u = d.x();
-    }
-    r.tilt_residual = c.tilt_residual;
-    r.command = c.velocity;
-    r.encoder = enc;
-    r.joint = sim::joint_array(f.truth.joints);
+    const Record r = record(f.truth.t, uv[0] && uv[1], rig_true, X, c, enc, sim::joint_array(f.truth.joints));
     out.push_back(r);
     if (on_frame) {
       RenderedFrame rf;

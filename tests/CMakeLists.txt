@@ -46,7 +46,8 @@ endforeach()
 # Package test: install this build into a scratch prefix, then configure,
 # build and run a small consumer project that uses
 # find_package(horopter CONFIG REQUIRED COMPONENTS cga) (program consumer)
-# and then COMPONENTS camera (program consumer_camera).
+# and then COMPONENTS camera (program consumer_camera) and foveation
+# (program consumer_foveation).
 if(NOT HOROPTER_SANITIZE)
   set(_prefix ${PROJECT_BINARY_DIR}/consumer-test/prefix)
   set(_cbuild ${PROJECT_BINARY_DIR}/consumer-test/build)
@@ -57,6 +58,9 @@ if(NOT HOROPTER_SANITIZE)
   endif()
   if("camera" IN_LIST HOROPTER_MODULES)
     list(APPEND _consumer_flags -DHOROPTER_CONSUMER_CAMERA=ON)
+  endif()
+  if("foveation" IN_LIST HOROPTER_MODULES)
+    list(APPEND _consumer_flags -DHOROPTER_CONSUMER_FOVEATION=ON)
   endif()
   add_test(NAME package.install
     COMMAND ${CMAKE_COMMAND} --install ${PROJECT_BINARY_DIR} --prefix ${_prefix})
@@ -74,6 +78,11 @@ if(NOT HOROPTER_SANITIZE)
   if("camera" IN_LIST HOROPTER_MODULES)
     add_test(NAME package.consumer_camera COMMAND ${_cbuild}/consumer_camera)
     set_tests_properties(package.consumer_camera PROPERTIES LABELS package
+      FIXTURES_REQUIRED "horopter_installed;horopter_consumer_built")
+  endif()
+  if("foveation" IN_LIST HOROPTER_MODULES)
+    add_test(NAME package.consumer_foveation COMMAND ${_cbuild}/consumer_foveation)
+    set_tests_properties(package.consumer_foveation PROPERTIES LABELS package
       FIXTURES_REQUIRED "horopter_installed;horopter_consumer_built")
   endif()
 endif()

@@ -19,7 +19,8 @@ if(TARGET horopter_support_foveation)
   # laws in the default suite (about 11 s), the full 6 s with PD without
   # feed-forward as well under label foveation_long (about 30 s).
   foreach(_t IN ITEMS rendered rendered_long)
-    add_executable(test_foveation_${_t} test_gaze_${_t}.cpp)
+    # ../sim/lsan_suppressions.cpp: OSMesa's framebuffers that it never frees (sanitizer build)
+    add_executable(test_foveation_${_t} test_gaze_${_t}.cpp ../sim/lsan_suppressions.cpp)
     target_link_libraries(test_foveation_${_t} PRIVATE GTest::gtest GTest::gtest_main horopter_support_foveation)
     target_compile_definitions(test_foveation_${_t} PRIVATE HOROPTER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     horopter_target_warnings(test_foveation_${_t})
