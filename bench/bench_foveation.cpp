@@ -16,6 +16,8 @@
 #include <opencv2/imgproc.hpp>
 
 #include "foveation_loop.hpp"
+#include "horopter/foveation.hpp"
+#include "horopter/sim/simulator.hpp"
 
 namespace {
 

@@ -15,9 +15,11 @@ if(TARGET horopter::slam AND TARGET horopter::sim)
   target_link_libraries(horopter_support_sim_slam INTERFACE horopter::slam horopter::sim)
 endif()
 #   horopter_support_foveation: the gaze loop of foveation on the sim's driven
-#   head (foveation_loop.hpp), for the foveation tests and bench_foveation.
+#   head (foveation_loop.hpp, compiled once), for the foveation tests,
+#   bench_foveation and examples/foveation.
 if(TARGET horopter::foveation AND TARGET horopter::sim)
-  add_library(horopter_support_foveation INTERFACE)
-  target_include_directories(horopter_support_foveation INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(horopter_support_foveation INTERFACE horopter::foveation horopter::sim)
+  add_library(horopter_support_foveation STATIC foveation_loop.cpp)
+  target_include_directories(horopter_support_foveation PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(horopter_support_foveation PUBLIC horopter::foveation horopter::sim)
+  horopter_target_warnings(horopter_support_foveation)
 endif()

@@ -24,6 +24,8 @@
 
 #include "foveation_loop.hpp"
 #include "horopter/detail/atomic_file.hpp"
+#include "horopter/foveation/window.hpp"
+#include "horopter/sim/simulator.hpp"
 
 namespace {
 
@@ -111,13 +113,15 @@ int main(int argc, char** argv) {
                    << r.encoder[k] << ',' << r.joint[k] << '\n';
       }
       const double end = rec.empty() ? 0 : rec.back().t + 1e-9;
-      const double accel = std::min(4.0, end);
-      const auto f = fov_loop::figures(rec, 1.5, accel, 6.4);
+      // judged from 1.5 s (after the acquisition) to 4 s (the scene's acceleration starts), or over
+      // the second half of a shorter run
+      const double accel = std::min(4.0, end), from = std::min(1.5, 0.5 * accel);
+      const auto f = fov_loop::figures(rec, from, accel, 6.4);
       const auto a = fov_loop::figures(rec, accel, end, 6.4);
-      std::printf("%-9s settling %.2f s  overshoot %.1f px  RMS 1.5-%.1f s: left %.2f right %.2f px (max %.1f)  "
-                  "after: RMS %.2f max %.1f px  windows %ld\n",
-                  run.name.c_str(), f.settling, f.overshoot, accel, f.rms_left, f.rms_right, f.max_left, a.rms_left,
-                  a.max_left, written);
+      std::printf("%-9s settling %.2f s  overshoot %.1f px  RMS %.1f-%.1f s: left %.2f right %.2f px (max %.1f)  ",
+                  run.name.c_str(), f.settling, f.overshoot, from, accel, f.rms_left, f.rms_right, f.max_left);
+      if (end > accel) std::printf("after %.1f s: RMS %.2f max %.1f px  ", accel, a.rms_left, a.max_left);
+      std::printf("windows %ld\n", written);
     }
     horopter::detail::write_stream_atomically(dir / "errors.csv", [&](std::ostream& os) { os << errors.str(); });
     horopter::detail::write_stream_atomically(dir / "commands.csv", [&](std::ostream& os) { os << commands.str(); });
