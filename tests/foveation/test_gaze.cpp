@@ -59,6 +59,33 @@ TEST(Gaze, BothLawsMeetTheBoundForEverySeed) {
     }
 }
 
+TEST(Gaze, CommandedFeedForwardAndAWrongPlantModel) {
+  // The controller assumes a delay of 2 frames and knows no gain; the plant
+  // differs. A gain error of -10..+20 % and a shorter delay keep the bound; a
+  // longer delay than assumed (3 frames) mostly does not: the feed-forward then
+  // adds the wrong command to the error rate and the loop oscillates (measured:
+  // PD 8-103 px, sliding mode 6.1-26 px RMS), unless the controller is told
+  // the delay (delay_frames = 3: 2.0-2.5 px).
+  for (const int delay : {1, 2, 3})
+    for (const double gain_error : {-0.1, 0.1, 0.2})
+      for (const GazeLaw l : {GazeLaw::PD, GazeLaw::SlidingMode})
+        for (const int assumed : {2, 3}) {
+          if (assumed == 3 && delay != 3) continue;
+          fov_loop::Scenario s;
+          s.delay_frames = delay;
+          s.gain_error = gain_error;
+          GazeOptions o = law(l);
+          o.delay_frames = assumed;
+          const auto f = fov_loop::figures(fov_loop::run(o, s), 1.5, 4.0, kBand);
+          std::printf("plant delay %d (assumed %d), gain error %+.0f %%, %s: RMS %.2f px, settling %.2f s\n", delay,
+                      assumed, 100 * gain_error, l == GazeLaw::PD ? "PD" : "SMC", f.rms_left, f.settling);
+          // a delay longer than assumed: reported, not asserted (5 of its 6 runs miss the bound)
+          if (delay <= assumed) {
+            EXPECT_LE(f.rms_left, kBand) << delay << " " << gain_error;
+          }
+        }
+}
+
 TEST(Gaze, FeedForwardVariants) {
   fov_loop::Scenario s;
   const auto with = fov_loop::figures(fov_loop::run(law(GazeLaw::PD), s), 1.5, 4.0, kBand);
