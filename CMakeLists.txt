@@ -66,7 +66,7 @@ endif()
 # CMakeLists.txt defines the target with horopter_add_module) and its headers
 # in include/horopter/<module>/ (docs/architecture.md). A new module is added
 # to this list when its folder is.
-set(HOROPTER_ALL_MODULES cga camera binocular stereo sim slam recognition)
+set(HOROPTER_ALL_MODULES cga camera binocular stereo sim slam foveation recognition)
 # "all" (the default) stays all when modules are added: a build folder
 # configured before a module existed gets it on its next configure.
 set(HOROPTER_ENABLE_MODULES "all" CACHE STRING
