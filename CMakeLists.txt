@@ -66,7 +66,7 @@ endif()
 # CMakeLists.txt defines the target with horopter_add_module) and its headers
 # in include/horopter/<module>/ (docs/architecture.md). A new module is added
 # to this list when its folder is.
-set(HOROPTER_ALL_MODULES cga camera binocular stereo sim slam)
+set(HOROPTER_ALL_MODULES cga camera binocular stereo sim slam recognition)
 set(HOROPTER_ENABLE_MODULES "${HOROPTER_ALL_MODULES}" CACHE STRING
   "Modules to build (a subset of: ${HOROPTER_ALL_MODULES}); e.g. -DHOROPTER_ENABLE_MODULES=cga for the algebra alone")
 # camera (the camera model and rig) lies below every module but cga: it is

@@ -81,6 +81,13 @@ FILES=(
   "opencv-doc|usr/share/doc/opencv-doc/examples/data/left06.jpg|binocular/chessboard/left06.jpg"
   "opencv-doc|usr/share/doc/opencv-doc/examples/data/right06.jpg|binocular/chessboard/right06.jpg"
   # --- end binocular ---
+  # --- recognition ---
+  # The Solvay 1927 photograph and its face boxes (GPL-2: fetched, never copied
+  # into the repository). The boxes are the output of OpenCV's stock
+  # frontal-face cascade, not human annotation (docs/recognition.md).
+  "visp-images-data|usr/share/visp-images-data/ViSP-images/faces/1280px-Solvay_conference_1927.png|recognition/solvay/1280px-Solvay_conference_1927.png"
+  "visp-images-data|usr/share/visp-images-data/ViSP-images/faces/ground_truth_detection.txt|recognition/solvay/ground_truth_detection.txt"
+  # --- end recognition ---
 )
 
 need=()
