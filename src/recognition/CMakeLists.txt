@@ -7,6 +7,9 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 horopter_add_module(NAME recognition
   SOURCES
     detector.cpp
+    landmark3d.cpp
   MODULES cga camera stereo
   LIBS Eigen3::Eigen opencv_core opencv_imgproc opencv_calib3d opencv_objdetect
   PACKAGES "Eigen3 3.4 NO_MODULE" "OpenCV 4 COMPONENTS core imgproc calib3d objdetect")
+# The 6x6 / 7x7 covariance products trip GCC 12's AVX-512 false positives (see HoropterModules.cmake).
+horopter_eigen_gcc12_workaround(horopter_recognition)

@@ -10,10 +10,9 @@
 #include <opencv2/imgproc.hpp>
 
 #include "horopter/camera/convert.hpp"
-#include "horopter/camera/epipolar.hpp"
-#include "horopter/cga/eigen.hpp"
 #include "horopter/detail/grey.hpp"
 #include "horopter/error.hpp"
+#include "horopter/recognition/detail/pair_geometry.hpp"
 #include "horopter/stereo/triangulation.hpp"
 
 namespace horopter::recognition {
@@ -24,23 +23,7 @@ namespace {
 
 std::string size_text(int w, int h) { return std::to_string(w) + "x" + std::to_string(h); }
 
-/// The primary pair's geometry in the left camera frame: x_r = R x_l + t.
-struct PairGeometry {
-  Eigen::Matrix3d Kl, Kr, Kl_inv, R, F;
-  Eigen::Vector3d t;
-  Eigen::Matrix<double, 3, 4> Pl, Pr;
-  explicit PairGeometry(const camera::Rigd& rig) {
-    const cga::Motord right_T_left = rig.right_T_left();
-    Kl = rig.left().model.K();
-    Kr = rig.right().model.K();
-    Kl_inv = Kl.inverse();
-    R = camera::rotation_matrix(right_T_left);
-    t = cga::to_eigen(right_T_left.translation());
-    F = camera::fundamental_matrix(rig.left().model, rig.right().model, right_T_left);
-    Pl << Kl, Eigen::Vector3d::Zero();
-    Pr << Kr * R, Kr * t;
-  }
-};
+using detail::PairGeometry;
 
 }  // namespace
 
