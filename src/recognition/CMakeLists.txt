@@ -8,6 +8,7 @@ horopter_add_module(NAME recognition
   SOURCES
     detector.cpp
     landmark3d.cpp
+    landmark.cpp
   MODULES cga camera stereo
   LIBS Eigen3::Eigen opencv_core opencv_imgproc opencv_calib3d opencv_objdetect
   PACKAGES "Eigen3 3.4 NO_MODULE" "OpenCV 4 COMPONENTS core imgproc calib3d objdetect")

@@ -15,6 +15,7 @@
 #include "error_of.hpp"
 #include "horopter/camera/convert.hpp"
 #include "horopter/cga/eigen.hpp"
+#include "horopter/recognition/landmark.hpp"
 #include "horopter/recognition/landmark3d.hpp"
 #include "horopter/stereo/triangulation.hpp"
 #include "recognition_data.hpp"
@@ -228,6 +229,57 @@ TEST(RecognitionLandmark3d, SphereAndPlaneAgreeWithStereoAndCga) {
   // Isotropic point covariance σ² I: centre covariance σ² I / n.
   EXPECT_NEAR(e.centre_cov(0, 0), 1e-4 / 80, 1e-15);
   EXPECT_NEAR(e.centre_cov(0, 1), 0, 1e-18);
+}
+
+TEST(RecognitionLandmark, LabelledLandmarkIsEquivariantUnderRigidMotions) {
+  // A landmark made in frame a and moved to b equals the landmark made from
+  // the points (and covariances) moved to b: sphere, plane and covariances.
+  const Patch p = make_patch(120, 0.5, 0.4, 21);
+  std::vector<Eigen::Matrix3d> covs;
+  std::mt19937_64 rng(2);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (std::size_t i = 0; i < p.pts.size(); ++i) {
+    Eigen::Matrix3d A;
+    for (int k = 0; k < 9; ++k) A(k / 3, k % 3) = 0.01 * u(rng);
+    covs.push_back(A * A.transpose() + 1e-6 * Eigen::Matrix3d::Identity());
+  }
+  const auto la = horopter::recognition::make_landmark("poster A", landmark_from_points(p.pts, covs));
+  EXPECT_EQ(la.label, "poster A");
+  EXPECT_EQ(la.points, 120u);
+  const Eigen::Matrix3d R = (Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized())).toRotationMatrix();
+  const Eigen::Vector3d t(0.4, -1.2, 6.0);
+  const auto b_T_a = horopter::camera::motor_from_rotation(R, t);
+  std::vector<Eigen::Vector3d> pb;
+  std::vector<Eigen::Matrix3d> cb;
+  for (std::size_t i = 0; i < p.pts.size(); ++i) {
+    pb.push_back(R * p.pts[i] + t);
+    cb.push_back(R * covs[i] * R.transpose());
+  }
+  const auto direct = horopter::recognition::make_landmark("poster A", landmark_from_points(pb, cb));
+  const auto moved = la.transformed(b_T_a);
+  const auto close = [](const auto& a, const auto& b, double tol) {
+    const double err = (a - b).cwiseAbs().maxCoeff();
+    return std::isfinite(err) && err <= tol;  // fails on NaN
+  };
+  EXPECT_TRUE(close(moved.centre(), direct.centre(), 1e-9));
+  EXPECT_NEAR(moved.radius(), direct.radius(), 1e-9);
+  // The plane's normal is oriented toward the frame's origin when made, so
+  // it may flip between the two frames: compare up to the common sign.
+  const double s = moved.normal().dot(direct.normal()) > 0 ? 1.0 : -1.0;
+  EXPECT_TRUE(close(moved.normal(), s * direct.normal(), 1e-9));
+  EXPECT_NEAR(moved.distance(), s * direct.distance(), 1e-9);
+  EXPECT_TRUE(close(moved.plane_centroid, direct.plane_centroid, 1e-9));
+  EXPECT_TRUE(close(moved.sphere_cov, direct.sphere_cov, 1e-12));
+  EXPECT_TRUE(close(moved.centroid_normal_cov, direct.centroid_normal_cov, 1e-12));
+  Eigen::Matrix4d S = Eigen::Matrix4d::Identity() * s;  // (n, d) -> s (n, d)
+  EXPECT_TRUE(close(moved.plane_cov, S * direct.plane_cov * S, 1e-12));
+
+  using horopter::recognition::make_landmark;
+  const auto e = landmark_from_points(p.pts, covs);
+  auto err = error_of<InvalidArgument>([&] { (void)make_landmark("", e); });
+  EXPECT_NE(err.what.find("label is empty"), std::string::npos) << err.what;
+  err = error_of<InvalidArgument>([&] { (void)make_landmark("a\nb", e); });
+  EXPECT_NE(err.what.find("control character"), std::string::npos) << err.what;
 }
 
 }  // namespace
