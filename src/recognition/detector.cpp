@@ -25,6 +25,23 @@ std::string size_text(int w, int h) { return std::to_string(w) + "x" + std::to_s
 
 using detail::PairGeometry;
 
+/// ZNCC of the left box's grey levels and the right box's, resampled to the
+/// left box's size (cv::matchTemplate TM_CCOEFF_NORMED of equal sizes); 0
+/// when either is flat.
+double box_zncc(const cv::Mat& left, const cv::Rect& bl, const cv::Mat& right, const cv::Rect& br) {
+  cv::Mat a, b, r;
+  left(bl).convertTo(a, CV_32F);
+  cv::resize(right(br), r, bl.size(), 0, 0, cv::INTER_LINEAR);
+  r.convertTo(b, CV_32F);
+  cv::Scalar ma, sa, mb, sb;
+  cv::meanStdDev(a, ma, sa);
+  cv::meanStdDev(b, mb, sb);
+  if (!(sa[0] > 1e-3 && sb[0] > 1e-3)) return 0.0;
+  cv::Mat res;
+  cv::matchTemplate(a, b, res, cv::TM_CCOEFF_NORMED);
+  return double(res.at<float>(0, 0));
+}
+
 }  // namespace
 
 std::vector<fs::path> stock_cascade_dirs() {
@@ -68,6 +85,11 @@ void validate(const DetectorOptions& o) {
   if (!(o.disparity_margin_px >= 0 && o.disparity_margin_fraction >= 0 && std::isfinite(o.disparity_margin_px) &&
         std::isfinite(o.disparity_margin_fraction)))
     throw InvalidArgument(w + "the disparity margin must be non-negative and finite");
+  if (!(o.min_object_size >= 0 && o.max_object_size > o.min_object_size))
+    throw InvalidArgument(w + "need 0 <= min_object_size < max_object_size", {},
+                          std::to_string(o.min_object_size) + ".." + std::to_string(o.max_object_size));
+  if (!(o.min_box_zncc >= -1 && o.min_box_zncc <= 1))
+    throw InvalidArgument(w + "min_box_zncc must be in [-1, 1]", {}, std::to_string(o.min_box_zncc));
 }
 
 CascadeDetector::CascadeDetector(const std::string& name_or_path, const DetectorOptions& options) : options_(options) {
@@ -229,6 +251,8 @@ StereoDetections CascadeDetector::detect_stereo(const cv::Mat& left, const cv::M
   const PairGeometry g(rig);
   StereoDetections out;
   out.left = detect(left);
+  const cv::Mat grey_l = horopter::detail::to_grey(left, "recognition::CascadeDetector::detect_stereo");
+  const cv::Mat grey_r = horopter::detail::to_grey(right, "recognition::CascadeDetector::detect_stereo");
   const double r = options_.max_scale_ratio, log_r = std::log(r);
 
   struct Candidate {
@@ -259,10 +283,14 @@ StereoDetections CascadeDetector::detect_stereo(const cv::Mat& left, const cv::M
       const double e = line_norm > 0 ? std::abs(line.dot(Eigen::Vector3d(cr.x(), cr.y(), 1.0))) / line_norm : 0.0;
       const double s = double(dr.box.height) / double(dl.box.height);
       if (!(e <= tol) || s > r * (1 + 1e-9) || s < 1 / r * (1 - 1e-9)) continue;
+      const double z = box_zncc(grey_l, dl.box, grey_r, dr.box);
+      if (!(z >= options_.min_box_zncc)) continue;
       const auto X = stereo::triangulate_dlt(g.Pl, g.Pr, cl, cr, 1.0);
       if (!X || !X->X.allFinite()) continue;
       const double zl = X->X.z(), zr = (g.R * X->X + g.t).z();
       if (!(zl >= options_.min_depth && zl <= options_.max_depth && zr > 0)) continue;
+      const double size = dl.box.height * zl / g.Kl(1, 1);
+      if (!(size >= options_.min_object_size && size <= options_.max_object_size)) continue;
       StereoDetection sd;
       sd.left_index = i;
       sd.left = dl;
@@ -274,12 +302,14 @@ StereoDetections CascadeDetector::detect_stereo(const cv::Mat& left, const cv::M
       sd.epipolar_error = e;
       sd.scale_ratio = s;
       sd.depth = zl;
+      sd.object_size = size;
       const double es = tol > 0 ? e / tol : 0.0;
       const double ls = log_r > 0 ? std::log(s) / log_r : 0.0;
       // Scores: the level weights when both boxes have one, else the neighbour counts.
       const bool w = dl.has_weight && dr.has_weight;
       const double a = w ? dl.weight : dl.neighbors, b = w ? dr.weight : dr.neighbors;
-      sd.cost = es * es + ls * ls + std::abs(a - b) / (std::abs(a) + std::abs(b) + 1.0);
+      sd.zncc = z;
+      sd.cost = es * es + ls * ls + std::abs(a - b) / (std::abs(a) + std::abs(b) + 1.0) + (1.0 - z);
       cands.push_back({i, ri, sd});
     }
   }

@@ -10,3 +10,5 @@ if(TARGET horopter::sim)
 endif()
 horopter_add_test(NAME test_recognition MODULE recognition SOURCES ${_sources} LIBS ${_libs})
 horopter_eigen_gcc12_workaround(test_recognition)
+target_compile_definitions(test_recognition PRIVATE
+  HOROPTER_RECOGNITION_SCENE="${PROJECT_SOURCE_DIR}/examples/recognition/solvay_poster.json")

@@ -191,7 +191,7 @@ TEST(RecognitionStereo, PairsAlongTheSlantedEpipolarBandOfAVergingRig) {
   ASSERT_GE(sd.left.size(), 15u);
   std::printf("left %zu, right in the bands %zu, pairs %zu\n", sd.left.size(), sd.right.size(), sd.pairs.size());
   int slanted_bands = 0;
-  double max_err = 0, max_epi = 0;
+  double max_err = 0, max_epi = 0, min_z = 1;
   for (const auto& p : sd.pairs) {
     // Truth: the left box centre mapped by the plane's homography.
     const Eigen::Vector2d cl = horopter::recognition::box_centre(p.left.box);
@@ -210,12 +210,14 @@ TEST(RecognitionStereo, PairsAlongTheSlantedEpipolarBandOfAVergingRig) {
     const Eigen::Vector3d ray = rig.left().model.K().inverse() * cl.homogeneous();
     const double z_true = 2.0 / (rt::rot_y(20.0 * std::numbers::pi / 180) * Eigen::Vector3d::UnitZ()).dot(ray);
     EXPECT_NEAR(p.depth, z_true, 0.15 * z_true);
+    min_z = std::min(min_z, p.zncc);
     const cv::Rect band = sd.bands[p.left_index];
     EXPECT_EQ(band & p.right.box, p.right.box);
     if (band.height > p.left.box.height * 1.3 + 10) ++slanted_bands;
   }
-  std::printf("max |right centre - truth| / box width = %.3f, max epipolar error = %.2f px, slanted bands %d\n", max_err,
-              max_epi, slanted_bands);
+  std::printf("max |right centre - truth| / box width = %.3f, max epipolar error = %.2f px, slanted bands %d, "
+              "smallest box ZNCC %.3f\n",
+              max_err, max_epi, slanted_bands, min_z);
   EXPECT_GT(slanted_bands, 0);
 
   // The band search loses nothing a search of the whole right image finds:

@@ -14,6 +14,7 @@
 
 #include "horopter/recognition/landmark3d.hpp"
 #include "horopter/sim/simulator.hpp"
+#include "recognition_data.hpp"
 
 namespace {
 
@@ -96,6 +97,61 @@ TEST(RecognitionLandmarkSim, PosterTwoMetresAwayCentreAndNormal) {
   EXPECT_LT(centre_err, 0.02);
   EXPECT_LT(angle, 3.0);
   EXPECT_NEAR(e.centre.z(), truth.z(), 0.02);
+}
+
+// End to end on the example scene (examples/recognition/solvay_poster.json):
+// the Solvay photograph as a 1.28 m poster 1.5 m ahead, turned 16 deg, the
+// eyes verged on it. Faces found by the stock cascade in the left image,
+// searched along their bands in the right one, then each face's landmark:
+// its centre must lie on the true poster plane and its normal along the
+// poster's. The faces of the photograph are repeated along the epipolar
+// lines (rows of people): without a size prior, a left face whose partner
+// the right search misses pairs with its neighbour in the row (depth 17 m,
+// box ZNCC 0.68). The faces printed on the 1.28 m poster are 4 to 12 cm
+// tall, which is the landmark class's size given to the detector.
+TEST(RecognitionLandmarkSim, FacesOfAPhotoPosterEndToEnd) {
+  RECOGNITION_REQUIRE(recognition_test::solvay_image());
+  sim::SceneFileOptions so;
+  so.data_cache = HOROPTER_DATA_CACHE;
+  sim::Simulator simulator(sim::load_scene_file(HOROPTER_RECOGNITION_SCENE, so));
+  const sim::Frame f = simulator.render(0);
+  const camera::Rigd rig = sim::rig(simulator.spec(), f.truth.joints);
+  recognition::DetectorOptions o;
+  o.min_object_size = 0.04;
+  o.max_object_size = 0.12;
+  recognition::CascadeDetector det("haarcascade_frontalface_default", o);
+  const auto found = det.detect_stereo(f.views[0].image, f.views[1].image, rig);
+
+  const Eigen::Isometry3d head_T_world = f.truth.world_T_head.inverse();
+  const Eigen::Vector3d n_true = head_T_world.linear() * Eigen::Vector3d(-0.96, 0.28, 0).normalized();
+  const Eigen::Vector3d c_true = head_T_world * Eigen::Vector3d(1.5, 0.0, 1.5);
+  int made = 0;
+  double worst_dist = 0, worst_angle = 0, sum_angle = 0;
+  for (const auto& p : found.pairs) {
+    recognition::LandmarkEstimate e;
+    try {
+      e = recognition::estimate_landmark(f.views[0].image, f.views[1].image, rig, p);
+    } catch (const InvalidArgument&) {
+      continue;  // a face too small or too flat for 20 points or a normal
+    }
+    ++made;
+    const double dist = std::abs(n_true.dot(e.centre - c_true));
+    const double angle = std::acos(std::clamp(e.normal.dot(n_true), -1.0, 1.0)) * 180 / std::numbers::pi;
+    worst_dist = std::max(worst_dist, dist);
+    worst_angle = std::max(worst_angle, angle);
+    sum_angle += angle;
+  }
+  std::printf("left %zu, pairs %zu, landmarks %d: worst |centre - poster plane| %.1f mm, normal error worst %.1f deg, "
+              "mean %.1f deg\n",
+              found.left.size(), found.pairs.size(), made, 1e3 * worst_dist, worst_angle, sum_angle / std::max(made, 1));
+  EXPECT_GE(found.left.size(), 12u);
+  EXPECT_GE(double(found.pairs.size()), 0.75 * double(found.left.size()));
+  EXPECT_GE(made, 10);
+  EXPECT_LT(worst_dist, 0.02);
+  // Small faces (25-29 px boxes, 2.5 cm of poster) give coarse normals:
+  // measured worst 15.8 deg, mean 6.0 deg.
+  EXPECT_LT(worst_angle, 20.0);
+  EXPECT_LT(sum_angle / made, 8.0);
 }
 
 }  // namespace

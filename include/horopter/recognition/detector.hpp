@@ -25,6 +25,7 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -79,6 +80,15 @@ struct DetectorOptions {
   /// [d − m, d + m], m = disparity_margin_px + disparity_margin_fraction × box width.
   double disparity_margin_px = 3.0;
   double disparity_margin_fraction = 0.15;
+  /// Smallest ZNCC of the two boxes' grey levels (the right box resampled to
+  /// the left box's size) for a pair: against look-alikes on the same
+  /// epipolar line (a row of faces) when the true partner was missed.
+  double min_box_zncc = 0.6;
+  /// Physical size of the landmark class (m): a pair is kept only when its
+  /// box height at the triangulated depth, h z / f_y, is within these limits
+  /// (e.g. 0.12 .. 0.35 for real faces). The defaults keep every size.
+  double min_object_size = 0.0;
+  double max_object_size = std::numeric_limits<double>::infinity();
 };
 
 /// Throws horopter::InvalidArgument naming the first field out of range.
@@ -105,6 +115,8 @@ struct StereoDetection {
   double epipolar_error = 0;   ///< px, distance of the right centre from the epipolar line
   double scale_ratio = 1;      ///< right box height / left box height
   double depth = 0;            ///< depth of the triangulated box centres in the left camera (m)
+  double object_size = 0;      ///< the left box's height at that depth, h z / f_y (m)
+  double zncc = 0;             ///< ZNCC of the two boxes' contents
   double cost = 0;             ///< pairing cost (lower is better), see detect_stereo()
 };
 
@@ -143,8 +155,10 @@ class CascadeDetector {
   /// its centre lies within the epipolar tolerance of the left centre's
   /// epipolar line (F of the rig's primary pair, camera/epipolar.hpp), its
   /// size ratio is within [1/r, r] and the centres triangulate to a depth in
-  /// [min_depth, max_depth] in front of both cameras. Cost of a candidate:
-  ///   (e / e_tol)² + (ln s / ln r)² + |w_L − w_R| / (|w_L| + |w_R| + 1),
+  /// [min_depth, max_depth] in front of both cameras, and the boxes' contents
+  /// correlate (ZNCC z ≥ min_box_zncc) and the box's height at that depth is
+  /// within [min_object_size, max_object_size]. Cost of a candidate:
+  ///   (e / e_tol)² + (ln s / ln r)² + |w_L − w_R| / (|w_L| + |w_R| + 1) + (1 − z),
   /// e the epipolar error, s the size ratio, w the level weights (the
   /// neighbour counts when a box has none); pairs are
   /// taken greedily by increasing cost, each box at most once.

@@ -1,0 +1,6 @@
+find_package(CLI11 CONFIG REQUIRED)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
+add_executable(detect_landmarks detect_landmarks.cpp)
+target_link_libraries(detect_landmarks PRIVATE horopter::recognition CLI11::CLI11 opencv_imgcodecs opencv_imgproc)
+horopter_target_warnings(detect_landmarks)
+horopter_eigen_gcc12_workaround(detect_landmarks)
