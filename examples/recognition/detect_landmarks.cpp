@@ -4,7 +4,7 @@
 //   detect_landmarks --calib calib.yml --left-dir DL --right-dir DR --out landmarks.csv
 //       [--cascade haarcascade_frontalface_default] [--label face]
 //       [--head-left head_T_left.txt --head-right head_T_right.txt]
-//       [--min-depth 0.3] [--max-depth 20] [--sigma 0.5] [--share 0.9] [--plane-threshold 0.05]
+//       [--min-depth 0.3] [--max-depth 20] [--min-size 0] [--max-size inf] [--sigma 0.5] [--share 0.9] [--plane-threshold 0.05]
 //
 // The pairs are the images of DL and DR in name order (.png, .jpg). With the
 // per-frame camera poses of a verging head (TUM files, one row per pair, as
@@ -77,6 +77,8 @@ int main(int argc, char** argv) {
   app.add_option("--head-right", head_right, "per-pair head_T_right poses (TUM)");
   app.add_option("--min-depth", dopt.min_depth, "nearest landmark (m)");
   app.add_option("--max-depth", dopt.max_depth, "farthest landmark (m)");
+  app.add_option("--min-size", dopt.min_object_size, "smallest physical size of the landmark class (m)");
+  app.add_option("--max-size", dopt.max_object_size, "largest physical size of the landmark class (m)");
   app.add_option("--sigma", lopt.sigma_px, "pixel noise of the triangulation covariance");
   app.add_option("--share", lopt.share, "share of the points inside the covering sphere");
   app.add_option("--plane-threshold", lopt.plane_threshold, "RANSAC plane inlier distance (m)");
