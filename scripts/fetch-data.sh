@@ -95,6 +95,11 @@ FILES=(
   "opencv-doc|usr/share/doc/opencv-doc/examples/data/starry_night.jpg|recognition/backgrounds/starry_night.jpg"
   "opencv-doc|usr/share/doc/opencv-doc/examples/data/graf1.png|recognition/backgrounds/graf1.png"
   "opencv-doc|usr/share/doc/opencv-doc/examples/data/box.png|recognition/landmarks/box.png"
+  # The Solvay 1927 photograph and its face boxes (GPL-2: fetched, never copied
+  # into the repository). The boxes are the output of OpenCV's stock
+  # frontal-face cascade, not human annotation (docs/recognition.md).
+  "visp-images-data|usr/share/visp-images-data/ViSP-images/faces/1280px-Solvay_conference_1927.png|recognition/solvay/1280px-Solvay_conference_1927.png"
+  "visp-images-data|usr/share/visp-images-data/ViSP-images/faces/ground_truth_detection.txt|recognition/solvay/ground_truth_detection.txt"
   # --- end recognition ---
 )
 

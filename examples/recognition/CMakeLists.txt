@@ -11,3 +11,8 @@ if(HOROPTER_BUILD_TESTS AND NOT HOROPTER_SANITIZE)
     COMMAND bash ${PROJECT_SOURCE_DIR}/tests/examples/cascade_tool.sh $<TARGET_FILE:cascade_tool> ${HOROPTER_DATA_CACHE})
   set_tests_properties(CascadeTool.EndToEndAndErrors PROPERTIES LABELS "recognition;examples" SKIP_RETURN_CODE 77 TIMEOUT 120)
 endif()
+
+add_executable(detect_landmarks detect_landmarks.cpp)
+target_link_libraries(detect_landmarks PRIVATE horopter::recognition CLI11::CLI11 opencv_imgcodecs opencv_imgproc)
+horopter_target_warnings(detect_landmarks)
+horopter_eigen_gcc12_workaround(detect_landmarks)

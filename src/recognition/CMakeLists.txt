@@ -1,9 +1,13 @@
-# Recognition: the Viola–Jones landmark detector of the paper (Sec. 4.2).
-# The cascade_* part is Horopter's own cascade trainer (OpenCV 4 ships no
-# opencv_traincascade): features, Gentle AdaBoost, the attentional cascade
-# with negative bootstrapping, positive-sample synthesis and the writer of
-# OpenCV's cascade XML that cv::CascadeClassifier loads. OpenCV.
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs objdetect)
+# Recognition: the Viola–Jones landmarks of the paper (Secs. 4.2–4.3).
+# Cascade detection on a stereo pair (cv::CascadeClassifier, HAAR and LBP)
+# searched along the epipolar band, and the landmark's 3D geometry with
+# covariance (stereo's Canny points, ZNCC, triangulation and landmark
+# geometry). The cascade_* part is Horopter's own cascade trainer (OpenCV 4
+# ships no opencv_traincascade): features, Gentle AdaBoost, the attentional
+# cascade with negative bootstrapping, positive-sample synthesis and the
+# writer of OpenCV's cascade XML that cv::CascadeClassifier loads.
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d objdetect)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 set(_cascade_sources
   cascade_features.cpp
   cascade_model.cpp
@@ -12,9 +16,16 @@ set(_cascade_sources
   cascade_xml.cpp
   cascade_samples.cpp)
 horopter_add_module(NAME recognition
-  SOURCES ${_cascade_sources}
-  LIBS opencv_core opencv_imgproc opencv_imgcodecs opencv_objdetect
-  PACKAGES "OpenCV 4 COMPONENTS core imgproc imgcodecs objdetect")
+  SOURCES
+    ${_cascade_sources}
+    detector.cpp
+    landmark3d.cpp
+    landmark.cpp
+  MODULES cga camera stereo
+  LIBS Eigen3::Eigen opencv_core opencv_imgproc opencv_imgcodecs opencv_calib3d opencv_objdetect
+  PACKAGES "Eigen3 3.4 NO_MODULE" "OpenCV 4 COMPONENTS core imgproc imgcodecs calib3d objdetect")
 # The cascade evaluator must reproduce cv::CascadeClassifier's float
 # arithmetic bit for bit: no fused multiply-adds (-march=native has FMA).
 set_source_files_properties(${_cascade_sources} PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
+# The 6x6 / 7x7 covariance products trip GCC 12's AVX-512 false positives (see HoropterModules.cmake).
+horopter_eigen_gcc12_workaround(horopter_recognition)
