@@ -3,11 +3,15 @@
 # -> detect, the XML loaded by cv::CascadeClassifier inside the tool), then
 # its error paths: each must exit non-zero with one line "error: ..." that
 # names the problem.
-# usage: cascade_tool.sh <cascade_tool> <data cache>; exit 77 (skip) without the data.
+# usage: cascade_tool.sh <cascade_tool> <data cache>; exit 77 (skip) without the data (1 under CI=true).
 set -u
 TOOL="$1"
 CACHE="$2/recognition"
-[ -e "$CACHE/backgrounds/brick.png" ] && [ -e "$CACHE/landmarks/box.png" ] || { echo "run scripts/fetch-data.sh"; exit 77; }
+if ! [ -e "$CACHE/backgrounds/brick.png" ] || ! [ -e "$CACHE/landmarks/box.png" ]; then
+  echo "missing test data in $CACHE (run scripts/fetch-data.sh)"
+  [ "${CI:-}" = "true" ] && exit 1  # CI fetched it: missing data is a failure there, never a skip
+  exit 77
+fi
 W="$(mktemp -d)"
 trap 'rm -rf "$W"' EXIT
 fail=0

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -17,13 +18,20 @@ inline std::filesystem::path cache(const std::string& rel) {
   return std::filesystem::path(HOROPTER_DATA_CACHE) / "recognition" / rel;
 }
 
-inline bool have_backgrounds() { return std::filesystem::exists(cache("backgrounds/brick.png")); }
+inline bool ci() {
+  const char* c = std::getenv("CI");
+  return c && std::string(c) == "true";
+}
 
-#define CASCADE_NEED_DATA(path)                                                        \
-  do {                                                                                 \
-    if (!std::filesystem::exists(path))                                                \
-      GTEST_SKIP() << "missing test data " << (path) << " (run scripts/fetch-data.sh)"; \
+/// Missing real data: FAIL under CI=true (scripts/test.sh fetched it), otherwise SKIP (never pass).
+#define CASCADE_NEED_DATA(path)                                                               \
+  do {                                                                                        \
+    if (!std::filesystem::exists(path)) {                                                     \
+      if (::cascade_test::ci()) FAIL() << "missing test data " << (path) << " (run scripts/fetch-data.sh)"; \
+      GTEST_SKIP() << "missing test data " << (path) << " (run scripts/fetch-data.sh)";       \
+    }                                                                                         \
   } while (0)
+#define CASCADE_NEED_BACKGROUNDS() CASCADE_NEED_DATA(::cascade_test::cache("backgrounds/brick.png"))
 
 // The background images as cascade_tool reads its --backgrounds folder:
 // sorted by name, decoded as BGR and converted with cv::cvtColor.

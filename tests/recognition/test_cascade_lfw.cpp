@@ -35,7 +35,7 @@ std::vector<cv::Mat> to24(const std::vector<cv::Mat>& in) {
 
 TEST(CascadeLfw, HeldOutWindowsHaarBasic) {
   CASCADE_NEED_DATA(cascade_test::cache("lfw/test/nonfaces/099.pgm"));
-  if (!cascade_test::have_backgrounds()) GTEST_SKIP() << "run scripts/fetch-data.sh";
+  CASCADE_NEED_BACKGROUNDS();
   cv::ocl::setUseOpenCL(false);
   auto pos = to24(cascade_test::lfw(true, 0, 50));
   const std::size_t n = pos.size();

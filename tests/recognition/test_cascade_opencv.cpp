@@ -193,17 +193,17 @@ void train_write_load_compare(CascadeFeatureType type, HaarMode mode, const char
 }  // namespace
 
 TEST(CascadeOpenCV, HaarBasicDecisionsEqualCvCascadeClassifier) {
-  if (!cascade_test::have_backgrounds()) GTEST_SKIP() << "run scripts/fetch-data.sh";
+  CASCADE_NEED_BACKGROUNDS();
   train_write_load_compare(CascadeFeatureType::Haar, HaarMode::Basic, "haar_basic");
 }
 
 TEST(CascadeOpenCV, HaarAllTiltedDecisionsEqualCvCascadeClassifier) {
-  if (!cascade_test::have_backgrounds()) GTEST_SKIP() << "run scripts/fetch-data.sh";
+  CASCADE_NEED_BACKGROUNDS();
   train_write_load_compare(CascadeFeatureType::Haar, HaarMode::All, "haar_all");
 }
 
 TEST(CascadeOpenCV, LbpDecisionsEqualCvCascadeClassifier) {
-  if (!cascade_test::have_backgrounds()) GTEST_SKIP() << "run scripts/fetch-data.sh";
+  CASCADE_NEED_BACKGROUNDS();
   train_write_load_compare(CascadeFeatureType::Lbp, HaarMode::Basic, "lbp");
 }
 
@@ -214,7 +214,7 @@ TEST(CascadeOpenCV, EvaluatorAgreesWithOpenCVOnItsStockCascades) {
   for (const char* name : {"haarcascade_frontalface_default.xml", "lbpcascade_frontalface_improved.xml"}) {
     const fs::path file = cascade_test::cache(name);
     CASCADE_NEED_DATA(file);
-    if (!cascade_test::have_backgrounds()) GTEST_SKIP() << "run scripts/fetch-data.sh";
+    CASCADE_NEED_BACKGROUNDS();
     const CascadeModel m = read_cascade_xml(file);
     cv::CascadeClassifier cc(file.string());
     ASSERT_FALSE(cc.empty());

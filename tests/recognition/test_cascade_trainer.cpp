@@ -32,7 +32,7 @@ CascadeTrainingOptions small_options() {
 }  // namespace
 
 TEST(CascadeTrainer, StagesMeetTheirTargetsAndNegativesAreFalseAlarmsOfTheStagesBefore) {
-  if (!cascade_test::have_backgrounds()) GTEST_SKIP() << "run scripts/fetch-data.sh";
+  CASCADE_NEED_BACKGROUNDS();
   const auto bgs = cascade_test::backgrounds();
   SampleSynthesisOptions so;
   so.window = {16, 16};
@@ -72,7 +72,7 @@ TEST(CascadeTrainer, StagesMeetTheirTargetsAndNegativesAreFalseAlarmsOfTheStages
 }
 
 TEST(CascadeTrainer, StopsWhenNoBackgroundWindowPassesAnyMore) {
-  if (!cascade_test::have_backgrounds()) GTEST_SKIP() << "run scripts/fetch-data.sh";
+  CASCADE_NEED_BACKGROUNDS();
   const auto bgs = cascade_test::backgrounds();
   SampleSynthesisOptions so;
   so.window = {16, 16};
@@ -133,7 +133,7 @@ TEST(CascadeTrainer, BadInputIsRejected) {
 }
 
 TEST(CascadeSamples, SamplesShowTheLandmarkAndAreDeterministic) {
-  if (!cascade_test::have_backgrounds()) GTEST_SKIP() << "run scripts/fetch-data.sh";
+  CASCADE_NEED_BACKGROUNDS();
   const auto bgs = cascade_test::backgrounds();
   const cv::Mat lm = cascade_test::drawn_landmark();
   SampleSynthesisOptions so;
