@@ -78,6 +78,14 @@ TriangleMesh load_off(const std::string& path) {
   if (magic != "OFF") throw IoError("off: the file does not start with OFF", path, magic);
   long nv = 0, nf = 0, ne = 0;
   if (!(body >> nv >> nf >> ne) || nv < 0 || nf < 0) throw IoError("off: bad header counts", path);
+  // The counts' budget, before anything is allocated: a vertex takes at least
+  // 6 bytes of text ("0 0 0\n"), a face at least 8 ("3 0 1 2\n"), so a header
+  // that claims more than the file can hold is malformed (not std::bad_alloc).
+  const auto text = static_cast<long double>(body.str().size());
+  if (static_cast<long double>(nv) * 6 + static_cast<long double>(nf) * 8 > text)
+    throw IoError("off: the header counts are more than the file can hold (6 bytes a vertex, 8 a face)", path,
+                  std::to_string(nv) + " vertices, " + std::to_string(nf) + " faces in " +
+                      std::to_string(body.str().size()) + " bytes");
   TriangleMesh m;
   m.vertices.resize(static_cast<std::size_t>(nv));
   for (auto& v : m.vertices)

@@ -595,6 +595,16 @@ struct Reader {
         if (spec.cameras[j].name == spec.cameras.back().name) cams.item(i).at("name").fail("repeats a camera name");
     }
     if (spec.cameras.size() < 2) cams.fail("must hold at least two cameras (a left and a right one)");
+    // The pixel budget: a camera renders width x height x supersampling^2
+    // samples (colour, depth and ids each), at most kMaxRenderedPixels.
+    for (std::size_t i = 0; i < spec.cameras.size(); ++i) {
+      const auto& cam = spec.cameras[i].camera;
+      const long long ss = spec.render.supersampling;
+      const long long samples = static_cast<long long>(cam.width()) * cam.height() * ss * ss;
+      if (samples > static_cast<long long>(kMaxRenderedPixels))
+        cams.item(i).at("width").fail("width x height x supersampling^2 = " + std::to_string(samples) +
+                                      " is more than the budget of 2^26 rendered pixels a camera");
+    }
     std::array<std::string, 2> pair{spec.cameras[0].name, spec.cameras[1].name};
     if (root.has("stereo_pair")) {
       const Node p = root.at("stereo_pair");

@@ -49,6 +49,23 @@ TEST(SimMesh, BadFilesAreIoErrors) {
     o << "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n";  // index 7 out of range
   }
   EXPECT_THROW((void)load_mesh(p.string()), horopter::IoError);
+  // A header that claims more vertices than the file can hold (used to end in
+  // std::bad_alloc): an IoError naming the count.
+  {
+    std::ofstream o(p);
+    o << "OFF\n1000000000000 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+  }
+  try {
+    (void)load_mesh(p.string());
+    ADD_FAILURE() << "the OFF file with 1e12 vertices loaded";
+  } catch (const horopter::IoError& e) {
+    EXPECT_EQ(e.value().rfind("1000000000000 vertices, 1 faces in ", 0), 0u) << e.what();
+  }
+  {
+    std::ofstream o(p);
+    o << "OFF\n3 100000 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+  }
+  EXPECT_THROW((void)load_mesh(p.string()), horopter::IoError);
   std::filesystem::remove(p);
 }
 

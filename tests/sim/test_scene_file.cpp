@@ -131,3 +131,23 @@ TEST(SimSceneFile, MissingImageWithoutFallbackIsAnError) {
 TEST(SimSceneFile, MissingFileIsIoError) {
   EXPECT_THROW((void)load_scene_file("/nonexistent/scene.json"), horopter::IoError);
 }
+
+// The pixel budget: width x height x supersampling^2 <= 2^26 a camera. A
+// 16384 x 16384 camera at supersampling 4 used to pass and die allocating.
+TEST(SimSceneFile, PixelBudgetNamesTheCameraKey) {
+  const std::string big = replace(replace(sim_test::small_scene(), "\"width\": 160, \"height\": 120, \"fx\": 131",
+                                          "\"width\": 16384, \"height\": 16384, \"fx\": 131"),
+                                  "\"supersampling\": 1", "\"supersampling\": 4");
+  const auto [what, value] = error_of<horopter::InvalidArgument>(big);
+  EXPECT_EQ(value, "cameras[1].width") << what;
+  EXPECT_NE(what.find("4294967296"), std::string::npos) << what;
+  EXPECT_NE(what.find("budget of 2^26"), std::string::npos) << what;
+  // 8192 x 8192 at supersampling 1 is the budget exactly, 2048 x 2048 at 4 too.
+  EXPECT_NO_THROW((void)parse_scene(replace(sim_test::small_scene(), "\"width\": 160, \"height\": 120, \"fx\": 131",
+                                            "\"width\": 8192, \"height\": 8192, \"fx\": 131"),
+                                    "test.json", "."));
+  EXPECT_NO_THROW((void)parse_scene(replace(replace(sim_test::small_scene(), "\"width\": 160, \"height\": 120, \"fx\": 131",
+                                                    "\"width\": 2048, \"height\": 2048, \"fx\": 131"),
+                                            "\"supersampling\": 1", "\"supersampling\": 4"),
+                                    "test.json", "."));
+}

@@ -7,6 +7,7 @@
 /// determines every output byte.
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -51,6 +52,12 @@ struct SimulationSpec {
   std::vector<Kidnap> kidnaps;
   std::vector<std::string> warnings;  ///< e.g. a photo texture that was missing and replaced by its fallback
 };
+
+/// The pixel budget of a scene file: each camera renders
+/// width x height x supersampling^2 samples, at most 2^26 (8192 x 8192 at
+/// supersampling 1, 2048 x 2048 at 4); a larger camera is an InvalidArgument
+/// naming cameras[i].width, before anything is allocated.
+inline constexpr std::size_t kMaxRenderedPixels = std::size_t{1} << 26;
 
 struct SceneFileOptions {
   /// Replaces ${HOROPTER_DATA_CACHE} in paths; empty = the environment
