@@ -267,8 +267,22 @@ FilterSnapshot load_map(const std::string& path) {
     }
     s.features.push_back(std::move(f));
   }
+  // The covariance's size is what the state implies: the head's coordinates
+  // and each feature's, in the order of the features (their offsets), checked
+  // before the n x n matrix is allocated.
+  long dim = head_dim(s.variant);
+  for (std::size_t k = 0; k < s.features.size(); ++k) {
+    if (s.features[k].offset != dim)
+      throw IoError("load_map: a feature's covariance offset is not the sum of the sizes before it", path,
+                    "feature " + std::to_string(k) + " offset " + std::to_string(s.features[k].offset) + ", expected " +
+                        std::to_string(dim));
+    dim += feature_dim(s.features[k].type);
+  }
   const auto n = get<std::int32_t>(is, path);
-  if (n < 0 || n > 100000) throw IoError("load_map: bad covariance size in the map file", path, std::to_string(n));
+  if (n != dim)
+    throw IoError("load_map: the covariance size differs from the state's (head + features)", path,
+                  std::to_string(n) + " vs " + std::to_string(dim) + " for " + std::to_string(s.features.size()) +
+                      " features");
   s.covariance.resize(n, n);
   is.read(reinterpret_cast<char*>(s.covariance.data()), static_cast<std::streamsize>(sizeof(double)) * n * n);
   if (!is) throw IoError("load_map: the map file is truncated", path);

@@ -6,6 +6,8 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include <cstdio>
+#include <cstring>
+#include <iterator>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -245,4 +247,42 @@ TEST(SlamIo, TrajectoryPlotUsesTheGroundPlaneOfItsWorld) {
   EXPECT_LE(rows, 6);
   EXPECT_LE(cols, 6);
   EXPECT_THROW(plot_trajectory_png(scratch("x.png").string(), recs, {}, {}, Vec3::Zero()), horopter::InvalidArgument);
+}
+
+// The covariance size field must be what the state implies (head + features):
+// 100000 used to end in std::bad_alloc (80 GB), a 5 x 5 matrix next to the
+// features loaded as a valid map.
+TEST(SlamIo, CovarianceSizeMustMatchTheState) {
+  StereoEkf ekf = small_filter(Variant::Quaternion);
+  const std::string good = scratch("cov_good.bin").string();
+  save_map(good, ekf);
+  const auto n = static_cast<std::int32_t>(ekf.covariance().rows());
+  std::string bytes;
+  {
+    std::ifstream in(good, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  const std::size_t field = bytes.size() - sizeof(double) * static_cast<std::size_t>(n) * n - sizeof(std::int32_t);
+  std::int32_t stored = 0;
+  std::memcpy(&stored, bytes.data() + field, sizeof stored);
+  ASSERT_EQ(stored, n);
+  auto expect_rejected = [&](std::int32_t size, std::size_t doubles, const std::string& text) {
+    std::string b = bytes.substr(0, field);
+    b.append(reinterpret_cast<const char*>(&size), sizeof size);
+    b.append(bytes, field + sizeof size, std::min(doubles * sizeof(double), bytes.size() - field - sizeof size));
+    b.append(std::string(doubles * sizeof(double) - std::min(doubles * sizeof(double), bytes.size() - field - sizeof size), '\0'));
+    const std::string p = scratch("cov_bad.bin").string();
+    { std::ofstream(p, std::ios::binary) << b; }
+    try {
+      (void)load_map(p);
+      ADD_FAILURE() << "size " << size << " loaded";
+    } catch (const horopter::IoError& e) {
+      EXPECT_NE(std::string(e.what()).find("the covariance size differs from the state's"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(text), std::string::npos) << e.what();
+    }
+  };
+  expect_rejected(100000, 0, "100000 vs " + std::to_string(n) + " for 6 features");
+  expect_rejected(5, 25, "5 vs " + std::to_string(n) + " for 6 features");
+  expect_rejected(n - 1, static_cast<std::size_t>(n - 1) * (n - 1), std::to_string(n - 1) + " vs ");
+  EXPECT_NO_THROW((void)load_map(good));
 }
