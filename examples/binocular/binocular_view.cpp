@@ -24,6 +24,7 @@
 #include "horopter/detail/atomic_file.hpp"
 #include "horopter/detail/grey.hpp"
 #include "horopter/detail/json.hpp"
+#include "horopter/detail/program_main.hpp"
 
 using namespace horopter;
 using namespace horopter::binocular;
@@ -34,13 +35,12 @@ void write_text_atomic(const std::filesystem::path& path, const std::string& tex
   horopter::detail::write_stream_atomically(path, [&](std::ostream& f) { f << text; }, true);
 }
 
-cv::Mat read_image(const std::string& path, int flags) {
-  cv::Mat m = cv::imread(path, flags);
-  if (m.empty()) throw IoError("binocular_view: cannot read the image", path);
-  return m;
-}
+/// The largest grid_bins: kMaxGridBins^3 = LogPolarGrid::kMaxCells.
+constexpr int kMaxGridBins = 512;
+static_assert(std::size_t{kMaxGridBins} * kMaxGridBins * kMaxGridBins == LogPolarGrid::kMaxCells);
 
 /// The options (not the files): what --config reads and --print-config writes.
+
 struct ViewConfig {
   double disparity_scale = 1.0;  ///< stored value per pixel of disparity (16 for SGBM PNGs)
   double focal = 0;              ///< px (without a calibration file)
@@ -50,7 +50,7 @@ struct ViewConfig {
   double fixation_depth = 0;     ///< draw the Vieth-Mueller circle of a fixation at this depth (m; 0: none)
   int num_disparities = 128;     ///< cv::StereoSGBM numDisparities (multiple of 16)
   int sgbm_block = 5;            ///< cv::StereoSGBM block size
-  int grid_bins = 32;            ///< cells per axis of the (sigma, tau, kappa) grid
+  int grid_bins = 32;            ///< cells per axis of the (sigma, tau, kappa) grid, in [1, kMaxGridBins]
 };
 
 template <class P, class V>
@@ -72,7 +72,7 @@ void visit_fields(P& p, V&& v) {
 
 int main(int argc, char** argv) {
   CLI::App app{"Horopter binocular view: cortical image, cyclopean view, log-polar voxel grid"};
-  try {
+  return horopter::detail::guarded_main<CLI::ParseError>("binocular_view", app, [&]() -> int {
     // Defaults, then the --config file, then the command line.
     ViewConfig c;
     if (const std::string f = horopter::detail::config_argument(argc, argv); !f.empty())
@@ -103,7 +103,13 @@ int main(int argc, char** argv) {
     app.add_option("--out", out, "output folder (created)");
     app.parse(argc, argv);
     if (!(c.disparity_scale > 0)) throw InvalidArgument("binocular_view: disparity_scale must be > 0", {}, std::to_string(c.disparity_scale));
-    if (c.grid_bins < 1) throw InvalidArgument("binocular_view: grid_bins must be >= 1", {}, std::to_string(c.grid_bins));
+    // Every option's range before any file is read or written (docs/inputs.md).
+    if (c.grid_bins < 1 || c.grid_bins > kMaxGridBins)
+      throw InvalidArgument("binocular_view: grid_bins must be in [1, 512] (512^3 cells is LogPolarGrid's budget)", {},
+                            std::to_string(c.grid_bins));
+    if (c.num_disparities < 16 || c.num_disparities > 4096 || c.num_disparities % 16 != 0)
+      throw InvalidArgument("binocular_view: num_disparities must be a positive multiple of 16, at most 4096", {},
+                            std::to_string(c.num_disparities));
     if (c.sgbm_block < 1 || c.sgbm_block % 2 == 0)
       throw InvalidArgument("binocular_view: sgbm_block must be odd and >= 1", {}, std::to_string(c.sgbm_block));
     if (print_config) {
@@ -131,7 +137,7 @@ int main(int argc, char** argv) {
     }
     cv::Mat disp;
     if (!disparity_path.empty()) {
-      cv::Mat raw = read_image(disparity_path, cv::IMREAD_UNCHANGED);
+      cv::Mat raw = horopter::detail::read_image_file(disparity_path, cv::IMREAD_UNCHANGED, "binocular_view");
       if (raw.channels() != 1) throw InvalidArgument("binocular_view: the disparity map must have one channel", disparity_path);
       raw.convertTo(disp, CV_32F, 1.0 / disparity_scale);
     } else if (!right.empty()) {
@@ -229,17 +235,6 @@ int main(int argc, char** argv) {
     write_text_atomic(dir / "voxels.json", j.dump(2) + "\n");
     std::cout << "binocular_view: " << pts.points.size() << " points, " << grid.occupied() << " occupied voxels of "
               << grid.cells() << "; wrote " << (dir / "cortical.png").string() << ", cyclopean.png, voxels.json\n";
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e);
-  } catch (const Error& e) {
-    std::cerr << "binocular_view: " << e.what() << "\n";
-    return 1;
-  } catch (const cv::Exception& e) {
-    std::cerr << "binocular_view: OpenCV: " << e.what() << "\n";
-    return 1;
-  } catch (const std::filesystem::filesystem_error& e) {
-    std::cerr << "binocular_view: " << e.what() << "\n";
-    return 1;
-  }
-  return 0;
+    return 0;
+  });
 }

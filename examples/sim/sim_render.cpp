@@ -15,6 +15,7 @@
 #include <CLI/CLI.hpp>
 
 #include "horopter/detail/json.hpp"
+#include "horopter/detail/program_main.hpp"
 #include "horopter/error.hpp"
 #include "horopter/sim.hpp"
 
@@ -54,7 +55,7 @@ void validate(const RenderConfig& c) {
 
 int main(int argc, char** argv) {
   CLI::App app{"Render a Horopter sim scene file into stereo image folders with ground truth"};
-  try {
+  return horopter::detail::guarded_main<CLI::ParseError>("sim_render", app, [&]() -> int {
     // Defaults, then the --config file, then the command line.
     RenderConfig cfg;
     if (const std::string f = horopter::detail::config_argument(argc, argv); !f.empty())
@@ -116,11 +117,6 @@ int main(int argc, char** argv) {
     if (pending.valid()) pending.get();
     writer.finish();
     if (!quiet) std::fprintf(stderr, "\nsim_render: %ld frames written to %s\n", n, out.c_str());
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e);
-  } catch (const horopter::Error& e) {
-    std::cerr << "sim_render: " << e.what() << "\n";
-    return 1;
-  }
-  return 0;
+    return 0;
+  });
 }

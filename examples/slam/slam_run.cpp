@@ -17,6 +17,7 @@
 // at 1 m and 1 s). With groundtruth.txt the filter starts at the first
 // ground-truth pose (the sim's world frame; no alignment afterwards).
 #include "horopter/detail/json.hpp"
+#include "horopter/detail/program_main.hpp"
 #include "horopter/error.hpp"
 #include "horopter/slam.hpp"
 
@@ -167,7 +168,7 @@ void evaluate(const fs::path& out, const RunLog& log, const SequenceFolder& seq)
 
 int main(int argc, char** argv) {
   CLI::App app{"stereo EKF SLAM (horopter::slam) on a stereo image sequence folder"};
-  try {
+  return horopter::detail::guarded_main<CLI::ParseError>("slam_run", app, [&]() -> int {
     const Command c = parse_command_line(argc, argv, app);
     if (c.print_config) {
       std::cout << to_json(c.options);
@@ -183,11 +184,6 @@ int main(int argc, char** argv) {
     print_summary(log, slam->filter());
     evaluate(c.out, log, seq);
     for (const std::string& s : seq.notes()) std::printf("note: %s\n", s.c_str());
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e);
-  } catch (const std::exception& e) {
-    std::cerr << "slam_run: " << e.what() << '\n';
-    return 1;
-  }
-  return 0;
+    return 0;
+  });
 }

@@ -27,6 +27,7 @@
 
 #include "horopter/detail/atomic_file.hpp"
 #include "horopter/detail/json.hpp"
+#include "horopter/detail/program_main.hpp"
 #include "horopter/error.hpp"
 #include "horopter/stereo.hpp"
 
@@ -116,12 +117,14 @@ int run_calibrate(const fs::path& dir, const CalibrateOptions& o, const fs::path
   int bw = 0, bh = 0;
   if (std::sscanf(o.board.c_str(), "%dx%d", &bw, &bh) != 2)
     throw horopter::InvalidArgument("stereo_landmarks: --board must be WxH", {}, o.board);
+  const ChessboardOptions co{{bw, bh}, o.square, 0.0};
+  validate(co);  // before any folder is listed or image read
   const auto L = images_with_prefix(dir, "left"), R = images_with_prefix(dir, "right");
   if (L.size() != R.size() || L.empty())
     throw horopter::InvalidArgument("stereo_landmarks: the folder must hold as many left* as right* images", dir.string());
   std::vector<std::pair<fs::path, fs::path>> pairs;
   for (std::size_t i = 0; i < L.size(); ++i) pairs.emplace_back(L[i], R[i]);
-  const auto c = calibrate_chessboard(pairs, {{bw, bh}, o.square, 0.0});
+  const auto c = calibrate_chessboard(pairs, co);
   for (const auto& f : c.failures) std::cout << "left out: " << f.file.string() << ": " << f.reason << "\n";
   std::cout << "calibrated from " << c.used.size() << " pairs: RMS " << c.rms << " px; baseline "
             << cv::norm(c.calib.T) << "\n";
@@ -223,7 +226,7 @@ int run_match(const MatchFiles& io, const MatchOptions& o) {
 
 int main(int argc, char** argv) {
   CLI::App app{"Horopter stereo: calibration, ZNCC matching, triangulation and landmark geometry (Sec. 4.3)"};
-  try {
+  return horopter::detail::guarded_main<CLI::ParseError>("stereo_landmarks", app, [&]() -> int {
     // Defaults, then the --config file, then the command line.
     Options opt;
     if (const std::string f = horopter::detail::config_argument(argc, argv); !f.empty())
@@ -302,10 +305,5 @@ int main(int argc, char** argv) {
       return run_match(io, o);
     }
     throw horopter::InvalidArgument("stereo_landmarks: give a subcommand (calibrate or match) or --print-config");
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e);
-  } catch (const horopter::Error& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return 1;
-  }
+  });
 }

@@ -3,6 +3,7 @@
 #include "horopter/detail/grey.hpp"
 
 #include <cmath>
+#include <sstream>
 
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -24,11 +25,34 @@ void check_stereo_rules(const StereoCalibration& c, const char* function) {
     throw InvalidArgument(std::string(function) + ": the rectification matrices R1 R2 P1 P2 Q must be given all or none");
 }
 
+// The meaning of the matrices (their shapes are checked already): fx, fy > 0
+// in M1 and M2, R a rotation (|R^T R - I| <= 1e-6 entrywise, det R > 0), a
+// non-zero baseline T. cv::stereoRectify throws (or divides by |T|) otherwise.
+void check_stereo_meaning(const StereoCalibration& c, const char* function) {
+  const std::string where(function);
+  for (const char* n : {"M1", "M2"}) {
+    const cv::Mat& M = *c.matrix(n);
+    const double fx = M.at<double>(0, 0), fy = M.at<double>(1, 1);
+    if (!(fx > 0 && fy > 0))
+      throw InvalidArgument(where + ": the focal lengths fx, fy of " + n + " must be > 0", {},
+                            std::string(n) + " fx " + std::to_string(fx) + " fy " + std::to_string(fy));
+  }
+  cv::Matx33d R;
+  c.R.copyTo(cv::Mat(3, 3, CV_64F, R.val));
+  const double off = cv::norm(R.t() * R - cv::Matx33d::eye(), cv::NORM_INF);
+  if (!(off <= 1e-6) || !(cv::determinant(R) > 0))
+    throw InvalidArgument(where + ": R must be a rotation (orthonormal, det +1)", {},
+                          "|R^T R - I| " + std::to_string(off) + ", det " + std::to_string(cv::determinant(R)));
+  const double baseline = cv::norm(c.T);
+  if (!(baseline > 0)) throw InvalidArgument(where + ": the baseline |T| must be non-zero", {}, "T " + std::to_string(baseline));
+}
+
 }  // namespace
 
 void validate(const StereoCalibration& calib) {
   check_stereo_rules(calib, "validate");
   camera::validate(calib);
+  check_stereo_meaning(calib, "validate");
 }
 
 StereoCalibration read_calibration(const fs::path& file, std::vector<std::string>* notes) {
@@ -36,6 +60,7 @@ StereoCalibration read_calibration(const fs::path& file, std::vector<std::string
       camera::read_stereo_calibration(file, {"M1", "D1", "M2", "D2", "R", "T", "E", "F"}, notes);
   try {
     check_stereo_rules(c, "read_calibration");
+    check_stereo_meaning(c, "read_calibration");
   } catch (const InvalidArgument& e) {
     throw IoError("read_calibration: the file is malformed: " + e.message(), file.string(), e.value());
   }
@@ -91,10 +116,23 @@ std::optional<std::vector<cv::Point2f>> find_chessboard(const cv::Mat& grey, cv:
   return corners;
 }
 
+void validate(const ChessboardOptions& opt) {
+  if (opt.board.width < 2 || opt.board.height < 2 || opt.board.width > 1000 || opt.board.height > 1000)
+    throw InvalidArgument("validate(ChessboardOptions): the board must have 2 to 1000 inner corners per side", {},
+                          std::to_string(opt.board.width) + "x" + std::to_string(opt.board.height));
+  if (!(std::isfinite(opt.square_size) && opt.square_size > 0 && opt.square_size <= kMaxChessboardSquare)) {
+    std::ostringstream v;
+    v << opt.square_size;
+    throw InvalidArgument("validate(ChessboardOptions): square_size must be finite, > 0 and <= 1e6", {}, v.str());
+  }
+  if (!(opt.rectify_alpha >= -1 && opt.rectify_alpha <= 1))
+    throw InvalidArgument("validate(ChessboardOptions): rectify_alpha must be in [-1, 1]", {},
+                          std::to_string(opt.rectify_alpha));
+}
+
 ChessboardCalibration calibrate_chessboard(
     const std::vector<std::pair<fs::path, fs::path>>& pairs, const ChessboardOptions& opt) {
-  if (opt.board.width < 2 || opt.board.height < 2 || !(opt.square_size > 0))
-    throw InvalidArgument("calibrate_chessboard: the board must have at least 2x2 inner corners and a positive square");
+  stereo::validate(opt);
   ChessboardCalibration out;
   std::optional<cv::Size> size;
   std::vector<std::vector<cv::Point2f>> pts_l, pts_r;

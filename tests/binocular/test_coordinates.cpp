@@ -307,6 +307,10 @@ TEST(LogPolarGrid, CountsAndRoundTrip) {
   EXPECT_GT(filled, 100);
   EXPECT_THROW(LogPolarGrid(LogPolarGridSpec{{0, 4.0, 10}, {-1, 1, 10}, {-1, 1, 10}}), InvalidArgument);
   EXPECT_THROW(LogPolarGrid(LogPolarGridSpec{{0.1, 0.2, 0}, {-1, 1, 10}, {-1, 1, 10}}), InvalidArgument);
+  // The cell budget, 2^27 (2000 bins an axis used to end in std::bad_alloc).
+  EXPECT_THROW(LogPolarGrid(LogPolarGridSpec{{0, 0.2, 2000}, {-1, 1, 2000}, {-1, 1, 2000}}), InvalidArgument);
+  EXPECT_THROW(LogPolarGrid(LogPolarGridSpec{{0, 0.2, 513}, {-1, 1, 512}, {-1, 1, 512}}), InvalidArgument);
+  EXPECT_THROW(LogPolarGrid(LogPolarGridSpec{{0, 0.2, 1 << 30}, {-1, 1, 1 << 30}, {-1, 1, 1 << 30}}), InvalidArgument);
 }
 
 // Shown by (6): bad input throws horopter::Error or is reported per point.

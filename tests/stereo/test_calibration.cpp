@@ -1,7 +1,9 @@
 // Calibration on the real OpenCV chessboard pairs, FileStorage round trip and
 // bad inputs.
+#include <cmath>
 #include <fstream>
 #include <iterator>
+#include <limits>
 
 #include <unistd.h>
 
@@ -9,6 +11,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "horopter/detail/grey.hpp"
 #include "horopter/error.hpp"
 #include "stereo_data.hpp"
 
@@ -224,4 +227,53 @@ TEST(StereoCalibration, BadInputsThrowAndWriteNothing) {
   EXPECT_THROW((void)canny_points(l, cv::Rect(10, 10, 0, 5)), horopter::InvalidArgument);
   EXPECT_THROW((void)shi_tomasi_corners(l, cv::Rect(), {}), horopter::InvalidArgument);
   EXPECT_THROW((void)canny_points(l, cv::Rect(600, 400, 100, 100)), horopter::InvalidArgument);
+}
+
+// A square that is not finite or absurdly large (inf, 1e300 overflow the
+// object points inside cv::calibrateCamera) is refused before any image is read.
+TEST(StereoCalibration, ChessboardOptionsOutOfRangeAreRefusedFirst) {
+  const std::vector<std::pair<fs::path, fs::path>> none_read{{"/nonexistent/l.png", "/nonexistent/r.png"}};
+  for (const double s : {std::numeric_limits<double>::infinity(), 1e300, std::nan(""), 0.0, -0.025, 1.000001e6}) {
+    ChessboardOptions o;
+    o.square_size = s;
+    EXPECT_THROW(validate(o), horopter::InvalidArgument) << s;
+    EXPECT_THROW((void)calibrate_chessboard(none_read, o), horopter::InvalidArgument) << s;
+  }
+  ChessboardOptions o;
+  o.square_size = 1e6;
+  EXPECT_NO_THROW(validate(o));
+  o.board = {2000, 6};
+  EXPECT_THROW(validate(o), horopter::InvalidArgument);
+  o.board = {9, 6};
+  o.rectify_alpha = 2;
+  EXPECT_THROW(validate(o), horopter::InvalidArgument);
+}
+
+// The image-size budget reads the size from the header (PNG, JPEG, PNM)
+// without decoding: the sizes of files OpenCV wrote, and a refused header.
+TEST(StereoCalibration, ImageHeaderSizeAndBudget) {
+  const cv::Mat img(23, 37, CV_8UC3, cv::Scalar(10, 200, 90)), grey(23, 37, CV_8UC1, cv::Scalar(77));
+  for (const std::string ext : {".png", ".jpg", ".pgm", ".ppm"}) {
+    const fs::path p = scratch("header" + ext);
+    ASSERT_TRUE(cv::imwrite(p.string(), ext == ".pgm" ? grey : img)) << ext;
+    const auto size = horopter::detail::image_header_size(p);
+    ASSERT_TRUE(size.has_value()) << ext;
+    const cv::Mat back = cv::imread(p.string(), cv::IMREAD_UNCHANGED);
+    EXPECT_EQ((*size)[0], static_cast<std::uint64_t>(back.cols)) << ext;
+    EXPECT_EQ((*size)[1], static_cast<std::uint64_t>(back.rows)) << ext;
+    EXPECT_NO_THROW((void)read_grey(p)) << ext;
+  }
+  const fs::path big = scratch("big.pgm");
+  { std::ofstream(big, std::ios::binary) << "P5\n# comment\n8193 8192\n255\n"; }
+  try {
+    (void)read_grey(big);
+    ADD_FAILURE() << "a 8193 x 8192 image was read";
+  } catch (const horopter::IoError& e) {
+    EXPECT_EQ(e.value(), "8193x8192");
+    EXPECT_EQ(e.file(), big.string());
+  }
+  const fs::path text = scratch("not_an_image.png");
+  { std::ofstream(text) << "hello"; }
+  EXPECT_FALSE(horopter::detail::image_header_size(text).has_value());
+  EXPECT_THROW((void)read_grey(text), horopter::IoError);
 }

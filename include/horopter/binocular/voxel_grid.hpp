@@ -47,8 +47,11 @@ struct Voxel {
 
 class LogPolarGrid {
  public:
-  /// Throws InvalidArgument for non-finite bounds, max <= min, n < 1, or
-  /// σ bounds outside [0, π].
+  /// The cell budget: 2^27 cells (512 per axis; 512 MiB of counts).
+  static constexpr std::size_t kMaxCells = std::size_t{1} << 27;
+
+  /// Throws InvalidArgument for non-finite bounds, max <= min, n < 1,
+  /// σ bounds outside [0, π], or more than kMaxCells cells.
   explicit LogPolarGrid(const LogPolarGridSpec& spec) : spec_(spec) {
     for (const GridAxis* ax : {&spec.sigma, &spec.tau, &spec.kappa}) {
       if (!(std::isfinite(ax->min) && std::isfinite(ax->max) && ax->max > ax->min && ax->n >= 1))
@@ -56,6 +59,11 @@ class LogPolarGrid {
     }
     if (!(spec.sigma.min >= 0 && spec.sigma.max <= std::numbers::pi))
       throw InvalidArgument("LogPolarGrid: sigma bounds must lie in [0, pi]");
+    const double cells = double(spec.sigma.n) * spec.tau.n * spec.kappa.n;
+    if (cells > double(kMaxCells))
+      throw InvalidArgument("LogPolarGrid: more cells than the budget of 2^27", {},
+                            std::to_string(spec.sigma.n) + "x" + std::to_string(spec.tau.n) + "x" +
+                                std::to_string(spec.kappa.n));
     counts_.assign(static_cast<std::size_t>(spec.sigma.n) * spec.tau.n * spec.kappa.n, 0u);
   }
   [[nodiscard]] const LogPolarGridSpec& spec() const { return spec_; }

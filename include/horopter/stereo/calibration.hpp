@@ -44,7 +44,11 @@ using StereoCalibration = camera::StereoCalibration;
 void write_calibration(const std::filesystem::path& file, const StereoCalibration& calib);
 
 /// camera::validate (shapes and finiteness of the matrices present) plus
-/// stereo's rules: M1 D1 M2 D2 R T E F present, R1 R2 P1 P2 Q all or none.
+/// stereo's rules: M1 D1 M2 D2 R T E F present, R1 R2 P1 P2 Q all or none,
+/// and what they mean: fx, fy > 0 in M1 and M2, R a rotation
+/// (|R^T R - I| <= 1e-6 entrywise, det R > 0), a non-zero baseline |T|
+/// (read_calibration() checks the same, so make_rectification() never hands
+/// cv::stereoRectify a degenerate rig).
 /// @throws horopter::InvalidArgument naming the offending matrix.
 void validate(const StereoCalibration& calib);
 
@@ -78,6 +82,17 @@ struct ChessboardOptions {
   double rectify_alpha = 0.0;  ///< passed to cv::stereoRectify (0: only valid pixels)
 };
 
+/// Largest square edge calibrate_chessboard() accepts (in the unit of T):
+/// 1e6 (a kilometre in metres, a metre in micrometres); the board's object
+/// points, their squares and products stay far from overflow.
+inline constexpr double kMaxChessboardSquare = 1e6;
+
+/// Checks the options before any image is read: at least 2x2 inner corners,
+/// at most 1000 per side, square_size finite in (0, kMaxChessboardSquare],
+/// rectify_alpha in [-1, 1] (-1: OpenCV's default scaling).
+/// @throws horopter::InvalidArgument naming the field and its value.
+void validate(const ChessboardOptions& options);
+
 /// Result of calibrate_chessboard(): calibration (with rectification), the
 /// RMS reprojection error of cv::stereoCalibrate, the pairs used and those
 /// left out with the reason.
@@ -96,7 +111,7 @@ struct ChessboardCalibration {
 /// (CALIB_USE_INTRINSIC_GUESS) and cv::stereoRectify. Pairs whose images are
 /// missing, of another size than the first readable pair, or without a
 /// detected board are reported in failures and left out.
-/// @throws horopter::InvalidArgument fewer than 3 usable pairs.
+/// @throws horopter::InvalidArgument bad options (validate()), fewer than 3 usable pairs.
 [[nodiscard]] ChessboardCalibration calibrate_chessboard(
     const std::vector<std::pair<std::filesystem::path, std::filesystem::path>>& pairs,
     const ChessboardOptions& options = {});
