@@ -60,16 +60,21 @@ struct PySimulator {
   }
 };
 
-py::list boxes_list(const Frame& f) {
+/// A landmark box or an object view as a dict: camera, name, box (x_min, y_min, x_max, y_max), visible_fraction.
+template <class Box>
+py::dict box_dict(const Box& b) {
+  py::dict d;
+  d["camera"] = b.camera;
+  d["name"] = b.name;
+  d["box"] = py::make_tuple(b.x_min, b.y_min, b.x_max, b.y_max);
+  d["visible_fraction"] = b.visible_fraction;
+  return d;
+}
+
+/// One image per camera (View::image, depth or ids) as NumPy copies.
+py::list views_list(const PyFrame& f, cv::Mat View::*image) {
   py::list l;
-  for (const LandmarkBox& b : f.landmarks) {
-    py::dict d;
-    d["camera"] = b.camera;
-    d["name"] = b.name;
-    d["box"] = py::make_tuple(b.x_min, b.y_min, b.x_max, b.y_max);
-    d["visible_fraction"] = b.visible_fraction;
-    l.append(d);
-  }
+  for (const View& v : f.frame.views) l.append(to_numpy(v.*image));
   return l;
 }
 
@@ -86,21 +91,9 @@ void bind_sim(py::module_ m) {
       .def_property_readonly("jumped", [](const PyFrame& f) { return f.frame.truth.jumped; },
                              "the first frame of a kidnap's jump")
       .def_property_readonly("cameras", [](const PyFrame& f) { return f.names; }, "camera names, in image order")
-      .def_property_readonly("images", [](const PyFrame& f) {
-        py::list l;
-        for (const View& v : f.frame.views) l.append(to_numpy(v.image));
-        return l;
-      }, "per camera, the BGR image (H, W, 3) uint8 with the sensor model applied")
-      .def_property_readonly("depths", [](const PyFrame& f) {
-        py::list l;
-        for (const View& v : f.frame.views) l.append(to_numpy(v.depth));
-        return l;
-      }, "per camera, the z-depth (H, W) float32 in metres (0: nothing seen or a depth edge)")
-      .def_property_readonly("ids", [](const PyFrame& f) {
-        py::list l;
-        for (const View& v : f.frame.views) l.append(to_numpy(v.ids));
-        return l;
-      }, "per camera, the id image (H, W) uint8: background, static scene or object id per pixel")
+      .def_property_readonly("images", [](const PyFrame& f) { return views_list(f, &View::image); }, "per camera, the BGR image (H, W, 3) uint8 with the sensor model applied")
+      .def_property_readonly("depths", [](const PyFrame& f) { return views_list(f, &View::depth); }, "per camera, the z-depth (H, W) float32 in metres (0: nothing seen or a depth edge)")
+      .def_property_readonly("ids", [](const PyFrame& f) { return views_list(f, &View::ids); }, "per camera, the id image (H, W) uint8: background, static scene or object id per pixel")
       .def("image", [](const PyFrame& f, const std::string& name) {
         for (std::size_t i = 0; i < f.names.size(); ++i)
           if (f.names[i] == name) return to_numpy(f.frame.views[i].image);
@@ -121,7 +114,11 @@ void bind_sim(py::module_ m) {
         if (!f.frame.drive) return py::none();
         return joints_dict(f.frame.drive->encoders);
       }, "for frames of Simulator.step: the encoder readings (rad); else None")
-      .def_property_readonly("landmarks", [](const PyFrame& f) { return boxes_list(f.frame); },
+      .def_property_readonly("landmarks", [](const PyFrame& f) {
+        py::list l;
+        for (const LandmarkBox& b : f.frame.landmarks) l.append(box_dict(b));
+        return l;
+      },
                              "landmark posters seen: camera, name, box (x_min, y_min, x_max, y_max), visible_fraction")
       .def_property_readonly("objects", [](const PyFrame& f) {
         py::list l;
@@ -137,12 +134,8 @@ void bind_sim(py::module_ m) {
       .def_property_readonly("object_views", [](const PyFrame& f) {
         py::list l;
         for (const ObjectView& o : f.frame.object_views) {
-          py::dict d;
-          d["camera"] = o.camera;
+          py::dict d = box_dict(o);
           d["object"] = o.object;
-          d["name"] = o.name;
-          d["box"] = py::make_tuple(o.x_min, o.y_min, o.x_max, o.y_max);
-          d["visible_fraction"] = o.visible_fraction;
           l.append(d);
         }
         return l;
