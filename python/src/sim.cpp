@@ -29,6 +29,10 @@ JointAngles joints_of(const py::dict& d, const char* func) {
   JointAngles q;
   for (const auto& [k, v] : d) {
     const std::string key = py::str(k);
+    // A string, None or array is a wrong argument (InvalidArgument, a ValueError), not a cast failure.
+    if (!py::isinstance<py::float_>(v) && !py::isinstance<py::int_>(v) && !py::hasattr(v, "__float__"))
+      throw InvalidArgument(std::string(func) + ": joint '" + key + "' must be a number (rad, or rad/s)", {},
+                            std::string(py::str(v.get_type())));
     const double x = v.cast<double>();
     if (key == "pan") q.pan = x;
     else if (key == "tilt") q.tilt = x;

@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "cga_bind.hpp"
+#include "eigen_arrays.hpp"
 #include "horopter/slam.hpp"
 #include "images.hpp"
 
@@ -29,14 +30,6 @@ SlamOptions options_of(const py::object& o) {
 }
 
 py::object options_dict(const SlamOptions& o) { return json().attr("loads")(to_json(o)); }
-
-template <class M>
-Array matrix(const M& m) {
-  Array r({static_cast<py::ssize_t>(m.rows()), static_cast<py::ssize_t>(m.cols())});
-  for (Eigen::Index i = 0; i < m.rows(); ++i)
-    for (Eigen::Index j = 0; j < m.cols(); ++j) r.mutable_data()[i * m.cols() + j] = m(i, j);
-  return r;
-}
 
 py::dict report_dict(const FrontEndReport& r) {
   py::dict d;
@@ -101,7 +94,7 @@ void bind_slam(py::module_ m) {
            "InvalidArgument and leaves the filter unchanged.")
       .def_property_readonly("world_T_head", [](const StereoSlam& self) { return self.filter().world_T_head(); },
                              "estimated head pose (cga.Motor)")
-      .def_property_readonly("pose_covariance", [](const StereoSlam& self) { return matrix(self.filter().pose_covariance()); },
+      .def_property_readonly("pose_covariance", [](const StereoSlam& self) { return eigen_array(self.filter().pose_covariance()); },
                              "6x6 covariance of (head-frame rotation error, world translation error)")
       .def_property_readonly("head_parameters", [](const StereoSlam& self) {
         const auto& h = self.filter().head_parameters();
@@ -109,7 +102,7 @@ void bind_slam(py::module_ m) {
         for (Eigen::Index i = 0; i < h.size(); ++i) r.mutable_data()[i] = h[i];
         return r;
       }, "the head part of the state vector (13 numbers for the quaternion variants: t, q, v, w)")
-      .def_property_readonly("covariance", [](const StereoSlam& self) { return matrix(self.filter().covariance()); },
+      .def_property_readonly("covariance", [](const StereoSlam& self) { return eigen_array(self.filter().covariance()); },
                              "the full symmetric covariance (n x n copy)")
       .def_property_readonly("feature_ids", [](const StereoSlam& self) {
         std::vector<int> ids;

@@ -5,6 +5,7 @@
 #include <opencv2/core.hpp>
 
 #include "cga_bind.hpp"
+#include "eigen_arrays.hpp"
 #include "images.hpp"
 #include "horopter/stereo.hpp"
 
@@ -94,21 +95,6 @@ py::dict matches_dict(const std::vector<Match>& ms) {
   return d;
 }
 
-template <int R, int C>
-Eigen::Matrix<double, R, C> eigen_of(py::handle obj, const char* func, const char* arg) {
-  const Array a = C == 1 ? exact(obj, func, arg, R) : exact(obj, func, arg, R, C);
-  Eigen::Matrix<double, R, C> m;
-  for (int i = 0; i < R; ++i)
-    for (int j = 0; j < C; ++j) m(i, j) = a.data()[i * C + j];
-  return m;
-}
-template <class M>
-Array eigen_array(const M& m) {
-  Array r({static_cast<py::ssize_t>(m.rows()), static_cast<py::ssize_t>(m.cols())});
-  for (int i = 0; i < m.rows(); ++i)
-    for (int j = 0; j < m.cols(); ++j) r.mutable_data()[i * m.cols() + j] = m(i, j);
-  return r;
-}
 Array vec_array(const Eigen::Vector3d& v) { return to_array(Vec3d{v.x(), v.y(), v.z()}); }
 
 }  // namespace

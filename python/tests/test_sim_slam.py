@@ -91,6 +91,11 @@ def test_driven_head_reaches_its_command():
     assert f.encoders["pan"] == pytest.approx(0.2, abs=np.radians(0.01))  # quantised to 0.01 deg
     with pytest.raises(horopter.InvalidArgument, match="unknown joint"):
         s.step({"yaw": 0.1})
+    with pytest.raises(ValueError, match="joint 'pan' must be a number"):
+        s.step({"pan": "fast"})
+    with pytest.raises(horopter.InvalidArgument, match="must be a number"):
+        s.step({"tilt": None})
+    assert s.step({"pan": np.float32(0.2)}).joints["pan"] == pytest.approx(0.2, abs=1e-6)
 
 
 def run(frames, options=None):
