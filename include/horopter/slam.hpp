@@ -7,6 +7,7 @@
 #include "horopter/slam/feature_model.hpp"
 #include "horopter/slam/head_model.hpp"
 #include "horopter/slam/io.hpp"
+#include "horopter/slam/landmark_model.hpp"
 #include "horopter/slam/motor.hpp"
 #include "horopter/slam/options.hpp"
 #include "horopter/slam/rotation.hpp"

@@ -8,6 +8,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
@@ -37,8 +38,12 @@ constexpr char kMagic[] = "HOROPTER-SLAM-MAP";
 // (cga::Motor order), so that it loads bit for bit, and the motor variant's
 // head in the core's coefficients (e_inf slots = -R'; versions 1 and 2 held
 // +R' there, and their motor heads and covariances are converted on loading).
-// Versions 1 (no pose) and 2 still load.
-constexpr std::uint32_t kVersion = 3;
+// Version 4 adds the landmark rows after the features (count, next id, then
+// per landmark: id, label length and bytes, offset, centre, normal frame
+// column-major, times matched, last matched; see docs/slam.md).
+// Versions 1 (no pose), 2 and 3 still load (no landmarks).
+constexpr std::uint32_t kVersion = 4;
+constexpr std::int32_t kMaxLabel = 1024;
 
 }  // namespace
 
@@ -195,6 +200,18 @@ void save_map(const std::string& path, const StereoEkf& ekf) {
       if (f.patch.world_T_camera)
         for (int i = 0; i < 8; ++i) put(os, (*f.patch.world_T_camera)[i]);
     }
+    put(os, static_cast<std::int32_t>(s.landmarks.size()));
+    put(os, static_cast<std::int32_t>(s.next_landmark_id));
+    for (const MapLandmark& l : s.landmarks) {
+      put(os, static_cast<std::int32_t>(l.id));
+      put(os, static_cast<std::int32_t>(l.label.size()));
+      os.write(l.label.data(), static_cast<std::streamsize>(l.label.size()));
+      put(os, static_cast<std::int32_t>(l.offset));
+      for (int i = 0; i < 3; ++i) put(os, l.centre[i]);
+      for (int i = 0; i < 9; ++i) put(os, l.frame.data()[i]);
+      put(os, static_cast<std::int32_t>(l.times_matched));
+      put(os, static_cast<std::int64_t>(l.last_matched));
+    }
     const auto n = static_cast<std::int32_t>(s.covariance.rows());
     put(os, n);
     os.write(reinterpret_cast<const char*>(s.covariance.data()), static_cast<std::streamsize>(sizeof(double)) * n * n);
@@ -267,20 +284,60 @@ FilterSnapshot load_map(const std::string& path) {
     }
     s.features.push_back(std::move(f));
   }
+  if (version >= 4) {
+    const auto nl = get<std::int32_t>(is, path);
+    if (nl < 0 || nl > 100000) throw IoError("load_map: bad landmark count in the map file", path, std::to_string(nl));
+    s.next_landmark_id = get<std::int32_t>(is, path);
+    for (int k = 0; k < nl; ++k) {
+      MapLandmark l;
+      l.id = get<std::int32_t>(is, path);
+      if (l.id < 0 || l.id >= s.next_landmark_id)
+        throw IoError("load_map: bad landmark id in the map file", path, std::to_string(l.id));
+      const auto len = get<std::int32_t>(is, path);
+      if (len < 1 || len > kMaxLabel) throw IoError("load_map: bad landmark label length in the map file", path, std::to_string(len));
+      l.label.resize(static_cast<std::size_t>(len));
+      is.read(l.label.data(), len);
+      if (!is) throw IoError("load_map: the map file is truncated", path);
+      for (char c : l.label)
+        if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
+          throw IoError("load_map: a landmark label holds a control character", path, std::to_string(l.id));
+      l.offset = get<std::int32_t>(is, path);
+      for (int i = 0; i < 3; ++i) l.centre[i] = get<double>(is, path);
+      for (int i = 0; i < 9; ++i) l.frame.data()[i] = get<double>(is, path);
+      if (!l.centre.allFinite() || !l.frame.allFinite() ||
+          !((l.frame.transpose() * l.frame - Mat3::Identity()).cwiseAbs().maxCoeff() <= 1e-9) || !(l.frame.determinant() > 0))
+        throw IoError("load_map: a landmark is not finite or its normal frame is not a rotation", path, std::to_string(l.id));
+      l.times_matched = get<std::int32_t>(is, path);
+      l.last_matched = get<std::int64_t>(is, path);
+      if (l.times_matched < 0) throw IoError("load_map: bad landmark counter in the map file", path, std::to_string(l.id));
+      s.landmarks.push_back(std::move(l));
+    }
+  }
   // The covariance's size is what the state implies: the head's coordinates
-  // and each feature's, in the order of the features (their offsets), checked
-  // before the n x n matrix is allocated.
-  long dim = head_dim(s.variant);
+  // and each feature's and landmark's, the blocks tiling it in offset order
+  // (each list increasing), checked before the n x n matrix is allocated.
+  std::vector<std::pair<long, long>> blocks;
   for (std::size_t k = 0; k < s.features.size(); ++k) {
-    if (s.features[k].offset != dim)
-      throw IoError("load_map: a feature's covariance offset is not the sum of the sizes before it", path,
-                    "feature " + std::to_string(k) + " offset " + std::to_string(s.features[k].offset) + ", expected " +
-                        std::to_string(dim));
-    dim += feature_dim(s.features[k].type);
+    if (k > 0 && s.features[k].offset <= s.features[k - 1].offset)
+      throw IoError("load_map: the features' covariance offsets do not increase", path, "feature " + std::to_string(k));
+    blocks.emplace_back(s.features[k].offset, feature_dim(s.features[k].type));
+  }
+  for (std::size_t k = 0; k < s.landmarks.size(); ++k) {
+    if (k > 0 && s.landmarks[k].offset <= s.landmarks[k - 1].offset)
+      throw IoError("load_map: the landmarks' covariance offsets do not increase", path, "landmark " + std::to_string(k));
+    blocks.emplace_back(s.landmarks[k].offset, kLandmarkDim);
+  }
+  std::sort(blocks.begin(), blocks.end());
+  long dim = head_dim(s.variant);
+  for (const auto& [off, d] : blocks) {
+    if (off != dim)
+      throw IoError("load_map: a feature's or landmark's covariance offset is not the sum of the sizes before it", path,
+                    "offset " + std::to_string(off) + ", expected " + std::to_string(dim));
+    dim += d;
   }
   const auto n = get<std::int32_t>(is, path);
   if (n != dim)
-    throw IoError("load_map: the covariance size differs from the state's (head + features)", path,
+    throw IoError("load_map: the covariance size differs from the state's (head + features + landmarks)", path,
                   std::to_string(n) + " vs " + std::to_string(dim) + " for " + std::to_string(s.features.size()) +
                       " features");
   s.covariance.resize(n, n);

@@ -60,6 +60,9 @@ void validate(const FilterOptions& o) {
   at_least(t, "min_matched", o.min_matched, 0);
   if (!(o.inverse_depth_beyond > 0)) reject(t, "inverse_depth_beyond must be > 0 (inf: never)", text(o.inverse_depth_beyond));
   non_negative(t, "image_border", o.image_border);
+  if (!(o.landmark_new_probability >= o.gate_probability && o.landmark_new_probability < 1))
+    reject(t, "landmark_new_probability must be in [gate_probability, 1)", text(o.landmark_new_probability));
+  at_least(t, "max_landmarks", o.max_landmarks, 0);
 }
 
 void validate(const FrontEndOptions& o) {

@@ -79,7 +79,8 @@ StereoEkf::StereoEkf(const camera::Rigd& rig, const FilterOptions& options, cons
                      const Eigen::Matrix<double, 12, 12>& initial_covariance)
     : rig_(rig), view_(rig), opt_(options) {
   validate(opt_);
-  for (int m = 1; m <= 4; ++m) gate_[m] = chi2_quantile(opt_.gate_probability, m);
+  for (int m = 1; m <= 5; ++m) gate_[m] = chi2_quantile(opt_.gate_probability, m);
+  landmark_new_ = chi2_quantile(opt_.landmark_new_probability, kLandmarkDim);
   if (!initial.t.allFinite() || !initial.q.allFinite() || !initial.v.allFinite() || !initial.w.allFinite() ||
       !initial_covariance.allFinite())
     throw InvalidArgument("StereoEkf: non-finite initial state or covariance");
@@ -101,29 +102,55 @@ StereoEkf::StereoEkf(const camera::Rigd& rig, const FilterOptions& options, cons
     : rig_(rig), view_(rig), opt_(options) {
   opt_.variant = s.variant;
   validate(opt_);
-  for (int m = 1; m <= 4; ++m) gate_[m] = chi2_quantile(opt_.gate_probability, m);
+  for (int m = 1; m <= 5; ++m) gate_[m] = chi2_quantile(opt_.gate_probability, m);
+  landmark_new_ = chi2_quantile(opt_.landmark_new_probability, kLandmarkDim);
   validate_snapshot(s);
   head_ = s.head;
   nh_ = head_dim(s.variant);
   features_ = s.features;
+  landmarks_ = s.landmarks;
   n_ = static_cast<int>(s.covariance.rows());
   reserve(n_);
   P_.topLeftCorner(n_, n_) = s.covariance;
   frame_ = s.frame;
   next_id_ = s.next_id;
+  next_landmark_id_ = s.next_landmark_id;
 }
 
 void StereoEkf::validate_snapshot(const FilterSnapshot& s) const {
   if (s.head.size() != head_params(s.variant) || !s.head.allFinite())
     throw InvalidArgument("StereoEkf: snapshot head has the wrong size or is not finite");
-  int off = head_dim(s.variant);
+  // The blocks (features and landmarks, each list in increasing offset)
+  // tile the covariance after the head without gaps.
+  std::vector<std::pair<int, int>> blocks;  // (offset, size)
   std::unordered_set<int> ids;
+  int prev = -1;
   for (const Feature& f : s.features) {
-    if (f.offset != off) throw InvalidArgument("StereoEkf: snapshot feature offsets are inconsistent", {}, std::to_string(f.id));
+    if (f.offset <= prev) throw InvalidArgument("StereoEkf: snapshot feature offsets are inconsistent", {}, std::to_string(f.id));
+    prev = f.offset;
     if (!ids.insert(f.id).second || f.id < 0 || f.id >= s.next_id)
       throw InvalidArgument("StereoEkf: snapshot feature ids are invalid", {}, std::to_string(f.id));
     if (!f.y.allFinite()) throw InvalidArgument("StereoEkf: snapshot feature is not finite", {}, std::to_string(f.id));
-    off += feature_dim(f.type);
+    blocks.emplace_back(f.offset, feature_dim(f.type));
+  }
+  ids.clear();
+  prev = -1;
+  for (const MapLandmark& l : s.landmarks) {
+    if (l.offset <= prev) throw InvalidArgument("StereoEkf: snapshot landmark offsets are inconsistent", {}, std::to_string(l.id));
+    prev = l.offset;
+    if (!ids.insert(l.id).second || l.id < 0 || l.id >= s.next_landmark_id)
+      throw InvalidArgument("StereoEkf: snapshot landmark ids are invalid", {}, std::to_string(l.id));
+    if (l.label.empty()) throw InvalidArgument("StereoEkf: snapshot landmark has no label", {}, std::to_string(l.id));
+    if (!l.centre.allFinite() || !l.frame.allFinite() ||
+        !((l.frame.transpose() * l.frame - Mat3::Identity()).cwiseAbs().maxCoeff() <= 1e-9) || !(l.frame.determinant() > 0))
+      throw InvalidArgument("StereoEkf: snapshot landmark is not finite or its frame is not a rotation", {}, std::to_string(l.id));
+    blocks.emplace_back(l.offset, kLandmarkDim);
+  }
+  std::sort(blocks.begin(), blocks.end());
+  int off = head_dim(s.variant);
+  for (const auto& [o, d] : blocks) {
+    if (o != off) throw InvalidArgument("StereoEkf: snapshot block offsets leave a gap or overlap", {}, std::to_string(o));
+    off += d;
   }
   if (s.covariance.rows() != off || s.covariance.cols() != off || !s.covariance.allFinite())
     throw InvalidArgument("StereoEkf: snapshot covariance has the wrong size or is not finite");
@@ -253,8 +280,7 @@ std::optional<int> StereoEkf::add_feature(const Vec3& point_head, const Mat3& co
   return features_.back().id;
 }
 
-void StereoEkf::erase_feature_at(std::size_t k) {
-  const int off = features_[k].offset, d = feature_dim(features_[k].type);
+void StereoEkf::erase_block(int off, int d) {
   const int rest = n_ - off - d;
   if (rest > 0) {
     const MatX below = P_.block(off + d, 0, rest, off);
@@ -262,9 +288,17 @@ void StereoEkf::erase_feature_at(std::size_t k) {
     const MatX tail = P_.block(off + d, off + d, rest, rest).triangularView<Eigen::Lower>();
     P_.block(off, off, rest, rest).triangularView<Eigen::Lower>() = tail;
   }
-  features_.erase(features_.begin() + static_cast<std::ptrdiff_t>(k));
-  for (std::size_t j = k; j < features_.size(); ++j) features_[j].offset -= d;
+  for (Feature& f : features_)
+    if (f.offset > off) f.offset -= d;
+  for (MapLandmark& l : landmarks_)
+    if (l.offset > off) l.offset -= d;
   n_ -= d;
+}
+
+void StereoEkf::erase_feature_at(std::size_t k) {
+  const int off = features_[k].offset, d = feature_dim(features_[k].type);
+  features_.erase(features_.begin() + static_cast<std::ptrdiff_t>(k));
+  erase_block(off, d);
 }
 
 void StereoEkf::remove_feature(int id) {
@@ -278,13 +312,25 @@ bool StereoEkf::in_view(const StereoPrediction& p, int c) const {
 }
 
 MatX StereoEkf::feature_innovation_covariance(const MatX& Hh, const MatX& Hf, const Feature& f) const {
-  const int d = feature_dim(f.type);
-  const MatX HfPfh = Hf * P_.block(f.offset, 0, d, nh_);
-  MatX S = Hh * sym_block(0, nh_) * Hh.transpose() + Hf * sym_block(f.offset, d) * Hf.transpose();
+  return block_innovation_covariance(Hh, Hf, f.offset, feature_dim(f.type), MatX());
+}
+
+MatX StereoEkf::block_innovation_covariance(const MatX& Hh, const MatX& Hf, int off, int d, const MatX& R) const {
+  const MatX HfPfh = Hf * P_.block(off, 0, d, nh_);
+  MatX S = Hh * sym_block(0, nh_) * Hh.transpose() + Hf * sym_block(off, d) * Hf.transpose();
   const MatX X = HfPfh * Hh.transpose();
   S += X + X.transpose();
-  S.diagonal().array() += opt_.sigma_pixel * opt_.sigma_pixel;
+  if (R.size() > 0)
+    S += R;
+  else
+    S.diagonal().array() += opt_.sigma_pixel * opt_.sigma_pixel;
   return S;
+}
+
+bool StereoEkf::passes_gate(const Eigen::VectorXd& nu, const MatX& S, double* d2) const {
+  const double m2 = nu.dot(S.ldlt().solve(nu));
+  if (d2) *d2 = m2;
+  return m2 <= gate_[nu.size()];
 }
 
 std::optional<MeasurementPrediction> StereoEkf::predict_measurement(int id) const {
@@ -313,6 +359,8 @@ StereoEkf::Linearisation StereoEkf::linearise(const StereoObservation& o, int k)
   const StereoPrediction p = predict_stereo(opt_.variant, head_, view_, f.type, f.y);
   Linearisation r;
   r.k = k;
+  r.off = f.offset;
+  r.dim = feature_dim(f.type);
   int rows[4];  // which of (ul, vl, ur, vr)
   const bool use[2] = {o.has_left && p.front[0], o.has_right && p.front[1]};
   const Vec2 meas[2] = {o.left, o.right};
@@ -333,8 +381,7 @@ StereoEkf::Linearisation StereoEkf::linearise(const StereoObservation& o, int k)
   return r;
 }
 
-void StereoEkf::add_feature_columns(Eigen::Ref<MatX> cols, const Feature& f, const MatX& HfT) const {
-  const int off = f.offset, d = feature_dim(f.type);
+void StereoEkf::add_block_columns(Eigen::Ref<MatX> cols, int off, int d, const MatX& HfT) const {
   // rows above the feature: P[off.., 0..off]^T
   cols.topRows(off).noalias() += P_.block(off, 0, d, off).transpose() * HfT;
   cols.middleRows(off, d).noalias() += sym_block(off, d) * HfT;
@@ -388,7 +435,7 @@ MatX StereoEkf::cross_covariance(const std::vector<Linearisation>& rows, const M
   if (n_ > nh_) PHt.bottomRows(n_ - nh_).noalias() = P_.block(nh_, 0, n_ - nh_, nh_) * Hh.transpose();
   int row = 0;
   for (const Linearisation& r : rows) {
-    add_feature_columns(PHt.middleCols(row, r.m), features_[static_cast<std::size_t>(r.k)], r.Hf.transpose());
+    add_block_columns(PHt.middleCols(row, r.m), r.off, r.dim, r.Hf.transpose());
     row += r.m;
   }
   return PHt;
@@ -398,12 +445,18 @@ MatX StereoEkf::innovation_covariance(const std::vector<Linearisation>& rows, co
   MatX S = Hh * PHt.topRows(nh_);
   int row = 0;
   for (const Linearisation& r : rows) {
-    const Feature& f = features_[static_cast<std::size_t>(r.k)];
-    S.middleRows(row, r.m).noalias() += r.Hf * PHt.middleRows(f.offset, feature_dim(f.type));
+    S.middleRows(row, r.m).noalias() += r.Hf * PHt.middleRows(r.off, r.dim);
     row += r.m;
   }
   S = 0.5 * (S + S.transpose()).eval();
-  S.diagonal().array() += opt_.sigma_pixel * opt_.sigma_pixel;
+  row = 0;
+  for (const Linearisation& r : rows) {  // R: the landmark's block, or sigma_pixel^2 I
+    if (r.R.size() > 0)
+      S.block(row, row, r.m, r.m) += r.R;
+    else
+      S.diagonal().segment(row, r.m).array() += opt_.sigma_pixel * opt_.sigma_pixel;
+    row += r.m;
+  }
   return S;
 }
 
@@ -420,9 +473,7 @@ std::vector<StereoEkf::Linearisation> StereoEkf::gate(const std::vector<StereoOb
     lin_us += us_since(tl);
     if (r.m == 0) continue;
     const MatX S = feature_innovation_covariance(r.Hh, r.Hf, features_[static_cast<std::size_t>(idx[i])]);
-    const Eigen::VectorXd nu = r.nu.head(r.m);
-    const double d2 = nu.dot(S.ldlt().solve(nu));
-    if (d2 <= gate_[r.m]) {
+    if (passes_gate(r.nu.head(r.m), S)) {
       matched[static_cast<std::size_t>(idx[i])] = 1;
       accepted.push_back(std::move(r));
     } else {
@@ -468,6 +519,10 @@ void StereoEkf::correct(const Eigen::VectorXd& dx) {
   const Vec3 th = opt_.variant == Variant::ErrorState ? Vec3(dx.segment<3>(3)) : Vec3::Zero();
   const Mat3 E = so3_exp(th), Jl = so3_left_jacobian(th);
   for (Feature& f : features_) f.y = corrected_feature(f, dx, E, Jl);
+  for (MapLandmark& l : landmarks_) {  // additive centre, frame carried by the tangent correction
+    l.centre += dx.segment<3>(l.offset);
+    l.frame = retract_frame(l.frame, dx.segment<2>(l.offset + 3));
+  }
   if (opt_.variant != Variant::ErrorState) {
     const MatX Ph = sym_block(0, nh_);
     P_.topLeftCorner(nh_, nh_) = J * Ph * J.transpose();
@@ -571,6 +626,156 @@ std::vector<int> StereoEkf::consensus(const std::vector<StereoObservation>& obse
   return best;
 }
 
+// ---- landmarks ----
+
+int StereoEkf::landmark_index_of(int id) const {
+  for (std::size_t k = 0; k < landmarks_.size(); ++k)
+    if (landmarks_[k].id == id) return static_cast<int>(k);
+  return -1;
+}
+
+const MapLandmark* StereoEkf::find_landmark(int id) const {
+  const int k = landmark_index_of(id);
+  return k < 0 ? nullptr : &landmarks_[static_cast<std::size_t>(k)];
+}
+
+Eigen::Matrix<double, 5, 5> StereoEkf::landmark_covariance(int id) const {
+  const int k = landmark_index_of(id);
+  if (k < 0) throw InvalidArgument("StereoEkf::landmark_covariance: unknown landmark id", {}, std::to_string(id));
+  return sym_block(landmarks_[static_cast<std::size_t>(k)].offset, kLandmarkDim);
+}
+
+StereoEkf::Linearisation StereoEkf::linearise_landmark_at(const LandmarkObservation& z, int k) const {
+  const MapLandmark& l = landmarks_[static_cast<std::size_t>(k)];
+  const LandmarkLinearisation L = linearise_landmark(opt_.variant, head_, l.centre, l.frame, z);
+  Linearisation r;
+  r.k = k;
+  r.off = l.offset;
+  r.dim = kLandmarkDim;
+  r.m = kLandmarkDim;
+  r.nu = L.nu;
+  r.Hh = L.H_head;
+  r.Hf = L.H_lmk;
+  r.R = L.R;
+  return r;
+}
+
+double StereoEkf::landmark_distance2(int id, const LandmarkObservation& z) const {
+  validate_landmark_observation(z, "StereoEkf::landmark_distance2");
+  const int k = landmark_index_of(id);
+  if (k < 0) throw InvalidArgument("StereoEkf::landmark_distance2: unknown landmark id", {}, std::to_string(id));
+  const Linearisation r = linearise_landmark_at(z, k);
+  double d2 = 0;
+  passes_gate(r.nu, block_innovation_covariance(r.Hh, r.Hf, r.off, r.dim, r.R), &d2);
+  return d2;
+}
+
+std::optional<int> StereoEkf::add_landmark(const LandmarkObservation& z) {
+  validate_landmark_observation(z, "StereoEkf::add_landmark");
+  if (landmark_count() >= opt_.max_landmarks) return std::nullopt;
+  const auto t0 = Clock::now();
+  MapLandmark l;
+  Eigen::Matrix<double, 5, Eigen::Dynamic> Jh;
+  Eigen::Matrix<double, 5, 6> Jz;
+  landmark_from_observation(opt_.variant, head_, z, l.centre, l.frame, &Jh, &Jz);
+  const int d = kLandmarkDim;
+  const MatX Jhd = Jh;
+  reserve(n_ + d);
+  const MatX Phh = sym_block(0, nh_);
+  P_.block(n_, 0, d, nh_) = Jhd * Phh;
+  if (n_ > nh_) P_.block(n_, nh_, d, n_ - nh_) = (P_.block(nh_, 0, n_ - nh_, nh_) * Jhd.transpose()).transpose();
+  const MatX Pyy = Jhd * Phh * Jhd.transpose() + Jz * z.covariance * Jz.transpose();
+  P_.block(n_, n_, d, d) = 0.5 * (Pyy + Pyy.transpose());
+  l.id = next_landmark_id_++;
+  l.label = z.label;
+  l.offset = n_;
+  l.last_matched = frame_;
+  landmarks_.push_back(std::move(l));
+  n_ += d;
+  timings_.manage_us += us_since(t0);
+  return landmarks_.back().id;
+}
+
+void StereoEkf::remove_landmark(int id) {
+  const int k = landmark_index_of(id);
+  if (k < 0) throw InvalidArgument("StereoEkf::remove_landmark: unknown landmark id", {}, std::to_string(id));
+  const int off = landmarks_[static_cast<std::size_t>(k)].offset;
+  landmarks_.erase(landmarks_.begin() + k);
+  erase_block(off, kLandmarkDim);
+}
+
+LandmarkUpdateReport StereoEkf::update_landmarks(const std::vector<LandmarkObservation>& observations, bool add_new) {
+  for (const LandmarkObservation& z : observations)  // nothing changes before this
+    validate_landmark_observation(z, "StereoEkf::update_landmarks");
+  const auto t0 = Clock::now();
+  const StageTimings saved = timings_;
+  LandmarkUpdateReport rep;
+  const std::size_t no = observations.size();
+  rep.observed = static_cast<int>(no);
+  rep.landmark_ids.assign(no, -1);
+  rep.distances.assign(no, std::numeric_limits<double>::infinity());
+  // Association: label, then the smallest Mahalanobis distance of the predicted geometry.
+  std::vector<Linearisation> lin(no);
+  std::vector<int> best(no, -1);
+  for (std::size_t i = 0; i < no; ++i)
+    for (std::size_t k = 0; k < landmarks_.size(); ++k) {
+      if (landmarks_[k].label != observations[i].label) continue;
+      Linearisation r = linearise_landmark_at(observations[i], static_cast<int>(k));
+      double d2 = 0;
+      passes_gate(r.nu, block_innovation_covariance(r.Hh, r.Hf, r.off, r.dim, r.R), &d2);
+      if (!(d2 >= rep.distances[i])) {  // NaN never wins
+        rep.distances[i] = d2;
+        best[i] = static_cast<int>(k);
+        lin[i] = std::move(r);
+      }
+    }
+  // Decide: inside the gate -> update (the nearer of two claims), beyond the
+  // new-landmark quantile (or no landmark of the label) -> new, else dropped.
+  std::vector<char> is_new(no, 0), accept(no, 0);
+  for (std::size_t i = 0; i < no; ++i) {
+    const double d2 = rep.distances[i];
+    if (best[i] >= 0 && d2 <= gate_[kLandmarkDim])
+      accept[i] = 1;
+    else if (add_new && (best[i] < 0 || d2 > landmark_new_))
+      is_new[i] = 1;
+  }
+  for (std::size_t i = 0; i < no; ++i)
+    for (std::size_t j = 0; j < no; ++j)
+      if (i != j && accept[i] && accept[j] && best[i] == best[j] &&
+          (rep.distances[j] < rep.distances[i] || (rep.distances[j] == rep.distances[i] && j < i)))
+        accept[i] = 0;
+  std::vector<Linearisation> accepted;
+  for (std::size_t i = 0; i < no; ++i)
+    if (accept[i]) {
+      rep.landmark_ids[i] = landmarks_[static_cast<std::size_t>(best[i])].id;
+      accepted.push_back(lin[i]);
+    }
+  rep.accepted = static_cast<int>(accepted.size());
+  rep.rows = kLandmarkDim * rep.accepted;
+  if (rep.rows > 0) {
+    UpdateReport joint;
+    correct(joint_update(accepted, joint));  // the filter's one joint update and correction
+    rep.nis = joint.nis;
+    for (const Linearisation& r : accepted) {
+      MapLandmark& l = landmarks_[static_cast<std::size_t>(r.k)];
+      ++l.times_matched;
+      l.last_matched = frame_;
+    }
+  }
+  for (std::size_t i = 0; i < no; ++i)
+    if (is_new[i]) {
+      const std::optional<int> id = add_landmark(observations[i]);  // at the corrected state
+      if (id) {
+        rep.landmark_ids[i] = *id;
+        ++rep.added;
+      }
+    }
+  rep.rejected = rep.observed - rep.accepted - rep.added;
+  timings_ = saved;
+  timings_.landmark_us = us_since(t0);
+  return rep;
+}
+
 cga::Motord StereoEkf::world_T_head() const {
   const HeadState h = head();
   return cga::motor(Eigen::Quaterniond(h.q[0], h.q[1], h.q[2], h.q[3]), Eigen::Vector3d(h.t));
@@ -617,6 +822,8 @@ FilterSnapshot StereoEkf::snapshot() const {
   s.covariance = covariance();
   s.frame = frame_;
   s.next_id = next_id_;
+  s.landmarks = landmarks_;
+  s.next_landmark_id = next_landmark_id_;
   return s;
 }
 

@@ -4,6 +4,12 @@ horopter_add_test(NAME test_slam MODULE slam
   LIBS horopter::slam horopter_support_slam)
 horopter_eigen_gcc12_workaround(test_slam)
 
+# Landmarks in the filter (a small unit of its own: test_slam's are the slowest to compile).
+horopter_add_test(NAME test_slam_landmarks MODULE slam
+  SOURCES test_landmarks.cpp
+  LIBS horopter::slam horopter_support_slam)
+horopter_eigen_gcc12_workaround(test_slam_landmarks)
+
 if(TARGET horopter::sim)
   # The sequence reader on a folder the sim writes (a small scene: seconds).
   horopter_add_test(NAME test_slam_sequence MODULE slam

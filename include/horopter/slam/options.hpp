@@ -46,6 +46,12 @@ struct FilterOptions {
   /// inverse depth (FeatureType::InverseDepth); +inf = always Xyz.
   double inverse_depth_beyond = std::numeric_limits<double>::infinity();
   double image_border = 6.0;  ///< pixels; the predicted-in-view test's margin
+  /// Landmark association (StereoEkf::update_landmarks): an observation
+  /// whose Mahalanobis distance (5 dof) to every landmark of its label
+  /// exceeds the chi^2 quantile of this probability is a new landmark; one
+  /// between the gate (gate_probability) and it is ambiguous and dropped.
+  double landmark_new_probability = 0.999999;
+  int max_landmarks = 64;     ///< bounded landmark map: new landmarks are refused beyond this
 };
 
 /// The epipolar matcher of the front end's new features: ZnccParams::epipolar()
@@ -147,6 +153,8 @@ void visit_fields(P& p, V&& v) {
   v("min_matched", p.min_matched);
   v("inverse_depth_beyond", p.inverse_depth_beyond);
   v("image_border", p.image_border);
+  v("landmark_new_probability", p.landmark_new_probability);
+  v("max_landmarks", p.max_landmarks);
 }
 
 template <class P, class V>

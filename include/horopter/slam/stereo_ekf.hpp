@@ -18,6 +18,7 @@
 
 #include "horopter/error.hpp"
 #include "horopter/slam/feature_model.hpp"
+#include "horopter/slam/landmark_model.hpp"
 #include "horopter/slam/options.hpp"
 
 #include <cstdint>
@@ -77,6 +78,22 @@ struct UpdateReport {
 /// Wall-clock time of the stages of the last predict/update (microseconds).
 struct StageTimings {
   double predict_us = 0, linearise_us = 0, gate_us = 0, update_us = 0, correct_us = 0, manage_us = 0;
+  double landmark_us = 0;  ///< the whole of update_landmarks (its other stages are not counted above)
+};
+
+/// What one landmark update did (StereoEkf::update_landmarks).
+struct LandmarkUpdateReport {
+  int observed = 0;  ///< observations given
+  int accepted = 0;  ///< associated with a map landmark, passed the gate and used
+  int added = 0;     ///< first sightings added to the state
+  int rejected = 0;  ///< gated out, ambiguous, claimed twice, or refused by a full map
+  int rows = 0;      ///< measurement rows used (5 per accepted observation)
+  double nis = 0.0;  ///< nu^T S^-1 nu of the joint update
+  /// Per observation: the id of the landmark it updated or created, -1 if rejected.
+  std::vector<int> landmark_ids;
+  /// Per observation: the smallest squared Mahalanobis distance to a landmark
+  /// of its label (+inf when the map holds none).
+  std::vector<double> distances;
 };
 
 /// Predicted measurement of one feature with its innovation covariance.
@@ -91,9 +108,11 @@ struct FilterSnapshot {
   Variant variant = Variant::ErrorState;
   VecX head;               ///< nominal head parameters
   std::vector<Feature> features;
+  std::vector<MapLandmark> landmarks;  ///< their blocks interleave with the features' (by offset)
   MatX covariance;         ///< full symmetric n x n
   long frame = 0;
   int next_id = 0;
+  int next_landmark_id = 0;
 };
 
 class StereoEkf {
@@ -153,6 +172,37 @@ class StereoEkf {
   [[nodiscard]] std::vector<int> consensus(const std::vector<StereoObservation>& observations,
                                            const std::vector<int>& hypotheses, double threshold_px) const;
 
+  // ---- landmarks (Secs. 4.4-4.5; landmark_model.hpp) ----
+  /// EKF update with landmark observations in the head frame. Each is
+  /// associated by label AND predicted geometry: among the landmarks of its
+  /// label, the one of smallest squared Mahalanobis distance d2 = nu^T S^-1 nu
+  /// (5 dof, S = H P H^T + R); accepted when d2 is inside the filter's chi^2
+  /// gate (gate_probability), a new landmark when d2 exceeds the quantile of
+  /// landmark_new_probability for every landmark of the label (or there is
+  /// none), otherwise dropped as ambiguous; of two observations claiming one
+  /// landmark, the nearer is kept. The accepted rows go through the same
+  /// joint update and correction as the point features' (one Cholesky of S,
+  /// one symmetric rank-m update of P); then the new landmarks are added at
+  /// the corrected state with their cross-covariances (add_landmark).
+  /// Throws InvalidArgument (filter unchanged) for a bad observation
+  /// (validate_landmark_observation: behind the head, non-finite, non-unit
+  /// normal, covariance not positive definite, empty label).
+  LandmarkUpdateReport update_landmarks(const std::vector<LandmarkObservation>& observations, bool add_new = true);
+  /// Adds a landmark from its first sighting (state augmentation, P_yy =
+  /// J_h P_hh J_h^T + J_z Sigma J_z^T, P_y* = J_h P_h*); returns its id, or
+  /// nullopt when the landmark map is full (max_landmarks). Throws like
+  /// update_landmarks (nothing changed).
+  std::optional<int> add_landmark(const LandmarkObservation& observation);
+  /// Removes landmark `id` (InvalidArgument if unknown).
+  void remove_landmark(int id);
+  /// Squared Mahalanobis distance of an observation to landmark `id` (5 dof).
+  [[nodiscard]] double landmark_distance2(int id, const LandmarkObservation& observation) const;
+  [[nodiscard]] const std::vector<MapLandmark>& landmarks() const { return landmarks_; }
+  [[nodiscard]] int landmark_count() const { return static_cast<int>(landmarks_.size()); }
+  [[nodiscard]] const MapLandmark* find_landmark(int id) const;
+  /// Covariance (5 x 5) of landmark `id`'s (centre, normal tangent) block.
+  [[nodiscard]] Eigen::Matrix<double, 5, 5> landmark_covariance(int id) const;
+
   // ---- state access ----
   [[nodiscard]] Variant variant() const { return opt_.variant; }
   [[nodiscard]] const FilterOptions& options() const { return opt_; }
@@ -180,11 +230,16 @@ class StereoEkf {
   /// The measured rows of one observation of feature index k: innovation nu
   /// (first m entries) and the matching rows of H_head and H_feat. m = 0 when
   /// no measured camera sees the point in front.
+  /// A landmark's 5 rows carry their noise R (5 x 5); a feature's rows
+  /// have R empty (sigma_pixel^2 I).
   struct Linearisation {
-    int k = -1;
+    int k = -1;    ///< feature (or landmark) index
+    int off = 0;   ///< its block's first row in P
+    int dim = 0;   ///< its block's size
     int m = 0;
-    Eigen::Vector4d nu = Eigen::Vector4d::Zero();
+    Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1> nu = Eigen::Vector4d::Zero();
     MatX Hh, Hf;
+    MatX R;
   };
   Linearisation linearise(const StereoObservation& o, int k) const;
   /// The one in-view test: the point is in front of camera c (0 left, 1
@@ -194,6 +249,12 @@ class StereoEkf {
   /// Innovation covariance H P H^T + R of one feature's rows from the head
   /// block, the feature's block and their cross block only.
   [[nodiscard]] MatX feature_innovation_covariance(const MatX& Hh, const MatX& Hf, const Feature& f) const;
+  /// The same for any block (off, dim) with noise R (empty: sigma_pixel^2 I).
+  [[nodiscard]] MatX block_innovation_covariance(const MatX& Hh, const MatX& Hf, int off, int dim, const MatX& R) const;
+  /// The one gate test: d2 = nu^T S^-1 nu (returned in *d2) <= the chi^2 gate of nu's rows.
+  bool passes_gate(const Eigen::VectorXd& nu, const MatX& S, double* d2 = nullptr) const;
+  /// Linearised observation z of landmark index k.
+  Linearisation linearise_landmark_at(const LandmarkObservation& z, int k) const;
   /// The H_head rows of all observations, stacked (m x head_dim).
   [[nodiscard]] MatX stacked_head_rows(const std::vector<Linearisation>& rows) const;
   /// P H^T (n x m) of the stacked rows, built once per update (and once per
@@ -205,7 +266,7 @@ class StereoEkf {
   [[nodiscard]] MatX innovation_covariance(const std::vector<Linearisation>& rows, const MatX& Hh,
                                            const MatX& PHt) const;
   /// cols (n x m) += P(:, feature block of f) HfT, from the stored lower triangle.
-  void add_feature_columns(Eigen::Ref<MatX> cols, const Feature& f, const MatX& HfT) const;
+  void add_block_columns(Eigen::Ref<MatX> cols, int off, int d, const MatX& HfT) const;
   /// Feature parameters after the state correction dx (E = Exp(theta), Jl =
   /// J_l(theta) of the head's rotation correction for invariant features).
   Vec6 corrected_feature(const Feature& f, const Eigen::VectorXd& dx, const Mat3& E, const Mat3& Jl) const;
@@ -227,6 +288,9 @@ class StereoEkf {
   void count_failures(const std::vector<char>& matched, const std::vector<int>& not_searched, UpdateReport& rep);
 
   int index_of(int id) const;
+  int landmark_index_of(int id) const;
+  /// Removes the block (off, d) from P and shifts the offsets after it.
+  void erase_block(int off, int d);
   MatX sym_block(int off, int size) const;
   void reserve(int n);
   void erase_feature_at(std::size_t k);
@@ -237,13 +301,16 @@ class StereoEkf {
   FilterOptions opt_;
   VecX head_;
   std::vector<Feature> features_;
+  std::vector<MapLandmark> landmarks_;
   MatX P_;  ///< capacity x capacity, lower triangle of the top-left n_ x n_ is valid
   int n_ = 0;
   int nh_ = 0;
   long frame_ = 0;
   int next_id_ = 0;
+  int next_landmark_id_ = 0;
   StageTimings timings_;
-  double gate_[5] = {0, 0, 0, 0, 0};  ///< chi^2 gate for 1..4 rows, computed once
+  double gate_[6] = {0, 0, 0, 0, 0, 0};  ///< chi^2 gate for 1..5 rows, computed once
+  double landmark_new_ = 0;              ///< chi^2 (5 dof) quantile of landmark_new_probability
 };
 
 /// Quantile of the chi^2 distribution with `dof` degrees of freedom: closed
