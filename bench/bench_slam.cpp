@@ -10,6 +10,11 @@
 //                            one dense product, S = H PHt + R, K = PHt S^-1 by
 //                            a Cholesky solve, P <- P - (K S) K^T as full
 //                            (non-symmetric) matrix products.
+//   slam/landmark_frame/<N>  one predict + update_landmarks of the error_state
+//                            filter with N map features and 4 landmarks, all 4
+//                            seen (20 rows: association, gate, the same joint
+//                            update); compare with slam/frame_error_state/<N>
+//                            (20 point features, 80 rows) in the same run.
 // Run: ./build-slam/bench/bench_slam --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include "horopter/slam.hpp"
 
@@ -18,6 +23,7 @@
 #include <Eigen/Cholesky>
 #include <random>
 
+#include "slam_landmark_sim.hpp"  // landmark observations (support/)
 #include "slam_point_sim.hpp"  // the simulated rig of the consistency tests (support/)
 
 using namespace horopter::slam;
@@ -101,6 +107,30 @@ void run_frame(benchmark::State& state, Variant var) {
 void BM_frame(benchmark::State& state) { run_frame(state, Variant::Quaternion); }
 void BM_frame_error_state(benchmark::State& state) { run_frame(state, Variant::ErrorState); }
 
+void BM_landmark_frame(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const Scene s = make_scene(n);
+  StereoEkf ekf = make_filter(Variant::ErrorState, s);
+  const std::vector<slamtest::TrueLandmark> lm = {{"poster", Vec3(-0.5, 0.0, 3.0), Vec3(0, 0, -1)},
+                                                  {"poster", Vec3(0.5, 0.0, 3.0), Vec3(0, 0, -1)},
+                                                  {"sign", Vec3(0.0, -0.8, 3.2), Vec3(0.3, 0, -1).normalized()},
+                                                  {"door", Vec3(1.6, 0.3, 2.6), Vec3(-1, 0, -0.4).normalized()}};
+  std::mt19937 g(5);
+  std::vector<LandmarkObservation> obs;
+  for (const auto& l : lm) obs.push_back(slamtest::observe_landmark(l, Mat3::Identity(), Vec3::Zero(), 0.01, 0.01, g));
+  (void)ekf.update_landmarks(obs);  // first sighting: the landmarks enter the state
+  int accepted = 0;
+  for (auto _ : state) {
+    ekf.predict(kDt);
+    const LandmarkUpdateReport r = ekf.update_landmarks(obs);
+    accepted = r.accepted;
+    benchmark::DoNotOptimize(ekf.head_parameters().data());
+  }
+  state.counters["state_dim"] = ekf.state_dim();
+  state.counters["rows"] = 5 * accepted;
+  if (accepted != 4) state.SkipWithError("not all landmarks accepted");
+}
+
 void BM_dense_frame(benchmark::State& state) {
   const Variant var = Variant::Quaternion;
   const int n_feat = static_cast<int>(state.range(0));
@@ -154,6 +184,7 @@ void BM_dense_frame(benchmark::State& state) {
 
 BENCHMARK(BM_frame)->Name("slam/frame")->Arg(50)->Arg(100)->Arg(200)->Arg(400)->Arg(800)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_frame_error_state)->Name("slam/frame_error_state")->Arg(50)->Arg(100)->Arg(200)->Arg(400)->Arg(800)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_landmark_frame)->Name("slam/landmark_frame")->Arg(50)->Arg(100)->Arg(200)->Arg(400)->Arg(800)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_dense_frame)->Name("baseline/dense_frame")->Arg(50)->Arg(100)->Arg(200)->Arg(400)->Arg(800)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

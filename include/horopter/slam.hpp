@@ -10,6 +10,7 @@
 #include "horopter/slam/landmark_model.hpp"
 #include "horopter/slam/motor.hpp"
 #include "horopter/slam/options.hpp"
+#include "horopter/slam/relocalisation.hpp"
 #include "horopter/slam/rotation.hpp"
 #include "horopter/slam/sequence.hpp"
 #include "horopter/slam/stereo_ekf.hpp"

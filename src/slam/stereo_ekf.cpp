@@ -696,6 +696,23 @@ std::optional<int> StereoEkf::add_landmark(const LandmarkObservation& z) {
   return landmarks_.back().id;
 }
 
+void StereoEkf::reset_head(const cga::Motord& world_T_head, const Eigen::Matrix<double, 12, 12>& cov) {
+  if (!is_finite(world_T_head) || !cov.allFinite())
+    throw InvalidArgument("StereoEkf::reset_head: non-finite pose or covariance");
+  if ((cov - cov.transpose()).cwiseAbs().maxCoeff() > 1e-12 * (1 + cov.cwiseAbs().maxCoeff()))
+    throw InvalidArgument("StereoEkf::reset_head: covariance is not symmetric");
+  if (Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 12, 12>>(cov).eigenvalues().minCoeff() < 0)
+    throw InvalidArgument("StereoEkf::reset_head: covariance is not positive semi-definite");
+  HeadState h;
+  h.t = translation_of(world_T_head);
+  h.q = to_wxyz(Eigen::Quaterniond(rotation_of(world_T_head)).normalized());
+  const VecX x = head_to_params(opt_.variant, h);
+  const MatX T = head_perturbation_map(opt_.variant, x);
+  head_ = x;
+  P_.topLeftCorner(nh_, nh_) = T * cov * T.transpose();
+  if (n_ > nh_) P_.block(nh_, 0, n_ - nh_, nh_).setZero();
+}
+
 void StereoEkf::remove_landmark(int id) {
   const int k = landmark_index_of(id);
   if (k < 0) throw InvalidArgument("StereoEkf::remove_landmark: unknown landmark id", {}, std::to_string(id));

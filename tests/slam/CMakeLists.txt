@@ -9,6 +9,13 @@ horopter_add_test(NAME test_slam_landmarks MODULE slam
   SOURCES test_landmarks.cpp
   LIBS horopter::slam horopter_support_slam)
 horopter_eigen_gcc12_workaround(test_slam_landmarks)
+if(TARGET horopter::recognition)
+  # A recognition landmark as the filter's measurement (the header that uses both modules).
+  horopter_add_test(NAME test_slam_landmark_observation MODULE slam
+    SOURCES test_landmark_observation.cpp
+    LIBS horopter::slam horopter::recognition horopter_support_slam)
+  horopter_eigen_gcc12_workaround(test_slam_landmark_observation)
+endif()
 
 if(TARGET horopter::sim)
   # The sequence reader on a folder the sim writes (a small scene: seconds).

@@ -505,3 +505,96 @@ TEST(SlamLandmarks, MapFileRoundTripOldVersionAndMalformedRows) {
     EXPECT_THROW((void)load_map(p), horopter::IoError);
   }
 }
+
+TEST(SlamLandmarks, KidnappedHeadRelocalisedFromLandmarksAlone) {
+  const Vec3 offset(40, -25, 12);
+  std::vector<slamtest::TrueLandmark> lm = {{"poster", Vec3(-0.5, 0.0, 3.0), Vec3(0, 0, -1)},
+                                            {"poster", Vec3(0.5, 0.0, 3.0), Vec3(0, 0, -1)},
+                                            {"sign", Vec3(0.0, -0.8, 3.2), Vec3(0.3, 0, -1).normalized()},
+                                            {"door", Vec3(1.6, 0.3, 2.6), Vec3(-1, 0, -0.4).normalized()}};
+  for (auto& l : lm) l.centre += offset;
+  for (double sign : {1.0, -1.0}) {
+    std::mt19937 g(sign > 0 ? 7 : 8);
+    // the map: 10 frames seeing every landmark from the start pose
+    HeadState start;
+    start.t = offset;
+    Eigen::Matrix<double, 12, 12> P0 = Eigen::Matrix<double, 12, 12>::Zero();
+    P0.diagonal() << Vec3::Constant(1e-6), Vec3::Constant(1e-6), Vec3::Constant(1e-6), Vec3::Constant(1e-6);
+    FilterOptions opt;
+    opt.sigma_accel = 0.1;
+    opt.sigma_alpha = 0.1;
+    StereoEkf ekf(slamtest::sim_rig(), opt, start, P0);
+    std::vector<int> ids;
+    for (int k = 0; k < 10; ++k) {
+      ekf.predict(1.0 / 30);
+      std::vector<LandmarkObservation> obs;
+      for (const auto& l : lm) obs.push_back(slamtest::observe_landmark(l, Mat3::Identity(), offset, 0.01, 0.01, g));
+      const LandmarkUpdateReport r = ekf.update_landmarks(obs);
+      if (k == 0) ids = r.landmark_ids;
+    }
+    ASSERT_EQ(ekf.landmark_count(), 4);
+    // kidnapped: 1.6 m away, turned 35 degrees (both signs) about the vertical and 8 about x
+    const Mat3 R = so3_exp(Vec3(0, sign * 35.0 * std::numbers::pi / 180, 0)) * so3_exp(Vec3(0.14, 0, 0));
+    const Vec3 t = offset + Vec3(sign * 1.2, 0.1, -1.0);
+    // from the two same-label posters alone, then from all four
+    for (std::size_t count : {std::size_t{2}, std::size_t{4}}) {
+      std::vector<LandmarkObservation> obs;
+      for (std::size_t i = 0; i < count; ++i) obs.push_back(slamtest::observe_landmark(lm[i], R, t, 0.01, 0.01, g));
+      if (count == 2) {
+        // two same-label posters sharing a normal: both assignments fit exactly (the swap is the
+        // head turned 180 degrees about the normal); without a prior the fix says so
+        const std::optional<Relocalisation> bare = relocalise(ekf.landmarks(), obs);
+        ASSERT_TRUE(bare.has_value());
+        EXPECT_TRUE(bare->ambiguous);
+      }
+      RelocalisationOptions ro;
+      ro.world_up = -Vec3::UnitY();  // the upright prior (gravity): the start head's up
+      const std::optional<Relocalisation> fix = relocalise(ekf.landmarks(), obs, ro);
+      ASSERT_TRUE(fix.has_value()) << count;
+      EXPECT_FALSE(fix->ambiguous) << count;
+      for (std::size_t i = 0; i < count; ++i) EXPECT_EQ(fix->landmark_ids[i], ids[i]) << count;  // posters not swapped
+      const double pos_err = (translation_of(fix->world_T_head) - t).norm();
+      const double rot_err = so3_log(R.transpose() * rotation_of(fix->world_T_head)).norm();
+      std::printf("kidnap (sign %+.0f, %zu landmarks): position error %.4f m, rotation error %.3f deg, %ld hypotheses\n",
+                  sign, count, pos_err, rot_err * 180 / std::numbers::pi, fix->hypotheses);
+      EXPECT_LT(pos_err, 0.10);
+      EXPECT_LT(rot_err, 3.0 * std::numbers::pi / 180);
+      if (count == 4) {
+        // the filter restarted at the fix, then updated with the same observations
+        Eigen::Matrix<double, 12, 12> Pk = Eigen::Matrix<double, 12, 12>::Zero();
+        Pk.diagonal() << Vec3::Constant(0.05 * 0.05), Vec3::Constant(0.1 * 0.1), Vec3::Constant(0.01), Vec3::Constant(0.01);
+        ekf.reset_head(fix->world_T_head, Pk);
+        const LandmarkUpdateReport r = ekf.update_landmarks(obs);
+        EXPECT_EQ(r.accepted, 4);
+        EXPECT_EQ(r.landmark_ids, std::vector<int>(ids.begin(), ids.begin() + 4));
+        HeadState tru;
+        tru.t = t;
+        tru.q = to_wxyz(Eigen::Quaterniond(R));
+        const Eigen::Matrix<double, 6, 1> e1 = slamtest::pose_error(ekf.head(), tru);
+        const double nees = e1.dot(ekf.pose_covariance().ldlt().solve(e1));
+        // then 30 frames of the (static) kidnapped head seeing the four landmarks
+        for (int k = 0; k < 30; ++k) {
+          ekf.predict(1.0 / 30);
+          std::vector<LandmarkObservation> more;
+          for (const auto& l : lm) more.push_back(slamtest::observe_landmark(l, R, t, 0.01, 0.01, g));
+          const LandmarkUpdateReport rk = ekf.update_landmarks(more);
+          EXPECT_EQ(rk.landmark_ids, std::vector<int>(ids.begin(), ids.begin() + 4));
+        }
+        const HeadState h = ekf.head();
+        const double pe = (h.t - t).norm(), re = so3_log(R.transpose() * rotation_matrix(h.q)).norm();
+        std::printf("  filter: NEES after the first update %.2f; after 30 frames %.4f m, %.3f deg\n", nees, pe,
+                    re * 180 / std::numbers::pi);
+        EXPECT_LT(nees, chi2_quantile(0.999, 6));
+        EXPECT_LT(pe, 0.05);
+        EXPECT_LT(re, 1.0 * std::numbers::pi / 180);
+      }
+    }
+  }
+  // degenerate: two centres along x, both normals along x -> the rotation about x is free
+  EXPECT_THROW((void)align_landmarks({Vec3(0, 0, 3), Vec3(1, 0, 3)}, {Vec3::UnitX(), Vec3::UnitX()},
+                                     {Vec3(0, 0, 3), Vec3(1, 0, 3)}, {Vec3::UnitX(), Vec3::UnitX()}),
+               horopter::InvalidArgument);
+  // an observation behind the head is refused as the filter refuses it
+  EXPECT_THROW((void)relocalise({}, {make_obs(Vec3(0, 0, -1), Vec3(0, 0, 1))}), horopter::InvalidArgument);
+  EXPECT_FALSE(relocalise({}, {make_obs(Vec3(0, 0, 2), Vec3(0, 0, -1))}).has_value());
+}

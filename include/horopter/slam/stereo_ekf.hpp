@@ -193,6 +193,16 @@ class StereoEkf {
   /// nullopt when the landmark map is full (max_landmarks). Throws like
   /// update_landmarks (nothing changed).
   std::optional<int> add_landmark(const LandmarkObservation& observation);
+  /// Kidnapped head (Sec. 4.5): restarts the head at world_T_head (e.g. a
+  /// relocalise() fix) with velocities zero and the 12 x 12 covariance in
+  /// physical coordinates (theta_head, t_world, v_world, w_head), keeping the
+  /// map (features, landmarks and their covariance block); the head's cross
+  /// covariances with the map are zeroed. Give a covariance that covers the
+  /// fix's error, then update_landmarks() with the same observations: that
+  /// update makes the head's correlation with the landmarks again. Throws
+  /// InvalidArgument (nothing changed) for a non-finite pose or covariance, or
+  /// one that is not symmetric positive semi-definite.
+  void reset_head(const cga::Motord& world_T_head, const Eigen::Matrix<double, 12, 12>& covariance);
   /// Removes landmark `id` (InvalidArgument if unknown).
   void remove_landmark(int id);
   /// Squared Mahalanobis distance of an observation to landmark `id` (5 dof).
