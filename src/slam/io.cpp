@@ -257,7 +257,9 @@ FilterSnapshot load_map(const std::string& path) {
     if (version >= 2) {
       f.patch.centre.x() = get<double>(is, path);
       f.patch.centre.y() = get<double>(is, path);
-      if (!f.patch.centre.allFinite() || f.patch.centre.minCoeff() < 0 || f.patch.centre.maxCoeff() > f.patch.size - 1)
+      // a feature without a patch (size 0) is saved with the default centre (0, 0)
+      if (!f.patch.centre.allFinite() ||
+          (f.patch.size > 0 && (f.patch.centre.minCoeff() < 0 || f.patch.centre.maxCoeff() > f.patch.size - 1)))
         throw IoError("load_map: bad patch centre in the map file", path);
       const auto has_pose = get<std::int32_t>(is, path);
       if (has_pose != 0 && has_pose != 1) throw IoError("load_map: bad patch pose flag in the map file", path);

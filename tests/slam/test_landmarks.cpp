@@ -372,6 +372,14 @@ TEST(SlamLandmarks, FeatureRemovalKeepsLandmarkBlocks) {
   // the snapshot with interleaved blocks resumes
   const StereoEkf copy(slamtest::sim_rig(), ekf.options(), ekf.snapshot());
   EXPECT_TRUE(same_bits(copy.covariance(), ekf.covariance()));
+  // and so does its map file (features without patches included)
+  const std::string path = scratch("interleaved.bin").string();
+  save_map(path, ekf);
+  const FilterSnapshot loaded = load_map(path);
+  EXPECT_TRUE(same_bits(loaded.covariance, ekf.covariance()));
+  ASSERT_EQ(loaded.features.size(), 1u);
+  EXPECT_EQ(loaded.features[0].patch.size, 0);
+  EXPECT_EQ(loaded.landmarks[0].offset, 12);
   ekf.remove_landmark(l0);
   EXPECT_EQ(ekf.find_feature(f1)->offset, 12);
   EXPECT_THROW(ekf.remove_landmark(l0), horopter::InvalidArgument);
