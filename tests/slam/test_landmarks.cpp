@@ -394,7 +394,7 @@ void put(std::ostream& os, const T& v) {
 
 TEST(SlamLandmarks, MapFileRoundTripOldVersionAndMalformedRows) {
   StereoEkf ekf = identity_filter(Variant::Motor);
-  Patch patch;  // 1 x 1 (a feature without a patch does not reload: its centre check needs size >= 1)
+  Patch patch;  // 1 x 1: the byte offsets of the malformed-row cases below count its pixel
   patch.size = 1;
   patch.pixels = {77};
   ASSERT_TRUE(ekf.add_feature(Vec3(0.2, 0.1, 2.0), 1e-4 * Mat3::Identity(), patch));
