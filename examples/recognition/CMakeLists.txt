@@ -16,3 +16,11 @@ add_executable(detect_landmarks detect_landmarks.cpp)
 target_link_libraries(detect_landmarks PRIVATE horopter::recognition CLI11::CLI11 opencv_imgcodecs opencv_imgproc)
 horopter_target_warnings(detect_landmarks)
 horopter_eigen_gcc12_workaround(detect_landmarks)
+
+# The landmark posters' textures of a sim scene file as images (the source
+# of the poster cascade's positives, scripts/train-poster-cascade.sh).
+if(TARGET horopter::sim)
+  add_executable(poster_textures poster_textures.cpp)
+  target_link_libraries(poster_textures PRIVATE horopter::sim CLI11::CLI11 opencv_imgcodecs opencv_imgproc)
+  horopter_target_warnings(poster_textures)
+endif()

@@ -16,6 +16,9 @@
 //       cv::CascadeClassifier (detectMultiScale at the window size), and their agreement
 //   cascade_tool detect --cascade cascade.xml --image IMG [--out annotated.png]
 //       [--scale-factor 1.1 --min-neighbors 3 --min-size 0]   cv::CascadeClassifier::detectMultiScale
+//       [--windows-out DIR]   also every box, resized (bilinear) to the cascade's window, as
+//       DIR/<image name>_<k>.png: with --min-neighbors 0 on images without the landmark these are
+//       its hard negatives (false alarms) for a further training's --negatives
 // Images are read as 8-bit grey (*.png, *.jpg, *.jpeg, *.pgm, *.bmp, sorted by name).
 // Errors (missing or malformed files, an empty training set, samples that do
 // not have the window's size) print one line "error: ..." and exit with 1.
@@ -186,12 +189,13 @@ int main(int argc, char** argv) {
 
     // detect
     auto* de = app.add_subcommand("detect", "cv::CascadeClassifier::detectMultiScale on an image");
-    fs::path det_cascade, det_image, det_out;
+    fs::path det_cascade, det_image, det_out, det_windows;
     double scale_factor = 1.1;
     int min_neighbors = 3, min_size = 0;
     de->add_option("--cascade", det_cascade, "Cascade XML")->required();
     de->add_option("--image", det_image, "Image")->required();
     de->add_option("--out", det_out, "Annotated image to write (PNG)");
+    de->add_option("--windows-out", det_windows, "Folder (must exist) for every box resized to the cascade's window");
     de->add_option("--scale-factor", scale_factor, "Scale step (> 1)")->capture_default_str();
     de->add_option("--min-neighbors", min_neighbors, "Grouping threshold")->capture_default_str();
     de->add_option("--min-size", min_size, "Smallest object width (px)")->capture_default_str();
@@ -295,6 +299,7 @@ int main(int argc, char** argv) {
     }
     if (*de) {
       if (!(scale_factor > 1.0)) throw horopter::InvalidArgument("cascade_tool: --scale-factor must be > 1", {}, std::to_string(scale_factor));
+      if (!det_windows.empty()) require_dir(det_windows);
       cv::CascadeClassifier cc = load_opencv(det_cascade);
       const cv::Mat img = horopter::detail::read_grey(det_image, "cascade_tool");
       std::vector<cv::Rect> found;
@@ -306,6 +311,14 @@ int main(int argc, char** argv) {
         cv::cvtColor(img, vis, cv::COLOR_GRAY2BGR);
         for (const auto& r : found) cv::rectangle(vis, r, cv::Scalar(0, 255, 0), 2);
         write_png(det_out, vis);
+      }
+      if (!det_windows.empty()) {
+        const cv::Size window = read_cascade_xml(det_cascade).window;
+        for (std::size_t k = 0; k < found.size(); ++k) {
+          cv::Mat w;
+          cv::resize(img(found[k] & cv::Rect(0, 0, img.cols, img.rows)), w, window, 0, 0, cv::INTER_LINEAR);
+          write_png(det_windows / (det_image.stem().string() + "_" + std::to_string(k) + ".png"), w);
+        }
       }
       return 0;
     }

@@ -29,3 +29,10 @@ horopter_add_module(NAME recognition
 set_source_files_properties(${_cascade_sources} PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
 # The 6x6 / 7x7 covariance products trip GCC 12's AVX-512 false positives (see HoropterModules.cmake).
 horopter_eigen_gcc12_workaround(horopter_recognition)
+# Horopter's own cascades (data/cascades, installed to share/horopter/cascades)
+# are found by name (recognition::resolve_cascade).
+set_property(SOURCE detector.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+  HOROPTER_INSTALLED_CASCADE_DIR="${CMAKE_INSTALL_FULL_DATADIR}/horopter/cascades"
+  HOROPTER_SOURCE_CASCADE_DIR="${PROJECT_SOURCE_DIR}/data/cascades")
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/data/cascades/ DESTINATION ${CMAKE_INSTALL_DATADIR}/horopter/cascades
+  FILES_MATCHING PATTERN "*.xml")

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <string>
 #include <system_error>
@@ -45,7 +46,11 @@ double box_zncc(const cv::Mat& left, const cv::Rect& bl, const cv::Mat& right, c
 }  // namespace
 
 std::vector<fs::path> stock_cascade_dirs() {
-  return {"/usr/share/opencv4/haarcascades", "/usr/share/opencv4/lbpcascades"};
+  std::vector<fs::path> dirs{"/usr/share/opencv4/haarcascades", "/usr/share/opencv4/lbpcascades"};
+  if (const char* env = std::getenv("HOROPTER_CASCADE_DIR"); env && *env) dirs.emplace_back(env);
+  dirs.emplace_back(HOROPTER_INSTALLED_CASCADE_DIR);
+  dirs.emplace_back(HOROPTER_SOURCE_CASCADE_DIR);
+  return dirs;
 }
 
 fs::path resolve_cascade(const std::string& name_or_path) {

@@ -38,8 +38,12 @@
 
 namespace horopter::recognition {
 
-/// The folders where Debian's opencv-data installs the stock cascades
-/// (/usr/share/opencv4/haarcascades and /usr/share/opencv4/lbpcascades).
+/// The folders searched for a cascade given by name: where Debian's
+/// opencv-data installs the stock cascades (/usr/share/opencv4/haarcascades
+/// and /usr/share/opencv4/lbpcascades), then Horopter's own cascades (e.g.
+/// "poster_long_tour", docs/recognition.md): the folder in the environment
+/// variable HOROPTER_CASCADE_DIR when set, the installed
+/// <prefix>/share/horopter/cascades and the source tree's data/cascades.
 [[nodiscard]] std::vector<std::filesystem::path> stock_cascade_dirs();
 
 /// The file of a cascade: `name_or_path` itself when it names an existing
