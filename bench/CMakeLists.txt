@@ -18,6 +18,13 @@ endif()
 if(TARGET bench_recognition)
   horopter_eigen_gcc12_workaround(bench_recognition)
 endif()
+# The poster cascade's pair is rendered by the sim from the long tour.
+if(TARGET bench_recognition AND TARGET horopter::sim)
+  target_link_libraries(bench_recognition PRIVATE horopter::sim)
+  target_compile_definitions(bench_recognition PRIVATE
+    HOROPTER_LONG_TOUR_SCENE="${PROJECT_SOURCE_DIR}/examples/sim/scenes/long_tour.json"
+    HOROPTER_POSTER_CASCADE="${PROJECT_SOURCE_DIR}/data/cascades/poster_long_tour.xml")
+endif()
 # bench_sim loads the corridor scene from the source tree.
 if(TARGET bench_sim)
   target_compile_definitions(bench_sim PRIVATE HOROPTER_SIM_SCENES_DIR="${PROJECT_SOURCE_DIR}/examples/sim/scenes")

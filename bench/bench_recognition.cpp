@@ -6,7 +6,14 @@
 //                                    (what pairing without the band would need)
 //   recognition/estimate_landmark    the 3D landmark of one face pair (Canny, ZNCC, triangulation,
 //                                    sphere, plane, covariances)
-// Both detection runs use haarcascade_frontalface_default with the same options
+//   recognition/poster_pair          the poster cascade (data/cascades/poster_long_tour.xml) by
+//                                    detect_stereo on a 640x480 pair of the long tour (frame 1900,
+//                                    poster L4 in view; rendered by the sim, undistorted)
+//   baseline/face_pair               haarcascade_frontalface_default by detect_stereo on the same
+//                                    pair with the same options (scale factor 1.1, minimum size
+//                                    32x32, min_neighbors 3, level weights off): the ratio
+//                                    poster_pair / face_pair is the poster cascade's cost
+// The first two detection runs use haarcascade_frontalface_default with the same options
 // (level weights off, so that each image is searched once per call). Data: the
 // Solvay 1927 photograph (visp-images-data, scripts/fetch-data.sh) resized to
 // 640 wide on a 640x480 canvas, its right view the homography warp of a plane
@@ -17,6 +24,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <stdexcept>
+#include <string>
 
 #include <Eigen/Geometry>
 #include <opencv2/imgcodecs.hpp>
@@ -25,6 +33,10 @@
 #include "horopter/camera/convert.hpp"
 #include "horopter/cga/eigen.hpp"
 #include "horopter/recognition.hpp"
+#ifdef HOROPTER_LONG_TOUR_SCENE
+#include "horopter/sim/scene_file.hpp"
+#include "horopter/sim/simulator.hpp"
+#endif
 
 namespace {
 
@@ -134,6 +146,58 @@ void BM_EstimateLandmark(benchmark::State& state) {
   state.counters["points"] = double(points);
 }
 BENCHMARK(BM_EstimateLandmark)->Name("recognition/estimate_landmark")->Unit(benchmark::kMicrosecond);
+
+#ifdef HOROPTER_LONG_TOUR_SCENE
+// A pair of the long tour (the sim renders it once), undistorted with the rig's own camera matrices.
+struct TourPair {
+  camera::Rigd rig;
+  cv::Mat left, right;
+  static TourPair make() {
+    sim::SceneFileOptions so;
+    so.data_cache = std::getenv("HOROPTER_DATA_CACHE") ? std::getenv("HOROPTER_DATA_CACHE")
+                                                        : (fs::path(__FILE__).parent_path().parent_path() / ".cache" / "data").string();
+    sim::Simulator simulator(sim::load_scene_file(HOROPTER_LONG_TOUR_SCENE, so));
+    const sim::Frame f = simulator.render(1900);
+    TourPair p{sim::rig(simulator.spec(), f.truth.joints), {}, {}};
+    recognition::undistort_pair(f.views[0].image, f.views[1].image, p.rig, p.left, p.right);
+    return p;
+  }
+};
+
+const TourPair& tour_pair() {
+  static const TourPair p = TourPair::make();
+  return p;
+}
+
+recognition::DetectorOptions pair_options() {
+  recognition::DetectorOptions o;
+  o.scale_factor = 1.1;
+  o.min_neighbors = 3;
+  o.min_size = {32, 32};
+  o.level_weights = false;
+  return o;
+}
+
+void detect_pair(benchmark::State& state, const std::string& cascade) {
+  const TourPair& p = tour_pair();
+  recognition::CascadeDetector det(cascade, pair_options());
+  std::size_t pairs = 0, left = 0;
+  for (auto _ : state) {
+    const auto r = det.detect_stereo(p.left, p.right, p.rig);
+    pairs = r.pairs.size();
+    left = r.left.size();
+    benchmark::DoNotOptimize(pairs);
+  }
+  state.counters["left"] = double(left);
+  state.counters["pairs"] = double(pairs);
+}
+
+void BM_PosterPair(benchmark::State& state) { detect_pair(state, HOROPTER_POSTER_CASCADE); }
+BENCHMARK(BM_PosterPair)->Name("recognition/poster_pair")->Unit(benchmark::kMillisecond);
+
+void BM_FacePair(benchmark::State& state) { detect_pair(state, "haarcascade_frontalface_default"); }
+BENCHMARK(BM_FacePair)->Name("baseline/face_pair")->Unit(benchmark::kMillisecond);
+#endif  // HOROPTER_LONG_TOUR_SCENE
 
 }  // namespace
 

@@ -38,3 +38,19 @@ horopter_add_test(NAME test_recognition MODULE recognition SOURCES ${_sources} L
 horopter_eigen_gcc12_workaround(test_recognition)
 target_compile_definitions(test_recognition PRIVATE
   HOROPTER_RECOGNITION_SCENE="${PROJECT_SOURCE_DIR}/examples/recognition/solvay_poster.json")
+
+# The poster cascade committed in data/cascades (scripts/train-poster-cascade.sh)
+# on 80 held-out frames of the long tour rendered by the sim in the test:
+# recall and false positives per image (docs/results.md). A few minutes.
+if(TARGET horopter::sim)
+  add_executable(test_poster_cascade test_poster_cascade.cpp ../sim/lsan_suppressions.cpp)
+  target_link_libraries(test_poster_cascade PRIVATE GTest::gtest GTest::gtest_main horopter::recognition horopter::sim)
+  target_include_directories(test_poster_cascade PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  target_compile_definitions(test_poster_cascade PRIVATE
+    HOROPTER_DATA_CACHE="${HOROPTER_DATA_CACHE}"
+    HOROPTER_LONG_TOUR_SCENE="${PROJECT_SOURCE_DIR}/examples/sim/scenes/long_tour.json"
+    HOROPTER_POSTER_CASCADE="${PROJECT_SOURCE_DIR}/data/cascades/poster_long_tour.xml")
+  horopter_target_warnings(test_poster_cascade)
+  horopter_eigen_gcc12_workaround(test_poster_cascade)
+  horopter_discover_tests(test_poster_cascade TIMEOUT 900 LABELS recognition_long)
+endif()

@@ -65,6 +65,16 @@ TEST(RecognitionCascade, ResolvesStockNamesAndKinds) {
   EXPECT_EQ(lbp.window(), cv::Size(45, 45));
 }
 
+// Horopter's own cascades (data/cascades) are found by name after the stock folders.
+TEST(RecognitionCascade, ResolvesHoroptersPosterCascadeByName) {
+  const auto p = horopter::recognition::resolve_cascade("poster_long_tour");
+  EXPECT_EQ(p.filename(), std::filesystem::path("poster_long_tour.xml"));
+  EXPECT_EQ(p.parent_path().filename(), std::filesystem::path("cascades"));
+  CascadeDetector poster("poster_long_tour");
+  EXPECT_EQ(poster.kind(), CascadeKind::Haar);
+  EXPECT_EQ(poster.window(), cv::Size(24, 24));
+}
+
 TEST(RecognitionCascade, ClearErrors) {
   auto e = error_of<IoError>([] { CascadeDetector d("no_such_cascade_xyz"); });
   EXPECT_NE(e.what.find("no cascade file"), std::string::npos) << e.what;
