@@ -43,15 +43,15 @@ cv::Rect2d box_of(const sim::LandmarkBox& l) { return {l.x_min, l.y_min, l.x_max
 // Bounds (docs/results.md, "Poster cascade on the long tour"). The targets
 // are recall >= 0.95 and <= 1 false positive per 20 frames; the committed
 // cascade meets the recall of the cascade alone (0.971) but NOT the false
-// positives (1.17 per image), and the stereo detector's pairing loses most
-// posters (recall 0.33, 0.125 false pairs per frame). The bounds below are
+// positives (1.17 per image); the stereo detector pairs 0.889 of the posters
+// with 0.225 false pairs per frame (neither target met). The bounds below are
 // the measured figures with a small margin: they catch a regression, they
 // do not claim the targets.
 constexpr int kStereoMinNeighbors = 3;
 constexpr double kMonoRecallBound = 0.95;
 constexpr double kMonoFalsePositiveBound = 1.25;
-constexpr double kStereoRecallBound = 0.30;
-constexpr double kStereoFalsePositiveBound = 0.15;
+constexpr double kStereoRecallBound = 0.85;
+constexpr double kStereoFalsePositiveBound = 0.30;
 
 const sim::Landmark& landmark(const sim::Scene& scene, const std::string& name) {
   for (const auto& l : scene.landmarks())
@@ -105,7 +105,9 @@ TEST(RecognitionPosterCascade, LongTourHeldOutFramesRecallAndFalsePositives) {
 
   // (a) the cascade alone on each raw image; (b) the stereo detector on the
   // undistorted pair (left whole, right along the epipolar band), pairs kept
-  // when the box height at the triangulated depth is a poster's (0.5-1.3 m).
+  // when the box height at the triangulated depth is 0.4-2 m (the posters are
+  // 0.8-1 m high, their boxes 1.25x that, and the depth from a 4 px disparity
+  // is uncertain by a quarter).
   recognition::DetectorOptions o;
   o.scale_factor = 1.1;
   o.min_neighbors = 3;
@@ -115,8 +117,8 @@ TEST(RecognitionPosterCascade, LongTourHeldOutFramesRecallAndFalsePositives) {
   ASSERT_EQ(detector.window(), cv::Size(24, 24));
   recognition::DetectorOptions os = o;
   os.min_neighbors = kStereoMinNeighbors;
-  os.min_object_size = 0.5;
-  os.max_object_size = 1.3;
+  os.min_object_size = 0.4;
+  os.max_object_size = 2.0;
   recognition::CascadeDetector stereo_detector(HOROPTER_POSTER_CASCADE, os);
 
   Tally mono, stereo;
@@ -172,6 +174,10 @@ TEST(RecognitionPosterCascade, LongTourHeldOutFramesRecallAndFalsePositives) {
       const bool hit = std::any_of(sd.pairs.begin(), sd.pairs.end(),
                                    [&](const auto& p) { return iou(cv::Rect2d(p.left.box), b) >= 0.3; });
       stereo.found += hit ? 1 : 0;
+      for (const auto& p : sd.pairs)
+        if (iou(cv::Rect2d(p.left.box), b) >= 0.3)
+          std::printf("  stereo found: frame %ld poster %s box %.0fx%.0f, left box %d px, size %.2f m at %.2f m, disparity %.1f\n", frame,
+                      lb.name.c_str(), b.width, b.height, p.left.box.height, p.object_size, p.depth, p.disparity);
       if (!hit) std::printf("  stereo missed: frame %ld poster %s box %.0fx%.0f at %.0f deg\n", frame, lb.name.c_str(), b.width, b.height, angle);
     }
     for (const auto& p : sd.pairs) {
