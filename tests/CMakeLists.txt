@@ -24,16 +24,22 @@ function(horopter_add_test)
     DISCOVERY_TIMEOUT 60)
 endfunction()
 
-# horopter_discover_tests(<exe> TIMEOUT <s> LABELS <a> <b> ...)
+# horopter_discover_tests(<exe> TIMEOUT <s> LABELS <a> <b> ... [COST <c>])
 # gtest_discover_tests for a test executable whose tests carry several labels.
 # gtest_discover_tests flattens a list given in PROPERTIES (LABELS "a;b"
 # becomes LABELS a plus a property named b), so the labels are set by a script
-# that ctest includes after the discovered tests.
+# that ctest includes after the discovered tests. COST (about the seconds the
+# slowest of its tests takes) makes `ctest -j` start these tests first: a
+# fresh clone has no timing history, and a two-minute test started last
+# would run alone at the end of the suite.
 function(horopter_discover_tests target)
-  cmake_parse_arguments(HD "" "TIMEOUT" "LABELS" ${ARGN})
+  cmake_parse_arguments(HD "" "TIMEOUT;COST" "LABELS" ${ARGN})
+  if(NOT DEFINED HD_COST)
+    set(HD_COST 0)
+  endif()
   gtest_discover_tests(${target} PROPERTIES TIMEOUT ${HD_TIMEOUT} DISCOVERY_TIMEOUT 60)
   file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/${target}_labels.cmake
-    "set_tests_properties(\${${target}_TESTS} PROPERTIES LABELS \"${HD_LABELS}\")\n")
+    "set_tests_properties(\${${target}_TESTS} PROPERTIES LABELS \"${HD_LABELS}\" COST ${HD_COST})\n")
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/${target}_labels.cmake)
 endfunction()
 

@@ -22,7 +22,7 @@ target_link_libraries(test_cascade_lfw PRIVATE GTest::gtest GTest::gtest_main ho
 target_include_directories(test_cascade_lfw PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(test_cascade_lfw PRIVATE HOROPTER_DATA_CACHE="${HOROPTER_DATA_CACHE}")
 horopter_target_warnings(test_cascade_lfw)
-horopter_discover_tests(test_cascade_lfw TIMEOUT 600 LABELS recognition recognition_long)
+horopter_discover_tests(test_cascade_lfw TIMEOUT 600 LABELS recognition recognition_long COST 30)
 
 # recognition: detection on the Solvay 1927 photograph (fetched from Debian's
 # visp-images-data) and on a synthetic stereo pair of it with a verging rig;
@@ -52,5 +52,5 @@ if(TARGET horopter::sim)
     HOROPTER_POSTER_CASCADE="${PROJECT_SOURCE_DIR}/data/cascades/poster_long_tour.xml")
   horopter_target_warnings(test_poster_cascade)
   horopter_eigen_gcc12_workaround(test_poster_cascade)
-  horopter_discover_tests(test_poster_cascade TIMEOUT 900 LABELS recognition_long)
+  horopter_discover_tests(test_poster_cascade TIMEOUT 900 LABELS recognition_long COST 60)
 endif()

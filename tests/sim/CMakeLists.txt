@@ -21,5 +21,5 @@ if(NOT HOROPTER_SANITIZE)
     HOROPTER_SIM_SCENES_DIR="${PROJECT_SOURCE_DIR}/examples/sim/scenes"
     HOROPTER_DATA_CACHE="${HOROPTER_DATA_CACHE}")
   horopter_target_warnings(test_sim_tour)
-  horopter_discover_tests(test_sim_tour TIMEOUT 300 LABELS sim integration)
+  horopter_discover_tests(test_sim_tour TIMEOUT 300 LABELS sim integration COST 15)
 endif()
