@@ -18,6 +18,7 @@ option(HOROPTER_BUILD_EXAMPLES "Build the example programs" ${_horopter_top})
 option(HOROPTER_WERROR "Treat compiler warnings as errors (CI turns this on)" OFF)
 option(HOROPTER_NATIVE_ARCH "Compile everything with -march=native" OFF)
 option(HOROPTER_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(HOROPTER_FUZZ "Build the libFuzzer targets of fuzz/ (clang only; instruments everything with ASan+UBSan)" OFF)
 
 # The Python package (python/, docs/python.md): on when pybind11 and the
 # Python headers are found. Debian's /usr/bin/python3 is the interpreter
@@ -56,6 +57,15 @@ if(HOROPTER_NATIVE_ARCH)
   # Applies to every target of this build. Code that links the compiled
   # components must use the same -march (Eigen's alignment depends on it).
   add_compile_options(-march=native)
+endif()
+if(HOROPTER_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "HOROPTER_FUZZ=ON needs clang (libFuzzer), e.g. -DCMAKE_CXX_COMPILER=clang++-14 (scripts/fuzz.sh)")
+  endif()
+  # Coverage instrumentation for libFuzzer in every target; the fuzz targets
+  # add the fuzzer's main (-fsanitize=fuzzer) when they link.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
 endif()
 if(HOROPTER_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
@@ -112,6 +122,11 @@ endif()
 if(HOROPTER_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+# The parsers' fuzz targets (docs/fuzzing.md): replay executables in the
+# test suite (label fuzz), libFuzzer executables with HOROPTER_FUZZ.
+if(HOROPTER_BUILD_TESTS OR HOROPTER_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 if(HOROPTER_BUILD_BENCH)
   add_subdirectory(bench)
