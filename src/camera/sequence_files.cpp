@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 namespace horopter::camera {
@@ -38,6 +39,13 @@ struct Row {
     const double v = number(k);
     if (v != std::floor(v) || std::abs(v) > 1e15) fail("'" + fields[k] + "' is not an integer");
     return static_cast<long>(v);
+  }
+  /// An integer an int holds (object and light numbers, pixel counts).
+  [[nodiscard]] int int32(std::size_t k) const {
+    const long v = integer(k);
+    if (v < std::numeric_limits<int>::lowest() || v > std::numeric_limits<int>::max())
+      fail("'" + fields[k] + "' is out of the range of int");
+    return static_cast<int>(v);
   }
   [[nodiscard]] bool flag(std::size_t k) const {
     if (fields[k] != "0" && fields[k] != "1") fail("'" + fields[k] + "' is not 0 or 1");
@@ -82,7 +90,7 @@ std::vector<ObjectRecord> read_objects_csv(const fs::path& path) {
     r.frame = f.integer(0);
     r.t = f.number(1);
     r.camera = f.str(2);
-    r.object = static_cast<int>(f.integer(3));
+    r.object = f.int32(3);
     r.name = f.str(4);
     const Eigen::Quaterniond q(f.number(11), f.number(8), f.number(9), f.number(10));
     if (!(std::abs(q.norm() - 1) < 1e-6)) f.fail("the quaternion is not a unit quaternion");
@@ -92,8 +100,8 @@ std::vector<ObjectRecord> read_objects_csv(const fs::path& path) {
     r.y_min = f.number(13);
     r.x_max = f.number(14);
     r.y_max = f.number(15);
-    r.visible_pixels = static_cast<int>(f.integer(16));
-    r.silhouette_pixels = static_cast<int>(f.integer(17));
+    r.visible_pixels = f.int32(16);
+    r.silhouette_pixels = f.int32(17);
     r.visible_fraction = f.number(18);
     return r;
   });
@@ -104,7 +112,7 @@ std::vector<LightRecord> read_lights_csv(const fs::path& path) {
     LightRecord r;
     r.frame = f.integer(0);
     r.t = f.number(1);
-    r.light = static_cast<int>(f.integer(2));
+    r.light = f.int32(2);
     if (f.str(3) == "point") r.kind = LightKind::Point;
     else if (f.str(3) != "directional") f.fail("kind '" + f.str(3) + "' is not directional or point");
     r.vector = Eigen::Vector3d(f.number(4), f.number(5), f.number(6));

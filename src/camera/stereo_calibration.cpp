@@ -10,6 +10,7 @@
 #include "horopter/camera/convert.hpp"
 #include "horopter/camera/epipolar.hpp"
 #include "horopter/detail/atomic_file.hpp"
+#include "horopter/detail/storage_text.hpp"
 #include "horopter/error.hpp"
 
 namespace horopter::camera {
@@ -98,6 +99,7 @@ StereoCalibration read_stereo_calibration(const fs::path& file, std::initializer
   for (const auto k : required)
     if (k != "image_size" && StereoCalibration{}.matrix(k) == nullptr)
       throw InvalidArgument(where + ": unknown required key", file.string(), std::string(k));
+  horopter::detail::check_storage_text(file, where);  // NUL bytes crash OpenCV (docs/fuzzing.md)
   StereoCalibration c;
   try {
     cv::FileStorage fsr;
@@ -108,6 +110,15 @@ StereoCalibration read_stereo_calibration(const fs::path& file, std::initializer
       if (node.empty()) continue;
       if (!node.isMap())  // an OpenCV matrix is a map (rows, cols, dt, data)
         throw IoError(where + ": the entry is not a one-channel matrix", file.string(), std::string(k));
+      // Its size before OpenCV allocates it (rows: 100000, cols: 100000 was
+      // an 80 GB allocation): every calibration matrix is at most 4 x 4 or 1 x 14.
+      const cv::FileNode rows = node["rows"], cols = node["cols"];
+      if (!rows.isInt() || !cols.isInt() || static_cast<int>(rows) < 1 || static_cast<int>(rows) > 16 ||
+          static_cast<int>(cols) < 1 || static_cast<int>(cols) > 16)
+        throw IoError(where + ": the entry is not a matrix of 1 to 16 rows and columns", file.string(),
+                      std::string(k) + (rows.isInt() && cols.isInt() ? " " + std::to_string(static_cast<int>(rows)) + "x" +
+                                                                           std::to_string(static_cast<int>(cols))
+                                                                     : ""));
       cv::Mat m;
       node >> m;
       if (m.empty() || m.channels() != 1)
@@ -116,7 +127,13 @@ StereoCalibration read_stereo_calibration(const fs::path& file, std::initializer
     }
     c.image_size = read_size(fsr, "image_width", "image_height", file);
     c.image_size_2 = read_size(fsr, "image_width_2", "image_height_2", file);
+  } catch (const Error&) {
+    throw;
   } catch (const cv::Exception& e) {
+    throw IoError(where + ": the calibration file cannot be parsed: " + std::string(e.what()), file.string());
+  } catch (const std::exception& e) {
+    // OpenCV's parsers also let standard exceptions out on some malformed
+    // files (std::length_error from cv::FileStorage::open, found by fuzzing).
     throw IoError(where + ": the calibration file cannot be parsed: " + std::string(e.what()), file.string());
   }
   for (const auto k : required) {

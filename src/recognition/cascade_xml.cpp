@@ -1,11 +1,14 @@
 #include "horopter/recognition/cascade_xml.hpp"
 
+#include <cmath>
 #include <fstream>
+#include <limits>
 #include <string>
 
 #include <opencv2/core/persistence.hpp>
 
 #include "horopter/detail/atomic_file.hpp"
+#include "horopter/detail/storage_text.hpp"
 #include "horopter/error.hpp"
 
 namespace horopter::recognition {
@@ -108,6 +111,14 @@ std::vector<double> numbers(const cv::FileNode& n, const std::filesystem::path& 
   return v;
 }
 
+/// A number of a sequence that must be an integer an int holds (a feature
+/// index, a subset word, a rectangle coordinate): 1e300 or 0.5 is malformed.
+int whole(double v, const std::filesystem::path& file, const char* what) {
+  if (!(v == std::floor(v) && v >= std::numeric_limits<int>::lowest() && v <= std::numeric_limits<int>::max()))
+    bad(std::string("'") + what + "' holds a value that is not an integer of int range", file, std::to_string(v));
+  return static_cast<int>(v);
+}
+
 int integer(const cv::FileNode& n, const std::filesystem::path& file, const char* what) {
   if (!n.isInt()) bad(std::string("missing or non-integer '") + what + "'", file);
   return static_cast<int>(n);
@@ -115,14 +126,19 @@ int integer(const cv::FileNode& n, const std::filesystem::path& file, const char
 
 }  // namespace
 
-CascadeModel read_cascade_xml(const std::filesystem::path& file) {
+namespace {
+
+CascadeModel read_storage(const std::filesystem::path& file) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(file, ec)) bad("the cascade file does not exist", file);
+  horopter::detail::check_storage_text(file, "read_cascade_xml");  // NUL bytes crash OpenCV (docs/fuzzing.md)
   cv::FileStorage fs;
   try {
     if (!fs.open(file.string(), cv::FileStorage::READ)) bad("the file cannot be opened as an OpenCV storage", file);
   } catch (const cv::Exception& e) {
     bad("the file is not a valid OpenCV XML/YAML storage", file, e.err);
+  } catch (const std::exception& e) {  // OpenCV's parsers let std::length_error out on some files
+    bad("the file is not a valid OpenCV XML/YAML storage", file, e.what());
   }
   const cv::FileNode root = fs.getFirstTopLevelNode();
   if (root.empty() || !root.isMap()) bad("no cascade node", file);
@@ -169,11 +185,11 @@ CascadeModel read_cascade_xml(const std::filesystem::path& file) {
         bad("only stumps (one internal node, two leaves) are supported", file, std::to_string(nodes.size()) + " node values");
       if (nodes[0] != 0 || nodes[1] != -1) bad("a stump must have internalNodes '0 -1 ...'", file);
       Stump k;
-      k.feature = static_cast<int>(nodes[2]);
+      k.feature = whole(nodes[2], file, "internalNodes");
       if (m.type == CascadeFeatureType::Haar)
         k.threshold = static_cast<float>(nodes[3]);
       else
-        for (std::size_t j = 0; j < 8; ++j) k.subset[j] = static_cast<std::int32_t>(nodes[3 + j]);
+        for (std::size_t j = 0; j < 8; ++j) k.subset[j] = whole(nodes[3 + j], file, "internalNodes");
       k.left = static_cast<float>(leaves[0]);
       k.right = static_cast<float>(leaves[1]);
       st.weak.push_back(k);
@@ -191,15 +207,16 @@ CascadeModel read_cascade_xml(const std::filesystem::path& file) {
       for (const auto& rn : rects) {
         const auto v = numbers(rn, file, "rects");
         if (v.size() != 5) bad("a Haar rect is 'x y width height weight'", file);
-        f.rects[i++] = {cv::Rect(static_cast<int>(v[0]), static_cast<int>(v[1]), static_cast<int>(v[2]), static_cast<int>(v[3])),
+        f.rects[i++] = {cv::Rect(whole(v[0], file, "rects"), whole(v[1], file, "rects"), whole(v[2], file, "rects"), whole(v[3], file, "rects")),
                         static_cast<float>(v[4])};
       }
+      if (!fn["tilted"].empty() && !fn["tilted"].isInt()) bad("'tilted' is not an integer", file);
       f.tilted = !fn["tilted"].empty() && static_cast<int>(fn["tilted"]) != 0;
       m.haar.push_back(f);
     } else {
       const auto v = numbers(fn["rect"], file, "rect");
       if (v.size() != 4) bad("an LBP feature rect is 'x y block_width block_height'", file);
-      m.lbp.push_back({cv::Rect(static_cast<int>(v[0]), static_cast<int>(v[1]), static_cast<int>(v[2]), static_cast<int>(v[3]))});
+      m.lbp.push_back({cv::Rect(whole(v[0], file, "rect"), whole(v[1], file, "rect"), whole(v[2], file, "rect"), whole(v[3], file, "rect"))});
     }
   }
   try {
@@ -208,6 +225,20 @@ CascadeModel read_cascade_xml(const std::filesystem::path& file) {
     bad(e.message(), file, e.value());
   }
   return m;
+}
+
+}  // namespace
+
+CascadeModel read_cascade_xml(const std::filesystem::path& file) {
+  // The nodes' accessors may throw too (cv::Exception on a node of another
+  // type): every exception of OpenCV's becomes the reader's IoError.
+  try {
+    return read_storage(file);
+  } catch (const Error&) {
+    throw;
+  } catch (const std::exception& e) {
+    bad("the file is not a valid OpenCV XML/YAML storage", file, e.what());
+  }
 }
 
 }  // namespace horopter::recognition

@@ -3,10 +3,14 @@
 #include <algorithm>
 #include <bit>
 #include <cctype>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
+#include <system_error>
 
 #include "horopter/error.hpp"
 
@@ -92,7 +96,8 @@ TriangleMesh load_off(const std::string& path) {
     if (!(body >> v.x() >> v.y() >> v.z())) throw IoError("off: file is truncated in the vertex list", path);
   for (long f = 0; f < nf; ++f) {
     int k = 0;
-    if (!(body >> k) || k < 3) throw IoError("off: bad face", path, std::to_string(f));
+    // k indices take at least 2k bytes of text ("0 "): a larger k is malformed (not std::bad_alloc).
+    if (!(body >> k) || k < 3 || static_cast<long double>(k) * 2 > text) throw IoError("off: bad face", path, std::to_string(f));
     std::vector<int> idx(static_cast<std::size_t>(k));
     for (int& i : idx)
       if (!(body >> i)) throw IoError("off: file is truncated in the face list", path);
@@ -120,6 +125,7 @@ TriangleMesh load_ply(const std::string& path) {
     } else if (kw == "element") {
       Element e;
       ls >> e.name >> e.count;
+      if (e.count < 0) throw IoError("ply: bad element count", path, e.name + " " + std::to_string(e.count));
       elems.push_back(e);
     } else if (kw == "property") {
       if (elems.empty()) throw IoError("ply: property before any element", path);
@@ -140,6 +146,29 @@ TriangleMesh load_ply(const std::string& path) {
   if (format != "ascii" && format != "binary_little_endian" && format != "binary_big_endian")
     throw IoError("ply: unknown format", path, format);
   const bool ascii = format == "ascii", big = format == "binary_big_endian";
+  // The counts' budget, before anything is allocated: a row takes at least
+  // one byte a value in ASCII and its properties' sizes in binary (a list at
+  // least its count), so a header that claims more rows than the rest of the
+  // file can hold is malformed (not a loop over 1e12 rows or std::bad_alloc).
+  {
+    std::error_code ec;
+    const auto total = std::filesystem::file_size(path, ec);
+    const auto at = in.tellg();
+    const long double rest = ec || at < 0 ? 0.0L : static_cast<long double>(total) - static_cast<long double>(at);
+    long double need = 0;
+    for (const auto& e : elems) {
+      long double row = 0;
+      for (const auto& p : e.props) row += ascii ? 1 : type_size(p.count_type.empty() ? p.type : p.count_type);
+      if (e.count > 0 && !(row > 0))
+        throw IoError("ply: an element with rows but no properties (or a property of unknown type)", path,
+                      e.name + " " + std::to_string(e.count));
+      need += row * static_cast<long double>(e.count);
+    }
+    if (need > rest)
+      throw IoError("ply: the element counts are more than the file can hold", path,
+                    std::to_string(static_cast<long long>(std::min(need, 9e18L))) + " bytes needed, " +
+                        std::to_string(static_cast<long long>(rest)) + " after the header");
+  }
   TriangleMesh m;
   auto read = [&](const std::string& type) -> double {
     if (!ascii) return read_binary(in, type, big, path);
@@ -160,10 +189,15 @@ TriangleMesh load_ply(const std::string& path) {
       for (std::size_t k = 0; k < e.props.size(); ++k) {
         const auto& p = e.props[k];
         if (!p.count_type.empty()) {
-          const long n = static_cast<long>(read(p.count_type));
-          if (n < 0 || n > 1000) throw IoError("ply: bad list length", path, std::to_string(n));
-          std::vector<int> vals(static_cast<std::size_t>(n));
-          for (int& x : vals) x = static_cast<int>(read(p.type));
+          const double c = read(p.count_type);
+          if (!(c >= 0 && c <= 1000 && c == std::floor(c))) throw IoError("ply: bad list length", path, std::to_string(c));
+          std::vector<int> vals(static_cast<std::size_t>(c));
+          for (int& x : vals) {
+            const double v = read(p.type);  // an index: an integer that an int holds
+            if (!(std::abs(v) <= std::numeric_limits<int>::max() && v == std::floor(v)))
+              throw IoError("ply: a list value is not an integer of int range", path, std::to_string(v));
+            x = static_cast<int>(v);
+          }
           if (e.name == "face" && (p.name == "vertex_indices" || p.name == "vertex_index")) idx = vals;
         } else {
           const double x = read(p.type);

@@ -482,8 +482,15 @@ struct Reader {
     for (const auto& k : spec.kidnaps) skipped += k.skip;
     const double dur = keys.back().t - keys.front().t - skipped;
     if (!(dur >= 0)) n.at("kidnaps").fail("skip more time than the trajectory lasts");
-    const int def_frames = static_cast<int>(std::floor(dur * spec.fps + 1e-9)) + 1;
-    spec.frames = n.integer("frames", def_frames, 1, 10000000);
+    // duration x fps + 1 frames, checked against the frame limit before it
+    // is converted to int (fps 1e12 or a keyframe at t = 1e300 overflowed it).
+    constexpr int kMaxFrames = 10000000;
+    const double all_frames = std::floor(dur * spec.fps + 1e-9) + 1;
+    if (!n.has("frames") && !(all_frames <= kMaxFrames))
+      n.fail("lasts more than " + std::to_string(kMaxFrames) + " frames at its fps (duration x fps + 1 = " +
+             std::to_string(all_frames) + "); give \"frames\" or a lower fps");
+    const int def_frames = all_frames <= kMaxFrames ? static_cast<int>(all_frames) : kMaxFrames;
+    spec.frames = n.integer("frames", def_frames, 1, kMaxFrames);
     for (std::size_t i = 0; i < spec.kidnaps.size(); ++i)
       if (spec.kidnaps[i].frame >= spec.frames)
         n.at("kidnaps").item(i).at("frame").fail("must be a frame of the sequence (< " + std::to_string(spec.frames) + ")");

@@ -5,12 +5,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <system_error>
 
 #include <nlohmann/json.hpp>
 #include <opencv2/core/eigen.hpp>
@@ -115,6 +117,17 @@ cv::Mat read_pfm(const std::string& path) {
   in >> magic >> w >> h >> scale;
   in.get();
   if (magic != "Pf" || w <= 0 || h <= 0 || scale >= 0) throw IoError("read_pfm: not a little-endian one-channel PFM file", path);
+  // The size's budget, before the image is allocated: the project's 2^26
+  // pixels an image, and no more pixels than the file holds.
+  const std::uint64_t pixels = static_cast<std::uint64_t>(w) * static_cast<std::uint64_t>(h);
+  if (pixels > (std::uint64_t{1} << 26))
+    throw IoError("read_pfm: the image is larger than the budget of 2^26 pixels (8192 x 8192)", path,
+                  std::to_string(w) + "x" + std::to_string(h));
+  std::error_code ec;
+  const auto total = std::filesystem::file_size(path, ec);
+  const auto at = in.tellg();
+  if (ec || at < 0 || static_cast<std::uint64_t>(at) + pixels * sizeof(float) > total)
+    throw IoError("read_pfm: the file is truncated", path, std::to_string(w) + "x" + std::to_string(h));
   cv::Mat m(h, w, CV_32F);
   for (int y = h - 1; y >= 0; --y)
     if (!in.read(reinterpret_cast<char*>(m.ptr<float>(y)), static_cast<std::streamsize>(w * sizeof(float))))

@@ -14,6 +14,7 @@
 #include <fstream>
 #include <iomanip>
 #include <numbers>
+#include <system_error>
 #include <sstream>
 
 namespace horopter::slam {
@@ -283,6 +284,17 @@ FilterSnapshot load_map(const std::string& path) {
     throw IoError("load_map: the covariance size differs from the state's (head + features)", path,
                   std::to_string(n) + " vs " + std::to_string(dim) + " for " + std::to_string(s.features.size()) +
                       " features");
+  // The n x n doubles must be in the file before they are allocated: a
+  // 1 MB file of small version-1 features implies n = 78000 (48 GB).
+  {
+    std::error_code ec;
+    const auto total = std::filesystem::file_size(path, ec);
+    const auto at = is.tellg();
+    const long double need = static_cast<long double>(sizeof(double)) * n * n;
+    if (ec || at < 0 || static_cast<long double>(at) + need > static_cast<long double>(total))
+      throw IoError("load_map: the map file is truncated (shorter than its covariance)", path,
+                    std::to_string(n) + "x" + std::to_string(n));
+  }
   s.covariance.resize(n, n);
   is.read(reinterpret_cast<char*>(s.covariance.data()), static_cast<std::streamsize>(sizeof(double)) * n * n);
   if (!is) throw IoError("load_map: the map file is truncated", path);

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <functional>
 #include <string>
+#include <utility>
 
 #include <gtest/gtest.h>
 
@@ -165,4 +166,27 @@ TEST(CameraStereoCalibration, BadFilesAndCalibrationsThrow) {
   EXPECT_THROW((void)stereo_calibration(verged_rig(), 0, 5), InvalidArgument);
   EXPECT_EQ(message_of([&] { (void)stereo_calibration(verged_rig(), 1, 1); }),
             "camera::stereo_calibration: the two cameras must differ (1)");
+}
+
+// Found by fuzzing (fuzz/corpus/stereo_calibration/): rows: 100000, cols:
+// 100000 made OpenCV allocate 80 GB before it found one value; a NUL byte in
+// a YAML sequence made cv::FileStorage::open throw std::length_error, which
+// no catch of cv::Exception caught, and NUL bytes in an XML file crashed it.
+// All are IoErrors now.
+TEST(CameraStereoCalibration, FuzzFindingsAreIoErrors) {
+  const fs::path p = temp("fuzz.yml");
+  write_text(p, "%YAML:1.0\n---\nM1: !!opencv-matrix\n   rows: 100000\n   cols: 100000\n   dt: d\n   data: [ 1.0 ]\n");
+  EXPECT_EQ(message_of<IoError>([&] { (void)read_stereo_calibration(p); }),
+            "camera::read_stereo_calibration: the entry is not a matrix of 1 to 16 rows and columns (M1 100000x100000) [file: " +
+                p.string() + "]");
+  // NUL bytes, on which OpenCV 4.6's parsers throw std::length_error or crash
+  // (SIGSEGV), are refused before OpenCV sees the file.
+  const fs::path corpus = fs::path(HOROPTER_TEST_DATA_DIR) / "../../fuzz/corpus/stereo_calibration";
+  for (const auto& [name, offset] : {std::pair{"finding_length_error_in_open.yml", 702}, {"finding_opencv_segv_nul_bytes.xml", 14}}) {
+    const fs::path f = corpus / name;
+    ASSERT_TRUE(fs::exists(f)) << f;
+    EXPECT_EQ(message_of<IoError>([&] { (void)read_stereo_calibration(f); }),
+              "camera::read_stereo_calibration: the file is not text (a NUL byte at offset " + std::to_string(offset) +
+                  ") [file: " + f.string() + "]");
+  }
 }

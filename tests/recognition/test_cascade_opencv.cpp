@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <random>
 
 #include <opencv2/core/ocl.hpp>
@@ -284,5 +285,37 @@ TEST(CascadeOpenCV, MalformedFilesAreIoErrors) {
   outside.replace(outside.find("1 2 3 4"), 7, "1 2");
   EXPECT_NE(test_util::error_of<horopter::IoError>([&] { (void)read_cascade_xml(write("index.xml", outside)); }).what.find("out of range"),
             std::string::npos);
+  fs::remove_all(dir);
+}
+
+// Found by fuzzing (fuzz/corpus/cascade_xml/, stereo_calibration/): numbers
+// converted to int without a range check (a feature index of 1e300:
+// undefined behaviour), and NUL bytes, on which OpenCV 4.6's FileStorage
+// parser crashes, are IoErrors before any conversion or parse.
+TEST(CascadeOpenCV, OutOfRangeNumbersAndNulBytesAreIoErrors) {
+  const fs::path dir = fs::temp_directory_path() / "horopter_cascade_fuzz";
+  fs::create_directories(dir);
+  auto what_of = [&](const std::string& text) {
+    const fs::path p = dir / "c.xml";
+    { std::ofstream(p, std::ios::binary) << text; }
+    return test_util::error_of<horopter::IoError>([&] { (void)read_cascade_xml(p); }).what;
+  };
+  const std::string cascade =
+      "<?xml version=\"1.0\"?>\n<opencv_storage><cascade><stageType>BOOST</stageType>"
+      "<featureType>HAAR</featureType><height>4</height><width>4</width><featureParams><maxCatCount>0</maxCatCount>"
+      "</featureParams><stages><_><stageThreshold>0.5</stageThreshold><weakClassifiers><_>"
+      "<internalNodes>0 -1 0 0.1</internalNodes><leafValues>1 2</leafValues></_>"
+      "</weakClassifiers></_></stages><features><_><rects><_>0 0 2 2 -1.</_><_>1 0 1 2 2.</_></rects></_></features>"
+      "</cascade></opencv_storage>";
+  std::string big = cascade;
+  big.replace(big.find("0 -1 0 0.1"), 10, "0 -1 1e300 0.1");
+  EXPECT_EQ(what_of(big).rfind("read_cascade_xml: 'internalNodes' holds a value that is not an integer of int range (", 0), 0u)
+      << what_of(big);
+  std::string rect = cascade;
+  rect.replace(rect.find("0 0 2 2 -1."), 11, "0 0 1e20 2 -1.");
+  EXPECT_EQ(what_of(rect).rfind("read_cascade_xml: 'rects' holds a value that is not an integer of int range (", 0), 0u);
+  std::string nul = cascade;
+  nul[30] = '\0';
+  EXPECT_EQ(what_of(nul).rfind("read_cascade_xml: the file is not text (a NUL byte at offset 30)", 0), 0u) << what_of(nul);
   fs::remove_all(dir);
 }

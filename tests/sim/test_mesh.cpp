@@ -69,6 +69,39 @@ TEST(SimMesh, BadFilesAreIoErrors) {
   std::filesystem::remove(p);
 }
 
+// Found by fuzzing (fuzz/corpus/mesh/bad_ply_*): a PLY element with a huge
+// count and no properties looped 1e12 times, a NaN list length or an index of
+// 1e20 was converted to an integer (undefined behaviour), and an OFF face of
+// 2e9 indices allocated 8 GB. Now IoErrors before anything is allocated.
+TEST(SimMesh, HeaderCountsAndListValuesAreCheckedBeforeUse) {
+  const auto p = std::filesystem::temp_directory_path() / ("horopter_sim_fuzz_" + std::to_string(::getpid()));
+  auto what_of = [&](const std::string& ext, const std::string& text) {
+    { std::ofstream(p.string() + ext, std::ios::binary) << text; }
+    try {
+      (void)load_mesh(p.string() + ext);
+    } catch (const horopter::IoError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no IoError");
+  };
+  const std::string head = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+                           "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n";
+  EXPECT_EQ(what_of(".ply", head + "3 0 1 2\n").find("no IoError"), 0u);  // the valid file loads
+  EXPECT_EQ(what_of(".ply", "ply\nformat ascii 1.0\nelement vertex 1000000000000\nend_header\n")
+                .rfind("ply: an element with rows but no properties (or a property of unknown type) (vertex 1000000000000)", 0),
+            0u);
+  EXPECT_EQ(what_of(".ply", "ply\nformat ascii 1.0\nelement vertex 1000000000000\nproperty float x\nend_header\n0\n")
+                .rfind("ply: the element counts are more than the file can hold (1000000000000 bytes needed, 2 after the header)", 0),
+            0u);
+  EXPECT_EQ(what_of(".ply", "ply\nformat ascii 1.0\nelement vertex -1\nend_header\n").rfind("ply: bad element count (vertex -1)", 0),
+            0u);
+  EXPECT_EQ(what_of(".ply", head + "3 0 1 1e20\n").rfind("ply: a list value is not an integer of int range", 0), 0u);
+  EXPECT_EQ(what_of(".ply", head + "2.5 0 1 2\n").rfind("ply: bad list length (2.5", 0), 0u);
+  EXPECT_EQ(what_of(".off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n2000000000 0 1 2\n").rfind("off: bad face (0)", 0), 0u);
+  std::filesystem::remove(p.string() + ".ply");
+  std::filesystem::remove(p.string() + ".off");
+}
+
 TEST(SimMesh, StanfordBunnyFromTheDataCache) {
   const std::string path = std::string(HOROPTER_DATA_CACHE) + "/sim/meshes/bunny.ply";
   if (!std::filesystem::exists(path)) {

@@ -151,3 +151,19 @@ TEST(SimSceneFile, PixelBudgetNamesTheCameraKey) {
                                             "\"supersampling\": 1", "\"supersampling\": 4"),
                                     "test.json", "."));
 }
+
+// Found by fuzzing (fuzz/corpus/scene_json/bad_fps_1e12.json): fps 1e12 or a
+// keyframe at t = 1e300 made duration x fps overflow the int frame count
+// (undefined behaviour; 0 frames in practice). Now an error naming the key.
+TEST(SimSceneFile, FrameCountBeyondTheLimitIsAnError) {
+  const auto [what, value] =
+      error_of<horopter::InvalidArgument>(replace(sim_test::small_scene(), "\"fps\": 10", "\"fps\": 1e12"));
+  EXPECT_EQ(value, "trajectory") << what;
+  EXPECT_NE(what.find("lasts more than 10000000 frames at its fps"), std::string::npos) << what;
+  const auto far = error_of<horopter::InvalidArgument>(
+      replace(sim_test::small_scene(), "{\"t\": 1, \"position\": [1, 0, 1.5]", "{\"t\": 1e300, \"position\": [1, 0, 1.5]"));
+  EXPECT_EQ(far.second, "trajectory") << far.first;
+  // With "frames" given the long default does not matter.
+  EXPECT_EQ(parse_scene(replace(sim_test::small_scene(), "\"fps\": 10", "\"fps\": 1e12, \"frames\": 3"), "test.json", ".").frames,
+            3);
+}

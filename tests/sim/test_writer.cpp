@@ -213,6 +213,23 @@ TEST(SimWriter, PfmRoundTrip) {
   const cv::Mat r = read_pfm((dir / "d.pfm").string());
   EXPECT_EQ(cv::norm(m, r, cv::NORM_INF), 0);
   EXPECT_THROW((void)read_pfm((dir / "none.pfm").string()), horopter::IoError);
+  // Found by fuzzing (fuzz/corpus/pfm/bad_huge.pfm): a header of 2e9 x 2e9
+  // was allocated (16 EB) before the data was read. Now the image budget and
+  // the file's length are checked first.
+  auto what_of = [&](const std::string& text) {
+    { std::ofstream(dir / "bad.pfm", std::ios::binary) << text; }
+    try {
+      (void)read_pfm((dir / "bad.pfm").string());
+    } catch (const horopter::IoError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no IoError");
+  };
+  EXPECT_EQ(what_of("Pf\n2000000000 2000000000\n-1.0\n12345678"),
+            "read_pfm: the image is larger than the budget of 2^26 pixels (8192 x 8192) (2000000000x2000000000) [file: " +
+                (dir / "bad.pfm").string() + "]");
+  EXPECT_EQ(what_of("Pf\n8192 8192\n-1.0\n12345678"),
+            "read_pfm: the file is truncated (8192x8192) [file: " + (dir / "bad.pfm").string() + "]");
   fs::remove_all(dir);
 }
 
@@ -345,5 +362,26 @@ TEST(SimWriter, ObjectsLightsCommandsAndSkewKey) {
     EXPECT_NEAR(cv::Mat(b.t() * F * a).at<double>(0, 0), 0.0, 1e-9);
   }
   EXPECT_NO_THROW((void)horopter::camera::read_stereo_calibration((dir / "calib.yml").string()));
+  fs::remove_all(dir);
+}
+
+// Found while fuzzing the record readers (fuzz/corpus/sequence_files/
+// bad_lights_int_overflow.csv): a light or object number beyond int was
+// narrowed silently (99999999999 became 1215752191). Now an IoError naming
+// the line.
+TEST(SimWriter, RecordIntegersBeyondIntAreErrors) {
+  const fs::path dir = scratch("records_int");
+  fs::create_directories(dir);
+  const fs::path p = dir / "lights.csv";
+  { std::ofstream(p) << "frame,t,light,kind,x,y,z,intensity\n0,0,99999999999,point,1,2,3,0.25\n"; }
+  try {
+    (void)horopter::camera::read_lights_csv(p);
+    ADD_FAILURE() << "the file was read";
+  } catch (const horopter::IoError& e) {
+    EXPECT_EQ(std::string(e.what()), "read_lights_csv: line 2: '99999999999' is out of the range of int (0,0,99999999999,point,1,2,3,0.25) [file: " +
+                                         p.string() + "]");
+  }
+  { std::ofstream(p) << "frame,t,light,kind,x,y,z,intensity\n0,0,2147483647,point,1,2,3,0.25\n"; }
+  EXPECT_EQ(horopter::camera::read_lights_csv(p).at(0).light, 2147483647);
   fs::remove_all(dir);
 }

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
 
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <iterator>
@@ -285,4 +286,46 @@ TEST(SlamIo, CovarianceSizeMustMatchTheState) {
   expect_rejected(5, 25, "5 vs " + std::to_string(n) + " for 6 features");
   expect_rejected(n - 1, static_cast<std::size_t>(n - 1) * (n - 1), std::to_string(n - 1) + " vs ");
   EXPECT_NO_THROW((void)load_map(good));
+}
+
+// Found by reading the loader while fuzzing it (fuzz/slam_map.cpp): the
+// covariance size was checked against the state but not against the file,
+// so 160 KB of small version-1 features implied a 12012 x 12012 covariance
+// (1.1 GB) that was allocated before the file was found short. Now an
+// IoError before the allocation.
+TEST(SlamIo, CovarianceLongerThanTheFileIsRefusedBeforeAllocating) {
+  const std::string p = scratch("long_cov.bin").string();
+  constexpr int kFeatures = 2000;
+  {
+    std::ofstream o(p, std::ios::binary);
+    auto put = [&](auto v) { o.write(reinterpret_cast<const char*>(&v), sizeof v); };
+    o.write("HOROPTER-SLAM-MAP", 18);  // with its NUL
+    put(std::uint32_t{1});             // version 1: no patch centre or pose
+    put(std::int32_t{1});              // Variant::ErrorState: 13 parameters, 12 covariance coordinates
+    put(std::int64_t{0});
+    put(std::int32_t{0});
+    put(std::int32_t{13});
+    for (int i = 0; i < 13; ++i) put(i == 3 ? 1.0 : 0.0);
+    put(std::int32_t{kFeatures});
+    for (int k = 0; k < kFeatures; ++k) {
+      put(std::int32_t{k});
+      put(std::int32_t{1});  // inverse depth: 6 coordinates
+      put(std::int32_t{12 + 6 * k});
+      for (int i = 0; i < 6; ++i) put(0.0);
+      put(std::int32_t{0});
+      put(std::int32_t{0});
+      put(std::int64_t{0});
+      put(std::int32_t{0});  // an empty patch
+    }
+    put(std::int32_t{12 + 6 * kFeatures});
+    for (int i = 0; i < 100; ++i) put(0.0);
+  }
+  try {
+    (void)load_map(p);
+    ADD_FAILURE() << "the map loaded";
+  } catch (const horopter::IoError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "load_map: the map file is truncated (shorter than its covariance) (12012x12012) [file: " + p + "]");
+  }
+  fs::remove(p);
 }
