@@ -44,7 +44,8 @@ double read_binary(std::istream& in, const std::string& t, bool big, const std::
   unsigned char b[8];
   if (n == 0) throw IoError("ply: unknown property type", path, t);
   if (!in.read(reinterpret_cast<char*>(b), n)) throw IoError("ply: file is truncated", path);
-  if (big != (std::endian::native == std::endian::big)) std::reverse(b, b + n);
+  if (big != (std::endian::native == std::endian::big))  // a loop: GCC 12 -O3 warns falsely on std::reverse here
+    for (int i = 0; i < n / 2; ++i) std::swap(b[i], b[n - 1 - i]);
   auto as = [&](auto v) { std::memcpy(&v, b, sizeof v); return static_cast<double>(v); };
   if (t == "char" || t == "int8") return as(std::int8_t{});
   if (t == "uchar" || t == "uint8") return as(std::uint8_t{});

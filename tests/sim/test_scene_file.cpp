@@ -167,3 +167,12 @@ TEST(SimSceneFile, FrameCountBeyondTheLimitIsAnError) {
   EXPECT_EQ(parse_scene(replace(sim_test::small_scene(), "\"fps\": 10", "\"fps\": 1e12, \"frames\": 3"), "test.json", ".").frames,
             3);
 }
+
+// Found by fuzzing (fuzz/corpus/options_json/finding_number_overflow.json):
+// a number beyond double is nlohmann's out_of_range, not a parse_error, and
+// left every JSON reader (scene, options, --config) as an uncaught exception.
+TEST(SimSceneFile, NumberBeyondDoubleIsAnIoError) {
+  const auto [what, value] = error_of<horopter::IoError>(replace(sim_test::small_scene(), "\"fps\": 10", "\"fps\": 1e400"));
+  EXPECT_NE(what.find(": malformed JSON: [json.exception.out_of_range.406] number overflow parsing '1e400'"), std::string::npos)
+      << what;
+}

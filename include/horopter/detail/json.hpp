@@ -59,7 +59,8 @@ inline std::string line_column(const std::string& text, std::size_t byte) {
 }
 
 /// Parses text; a syntax error throws IoError("<document>: malformed JSON at
-/// line L, column C: ...", file, "line L, column C").
+/// line L, column C: ...", file, "line L, column C"), a number too large for
+/// a double IoError("<document>: malformed JSON: ... number overflow ...", file).
 inline Json parse_json(const std::string& text, const std::string& document, const std::string& file) {
   try {
     return Json::parse(text);
@@ -68,6 +69,10 @@ inline Json parse_json(const std::string& text, const std::string& document, con
     const std::size_t at = e.byte > 0 ? e.byte - 1 : 0;
     throw IoError(document + ": malformed JSON at " + line_column(text, at) + ": " + e.what(), file,
                   line_column(text, at));
+  } catch (const Json::exception& e) {
+    // A number beyond double (1e400) is out_of_range.406, not a parse_error
+    // (found by fuzzing: docs/fuzzing.md).
+    throw IoError(document + ": malformed JSON: " + e.what(), file);
   }
 }
 
