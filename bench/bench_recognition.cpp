@@ -91,18 +91,25 @@ recognition::DetectorOptions options() {
   return o;
 }
 
-void BM_DetectStereoBand(benchmark::State& state) {
-  const Fixture& f = fixture();
-  recognition::CascadeDetector det("haarcascade_frontalface_default", options());
+/// Times detect_stereo on one pair (left image whole, right image along the
+/// epipolar bands) and reports the left detections and the pairs.
+void time_detect_stereo(benchmark::State& state, recognition::CascadeDetector& det, const cv::Mat& left_image,
+                        const cv::Mat& right_image, const camera::Rigd& rig) {
   std::size_t pairs = 0, left = 0;
   for (auto _ : state) {
-    const auto r = det.detect_stereo(f.left, f.right, f.rig);
+    const auto r = det.detect_stereo(left_image, right_image, rig);
     pairs = r.pairs.size();
     left = r.left.size();
     benchmark::DoNotOptimize(pairs);
   }
   state.counters["left"] = double(left);
   state.counters["pairs"] = double(pairs);
+}
+
+void BM_DetectStereoBand(benchmark::State& state) {
+  const Fixture& f = fixture();
+  recognition::CascadeDetector det("haarcascade_frontalface_default", options());
+  time_detect_stereo(state, det, f.left, f.right, f.rig);
 }
 BENCHMARK(BM_DetectStereoBand)->Name("recognition/detect_stereo_band")->Unit(benchmark::kMillisecond);
 
@@ -181,15 +188,7 @@ recognition::DetectorOptions pair_options() {
 void detect_pair(benchmark::State& state, const std::string& cascade) {
   const TourPair& p = tour_pair();
   recognition::CascadeDetector det(cascade, pair_options());
-  std::size_t pairs = 0, left = 0;
-  for (auto _ : state) {
-    const auto r = det.detect_stereo(p.left, p.right, p.rig);
-    pairs = r.pairs.size();
-    left = r.left.size();
-    benchmark::DoNotOptimize(pairs);
-  }
-  state.counters["left"] = double(left);
-  state.counters["pairs"] = double(pairs);
+  time_detect_stereo(state, det, p.left, p.right, p.rig);
 }
 
 void BM_PosterPair(benchmark::State& state) { detect_pair(state, HOROPTER_POSTER_CASCADE); }
