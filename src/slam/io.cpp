@@ -307,8 +307,7 @@ FilterSnapshot load_map(const std::string& path) {
       l.offset = get<std::int32_t>(is, path);
       for (int i = 0; i < 3; ++i) l.centre[i] = get<double>(is, path);
       for (int i = 0; i < 9; ++i) l.frame.data()[i] = get<double>(is, path);
-      if (!l.centre.allFinite() || !l.frame.allFinite() ||
-          !((l.frame.transpose() * l.frame - Mat3::Identity()).cwiseAbs().maxCoeff() <= 1e-9) || !(l.frame.determinant() > 0))
+      if (!l.centre.allFinite() || !is_landmark_frame(l.frame))
         throw IoError("load_map: a landmark is not finite or its normal frame is not a rotation", path, std::to_string(l.id));
       l.times_matched = get<std::int32_t>(is, path);
       l.last_matched = get<std::int64_t>(is, path);

@@ -55,6 +55,11 @@ Mat3 retract_frame(const Mat3& frame, const Eigen::Vector2d& delta) {
   return out;
 }
 
+bool is_landmark_frame(const Mat3& frame) {
+  return frame.allFinite() && (frame.transpose() * frame - Mat3::Identity()).cwiseAbs().maxCoeff() <= 1e-9 &&
+         frame.determinant() > 0;
+}
+
 LandmarkLinearisation linearise_landmark(Variant var, const VecX& head_x, const Vec3& centre_world,
                                          const Mat3& frame_world, const LandmarkObservation& z) {
   LandmarkLinearisation L;

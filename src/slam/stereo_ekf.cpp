@@ -141,8 +141,7 @@ void StereoEkf::validate_snapshot(const FilterSnapshot& s) const {
     if (!ids.insert(l.id).second || l.id < 0 || l.id >= s.next_landmark_id)
       throw InvalidArgument("StereoEkf: snapshot landmark ids are invalid", {}, std::to_string(l.id));
     if (l.label.empty()) throw InvalidArgument("StereoEkf: snapshot landmark has no label", {}, std::to_string(l.id));
-    if (!l.centre.allFinite() || !l.frame.allFinite() ||
-        !((l.frame.transpose() * l.frame - Mat3::Identity()).cwiseAbs().maxCoeff() <= 1e-9) || !(l.frame.determinant() > 0))
+    if (!l.centre.allFinite() || !is_landmark_frame(l.frame))
       throw InvalidArgument("StereoEkf: snapshot landmark is not finite or its frame is not a rotation", {}, std::to_string(l.id));
     blocks.emplace_back(l.offset, kLandmarkDim);
   }
@@ -227,15 +226,31 @@ void StereoEkf::predict(double dt) {
   timings_.predict_us = us_since(t0);
 }
 
-int StereoEkf::index_of(int id) const {
-  for (std::size_t k = 0; k < features_.size(); ++k)
-    if (features_[k].id == id) return static_cast<int>(k);
+namespace {
+/// Index of the element with this id in a list of features or landmarks, or -1.
+template <class List>
+int index_by_id(const List& list, int id) {
+  for (std::size_t k = 0; k < list.size(); ++k)
+    if (list[k].id == id) return static_cast<int>(k);
   return -1;
 }
+}  // namespace
+
+int StereoEkf::index_of(int id) const { return index_by_id(features_, id); }
 
 const Feature* StereoEkf::find_feature(int id) const {
   const int k = index_of(id);
   return k < 0 ? nullptr : &features_[k];
+}
+
+MatX StereoEkf::append_block(const MatX& Jh) {
+  const int d = static_cast<int>(Jh.rows());
+  reserve(n_ + d);
+  // New rows (n_.. n_+d) x the columns before them: [Jh P_hh | Jh P_h,f]
+  const MatX Phh = sym_block(0, nh_);
+  P_.block(n_, 0, d, nh_) = Jh * Phh;
+  if (n_ > nh_) P_.block(n_, nh_, d, n_ - nh_) = (P_.block(nh_, 0, n_ - nh_, nh_) * Jh.transpose()).transpose();
+  return Phh;
 }
 
 std::optional<int> StereoEkf::add_feature(const Vec3& point_head, const Mat3& cov_head, Patch patch,
@@ -261,11 +276,7 @@ std::optional<int> StereoEkf::add_feature(const Vec3& point_head, const Mat3& co
   const int d = feature_dim(ft);
   const MatX Jhd = Jh.topRows(d);
   const MatX Jpd = Jp.topRows(d);
-  reserve(n_ + d);
-  // New rows (n_.. n_+d) x all columns: [Jh P_hh | Jh P_h,f | P_yy]
-  const MatX Phh = sym_block(0, nh_);
-  P_.block(n_, 0, d, nh_) = Jhd * Phh;
-  if (n_ > nh_) P_.block(n_, nh_, d, n_ - nh_) = (P_.block(nh_, 0, n_ - nh_, nh_) * Jhd.transpose()).transpose();
+  const MatX Phh = append_block(Jhd);
   P_.block(n_, n_, d, d) = Jhd * Phh * Jhd.transpose() + Jpd * cov_head * Jpd.transpose();
   Feature f;
   f.id = next_id_++;
@@ -628,11 +639,7 @@ std::vector<int> StereoEkf::consensus(const std::vector<StereoObservation>& obse
 
 // ---- landmarks ----
 
-int StereoEkf::landmark_index_of(int id) const {
-  for (std::size_t k = 0; k < landmarks_.size(); ++k)
-    if (landmarks_[k].id == id) return static_cast<int>(k);
-  return -1;
-}
+int StereoEkf::landmark_index_of(int id) const { return index_by_id(landmarks_, id); }
 
 const MapLandmark* StereoEkf::find_landmark(int id) const {
   const int k = landmark_index_of(id);
@@ -680,10 +687,7 @@ std::optional<int> StereoEkf::add_landmark(const LandmarkObservation& z) {
   landmark_from_observation(opt_.variant, head_, z, l.centre, l.frame, &Jh, &Jz);
   const int d = kLandmarkDim;
   const MatX Jhd = Jh;
-  reserve(n_ + d);
-  const MatX Phh = sym_block(0, nh_);
-  P_.block(n_, 0, d, nh_) = Jhd * Phh;
-  if (n_ > nh_) P_.block(n_, nh_, d, n_ - nh_) = (P_.block(nh_, 0, n_ - nh_, nh_) * Jhd.transpose()).transpose();
+  const MatX Phh = append_block(Jhd);
   const MatX Pyy = Jhd * Phh * Jhd.transpose() + Jz * z.covariance * Jz.transpose();
   P_.block(n_, n_, d, d) = 0.5 * (Pyy + Pyy.transpose());
   l.id = next_landmark_id_++;

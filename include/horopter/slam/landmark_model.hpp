@@ -69,6 +69,9 @@ Mat32 tangent_basis(const Vec3& n);
 Mat3 normal_frame(const Vec3& n);
 /// The frame after the tangent correction delta: Exp(n x (Q_12 delta)) Q.
 Mat3 retract_frame(const Mat3& frame, const Eigen::Vector2d& delta);
+/// Whether a stored landmark frame is finite and a rotation (QᵀQ = I within
+/// 1e-9 per entry, det Q > 0), as the map file and a snapshot must hold it.
+bool is_landmark_frame(const Mat3& frame);
 
 /// The linearised landmark measurement.
 struct LandmarkLinearisation {

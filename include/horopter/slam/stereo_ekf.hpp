@@ -301,6 +301,11 @@ class StereoEkf {
   int landmark_index_of(int id) const;
   /// Removes the block (off, d) from P and shifts the offsets after it.
   void erase_block(int off, int d);
+  /// Grows P by Jh.rows() rows and writes their cross-covariances with the
+  /// head and every block, Jh [P_hh | P_h,rest] (Jh: d x nh, the new block's
+  /// Jacobian with respect to the head); returns P_hh. The caller writes the
+  /// new block's own covariance at (n_, n_) and then adds d to n_.
+  MatX append_block(const MatX& Jh);
   MatX sym_block(int off, int size) const;
   void reserve(int n);
   void erase_feature_at(std::size_t k);
