@@ -1,7 +1,11 @@
 // stereo_landmarks: the stereo pipeline of Sec. 4.3 on real image pairs.
 //
-//   stereo_landmarks calibrate --pairs DIR [--board 9x6] [--square 0.025] --out calib.yml
+//   stereo_landmarks calibrate --pairs DIR [--board 9x6] [--square 0.025]
+//       [--left-names 'left*'] [--right-names 'right*'] [--max-rms 5] --out calib.yml
 //       chessboard calibration from DIR/left*.{jpg,png} + DIR/right*.{jpg,png}
+//       (MRPT-style names: --left-names '*_left' --right-names '*_right');
+//       paired by sorted name; an RMS above 2 px is a warning, above --max-rms
+//       an error (nothing written: mis-paired images give tens of pixels)
 //   stereo_landmarks match --calib calib.yml (--left L --right R | --left-dir DL --right-dir DR)
 //       [--roi x,y,w,h] [--points canny|corners] [--preset paper|middlebury] [--dmin 0 --dmax 63]
 //       [--window 11] [--sigma 0.5] [--share 0.9] --out DIR
@@ -12,6 +16,7 @@
 // The options: their defaults, then the --config file, then the command line
 // (--preset replaces the whole matcher, the matcher flags then change it).
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -36,14 +41,37 @@ using namespace horopter::stereo;
 
 namespace {
 
-std::vector<fs::path> images_with_prefix(const fs::path& dir, const std::string& prefix) {
+/// Shell-style match of a whole name: '*' any run of characters, '?' one.
+bool glob_match(const std::string& pattern, const std::string& name) {
+  std::size_t p = 0, n = 0, star = std::string::npos, mark = 0;
+  while (n < name.size()) {
+    if (p < pattern.size() && (pattern[p] == '?' || pattern[p] == name[n])) {
+      ++p;
+      ++n;
+    } else if (p < pattern.size() && pattern[p] == '*') {
+      star = p++;
+      mark = n;
+    } else if (star != std::string::npos) {
+      p = star + 1;
+      n = ++mark;
+    } else {
+      return false;
+    }
+  }
+  while (p < pattern.size() && pattern[p] == '*') ++p;
+  return p == pattern.size();
+}
+
+/// The images (.jpg, .jpeg, .png, any case) of `dir` whose name without the
+/// extension matches `stem_pattern` ("" or "*": every image), sorted by name.
+std::vector<fs::path> images_matching(const fs::path& dir, const std::string& stem_pattern) {
   std::vector<fs::path> out;
   if (!fs::is_directory(dir)) throw horopter::IoError("stereo_landmarks: not a folder", dir.string());
   for (const auto& e : fs::directory_iterator(dir)) {
-    const std::string n = e.path().filename().string();
     std::string ext = e.path().extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    if (e.is_regular_file() && n.rfind(prefix, 0) == 0 && (ext == ".jpg" || ext == ".png" || ext == ".jpeg"))
+    if (e.is_regular_file() && (ext == ".jpg" || ext == ".png" || ext == ".jpeg") &&
+        (stem_pattern.empty() || glob_match(stem_pattern, e.path().stem().string())))
       out.push_back(e.path());
   }
   std::sort(out.begin(), out.end());
@@ -76,6 +104,9 @@ cv::Rect parse_roi(const std::string& s, cv::Size size) {
 struct CalibrateOptions {
   std::string board = "9x6";  ///< inner corners WxH
   double square = 0.025;      ///< square size (unit of T)
+  std::string left_names = "left*";    ///< left images: pattern of the name without extension
+  std::string right_names = "right*";  ///< right images
+  double max_rms = 5.0;  ///< px: a stereo RMS above it is an error (above 2 px: a warning)
 };
 struct MatchOptions {
   std::string roi;            ///< x,y,w,h in the rectified left image ("": the whole image)
@@ -94,6 +125,9 @@ template <class P, class V>
 void visit_fields(P& p, V&& v) {
   v("board", p.board);
   v("square", p.square);
+  v("left_names", p.left_names);
+  v("right_names", p.right_names);
+  v("max_rms", p.max_rms);
 }
 template <class P, class V>
   requires std::is_same_v<std::remove_const_t<P>, MatchOptions>
@@ -119,15 +153,37 @@ int run_calibrate(const fs::path& dir, const CalibrateOptions& o, const fs::path
     throw horopter::InvalidArgument("stereo_landmarks: --board must be WxH", {}, o.board);
   const ChessboardOptions co{{bw, bh}, o.square, 0.0};
   validate(co);  // before any folder is listed or image read
-  const auto L = images_with_prefix(dir, "left"), R = images_with_prefix(dir, "right");
+  if (!(o.max_rms > 0) || !std::isfinite(o.max_rms))
+    throw horopter::InvalidArgument("stereo_landmarks: max_rms must be finite and > 0", {}, std::to_string(o.max_rms));
+  if (o.left_names == o.right_names)
+    throw horopter::InvalidArgument("stereo_landmarks: left_names and right_names must differ", {}, o.left_names);
+  const auto L = images_matching(dir, o.left_names), R = images_matching(dir, o.right_names);
   if (L.size() != R.size() || L.empty())
-    throw horopter::InvalidArgument("stereo_landmarks: the folder must hold as many left* as right* images", dir.string());
+    throw horopter::InvalidArgument("stereo_landmarks: the folder must hold as many left as right images (names '" + o.left_names +
+                                        "' and '" + o.right_names + "', without the extension)",
+                                    dir.string(), std::to_string(L.size()) + " left, " + std::to_string(R.size()) + " right");
   std::vector<std::pair<fs::path, fs::path>> pairs;
-  for (std::size_t i = 0; i < L.size(); ++i) pairs.emplace_back(L[i], R[i]);
+  for (std::size_t i = 0; i < L.size(); ++i) {
+    for (const auto& r : R)
+      if (r == L[i]) throw horopter::InvalidArgument("stereo_landmarks: an image matches both name patterns", r.string());
+    pairs.emplace_back(L[i], R[i]);
+  }
   const auto c = calibrate_chessboard(pairs, co);
   for (const auto& f : c.failures) std::cout << "left out: " << f.file.string() << ": " << f.reason << "\n";
-  std::cout << "calibrated from " << c.used.size() << " pairs: RMS " << c.rms << " px; baseline "
-            << cv::norm(c.calib.T) << "\n";
+  std::cout << "calibrated from " << c.used.size() << " pairs: RMS " << c.rms << " px (left alone " << c.rms_left
+            << ", right alone " << c.rms_right << "); baseline " << cv::norm(c.calib.T) << "\n";
+  // A stereo RMS far above each camera's own is what mis-paired images give
+  // (each camera calibrates well, the pairs disagree on R, T).
+  if (!(c.rms <= o.max_rms)) {
+    std::ostringstream m;
+    m << "stereo_landmarks: the stereo RMS reprojection error is above max_rms " << o.max_rms << " px (left alone "
+      << c.rms_left << " px, right alone " << c.rms_right
+      << " px); are the left and right images paired by name? Nothing written";
+    throw horopter::InvalidArgument(m.str(), dir.string(), std::to_string(c.rms));
+  }
+  if (c.rms > 2.0)
+    std::cerr << "stereo_landmarks: warning: the stereo RMS reprojection error is " << c.rms
+              << " px (above 2 px): check the board size, the pairing and the images\n";
   write_calibration(out, c.calib);
   std::cout << "wrote " << out.string() << "\n";
   return 0;
@@ -146,7 +202,7 @@ int run_match(const MatchFiles& io, const MatchOptions& o) {
     if (io.left.empty() || io.right.empty()) throw horopter::InvalidArgument("stereo_landmarks: give both --left and --right");
     pairs.emplace_back(io.left, io.right);
   } else {
-    const auto L = images_with_prefix(io.left_dir, ""), R = images_with_prefix(io.right_dir, "");
+    const auto L = images_matching(io.left_dir, ""), R = images_matching(io.right_dir, "");
     if (L.size() != R.size() || L.empty())
       throw horopter::InvalidArgument("stereo_landmarks: --left-dir and --right-dir must hold the same number of images");
     for (std::size_t i = 0; i < L.size(); ++i) pairs.emplace_back(L[i], R[i]);
@@ -154,6 +210,16 @@ int run_match(const MatchFiles& io, const MatchOptions& o) {
   if (o.points != "canny" && o.points != "corners")
     throw horopter::InvalidArgument("stereo_landmarks: points must be canny or corners", {}, o.points);
   validate(o.matcher);  // a bad matcher stops before anything is read or written
+  // The landmark options too: they are used after the first pair's files are written.
+  if (!(o.share > 0 && o.share <= 1))
+    throw horopter::InvalidArgument("stereo_landmarks: share must be in (0, 1]", {}, std::to_string(o.share));
+  if (!(o.plane_threshold > 0) || !std::isfinite(o.plane_threshold))
+    throw horopter::InvalidArgument("stereo_landmarks: plane_threshold must be finite and > 0", {},
+                                    std::to_string(o.plane_threshold));
+  if (!(o.sigma >= 0) || !std::isfinite(o.sigma))
+    throw horopter::InvalidArgument("stereo_landmarks: sigma must be finite and >= 0", {}, std::to_string(o.sigma));
+  if (o.max_corners < 1)
+    throw horopter::InvalidArgument("stereo_landmarks: max_corners must be >= 1", {}, std::to_string(o.max_corners));
   if (!fs::is_directory(io.out)) throw horopter::IoError("stereo_landmarks: the output folder does not exist", io.out.string());
   // Read every image first: a bad input stops before anything is written.
   std::vector<std::pair<cv::Mat, cv::Mat>> images;
@@ -164,7 +230,14 @@ int run_match(const MatchFiles& io, const MatchOptions& o) {
   Eigen::Matrix4d Q;
   for (int i = 0; i < 4; ++i)
     for (int j = 0; j < 4; ++j) Q(i, j) = rect.Q.at<double>(i, j);
-  const ZnccParams& zp = o.matcher;
+  // A disparity beyond the image width cannot match: clamp d_max to width - 1.
+  ZnccParams zp = o.matcher;
+  if (zp.d_max > calib.image_size->width - 1) {
+    std::cout << "note: dmax " << zp.d_max << " is beyond the image width; using " << calib.image_size->width - 1 << "\n";
+    zp.d_max = calib.image_size->width - 1;
+    if (zp.d_min > zp.d_max)
+      throw horopter::InvalidArgument("stereo_landmarks: dmin is beyond the image width", {}, std::to_string(zp.d_min));
+  }
   const cv::Rect roi = parse_roi(o.roi, *calib.image_size);
   if (roi.width <= 0 || roi.height <= 0 || (roi & cv::Rect(cv::Point(), *calib.image_size)) != roi)
     throw horopter::InvalidArgument("stereo_landmarks: --roi is empty or not inside the image", {}, o.roi);
@@ -210,6 +283,13 @@ int run_match(const MatchFiles& io, const MatchOptions& o) {
     std::cout << stem << ": " << pts.size() << " points, " << matches.size() << " matched (border " << st.border
               << ", no texture " << st.no_texture << ", low score " << st.low_score << ", at bound " << st.at_bound
               << ", not unique " << st.not_unique << ", left-right " << st.lr_failed << ")\n";
+    // A range that misses the true disparities leaves most points unmatched
+    // and piles the best scores at its bounds: say so (the output stays).
+    const std::size_t tried = pts.size() - st.border - st.no_texture;
+    if (tried >= 50 && (st.at_bound * 5 >= tried || matches.size() * 10 < tried))
+      std::cerr << "stereo_landmarks: warning: " << stem << ": " << st.at_bound << " of " << tried
+                << " textured points had their best score at a bound of the disparity range [" << zp.d_min << ", "
+                << zp.d_max << "] and " << matches.size() << " matched: the true disparities may lie outside it (--dmin, --dmax)\n";
     if (cloud.size() >= 3) {
       const auto g = landmark_geometry(cloud, o.share, o.plane_threshold);
       std::cout << "  centre of gravity " << g.centre_of_gravity.transpose() << "; covering sphere radius "
@@ -243,6 +323,11 @@ int main(int argc, char** argv) {
     cal->add_option("--pairs", pairs_dir, "Folder with left*.jpg|png and right*.jpg|png");
     cal->add_option("--board", opt.calibrate.board, "Inner corners WxH")->capture_default_str();
     cal->add_option("--square", opt.calibrate.square, "Square size (unit of T)")->capture_default_str();
+    cal->add_option("--left-names", opt.calibrate.left_names, "Left images: name without extension, * and ? wildcards")
+        ->capture_default_str();
+    cal->add_option("--right-names", opt.calibrate.right_names, "Right images: name without extension")->capture_default_str();
+    cal->add_option("--max-rms", opt.calibrate.max_rms, "Largest stereo RMS reprojection error accepted (px)")
+        ->capture_default_str();
     cal->add_option("--out", calib_out, "Calibration file to write (.yml or .xml)");
     MatchFiles io;
     MatchOptions& o = opt.match;

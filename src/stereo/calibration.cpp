@@ -174,9 +174,14 @@ ChessboardCalibration calibrate_chessboard(
     pts_r.push_back(std::move(*c[1]));
     out.used.push_back(i);
   }
-  if (out.used.size() < 3)
-    throw InvalidArgument("calibrate_chessboard: fewer than 3 usable chessboard pairs", {},
-                          std::to_string(out.used.size()));
+  if (out.used.size() < 3) {
+    // The reasons are what the user needs now: in the message, one per pair.
+    std::string why;
+    for (const auto& f : out.failures) why += "; " + f.file.filename().string() + ": " + f.reason;
+    throw InvalidArgument("calibrate_chessboard: fewer than 3 usable chessboard pairs of " + std::to_string(pairs.size()) +
+                              why,
+                          {}, std::to_string(out.used.size()));
+  }
 
   std::vector<cv::Point3f> board;
   for (int r = 0; r < opt.board.height; ++r)

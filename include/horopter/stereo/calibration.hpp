@@ -111,7 +111,8 @@ struct ChessboardCalibration {
 /// (CALIB_USE_INTRINSIC_GUESS) and cv::stereoRectify. Pairs whose images are
 /// missing, of another size than the first readable pair, or without a
 /// detected board are reported in failures and left out.
-/// @throws horopter::InvalidArgument bad options (validate()), fewer than 3 usable pairs.
+/// @throws horopter::InvalidArgument bad options (validate()), fewer than 3 usable
+///   pairs (the message names each pair left out and why).
 [[nodiscard]] ChessboardCalibration calibrate_chessboard(
     const std::vector<std::pair<std::filesystem::path, std::filesystem::path>>& pairs,
     const ChessboardOptions& options = {});
