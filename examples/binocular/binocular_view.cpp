@@ -8,12 +8,15 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <numbers>
+#include <string>
 #include <type_traits>
+#include <utility>
 
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -102,6 +105,11 @@ int main(int argc, char** argv) {
         ->check(CLI::PositiveNumber);
     app.add_option("--out", out, "output folder (created)");
     app.parse(argc, argv);
+    for (const auto& [name, v] : {std::pair<const char*, double>{"focal", c.focal}, {"cx", c.cx}, {"cy", c.cy},
+                                  {"baseline", c.baseline}, {"doffs", c.doffs}, {"disparity_scale", c.disparity_scale},
+                                  {"fixation_depth", c.fixation_depth}})
+      if (!std::isfinite(v))
+        throw InvalidArgument(std::string("binocular_view: ") + name + " must be finite", {}, std::to_string(v));
     if (!(c.disparity_scale > 0)) throw InvalidArgument("binocular_view: disparity_scale must be > 0", {}, std::to_string(c.disparity_scale));
     // Every option's range before any file is read or written (docs/inputs.md).
     if (c.grid_bins < 1 || c.grid_bins > kMaxGridBins)

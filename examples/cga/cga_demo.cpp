@@ -19,6 +19,7 @@
 
 #include "horopter/cga.hpp"
 #include "horopter/detail/atomic_file.hpp"
+#include "horopter/detail/program_main.hpp"
 
 using namespace horopter::cga;
 
@@ -52,7 +53,7 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  try {
+  return horopter::detail::guarded_main("cga_demo", [&]() -> int {
     std::filesystem::create_directories(out);
 
     report << "1. Two spheres meet in a circle (IPNS s1^s2, Table 1)\n";
@@ -123,9 +124,6 @@ int main(int argc, char** argv) {
     write_atomically(out / "demo_summary.txt", report.str());
     std::cout << report.str();
     std::cout << "wrote " << (out / "demo_summary.txt").string() << " and " << (out / "motor_path.csv").string() << "\n";
-  } catch (const std::exception& e) {
-    std::cerr << "cga_demo: " << e.what() << "\n";
-    return 1;
-  }
-  return failures == 0 ? 0 : 1;
+    return failures == 0 ? 0 : 1;
+  });
 }

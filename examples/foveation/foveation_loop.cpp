@@ -24,6 +24,7 @@
 
 #include "foveation_loop.hpp"
 #include "horopter/detail/atomic_file.hpp"
+#include "horopter/detail/program_main.hpp"
 #include "horopter/foveation/window.hpp"
 #include "horopter/sim/simulator.hpp"
 
@@ -72,8 +73,10 @@ int main(int argc, char** argv) {
   app.add_option("--laws", laws, "laws to run: pd, smc, pd_noff (PD without feed-forward), pd_encff");
   app.add_option("--frames", frames, "frames to run (-1: the scene's)");
   app.add_option("--window-every", window_every, "write every k-th window (0: none)")->check(CLI::NonNegativeNumber);
-  CLI11_PARSE(app, argc, argv);
-  try {
+  return horopter::detail::guarded_main<CLI::ParseError>("foveation_loop", app, [&]() -> int {
+    app.parse(argc, argv);
+    if (frames == 0 || frames < -1)
+      throw horopter::InvalidArgument("foveation_loop: --frames must be >= 1 (or -1: the scene's)", {}, std::to_string(frames));
     const auto runs = parse_laws(laws);
     const std::filesystem::path dir(out);
     std::filesystem::create_directories(dir);
@@ -125,9 +128,6 @@ int main(int argc, char** argv) {
     }
     horopter::detail::write_stream_atomically(dir / "errors.csv", [&](std::ostream& os) { os << errors.str(); });
     horopter::detail::write_stream_atomically(dir / "commands.csv", [&](std::ostream& os) { os << commands.str(); });
-  } catch (const std::exception& e) {
-    std::cerr << "foveation_loop: " << e.what() << "\n";
-    return 1;
-  }
-  return 0;
+    return 0;
+  });
 }

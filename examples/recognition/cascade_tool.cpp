@@ -41,6 +41,7 @@
 
 #include "horopter/detail/atomic_file.hpp"
 #include "horopter/detail/grey.hpp"
+#include "horopter/detail/program_main.hpp"
 #include "horopter/error.hpp"
 #include "horopter/recognition/cascade_samples.hpp"
 #include "horopter/recognition/cascade_trainer.hpp"
@@ -125,7 +126,7 @@ bool opencv_accepts(cv::CascadeClassifier& cc, const cv::Mat& w) {
 int main(int argc, char** argv) {
   CLI::App app{"Viola-Jones cascade trainer writing OpenCV cascade XML"};
   app.require_subcommand(1, 1);
-  try {
+  return horopter::detail::guarded_main<CLI::ParseError>("cascade_tool", app, [&]() -> int {
     // create-samples
     auto* cs = app.add_subcommand("create-samples", "Positive samples from one landmark image over background images");
     fs::path landmark, backgrounds, samples_out;
@@ -323,13 +324,5 @@ int main(int argc, char** argv) {
       return 0;
     }
     return 1;
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e);
-  } catch (const horopter::Error& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return 1;
-  } catch (const cv::Exception& e) {
-    std::cerr << "error: OpenCV: " << e.err << "\n";
-    return 1;
-  }
+  });
 }

@@ -31,6 +31,7 @@
 #include "horopter/camera/stereo_calibration.hpp"
 #include "horopter/detail/atomic_file.hpp"
 #include "horopter/detail/grey.hpp"
+#include "horopter/detail/program_main.hpp"
 #include "horopter/detail/tum.hpp"
 #include "horopter/error.hpp"
 #include "horopter/recognition.hpp"
@@ -82,7 +83,7 @@ int main(int argc, char** argv) {
   app.add_option("--sigma", lopt.sigma_px, "pixel noise of the triangulation covariance");
   app.add_option("--share", lopt.share, "share of the points inside the covering sphere");
   app.add_option("--plane-threshold", lopt.plane_threshold, "RANSAC plane inlier distance (m)");
-  try {
+  return horopter::detail::guarded_main<CLI::ParseError>("detect_landmarks", app, [&]() -> int {
     app.parse(argc, argv);
     const stereo::StereoCalibration calib = stereo::read_calibration(calib_file);
     camera::Rigd rig = camera::rig_from_calibration(calib);
@@ -148,10 +149,5 @@ int main(int argc, char** argv) {
     detail::write_stream_atomically(out, [&](std::ostream& o) { o << csv.str(); });
     std::cout << "wrote " << total << " landmarks to " << out.string() << "\n";
     return 0;
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e);
-  } catch (const Error& e) {
-    std::cerr << "detect_landmarks: " << e.what() << "\n";
-    return 1;
-  }
+  });
 }

@@ -4,8 +4,9 @@
 // the object's ground-truth box, standing in for a tracker), goes through the
 // scene's actuator model (delay, limits, encoder noise), and the frame is
 // rendered from the resulting joint state and written with commands.csv.
-//   sim_pursuit --scene examples/sim/scenes/foveation_moving_object.json --out out/pursuit
+//   sim_pursuit --scene examples/sim/scenes/foveation_moving_object.json --out out/pursuit [--frames N]
 // Prints the object's offset from the image centre per frame (pixels).
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -13,33 +14,45 @@
 
 #include <CLI/CLI.hpp>
 
+#include "horopter/detail/program_main.hpp"
 #include "horopter/sim.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"Pursue a moving object with the sim's driven head (Simulator::step)"};
   std::string scene, out, object = "ball", data_cache;
   int camera = 0;
+  long frames = -1;
   double gain = 4.0;
   app.add_option("--scene", scene, "scene file with a moving object and actuators")->required()->check(CLI::ExistingFile);
   app.add_option("--out", out, "output folder (created); empty: no files");
   app.add_option("--object", object, "name of the object to pursue");
   app.add_option("--camera", camera, "index of the camera that should centre it");
   app.add_option("--gain", gain, "proportional gain (1/s) from the angular offset to the joint velocity");
+  app.add_option("--frames", frames, "frames to run (-1: the scene's)");
   app.add_option("--data-cache", data_cache, "folder for ${HOROPTER_DATA_CACHE} in the scene file");
-  CLI11_PARSE(app, argc, argv);
-  try {
+  return horopter::detail::guarded_main<CLI::ParseError>("sim_pursuit", app, [&]() -> int {
+    app.parse(argc, argv);
+    if (frames == 0 || frames < -1)
+      throw horopter::InvalidArgument("sim_pursuit: --frames must be >= 1 (or -1: the scene's)", {}, std::to_string(frames));
+    if (!std::isfinite(gain))
+      throw horopter::InvalidArgument("sim_pursuit: --gain must be finite", {}, std::to_string(gain));
     horopter::sim::SceneFileOptions opt;
     opt.data_cache = data_cache;
     horopter::sim::Simulator sim(horopter::sim::load_scene_file(scene, opt));
+    if (camera < 0 || camera >= static_cast<int>(sim.spec().cameras.size()))
+      throw horopter::InvalidArgument("sim_pursuit: --camera is not a camera of the scene (" +
+                                          std::to_string(sim.spec().cameras.size()) + " cameras)",
+                                      scene, std::to_string(camera));
     int target = -1;
     for (std::size_t k = 0; k < sim.spec().scene.objects().size(); ++k)
       if (sim.spec().scene.objects()[k].name == object) target = static_cast<int>(k);
     if (target < 0) throw horopter::InvalidArgument("sim_pursuit: the scene has no object of that name", scene, object);
-    const auto& cam = sim.spec().cameras.at(static_cast<std::size_t>(camera)).camera;
+    const auto& cam = sim.spec().cameras[static_cast<std::size_t>(camera)].camera;
     std::optional<horopter::sim::SequenceWriter> writer;
     if (!out.empty()) writer.emplace(out, sim.spec());
     horopter::sim::JointCommand cmd = horopter::sim::JointCommand::velocity({});
-    for (long n = 0; n < sim.spec().frames; ++n) {
+    const long run = frames < 0 ? sim.spec().frames : std::min<long>(frames, sim.spec().frames);
+    for (long n = 0; n < run; ++n) {
       const horopter::sim::Frame f = sim.step(cmd);
       if (writer) writer->write(f);
       const auto& ov = f.object_views[static_cast<std::size_t>(camera * static_cast<int>(f.objects.size()) + target)];
@@ -57,9 +70,6 @@ int main(int argc, char** argv) {
                   f.drive->joints.pan, f.drive->encoders.pan, f.drive->joints.tilt);
     }
     if (writer) writer->finish();
-  } catch (const std::exception& e) {
-    std::cerr << "sim_pursuit: " << e.what() << "\n";
-    return 1;
-  }
-  return 0;
+    return 0;
+  });
 }

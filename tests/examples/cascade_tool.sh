@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # cascade_tool end to end on small data (create-samples -> train -> evaluate
 # -> detect, the XML loaded by cv::CascadeClassifier inside the tool), then
-# its error paths: each must exit non-zero with one line "error: ..." that
+# its error paths: each must exit non-zero with one line "cascade_tool: error: ..." that
 # names the problem.
 # usage: cascade_tool.sh <cascade_tool> <data cache>; exit 77 (skip) without the data (1 under CI=true).
 set -u
@@ -36,7 +36,7 @@ expect_error() {  # name, expected substring, command...
   local name="$1" want="$2"; shift 2
   "$@" >"$W/out" 2>"$W/err"
   local rc=$?
-  if [ $rc -ne 0 ] && [ "$(wc -l <"$W/err")" -eq 1 ] && grep -q "^error: .*$want" "$W/err"; then ok "$name (exit $rc)"
+  if [ $rc -ne 0 ] && [ "$(wc -l <"$W/err")" -eq 1 ] && grep -q "^cascade_tool: error: .*$want" "$W/err"; then ok "$name (exit $rc)"
   else bad "$name: exit $rc, stderr: $(cat "$W/err")"; fi
 }
 mkdir -p "$W/empty" "$W/odd"

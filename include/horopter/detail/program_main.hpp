@@ -18,6 +18,7 @@
 #include <new>
 #include <string>
 #include <typeinfo>
+#include <utility>
 
 #include "horopter/error.hpp"
 
@@ -63,6 +64,17 @@ int guarded_main(const char* program, App& app, Body&& body) noexcept {
   } catch (...) {  // writing the message failed: still a non-zero exit
   }
   return 1;
+}
+
+/// The same for a program without a CLI11 command line (it parses its own
+/// arguments and returns the exit status of a bad one itself).
+template <class Body>
+int guarded_main(const char* program, Body&& body) noexcept {
+  struct NoParseError {};
+  struct NoApp {
+    int exit(const NoParseError&) const { return 2; }
+  } app;
+  return guarded_main<NoParseError>(program, app, std::forward<Body>(body));
 }
 
 }  // namespace horopter::detail
