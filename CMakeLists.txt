@@ -18,6 +18,7 @@ option(HOROPTER_BUILD_EXAMPLES "Build the example programs" ${_horopter_top})
 option(HOROPTER_WERROR "Treat compiler warnings as errors (CI turns this on)" OFF)
 option(HOROPTER_NATIVE_ARCH "Compile everything with -march=native" OFF)
 option(HOROPTER_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(HOROPTER_VALGRIND "Register the example programs' runs under valgrind memcheck (ctest label valgrind; scripts/test.sh --valgrind)" OFF)
 option(HOROPTER_FUZZ "Build the libFuzzer targets of fuzz/ (clang only; instruments everything with ASan+UBSan)" OFF)
 
 # The Python package (python/, docs/python.md): on when pybind11 and the
@@ -126,6 +127,9 @@ endif()
 # The parsers' fuzz targets (docs/fuzzing.md): replay executables in the
 # test suite (label fuzz), libFuzzer executables with HOROPTER_FUZZ.
 if(HOROPTER_BUILD_TESTS OR HOROPTER_FUZZ)
+  if(HOROPTER_FUZZ)
+    enable_testing()  # the libFuzzer runs of CI (label libfuzzer)
+  endif()
   add_subdirectory(fuzz)
 endif()
 if(HOROPTER_BUILD_BENCH)

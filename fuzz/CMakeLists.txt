@@ -6,6 +6,8 @@
 #  - With HOROPTER_FUZZ=ON (clang): fuzz_<name>, the libFuzzer program
 #    (scripts/fuzz.sh builds and runs them).
 
+set(HOROPTER_FUZZ_RUNS 20000 CACHE STRING "Mutations per target in the CI run of the libFuzzer targets (label libfuzzer)")
+
 function(horopter_fuzz_target name)
   cmake_parse_arguments(HF "" "" "MODULES" ${ARGN})
   set(_mods "")
@@ -21,6 +23,18 @@ function(horopter_fuzz_target name)
     target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
     horopter_target_warnings(fuzz_${name})
     horopter_eigen_gcc12_workaround(fuzz_${name})
+    # CI's short deterministic run (label libfuzzer, scripts/fuzz.sh --ci):
+    # HOROPTER_FUZZ_RUNS mutations from the committed corpus with seed 1.
+    # New inputs go to the build folder (the first corpus folder is the one
+    # libFuzzer writes to), artifacts to findings/<name>/.
+    set(_work ${CMAKE_CURRENT_BINARY_DIR}/ci-corpus/${name})
+    set(_findings ${CMAKE_CURRENT_BINARY_DIR}/findings/${name})
+    file(MAKE_DIRECTORY ${_work} ${_findings})
+    add_test(NAME libfuzzer.${name}
+      COMMAND fuzz_${name} -runs=${HOROPTER_FUZZ_RUNS} -seed=1 -rss_limit_mb=2048 -malloc_limit_mb=2048 -timeout=10
+        -print_final_stats=1 -artifact_prefix=${_findings}/ ${_work} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name})
+    set_tests_properties(libfuzzer.${name} PROPERTIES LABELS libfuzzer TIMEOUT 300
+      ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=0;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
   endif()
   if(HOROPTER_BUILD_TESTS AND NOT HOROPTER_FUZZ)
     add_executable(fuzz_${name}_replay ${name}.cpp replay_main.cpp)

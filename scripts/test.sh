@@ -2,7 +2,9 @@
 # Quick start 2: install what is missing, fetch the test data from Debian
 # packages, build into build/ and run the whole test suite.
 #   scripts/test.sh              every test in build/ (Release, -march=native)
-#   scripts/test.sh --sanitize   the unit tests again under ASan + UBSan in build-asan/
+#   scripts/test.sh --sanitize   the unit tests and the programs again under ASan + UBSan in build-asan/
+#   scripts/test.sh --valgrind   each program once under valgrind memcheck in build-valgrind/
+#                                (default -march: valgrind 3.19 has no AVX-512)
 # ctest runs with --no-tests=error: a tree configured without tests fails
 # instead of passing with "No tests were found".
 set -euo pipefail
@@ -16,11 +18,22 @@ if [ "${1:-}" = "--sanitize" ]; then
   # inside the AVX-512 intrinsics headers (GCC PR 105593) at -O1, and -Werror is on in CI.
   horopter_configure "$dir" -DHOROPTER_SANITIZE=ON -DHOROPTER_NATIVE_ARCH=OFF -DCMAKE_BUILD_TYPE=Debug \
     -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g" -DHOROPTER_BUILD_TESTS=ON -DHOROPTER_BUILD_BENCH=OFF \
-    -DHOROPTER_BUILD_EXAMPLES=OFF
+    -DHOROPTER_BUILD_EXAMPLES=ON
   horopter_build "$dir"
   export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1"
   export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
-  ctest --test-dir "$dir" --output-on-failure --no-tests=error -LE "package|integration|examples|foveation_long|recognition_long" -j 2
+  # Leaks inside uninstrumented system libraries (Mesa, OpenCV), each with its reason.
+  export LSAN_OPTIONS="suppressions=$HOROPTER_ROOT/tests/sanitizers/lsan.supp:print_suppressions=0"
+  ctest --test-dir "$dir" --output-on-failure --no-tests=error -LE "package|integration|foveation_long|recognition_long" -j 2
+elif [ "${1:-}" = "--valgrind" ]; then
+  HOROPTER_DEB_PACKAGES=(valgrind)
+  horopter_install_deps
+  dir="$HOROPTER_ROOT/build-valgrind"
+  horopter_configure "$dir" -DHOROPTER_VALGRIND=ON -DHOROPTER_NATIVE_ARCH=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DHOROPTER_BUILD_TESTS=ON -DHOROPTER_BUILD_BENCH=OFF -DHOROPTER_BUILD_EXAMPLES=ON -DHOROPTER_BUILD_PYTHON=OFF
+  horopter_build "$dir" cga_demo sim_render slam_run stereo_landmarks binocular_view foveation_loop sim_pursuit \
+    cascade_tool detect_landmarks poster_textures
+  ctest --test-dir "$dir" --output-on-failure --no-tests=error -L valgrind -j 2
 else
   dir="$HOROPTER_ROOT/build"
   horopter_configure "$dir" -DHOROPTER_BUILD_TESTS=ON -DHOROPTER_BUILD_EXAMPLES=ON -DHOROPTER_BUILD_BENCH=ON

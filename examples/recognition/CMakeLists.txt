@@ -6,7 +6,7 @@ target_link_libraries(cascade_tool PRIVATE horopter::recognition CLI11::CLI11
 horopter_target_warnings(cascade_tool)
 
 # End to end and the error paths (tests/examples/cascade_tool.sh).
-if(HOROPTER_BUILD_TESTS AND NOT HOROPTER_SANITIZE)
+if(HOROPTER_BUILD_TESTS)
   add_test(NAME CascadeTool.EndToEndAndErrors
     COMMAND bash ${PROJECT_SOURCE_DIR}/tests/examples/cascade_tool.sh $<TARGET_FILE:cascade_tool> ${HOROPTER_DATA_CACHE})
   set_tests_properties(CascadeTool.EndToEndAndErrors PROPERTIES LABELS "recognition;examples" SKIP_RETURN_CODE 77 TIMEOUT 120)

@@ -42,11 +42,24 @@ calib() {
 }
 M_OK="50, 0, 32, 0, 50, 24, 0, 0, 1" R_OK="1, 0, 0, 0, 1, 0, 0, 0, 1" T_OK="-0.1, 0, 0"
 # match_with <M1> <R> <T>: stereo_landmarks match of two grey images with that calibration.
+# Further arguments go to the program.
 match_with() {
   mkdir -p "$work/out"
   grey "$work/l.pgm" 64 48; grey "$work/r.pgm" 64 48
   calib "$work/c.yml" "$1" "$2" "$3"
-  "$stereo" match --calib "$work/c.yml" --left "$work/l.pgm" --right "$work/r.pgm" --out "$work/out"
+  "$stereo" match --calib "$work/c.yml" --left "$work/l.pgm" --right "$work/r.pgm" --out "$work/out" "${@:4}"
+}
+# chessboard_pairs <dir> <shift>: the real chessboard pairs with MRPT-style
+# names (<k>_left.jpg, <k>_right.jpg); right image k is pair (k + shift)'s.
+chessboard_pairs() {
+  [ -d "$cache/stereo/chessboard" ] || { echo "bad_input $case_: skipped, no $cache/stereo/chessboard (scripts/fetch-data.sh)"; exit 77; }
+  mkdir -p "$1"
+  local L=("$cache"/stereo/chessboard/left*.jpg) R=("$cache"/stereo/chessboard/right*.jpg) n k
+  n=${#L[@]}
+  for ((k = 0; k < n; k++)); do
+    ln -s "${L[k]}" "$1/$(printf %02d $k)_left.jpg"
+    ln -s "${R[(k + $2) % n]}" "$1/$(printf %02d $k)_right.jpg"
+  done
 }
 
 # scene <file> <camera width> <height> <supersampling> [extra object]: a small sim scene.
@@ -67,6 +80,8 @@ JSON
 stereo="$build/examples/stereo/stereo_landmarks"
 binocular="$build/examples/binocular/binocular_view"
 sim="$build/examples/sim/sim_render"
+pursuit="$build/examples/sim/sim_pursuit"
+fov="$build/examples/foveation/foveation_loop"
 slam="$build/examples/slam/slam_run"
 
 case "$case_" in
@@ -130,6 +145,79 @@ case "$case_" in
     printf 'P5\n# big\n9000 9000\n255\n' >"$work/d.pgm"
     expect '^binocular_view: error: binocular_view: the image is larger than the budget .*\(9000x9000\) \[file: .*d.pgm\]$' \
       "$binocular" --left "$work/l.pgm" --disparity "$work/d.pgm" --focal 50 --baseline 0.1 --out "$work/out/v" ;;
+  share_zero)  # used to fail only after the CSV, PLY and PNG were written
+    expect '^stereo_landmarks: error: stereo_landmarks: share must be in \(0, 1\] \(0\.0+\)$' \
+      match_with "$M_OK" "$R_OK" "$T_OK" --share 0 ;;
+  dmax_clamped_control)  # --dmax beyond the image width: clamped with a note, the run goes on
+    match_with "$M_OK" "$R_OK" "$T_OK" --dmax 100000 >"$work/log" 2>&1 || { cat "$work/log"; fail "the run failed"; }
+    grep -q "^note: dmax 100000 is beyond the image width; using 63$" "$work/log" || { cat "$work/log"; fail "no note"; } ;;
+  calib_mispaired)  # each right image is the next pair's: used to write RMS 50 px, baseline 5.8 m, exit 0
+    chessboard_pairs "$work/pairs" 1
+    expect '^stereo_landmarks: error: stereo_landmarks: the stereo RMS reprojection error is above max_rms 5 px \(left alone [0-9.]+ px, right alone [0-9.]+ px\); are the left and right images paired by name\? Nothing written \([0-9.]+\) \[file: .*pairs\]$' \
+      "$stereo" calibrate --pairs "$work/pairs" --left-names '*_left' --right-names '*_right' --out "$work/out/c.yml" ;;
+  calib_mrpt_names_control)  # the same pairs, paired right: calibrated under 2 px RMS, no warning
+    chessboard_pairs "$work/pairs" 0
+    "$stereo" calibrate --pairs "$work/pairs" --left-names '*_left' --right-names '*_right' --out "$work/c.yml" \
+      >"$work/log" 2>"$work/err" || { cat "$work/log" "$work/err"; fail "the calibration failed"; }
+    [ ! -s "$work/err" ] || { cat "$work/err"; fail "stderr is not empty"; }
+    grep -Eq '^calibrated from 13 pairs: RMS 0\.[0-9]+ px' "$work/log" || { cat "$work/log"; fail "not 13 pairs under 1 px"; }
+    [ -s "$work/c.yml" ] || fail "no calibration written" ;;
+  calib_too_few_pairs)  # the reasons are in the one line (they used to be printed only on success)
+    [ -d "$cache/stereo/chessboard" ] || { echo "bad_input $case_: skipped, no data"; exit 77; }
+    mkdir -p "$work/pairs"
+    for k in 01 02; do ln -s "$cache/stereo/chessboard/left$k.jpg" "$work/pairs/left$k.jpg"
+      ln -s "$cache/stereo/chessboard/right$k.jpg" "$work/pairs/right$k.jpg"; done
+    ln -s "$cache/stereo/chessboard/left03.jpg" "$work/pairs/left03.jpg"
+    printf 'not an image' >"$work/pairs/right03.png"
+    expect '^stereo_landmarks: error: calibrate_chessboard: fewer than 3 usable chessboard pairs of 3; right03\.png: .+ \(2\)$' \
+      "$stereo" calibrate --pairs "$work/pairs" --out "$work/out/c.yml" ;;
+  sim_frames_zero)  # used to write an empty sequence
+    scene "$work/s.json" 160 120 1
+    expect '^sim_render: error: sim_render: frames must be >= 1 \(or -1: all\) \(0\)$' \
+      "$sim" --scene "$work/s.json" --out "$work/out/seq" --frames 0 --quiet ;;
+  sim_frames_negative)
+    scene "$work/s.json" 160 120 1
+    expect '^sim_render: error: sim_render: frames must be >= 1 \(or -1: all\) \(-5\)$' \
+      "$sim" --scene "$work/s.json" --out "$work/out/seq" --frames -5 --quiet ;;
+  sim_first_past_end)  # the scene has 11 frames (1 s at 10 fps)
+    scene "$work/s.json" 160 120 1
+    expect '^sim_render: error: sim_render: first is past the last frame of the scene \(11 frames\) \(11\)$' \
+      "$sim" --scene "$work/s.json" --out "$work/out/seq" --first 11 --quiet ;;
+  sim_out_not_empty)  # used to leave stale frames beside the new ground truth
+    scene "$work/s.json" 160 120 1
+    mkdir -p "$work/seq"; echo keep >"$work/seq/notes.txt"
+    expect '^sim_render: error: sim_render: the output folder is not empty \(--overwrite replaces an earlier sequence in it\) \[file: .*seq\]$' \
+      "$sim" --scene "$work/s.json" --out "$work/seq" --quiet
+    [ "$(ls "$work/seq")" = notes.txt ] || fail "the folder was changed" ;;
+  sim_overwrite_not_sequence)  # --overwrite removes only an earlier sequence's parts
+    scene "$work/s.json" 160 120 1
+    mkdir -p "$work/seq"; echo keep >"$work/seq/notes.txt"
+    expect '^sim_render: error: sim_render: --overwrite: the folder does not hold a sim_render sequence' \
+      "$sim" --scene "$work/s.json" --out "$work/seq" --overwrite --quiet
+    [ "$(ls "$work/seq")" = notes.txt ] || fail "the folder was changed" ;;
+  sim_overwrite_control)  # 4 frames, then 2 with --overwrite: 2 images and 2 ground-truth rows, other files kept
+    scene "$work/s.json" 160 120 1
+    "$sim" --scene "$work/s.json" --out "$work/seq" --frames 4 --quiet || fail "the first render failed"
+    echo keep >"$work/seq/notes.txt"
+    "$sim" --scene "$work/s.json" --out "$work/seq" --frames 2 --overwrite --quiet || fail "the second render failed"
+    [ "$(ls "$work/seq/left" | wc -l)" -eq 2 ] || fail "left/ holds $(ls "$work/seq/left" | wc -l) images, expected 2"
+    [ "$(grep -vc '^#' "$work/seq/groundtruth.txt")" -eq 2 ] || fail "groundtruth.txt does not hold 2 rows"
+    [ -f "$work/seq/notes.txt" ] || fail "a file the sequence does not own was removed" ;;
+  pursuit_camera)  # --camera out of range used to end in std::out_of_range
+    scene "$work/s.json" 160 120 1
+    expect '^sim_pursuit: error: sim_pursuit: --camera is not a camera of the scene \(2 cameras\) \(5\) \[file: .*s.json\]$' \
+      "$pursuit" --scene "$work/s.json" --camera 5 ;;
+  foveation_frames_zero)  # used to run the scene's whole length
+    expect '^foveation_loop: error: foveation_loop: --frames must be >= 1 \(or -1: the scene.s\) \(0\)$' \
+      "$fov" --frames 0 --out "$work/out/f" ;;
+  binocular_focal_inf)  # used to report "0 points" and exit 0
+    grey "$work/l.pgm" 64 48; grey "$work/r.pgm" 64 48
+    expect '^binocular_view: error: binocular_view: focal must be finite \(inf\)$' \
+      "$binocular" --left "$work/l.pgm" --right "$work/r.pgm" --focal inf --baseline 0.1 --out "$work/out/v" ;;
+  binocular_cx_nan)
+    grey "$work/l.pgm" 64 48; grey "$work/r.pgm" 64 48
+    expect '^binocular_view: error: binocular_view: cx must be finite \(-?nan\)$' \
+      "$binocular" --left "$work/l.pgm" --right "$work/r.pgm" --focal 50 --cx nan --baseline 0.1 --out "$work/out/v" ;;
   *) fail "unknown case" ;;
 esac
 echo "bad_input $case_: passed"
