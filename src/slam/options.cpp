@@ -54,7 +54,7 @@ void validate(const FilterOptions& o) {
   non_negative(t, "sigma_alpha", o.sigma_alpha);
   positive(t, "sigma_pixel", o.sigma_pixel);
   if (!(o.gate_probability > 0 && o.gate_probability < 1)) reject(t, "gate_probability must be in (0, 1)", text(o.gate_probability));
-  at_least(t, "max_features", o.max_features, 0);
+  at_least(t, "max_features", o.max_features, 1);  // 0 left the filter without a map: dead reckoning
   at_least(t, "max_failures", o.max_failures, 1);
   at_least(t, "keep_if_matched", o.keep_if_matched, 0);
   at_least(t, "min_matched", o.min_matched, 0);
