@@ -5,8 +5,10 @@
 # geometry). The cascade_* part is Horopter's own cascade trainer (OpenCV 4
 # ships no opencv_traincascade): features, Gentle AdaBoost, the attentional
 # cascade with negative bootstrapping, positive-sample synthesis and the
-# writer of OpenCV's cascade XML that cv::CascadeClassifier loads.
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d objdetect)
+# writer of OpenCV's cascade XML that cv::CascadeClassifier loads. The
+# gabor_jets / jet_* part is view-based object recognition (Gabor jets, the
+# jet kernel, the multi-class SVM of cv::ml, nearest neighbour).
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d objdetect ml)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 set(_cascade_sources
   cascade_features.cpp
@@ -21,9 +23,13 @@ horopter_add_module(NAME recognition
     detector.cpp
     landmark3d.cpp
     landmark.cpp
+    gabor_jets.cpp
+    jet_similarity.cpp
+    jet_classifier.cpp
+    jet_evaluation.cpp
   MODULES cga camera stereo
-  LIBS Eigen3::Eigen opencv_core opencv_imgproc opencv_imgcodecs opencv_calib3d opencv_objdetect
-  PACKAGES "Eigen3 3.4 NO_MODULE" "OpenCV 4 COMPONENTS core imgproc imgcodecs calib3d objdetect")
+  LIBS Eigen3::Eigen opencv_core opencv_imgproc opencv_imgcodecs opencv_calib3d opencv_objdetect opencv_ml
+  PACKAGES "Eigen3 3.4 NO_MODULE" "OpenCV 4 COMPONENTS core imgproc imgcodecs calib3d objdetect ml")
 # The cascade evaluator must reproduce cv::CascadeClassifier's float
 # arithmetic bit for bit: no fused multiply-adds (-march=native has FMA).
 set_source_files_properties(${_cascade_sources} PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")

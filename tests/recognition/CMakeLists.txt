@@ -54,3 +54,11 @@ if(TARGET horopter::sim)
   horopter_eigen_gcc12_workaround(test_poster_cascade)
   horopter_discover_tests(test_poster_cascade TIMEOUT 900 LABELS recognition_long COST 60)
 endif()
+
+# Gabor jets and the jet classifiers: the sinusoid, fast against direct
+# convolution, the kernel's RBF form, model files and their error paths.
+add_executable(test_jets test_gabor_jets.cpp test_jet_classifier.cpp)
+target_link_libraries(test_jets PRIVATE GTest::gtest GTest::gtest_main horopter::recognition)
+target_include_directories(test_jets PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+horopter_target_warnings(test_jets)
+horopter_discover_tests(test_jets TIMEOUT 120 LABELS recognition)
