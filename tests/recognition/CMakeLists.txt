@@ -62,3 +62,22 @@ target_link_libraries(test_jets PRIVATE GTest::gtest GTest::gtest_main horopter:
 target_include_directories(test_jets PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 horopter_target_warnings(test_jets)
 horopter_discover_tests(test_jets TIMEOUT 120 LABELS recognition)
+
+# The second paper's protocol on the sim's recognition set: a small version in
+# the default suite (recognition; all 208 training views, every 8th test view)
+# and the full Tables 1-3 run under the label recognition_tables
+# (docs/results.md, "Recognition: Tables 1-3").
+if(TARGET horopter::sim)
+  add_executable(test_jet_tables test_jet_tables.cpp ../sim/lsan_suppressions.cpp)
+  target_link_libraries(test_jet_tables PRIVATE GTest::gtest GTest::gtest_main horopter::recognition horopter::sim)
+  target_include_directories(test_jet_tables PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  target_compile_definitions(test_jet_tables PRIVATE
+    HOROPTER_DATA_CACHE="${HOROPTER_DATA_CACHE}"
+    HOROPTER_SIM_SCENES_DIR="${PROJECT_SOURCE_DIR}/examples/sim/scenes")
+  horopter_target_warnings(test_jet_tables)
+  horopter_eigen_gcc12_workaround(test_jet_tables)
+  gtest_discover_tests(test_jet_tables TEST_FILTER "JetTablesSmall.*" PROPERTIES TIMEOUT 300 LABELS recognition
+    DISCOVERY_TIMEOUT 60)
+  add_test(NAME JetTables.PaperProtocol COMMAND test_jet_tables --gtest_filter=JetTables.PaperProtocol)
+  set_tests_properties(JetTables.PaperProtocol PROPERTIES LABELS recognition_tables TIMEOUT 3600)
+endif()

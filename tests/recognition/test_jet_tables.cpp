@@ -1,0 +1,219 @@
+// The second paper's protocol (Sec. 5) on the sim's recognition set
+// (docs/results.md, "Recognition: Tables 1-3"): ten objects turned by a
+// teacher, training views at 4 frames/s (208 an object), test views at 10
+// frames/s (487), windows cut with the ground-truth mask (recognition_set.hpp).
+//
+// JetTablesSmall.SvmBeatsNncAndHistogram (default suite): all 208 training
+// views, every 8th test view, 160x120 and 40x30, rho and C fixed (the values
+// the full run's cross-validation picks most often).
+// JetTables.PaperProtocol (label recognition_tables): every cell of Tables
+// 1-3 (3 resolutions x 208/104/52/26 views x SVM/NNC/histogram) with rho and
+// C cross-validated on the training views (blocked folds), and the paper's
+// literal frequencies (no pi) at 160x120 with 208 views; prints the tables
+// and writes them to jet_tables.md in the working directory.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include "horopter/recognition/jet_classifier.hpp"
+#include "horopter/recognition/jet_evaluation.hpp"
+#include "horopter/recognition/jet_similarity.hpp"
+#include "recognition/recognition_set.hpp"
+
+namespace {
+
+using namespace horopter::recognition;
+using horopter::test_support::RecognitionViews;
+
+const std::string kTrain = std::string(HOROPTER_SIM_SCENES_DIR) + "/recognition_train.json";
+const std::string kTest = std::string(HOROPTER_SIM_SCENES_DIR) + "/recognition_test.json";
+
+bool have_meshes() { return std::filesystem::exists(std::string(HOROPTER_DATA_CACHE) + "/sim/meshes/cow.off"); }
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+cv::Mat at_resolution(const cv::Mat& w160, int w, int h) {
+  if (w == w160.cols) return w160;
+  cv::Mat out;
+  cv::resize(w160, out, cv::Size(w, h), 0, 0, cv::INTER_AREA);
+  return out;
+}
+
+struct Features {
+  cv::Mat jets;        // node-normalised
+  cv::Mat histograms;  // 32 bins
+};
+
+Features features_of(const RecognitionViews& v, const JetOptions& o) {
+  const JetRecognizer r(o, JetClassifierKind::nnc);
+  Features f;
+  for (const cv::Mat& w : v.windows) {
+    const cv::Mat win = at_resolution(w, o.width, o.height);
+    f.jets.push_back(r.features(win));
+    f.histograms.push_back(grey_histogram(win, 32));
+  }
+  return f;
+}
+
+/// Rows of the training views kept at `per_class` views an object: every
+/// (208/per_class)-th view of each class's sequence (the same minute, a
+/// lower frame rate).
+std::vector<int> subsample(const RecognitionViews& v, int per_class) {
+  std::map<int, std::vector<int>> by;
+  for (std::size_t i = 0; i < v.labels.size(); ++i) by[v.labels[i]].push_back(static_cast<int>(i));
+  std::vector<int> keep;
+  for (auto& [l, idx] : by) {
+    const double step = static_cast<double>(idx.size()) / per_class;
+    for (int k = 0; k < per_class && k < static_cast<int>(idx.size()); ++k)
+      keep.push_back(idx[static_cast<std::size_t>(k * step)]);
+  }
+  return keep;
+}
+
+cv::Mat rows(const cv::Mat& m, const std::vector<int>& r) {
+  cv::Mat out(static_cast<int>(r.size()), m.cols, m.type());
+  for (std::size_t i = 0; i < r.size(); ++i) m.row(r[i]).copyTo(out.row(static_cast<int>(i)));
+  return out;
+}
+
+cv::Mat cols(const cv::Mat& m, const std::vector<int>& c) {
+  cv::Mat out(m.rows, static_cast<int>(c.size()), m.type());
+  for (std::size_t j = 0; j < c.size(); ++j) m.col(c[j]).copyTo(out.col(static_cast<int>(j)));
+  return out;
+}
+
+std::vector<int> pick(const std::vector<int>& v, const std::vector<int>& r) {
+  std::vector<int> out;
+  for (const int i : r) out.push_back(v[static_cast<std::size_t>(i)]);
+  return out;
+}
+
+struct Cell {
+  double svm = 0, nnc = 0, hist = 0, rho = 0, c = 0, cv_accuracy = 0;
+};
+
+/// One cell: SVM (rho, C cross-validated unless fixed), NNC, histogram NN.
+Cell run_cell(const RecognitionViews& train, const RecognitionViews& test, const Features& ftr, const Features& fte,
+              const cv::Mat& d2_train, const cv::Mat& d2_test, int nodes, int per_class, bool cross_validate,
+              double rho, double c) {
+  const std::vector<int> keep = subsample(train, per_class);
+  const std::vector<int> labels = pick(train.labels, keep);
+  const cv::Mat dtr = cols(rows(d2_train, keep), keep), dte = cols(d2_test, keep);
+  Cell cell;
+  if (cross_validate) {
+    const CrossValidation cvr =
+        cross_validate_svm(dtr, labels, nodes, 4, {1, 2, 4, 8, 16, 32}, {1, 10, 100});
+    rho = cvr.best.rho;
+    c = cvr.best.c;
+    cell.cv_accuracy = cvr.best.accuracy;
+  }
+  cell.rho = rho;
+  cell.c = c;
+  cell.svm = accuracy(svm_predict_precomputed(dtr, labels, dte, nodes, rho, c), test.labels);
+  cell.nnc = accuracy(nearest_neighbour(dte, labels), test.labels);
+  cell.hist = accuracy(nearest_neighbour(l1_distances(fte.histograms, rows(ftr.histograms, keep)), labels), test.labels);
+  return cell;
+}
+
+JetOptions at(int w, int h) {
+  JetOptions o;
+  o.width = w;
+  o.height = h;
+  return o;
+}
+
+}  // namespace
+
+TEST(JetTablesSmall, SvmBeatsNncAndHistogram) {
+  if (!have_meshes()) GTEST_SKIP() << "the CGAL meshes are missing: run scripts/fetch-data.sh";
+  const auto t0 = std::chrono::steady_clock::now();
+  const RecognitionViews train = horopter::test_support::render_recognition_views(kTrain, HOROPTER_DATA_CACHE, 1);
+  const RecognitionViews test = horopter::test_support::render_recognition_views(kTest, HOROPTER_DATA_CACHE, 8);
+  std::printf("rendered %zu training and %zu test windows in %.1f s\n", train.windows.size(), test.windows.size(),
+              seconds_since(t0));
+  ASSERT_EQ(train.classes.size(), 10u);
+  ASSERT_EQ(train.windows.size(), 2080u);
+  if (const char* dump = std::getenv("HOROPTER_JET_MONTAGE")) {  // every 26th training view of each object
+    std::vector<cv::Mat> lines;
+    for (int k = 0; k < 10; ++k) {
+      std::vector<cv::Mat> line;
+      for (std::size_t i = 0; i < train.windows.size(); ++i)
+        if (train.labels[i] == k && (line.size() < 8) && (i % 26 == 0)) line.push_back(train.windows[i]);
+      cv::Mat l;
+      cv::hconcat(line, l);
+      lines.push_back(l);
+    }
+    cv::Mat all;
+    cv::vconcat(lines, all);
+    cv::imwrite(dump, all);
+  }
+  std::map<int, Cell> cells;
+  for (const auto& [w, h] : {std::pair{160, 120}, std::pair{40, 30}}) {
+    const JetOptions o = at(w, h);
+    const Features ftr = features_of(train, o), fte = features_of(test, o);
+    const int nodes = static_cast<int>(jet_layout(o).points.size());
+    const cv::Mat d2tr = squared_distances(ftr.jets, ftr.jets), d2te = squared_distances(fte.jets, ftr.jets);
+    cells[w] = run_cell(train, test, ftr, fte, d2tr, d2te, nodes, 208, false, 4, 10);
+    std::printf("%dx%d, 208 views: SVM %.1f %%  NNC %.1f %%  histogram %.1f %%  (%.1f s)\n", w, h, 100 * cells[w].svm,
+                100 * cells[w].nnc, 100 * cells[w].hist, seconds_since(t0));
+  }
+  EXPECT_GT(cells[160].svm, cells[160].nnc);
+  EXPECT_GE(cells[160].svm, 0.95);
+  EXPECT_GE(cells[40].nnc, cells[40].hist + 0.05);
+}
+
+TEST(JetTables, PaperProtocol) {
+  if (!have_meshes()) GTEST_SKIP() << "the CGAL meshes are missing: run scripts/fetch-data.sh";
+  const auto t0 = std::chrono::steady_clock::now();
+  const RecognitionViews train = horopter::test_support::render_recognition_views(kTrain, HOROPTER_DATA_CACHE, 1);
+  const RecognitionViews test = horopter::test_support::render_recognition_views(kTest, HOROPTER_DATA_CACHE, 1);
+  std::printf("rendered %zu training and %zu test windows in %.1f s\n", train.windows.size(), test.windows.size(),
+              seconds_since(t0));
+  ASSERT_EQ(train.windows.size(), 2080u);
+  ASSERT_EQ(test.windows.size(), 4870u);
+  std::ostringstream md;
+  md << "| resolution | views | SVM % | NNC % | histogram % | rho | C | CV % |\n|---|---|---|---|---|---|---|---|\n";
+  struct Run {
+    int w, h;
+    GaborFrequencies set;
+  };
+  std::map<std::pair<int, int>, Cell> table;
+  for (const Run& run : {Run{160, 120, GaborFrequencies::wiskott}, Run{80, 60, GaborFrequencies::wiskott},
+                         Run{40, 30, GaborFrequencies::wiskott}, Run{160, 120, GaborFrequencies::paper_literal}}) {
+    JetOptions o = at(run.w, run.h);
+    o.frequency_set = run.set;
+    const Features ftr = features_of(train, o), fte = features_of(test, o);
+    const int nodes = static_cast<int>(jet_layout(o).points.size());
+    const cv::Mat d2tr = squared_distances(ftr.jets, ftr.jets), d2te = squared_distances(fte.jets, ftr.jets);
+    const bool literal = run.set == GaborFrequencies::paper_literal;
+    for (const int views : literal ? std::vector<int>{208} : std::vector<int>{208, 104, 52, 26}) {
+      const Cell cell = run_cell(train, test, ftr, fte, d2tr, d2te, nodes, views, true, 0, 0);
+      if (!literal) table[{run.w, views}] = cell;
+      char line[256];
+      std::snprintf(line, sizeof line, "| %dx%d%s | %d | %.1f | %.1f | %.1f | %g | %g | %.1f |\n", run.w, run.h,
+                    literal ? " (k without pi)" : "", views, 100 * cell.svm, 100 * cell.nnc, 100 * cell.hist,
+                    cell.rho, cell.c, 100 * cell.cv_accuracy);
+      md << line;
+      std::printf("%s  (%.0f s)\n", line, seconds_since(t0));
+      std::fflush(stdout);
+    }
+  }
+  std::ofstream("jet_tables.md") << md.str();
+  std::printf("\n%s", md.str().c_str());
+  // The assertions of the small version hold in the full run too.
+  const Cell& full = table[std::pair{160, 208}];
+  const Cell& low = table[std::pair{40, 208}];
+  EXPECT_GT(full.svm, full.nnc);
+  EXPECT_GE(full.svm, 0.95);
+  EXPECT_GE(low.nnc, low.hist + 0.05);
+}
