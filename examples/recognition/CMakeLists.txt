@@ -24,3 +24,14 @@ if(TARGET horopter::sim)
   target_link_libraries(poster_textures PRIVATE horopter::sim CLI11::CLI11 opencv_imgcodecs opencv_imgproc)
   horopter_target_warnings(poster_textures)
 endif()
+
+# View-based object recognition by Gabor jets on folders of object windows
+# (docs/recognition.md, "The recognize program"; tests/examples/recognize.sh).
+add_executable(recognize recognize.cpp)
+target_link_libraries(recognize PRIVATE horopter::recognition CLI11::CLI11 opencv_imgcodecs opencv_imgproc)
+horopter_target_warnings(recognize)
+if(HOROPTER_BUILD_TESTS AND NOT HOROPTER_SANITIZE)
+  add_test(NAME Recognize.EndToEndAndErrors
+    COMMAND bash ${PROJECT_SOURCE_DIR}/tests/examples/recognize.sh $<TARGET_FILE:recognize>)
+  set_tests_properties(Recognize.EndToEndAndErrors PROPERTIES LABELS "recognition;examples" TIMEOUT 120)
+endif()
