@@ -18,6 +18,12 @@ endif()
 if(TARGET bench_recognition)
   horopter_eigen_gcc12_workaround(bench_recognition)
 endif()
+# The Gabor-jet recognizer (a program of its own: bench_recognition renders sim scenes).
+if(TARGET horopter::recognition)
+  add_executable(bench_recognition_jets bench_recognition_jets.cpp)
+  target_link_libraries(bench_recognition_jets PRIVATE horopter::recognition benchmark::benchmark)
+  horopter_target_warnings(bench_recognition_jets)
+endif()
 # The poster cascade's pair is rendered by the sim from the long tour.
 if(TARGET bench_recognition AND TARGET horopter::sim)
   target_link_libraries(bench_recognition PRIVATE horopter::sim)

@@ -194,7 +194,7 @@ int main(int argc, char** argv) {
       if (cross && classifier == "svm") {
         const cv::Mat d2 = squared_distances(f, f);
         const CrossValidation cvr = cross_validate_svm(d2, train.labels, static_cast<int>(probe.layout().points.size()),
-                                                       folds, {1, 2, 4, 8, 16, 32}, {1, 10, 100});
+                                                       folds, {0.25, 0.5, 1, 2, 4, 8, 16, 32}, {1, 10, 100});
         std::cout << "cross-validation (" << folds << " blocked folds): rho C accuracy\n";
         for (const auto& c : cvr.cells) std::cout << "  " << c.rho << ' ' << c.c << ' ' << 100 * c.accuracy << " %\n";
         svm.rho = cvr.best.rho;
