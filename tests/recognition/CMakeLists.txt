@@ -80,4 +80,7 @@ if(TARGET horopter::sim)
     DISCOVERY_TIMEOUT 60)
   add_test(NAME JetTables.PaperProtocol COMMAND test_jet_tables --gtest_filter=JetTables.PaperProtocol)
   set_tests_properties(JetTables.PaperProtocol PROPERTIES LABELS recognition_tables TIMEOUT 3600)
+  # OpenCV's digits.png (opencv-doc) split as OpenCV's digits.py sample; skipped without opencv-doc.
+  add_test(NAME JetDigits.OpenCvDigitsSplit COMMAND test_jet_tables --gtest_filter=JetDigits.OpenCvDigitsSplit)
+  set_tests_properties(JetDigits.OpenCvDigitsSplit PROPERTIES LABELS recognition_tables TIMEOUT 1200)
 endif()

@@ -24,6 +24,8 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <numeric>
+#include <random>
 #include <sstream>
 
 #include <opencv2/imgcodecs.hpp>
@@ -229,4 +231,86 @@ TEST(JetTables, PaperProtocol) {
   const auto svm_at = [&](int w, int views) { return table[std::pair{w, views}].svm; };
   EXPECT_GT(full.svm, (svm_at(40, 208)));
   for (const int w : {160, 80, 40}) EXPECT_GT((svm_at(w, 208)), (svm_at(w, 26))) << w;
+}
+
+namespace {
+
+/// numpy.random.RandomState(seed).permutation(n) (the legacy Mersenne
+/// Twister seeded by init_genrand, Fisher-Yates from the end with
+/// rejection-sampled masked draws), reimplemented.
+std::vector<int> numpy_permutation(int n, std::uint32_t seed) {
+  std::mt19937 mt(seed);
+  std::vector<int> a(static_cast<std::size_t>(n));
+  std::iota(a.begin(), a.end(), 0);
+  for (int i = n - 1; i >= 1; --i) {
+    std::uint32_t mask = static_cast<std::uint32_t>(i);
+    for (const int sh : {1, 2, 4, 8, 16}) mask |= mask >> sh;
+    std::uint32_t v = 0;
+    do v = static_cast<std::uint32_t>(mt()) & mask;
+    while (v > static_cast<std::uint32_t>(i));
+    std::swap(a[static_cast<std::size_t>(i)], a[v]);
+  }
+  return a;
+}
+
+/// digits.py's deskew of a 20x20 digit.
+cv::Mat deskew(const cv::Mat& img) {
+  const cv::Moments m = cv::moments(img);
+  if (std::abs(m.mu02) < 1e-2) return img.clone();
+  const double skew = m.mu11 / m.mu02;
+  const cv::Matx23d M(1, skew, -0.5 * 20 * skew, 0, 1, 0);
+  cv::Mat out;
+  cv::warpAffine(img, out, cv::Mat(M), cv::Size(20, 20), cv::WARP_INVERSE_MAP | cv::INTER_LINEAR);
+  return out;
+}
+
+}  // namespace
+
+// OpenCV's digits.png (opencv-doc: 5000 handwritten digits, 20x20, 500 a
+// class), split as OpenCV's digits.py sample (RandomState(321) permutation,
+// first 90 % training, the rest test), deskewed as the sample does, then
+// upsampled x3 (bilinear) to 60x60 and centred on an 80x60 window (10 black
+// columns each side): jets at 80x60 (104 points x 32 kernels).
+TEST(JetDigits, OpenCvDigitsSplit) {
+  const std::string path = "/usr/share/doc/opencv-doc/examples/data/digits.png";
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << "opencv-doc is not installed (" << path << ")";
+  const std::vector<int> perm = numpy_permutation(5000, 321);
+  // numpy 1.24.2 (Debian python3-numpy) prints for RandomState(321).permutation(5000):
+  // [2041, 2607, 4675, 4629, ..., 2847, 4220]
+  EXPECT_EQ((std::vector<int>{perm[0], perm[1], perm[2], perm[3], perm[4998], perm[4999]}),
+            (std::vector<int>{2041, 2607, 4675, 4629, 2847, 4220}));
+  const cv::Mat sheet = cv::imread(path, cv::IMREAD_GRAYSCALE);
+  ASSERT_EQ(sheet.cols, 2000);
+  ASSERT_EQ(sheet.rows, 1000);
+  JetOptions o = at(80, 60);
+  const JetRecognizer r(o, JetClassifierKind::nnc);
+  cv::Mat feats, hists;
+  std::vector<int> labels;
+  for (const int idx : perm) {
+    const int row = idx / 100, col = idx % 100;
+    const cv::Mat digit = deskew(sheet(cv::Rect(col * 20, row * 20, 20, 20)));
+    cv::Mat up, win;
+    cv::resize(digit, up, cv::Size(60, 60), 0, 0, cv::INTER_LINEAR);
+    cv::copyMakeBorder(up, win, 0, 0, 10, 10, cv::BORDER_CONSTANT, cv::Scalar(0));
+    feats.push_back(r.features(win));
+    hists.push_back(grey_histogram(win, 32));
+    labels.push_back(row / 5);
+  }
+  const int n_train = 4500;
+  std::vector<int> tr(n_train), te(5000 - n_train);
+  std::iota(tr.begin(), tr.end(), 0);
+  std::iota(te.begin(), te.end(), n_train);
+  const cv::Mat ftr = rows(feats, tr), fte = rows(feats, te);
+  const std::vector<int> ltr = pick(labels, tr), lte = pick(labels, te);
+  const int nodes = static_cast<int>(r.layout().points.size());
+  const cv::Mat d2tr = squared_distances(ftr, ftr), d2te = squared_distances(fte, ftr);
+  const CrossValidation cvr = cross_validate_svm(d2tr, ltr, nodes, 4, {1, 2, 4, 8}, {1, 10});
+  const double svm = accuracy(svm_predict_precomputed(d2tr, ltr, d2te, nodes, cvr.best.rho, cvr.best.c), lte);
+  const double nnc = accuracy(nearest_neighbour(d2te, ltr), lte);
+  const double hist = accuracy(nearest_neighbour(l1_distances(rows(hists, te), rows(hists, tr)), ltr), lte);
+  std::printf("digits (4500 train / 500 test): SVM %.1f %% (error %.1f %%, rho %g, C %g, CV %.1f %%)  NNC %.1f %%  "
+              "histogram %.1f %%\n",
+              100 * svm, 100 * (1 - svm), cvr.best.rho, cvr.best.c, 100 * cvr.best.accuracy, 100 * nnc, 100 * hist);
+  EXPECT_GE(svm, 0.95);
+  EXPECT_GT(svm, hist + 0.2);
 }
