@@ -152,6 +152,17 @@ TEST(JetTablesSmall, SvmBeatsNnc) {
               seconds_since(t0));
   ASSERT_EQ(train.classes.size(), 10u);
   ASSERT_EQ(train.windows.size(), 2080u);
+  if (const char* dir = std::getenv("HOROPTER_JET_DUMP_DIR")) {  // the windows as folders for the recognize program
+    for (const auto& [set, name] : {std::pair{&train, "train"}, std::pair{&test, "test"}})
+      for (std::size_t i = 0; i < set->windows.size(); ++i) {
+        const std::filesystem::path d =
+            std::filesystem::path(dir) / name / set->classes[static_cast<std::size_t>(set->labels[i])];
+        std::filesystem::create_directories(d);
+        char file[32];
+        std::snprintf(file, sizeof file, "%04ld.png", set->frames[i]);
+        cv::imwrite((d / file).string(), set->windows[i]);
+      }
+  }
   if (const char* dump = std::getenv("HOROPTER_JET_MONTAGE")) {  // every 26th training view of each object
     std::vector<cv::Mat> lines;
     for (int k = 0; k < 10; ++k) {
