@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <numbers>
 #include <sstream>
+#include <type_traits>
 
 #include <opencv2/imgproc.hpp>
 
@@ -157,7 +158,13 @@ GaborJetExtractor::GaborJetExtractor(const JetOptions& options) : layout_(jet_la
         entries.push_back(SpectrumEntry{v * nx + u, (v % folded_.height) * folded_.width + (u % folded_.width),
                                         w * std::complex<double>(std::cos(ph), std::sin(ph)) * scale});
       }
+    std::vector<SpectrumEntryF> entries_f;
+    entries_f.reserve(entries.size());
+    for (const SpectrumEntry& e : entries)
+      entries_f.push_back(SpectrumEntryF{e.source, e.folded, static_cast<float>(e.weight.real()),
+                                         static_cast<float>(e.weight.imag())});
     spectra_.push_back(std::move(entries));
+    spectra_f_.push_back(std::move(entries_f));
   }
   for (const GridPoint& p : layout_.points)
     point_index_.push_back((p.y - o.grid_offset_y) / o.grid_step * folded_.width + (p.x - o.grid_offset_x) / o.grid_step);
@@ -178,11 +185,19 @@ cv::Mat GaborJetExtractor::run(const cv::Mat& window, bool complex_out) const {
   for (int j = 0; j < n_k; ++j) {
     folded.setTo(cv::Scalar::all(0));
     T* f = folded.ptr<T>();
-    for (const SpectrumEntry& e : spectra_[static_cast<std::size_t>(j)]) {
-      const T wr = static_cast<T>(e.weight.real()), wi = static_cast<T>(e.weight.imag());
-      const T ar = s[2 * e.source], ai = s[2 * e.source + 1];
-      f[2 * e.folded] += ar * wr - ai * wi;
-      f[2 * e.folded + 1] += ar * wi + ai * wr;
+    if constexpr (std::is_same_v<T, float>) {
+      for (const SpectrumEntryF& e : spectra_f_[static_cast<std::size_t>(j)]) {
+        const float ar = s[2 * e.source], ai = s[2 * e.source + 1];
+        f[2 * e.folded] += ar * e.re - ai * e.im;
+        f[2 * e.folded + 1] += ar * e.im + ai * e.re;
+      }
+    } else {
+      for (const SpectrumEntry& e : spectra_[static_cast<std::size_t>(j)]) {
+        const T wr = e.weight.real(), wi = e.weight.imag();
+        const T ar = s[2 * e.source], ai = s[2 * e.source + 1];
+        f[2 * e.folded] += ar * wr - ai * wi;
+        f[2 * e.folded + 1] += ar * wi + ai * wr;
+      }
     }
     cv::dft(folded, response, cv::DFT_INVERSE);
     const T* r = response.ptr<T>();

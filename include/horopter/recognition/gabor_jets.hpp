@@ -131,7 +131,14 @@ class GaborJetExtractor {
   JetLayout layout_;
   cv::Size padded_;
   cv::Size folded_;
+  /// The same entries, compact and in single precision (the float path's memory traffic).
+  struct SpectrumEntryF {
+    int source = 0;
+    int folded = 0;
+    float re = 0, im = 0;
+  };
   std::vector<std::vector<SpectrumEntry>> spectra_;  ///< one per kernel
+  std::vector<std::vector<SpectrumEntryF>> spectra_f_;
   std::vector<int> point_index_;                      ///< folded index of each grid point
 };
 
