@@ -13,8 +13,9 @@
 // reported in docs/results.md, not asserted.
 // JetTables.PaperProtocol (label recognition_tables): every cell of Tables
 // 1-3 (3 resolutions x 208/104/52/26 views x SVM/NNC/histogram) with rho and
-// C cross-validated on the training views (blocked folds), and the paper's
-// literal frequencies (no pi) at 160x120 with 208 views; prints the tables
+// C cross-validated on the training views (blocked folds), the paper's
+// literal frequencies (no pi) at 160x120 and the clamp policy at 40x30, both
+// with 208 views; prints the tables
 // and writes them to jet_tables.md in the working directory.
 #include <gtest/gtest.h>
 
@@ -208,23 +209,31 @@ TEST(JetTables, PaperProtocol) {
   struct Run {
     int w, h;
     GaborFrequencies set;
+    HighFrequencyPolicy high;
   };
+  const auto wk = GaborFrequencies::wiskott;
+  const auto drop = HighFrequencyPolicy::drop;
   std::map<std::pair<int, int>, Cell> table;
-  for (const Run& run : {Run{160, 120, GaborFrequencies::wiskott}, Run{80, 60, GaborFrequencies::wiskott},
-                         Run{40, 30, GaborFrequencies::wiskott}, Run{160, 120, GaborFrequencies::paper_literal}}) {
+  // The three resolutions of Tables 1-3, then two single rows at 208 views:
+  // the paper's printed frequencies (no pi) at 160x120, the clamp policy at 40x30.
+  for (const Run& run : {Run{160, 120, wk, drop}, Run{80, 60, wk, drop}, Run{40, 30, wk, drop},
+                         Run{160, 120, GaborFrequencies::paper_literal, drop},
+                         Run{40, 30, wk, HighFrequencyPolicy::clamp}}) {
     JetOptions o = at(run.w, run.h);
     o.frequency_set = run.set;
+    o.high_frequency = run.high;
     const Features ftr = features_of(train, o), fte = features_of(test, o);
     const int nodes = static_cast<int>(jet_layout(o).points.size());
     const cv::Mat d2tr = squared_distances(ftr.jets, ftr.jets), d2te = squared_distances(fte.jets, ftr.jets);
-    const bool literal = run.set == GaborFrequencies::paper_literal;
-    for (const int views : literal ? std::vector<int>{208} : std::vector<int>{208, 104, 52, 26}) {
+    const bool literal = run.set == GaborFrequencies::paper_literal, clamp = run.high == HighFrequencyPolicy::clamp;
+    const bool extra = literal || clamp;
+    for (const int views : extra ? std::vector<int>{208} : std::vector<int>{208, 104, 52, 26}) {
       const Cell cell = run_cell(train, test, ftr, fte, d2tr, d2te, nodes, views, true, 0, 0);
-      if (!literal) table[{run.w, views}] = cell;
+      if (!extra) table[{run.w, views}] = cell;
       char line[256];
       std::snprintf(line, sizeof line, "| %dx%d%s | %d | %.1f | %.1f | %.1f | %g | %g | %.1f | %.1f |\n", run.w,
-                    run.h, literal ? " (k without pi)" : "", views, 100 * cell.svm, 100 * cell.nnc, 100 * cell.hist,
-                    cell.rho, cell.c, 100 * cell.cv_accuracy, cell.svm_seconds);
+                    run.h, literal ? " (k without pi)" : clamp ? " (k >= pi clamped)" : "", views, 100 * cell.svm,
+                    100 * cell.nnc, 100 * cell.hist, cell.rho, cell.c, 100 * cell.cv_accuracy, cell.svm_seconds);
       md << line;
       std::printf("%s  (%.0f s)\n", line, seconds_since(t0));
       std::fflush(stdout);
