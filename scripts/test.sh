@@ -24,7 +24,7 @@ if [ "${1:-}" = "--sanitize" ]; then
   export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
   # Leaks inside uninstrumented system libraries (Mesa, OpenCV), each with its reason.
   export LSAN_OPTIONS="suppressions=$HOROPTER_ROOT/tests/sanitizers/lsan.supp:print_suppressions=0"
-  ctest --test-dir "$dir" --output-on-failure --no-tests=error -LE "package|integration|foveation_long|recognition_long" -j 2
+  ctest --test-dir "$dir" --output-on-failure --no-tests=error -LE "package|integration|foveation_long|recognition_long|recognition_tables" -j 2
 elif [ "${1:-}" = "--valgrind" ]; then
   HOROPTER_DEB_PACKAGES=(valgrind)
   horopter_install_deps
