@@ -29,21 +29,30 @@ void apply_sensor(cv::Mat& img, const SensorModel& m, std::uint64_t seed, long f
   if (m.noise_sigma <= 0 && m.exposure_amplitude == 0 && m.exposure_jitter <= 0) return;
   const double gain = exposure_gain(m, seed, frame, camera, t);
   const double sig = m.noise_sigma * std::sqrt(3.0);  // (sum of 4 U(0,1)) - 2 has variance 1/3
-  const int cols = img.cols * img.channels();
-  for (int y = 0; y < img.rows; ++y) {
+  const bool noise = m.noise_sigma > 0;
+  const int rows = img.rows, cols = img.cols * img.channels();
+  for (int y = 0; y < rows; ++y) {
     SplitMix64 r(mix_seed(mix_seed(mix_seed(seed, static_cast<std::uint64_t>(frame)), static_cast<std::uint64_t>(camera)),
                           static_cast<std::uint64_t>(y)));
-    unsigned char* p = img.ptr<unsigned char>(y);
-    for (int x = 0; x < cols; ++x) {
-      double v = gain * p[x];
-      if (m.noise_sigma > 0) {
+    unsigned char* const p = img.ptr<unsigned char>(y);
+    // The same values as one r.next() per pixel, in locals the compiler can
+    // keep out of memory (the pixel writes may alias anything reached through
+    // `m` or `img`), so that the loops vectorise.
+    if (noise) {
+      for (int x = 0; x < cols; ++x) {
+        double v = gain * p[x];
         // Four 16-bit uniforms in [0,1): their sum has mean 2 and variance 4/12 = 1/3.
         const std::uint64_t b = r.next();
         const double s = static_cast<double>((b & 0xFFFF) + ((b >> 16) & 0xFFFF) + ((b >> 32) & 0xFFFF) + (b >> 48)) /
                          65536.0;
         v += sig * (s - 2.0);
+        p[x] = static_cast<unsigned char>(std::clamp(v + 0.5, 0.0, 255.0));  // round half up
       }
-      p[x] = static_cast<unsigned char>(std::clamp(v + 0.5, 0.0, 255.0));  // round half up
+    } else {
+      for (int x = 0; x < cols; ++x) {
+        const double v = gain * p[x];
+        p[x] = static_cast<unsigned char>(std::clamp(v + 0.5, 0.0, 255.0));
+      }
     }
   }
 }

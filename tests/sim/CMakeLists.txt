@@ -1,5 +1,6 @@
 horopter_add_test(NAME test_sim MODULE sim
   SOURCES test_camera.cpp test_render.cpp test_scene_file.cpp test_writer.cpp test_mesh.cpp test_objects.cpp test_actuator.cpp test_events.cpp
+    test_sensor.cpp
     lsan_suppressions.cpp
   LIBS horopter::sim)
 target_compile_definitions(test_sim PRIVATE
