@@ -35,7 +35,7 @@ targets=("$@")
 cxx="${CXX:-clang++-14}"
 command -v "$cxx" >/dev/null || { echo "fuzz.sh: $cxx not found (apt-get install clang-14 libclang-rt-14-dev)" >&2; exit 1; }
 dir="$root/build-fuzz"
-cmake -S "$root" -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER="$cxx" \
+cmake -S "$root" -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g" -DCMAKE_CXX_COMPILER="$cxx" \
   -DHOROPTER_FUZZ=ON -DHOROPTER_BUILD_TESTS=OFF -DHOROPTER_BUILD_EXAMPLES=OFF -DHOROPTER_BUILD_BENCH=OFF \
   -DHOROPTER_BUILD_PYTHON=OFF -DHOROPTER_ENABLE_MODULES="cga;camera;stereo;sim;slam;recognition" >/dev/null
 cmake --build "$dir" -j "${JOBS:-2}" --target "${targets[@]/#/fuzz_}"

@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Quick start 2: install what is missing, fetch the test data from Debian
 # packages, build into build/ and run the whole test suite.
-#   scripts/test.sh              every test in build/ (Release, -march=native)
+#   scripts/test.sh              every test in build/ (Release, -march=native) but the
+#                                long protocol runs (labels recognition_tables, slam_long)
+#   scripts/test.sh --long       those long protocol runs alone, in build/ (tens of minutes)
 #   scripts/test.sh --sanitize   the unit tests and the programs again under ASan + UBSan in build-asan/
 #   scripts/test.sh --valgrind   each program once under valgrind memcheck in build-valgrind/
 #                                (default -march: valgrind 3.19 has no AVX-512)
@@ -29,8 +31,8 @@ elif [ "${1:-}" = "--valgrind" ]; then
   HOROPTER_DEB_PACKAGES=(valgrind)
   horopter_install_deps
   dir="$HOROPTER_ROOT/build-valgrind"
-  horopter_configure "$dir" -DHOROPTER_VALGRIND=ON -DHOROPTER_NATIVE_ARCH=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-    -DHOROPTER_BUILD_TESTS=ON -DHOROPTER_BUILD_BENCH=OFF -DHOROPTER_BUILD_EXAMPLES=ON -DHOROPTER_BUILD_PYTHON=OFF
+  horopter_configure "$dir" -DHOROPTER_VALGRIND=ON -DHOROPTER_NATIVE_ARCH=OFF -DCMAKE_BUILD_TYPE=Debug \
+    -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g" -DHOROPTER_BUILD_TESTS=ON -DHOROPTER_BUILD_BENCH=OFF -DHOROPTER_BUILD_EXAMPLES=ON -DHOROPTER_BUILD_PYTHON=OFF
   horopter_build "$dir" cga_demo sim_render slam_run stereo_landmarks binocular_view foveation_loop sim_pursuit \
     cascade_tool detect_landmarks poster_textures
   ctest --test-dir "$dir" --output-on-failure --no-tests=error -L valgrind -j 2
@@ -38,5 +40,11 @@ else
   dir="$HOROPTER_ROOT/build"
   horopter_configure "$dir" -DHOROPTER_BUILD_TESTS=ON -DHOROPTER_BUILD_EXAMPLES=ON -DHOROPTER_BUILD_BENCH=ON
   horopter_build "$dir"
-  ctest --test-dir "$dir" --output-on-failure --no-tests=error -j 2
+  # The long protocol runs (the paper's tables, the long tour with and
+  # without landmarks) are left to --long: each takes minutes to tens of them.
+  if [ "${1:-}" = "--long" ]; then
+    ctest --test-dir "$dir" --output-on-failure --no-tests=error -L "recognition_tables|slam_long"
+  else
+    ctest --test-dir "$dir" --output-on-failure --no-tests=error -LE "recognition_tables|slam_long" -j 2
+  fi
 fi
