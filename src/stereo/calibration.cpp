@@ -2,6 +2,7 @@
 
 #include "horopter/detail/grey.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -25,6 +26,46 @@ void check_stereo_rules(const StereoCalibration& c, const char* function) {
     throw InvalidArgument(std::string(function) + ": the rectification matrices R1 R2 P1 P2 Q must be given all or none");
 }
 
+// The radial part of OpenCV's model, r_d = r (1 + k1 r^2 + k2 r^4 + k3 r^6) /
+// (1 + k4 r^2 + k5 r^4 + k6 r^6), over the image (r from 0 to the farthest
+// corner's normalised radius, from the image size or, without one, from the
+// principal point): the factor r_d / r must stay in [1/kMaxDistortionFactor,
+// kMaxDistortionFactor] and r_d must increase with r. A lens model outside
+// that folds the image over or moves its corners by orders of magnitude
+// (a k1 of 1e6 maps the corner of a 640x480 image 1e5 focal lengths out):
+// it is not a lens.
+constexpr double kMaxDistortionFactor = 4.0;
+void check_distortion_meaning(const StereoCalibration& c, const std::string& where) {
+  for (int cam = 0; cam < 2; ++cam) {
+    const cv::Mat& M = cam == 0 ? c.M1 : c.M2;
+    const cv::Mat& D = cam == 0 ? c.D1 : c.D2;
+    const char* dn = cam == 0 ? "D1" : "D2";
+    const double fx = M.at<double>(0, 0), fy = M.at<double>(1, 1), cx = M.at<double>(0, 2), cy = M.at<double>(1, 2);
+    const auto& size = cam == 1 && c.image_size_2 ? c.image_size_2 : c.image_size;
+    const double du = size ? std::max(std::abs(cx), std::abs(size->width - 1 - cx)) : std::abs(cx);
+    const double dv = size ? std::max(std::abs(cy), std::abs(size->height - 1 - cy)) : std::abs(cy);
+    const double r_max = std::hypot(du / fx, dv / fy);
+    const auto k = [&](int i) { return static_cast<int>(D.total()) > i ? D.at<double>(i) : 0.0; };
+    const double k1 = k(0), k2 = k(1), k3 = k(4), k4 = k(5), k5 = k(6), k6 = k(7);
+    double prev = 0;
+    constexpr int kSteps = 256;
+    for (int i = 1; i <= kSteps; ++i) {
+      const double r = r_max * i / kSteps, r2 = r * r;
+      const double factor = (1 + r2 * (k1 + r2 * (k2 + r2 * k3))) / (1 + r2 * (k4 + r2 * (k5 + r2 * k6)));
+      const double rd = r * factor;
+      if (!(factor >= 1 / kMaxDistortionFactor && factor <= kMaxDistortionFactor) || !(rd > prev)) {
+        std::ostringstream v;
+        v << dn << " radial factor " << factor << " at normalised radius " << r << " of " << r_max;
+        throw InvalidArgument(where + ": the distortion " + dn +
+                                  " is not a lens over the image (its radial factor must stay in [1/4, 4] and "
+                                  "increase the radius monotonically)",
+                              {}, v.str());
+      }
+      prev = rd;
+    }
+  }
+}
+
 // The meaning of the matrices (their shapes are checked already): fx, fy > 0
 // in M1 and M2, R a rotation (|R^T R - I| <= 1e-6 entrywise, det R > 0), a
 // non-zero baseline T. cv::stereoRectify throws (or divides by |T|) otherwise.
@@ -45,6 +86,7 @@ void check_stereo_meaning(const StereoCalibration& c, const char* function) {
                           "|R^T R - I| " + std::to_string(off) + ", det " + std::to_string(cv::determinant(R)));
   const double baseline = cv::norm(c.T);
   if (!(baseline > 0)) throw InvalidArgument(where + ": the baseline |T| must be non-zero", {}, "T " + std::to_string(baseline));
+  check_distortion_meaning(c, where);
 }
 
 }  // namespace

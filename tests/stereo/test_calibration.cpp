@@ -229,6 +229,44 @@ TEST(StereoCalibration, BadInputsThrowAndWriteNothing) {
   EXPECT_THROW((void)canny_points(l, cv::Rect(600, 400, 100, 100)), horopter::InvalidArgument);
 }
 
+// Distortion that is not a lens over the image (a k1 of 1e6, or one that
+// folds the image over) is refused by validate and by read_calibration; the
+// real calibration's distortion (factor within a few per cent of 1) passes.
+TEST(StereoCalibration, DistortionThatIsNotALensIsRefused) {
+  STEREO_REQUIRE(cache(pair_name("left", 1)));
+  const StereoCalibration& good = training_calibration().calib;
+  EXPECT_NO_THROW(horopter::stereo::validate(good));
+  const auto with_d1 = [&](std::initializer_list<double> d) {
+    StereoCalibration c = good;
+    c.D1 = cv::Mat(std::vector<double>(d), true).reshape(1, 1);
+    return c;
+  };
+  // k1 = 1e6: the radial factor at the image corner is about 1e6 * r^2.
+  try {
+    horopter::stereo::validate(with_d1({1e6, 0, 0, 0, 0}));
+    ADD_FAILURE() << "no exception";
+  } catch (const horopter::InvalidArgument& e) {
+    EXPECT_NE(std::string(e.what()).find("the distortion D1 is not a lens over the image"), std::string::npos) << e.what();
+  }
+  // k1 = -2 folds the image over before its corner (r_d = r - 2 r^3 peaks at r = 0.41;
+  // the corner of this 640x480 camera with f about 530 px is at r of about 0.75).
+  EXPECT_THROW(horopter::stereo::validate(with_d1({-2, 0, 0, 0, 0})), horopter::InvalidArgument);
+  // A strong but real barrel distortion passes: k1 = -0.3, k2 = 0.1.
+  EXPECT_NO_THROW(horopter::stereo::validate(with_d1({-0.3, 0.1, 0, 0, 0})));
+  // The rational model's denominator counts: k4 = 1e3 shrinks the corner 400-fold.
+  EXPECT_THROW(horopter::stereo::validate(with_d1({0, 0, 0, 0, 0, 1e3, 0, 0})), horopter::InvalidArgument);
+  // Through the reader, as an IoError naming the file.
+  const fs::path f = scratch("d1_huge.yml");
+  horopter::camera::write_stereo_calibration(f, with_d1({1e6, 0, 0, 0, 0}));  // shapes only
+  try {
+    (void)read_calibration(f);
+    ADD_FAILURE() << "no exception";
+  } catch (const horopter::IoError& e) {
+    EXPECT_NE(std::string(e.what()).find("is not a lens"), std::string::npos) << e.what();
+    EXPECT_EQ(e.file(), f.string());
+  }
+}
+
 // A square that is not finite or absurdly large (inf, 1e300 overflow the
 // object points inside cv::calibrateCamera) is refused before any image is read.
 TEST(StereoCalibration, ChessboardOptionsOutOfRangeAreRefusedFirst) {
