@@ -29,7 +29,7 @@ if [ "${1:-}" = "--ci" ]; then
 fi
 seconds="${1:-120}"
 shift || true
-all=(scene_json options_json stereo_calibration slam_map sequence_files mesh cascade_xml pfm image_header)
+all=(scene_json options_json stereo_calibration slam_map sequence_files mesh cascade_xml jet_model pfm image_header)
 targets=("$@")
 ((${#targets[@]})) || targets=("${all[@]}")
 cxx="${CXX:-clang++-14}"

@@ -2,10 +2,13 @@
 
 #include <cmath>
 #include <filesystem>
+#include <limits>
+#include <optional>
 #include <set>
 
 #include <opencv2/ml.hpp>
 
+#include "horopter/detail/storage_text.hpp"
 #include "horopter/error.hpp"
 #include "horopter/recognition/jet_evaluation.hpp"
 #include "horopter/recognition/jet_similarity.hpp"
@@ -113,8 +116,25 @@ void JetRecognizer::save(const std::string& path) const {
   }
 }
 
+namespace {
+
+/// An integer key of the model file: an int node, or a real that is an
+/// integer within int range (a cast of 1e300 to int is undefined behaviour).
+int integer_of(const cv::FileNode& n, const char* key, const std::string& path) {
+  if (n.isInt()) return static_cast<int>(n);
+  const double v = n.isReal() ? static_cast<double>(n) : std::numeric_limits<double>::quiet_NaN();
+  if (!(std::floor(v) == v && v >= std::numeric_limits<int>::min() && v <= std::numeric_limits<int>::max()))
+    throw IoError("JetRecognizer::load: an integer key is not an integer in range", path, key);
+  return static_cast<int>(v);
+}
+
+}  // namespace
+
 JetRecognizer JetRecognizer::load(const std::string& path) {
   if (!std::filesystem::is_regular_file(path)) throw IoError("JetRecognizer::load: no such file", path);
+  // YAML / XML are text: a NUL byte crashes OpenCV 4.6's parser (docs/fuzzing.md).
+  // A .gz model is decompressed by OpenCV itself and not checked here.
+  if (std::filesystem::path(path).extension() != ".gz") horopter::detail::check_storage_text(path, "JetRecognizer::load");
   cv::FileStorage fs;
   try {
     if (!fs.open(path, cv::FileStorage::READ)) throw IoError("JetRecognizer::load: cannot read the file", path);
@@ -135,15 +155,18 @@ JetRecognizer JetRecognizer::load(const std::string& path) {
       if (n[key].empty()) throw IoError(std::string("JetRecognizer::load: layout key missing"), path, key);
       return n[key];
     };
+    auto need_int = [&](const char* key) { return integer_of(need(l, key), key, path); };
     JetOptions o;
-    o.width = static_cast<int>(need(l, "width"));
-    o.height = static_cast<int>(need(l, "height"));
-    o.reference_width = static_cast<int>(need(l, "reference_width"));
-    o.grid_step = static_cast<int>(need(l, "grid_step"));
-    o.grid_offset_x = static_cast<int>(need(l, "grid_offset_x"));
-    o.grid_offset_y = static_cast<int>(need(l, "grid_offset_y"));
-    o.frequencies = static_cast<int>(need(l, "frequencies"));
-    o.orientations = static_cast<int>(need(l, "orientations"));
+    o.width = need_int("width");
+    o.height = need_int("height");
+    o.reference_width = need_int("reference_width");
+    o.grid_step = need_int("grid_step");
+    o.grid_offset_x = need_int("grid_offset_x");
+    o.grid_offset_y = need_int("grid_offset_y");
+    o.frequencies = need_int("frequencies");
+    o.orientations = need_int("orientations");
+    if (!need(l, "sigma").isReal() && !need(l, "sigma").isInt())
+      throw IoError("JetRecognizer::load: sigma is not a number", path);
     o.sigma = static_cast<double>(need(l, "sigma"));
     const std::string set = static_cast<std::string>(need(l, "frequency_set"));
     const std::string high = static_cast<std::string>(need(l, "high_frequency"));
@@ -156,7 +179,15 @@ JetRecognizer JetRecognizer::load(const std::string& path) {
     JetSvmParameters p;
     p.rho = static_cast<double>(fs["rho"]);
     p.c = static_cast<double>(fs["c"]);
-    JetRecognizer r(o, kind == "svm" ? JetClassifierKind::svm : JetClassifierKind::nnc, p);
+    // The stored options go through the same checks as a user's: a file
+    // whose options no recognizer can have is malformed.
+    std::optional<JetRecognizer> made;
+    try {
+      made.emplace(o, kind == "svm" ? JetClassifierKind::svm : JetClassifierKind::nnc, p);
+    } catch (const InvalidArgument& e) {
+      throw IoError("JetRecognizer::load: the stored options are malformed: " + e.message(), path, e.value());
+    }
+    JetRecognizer& r = *made;
     if (static_cast<std::string>(need(l, "description")) != r.layout().description())
       throw InvalidArgument("JetRecognizer::load: the stored layout differs from the one this code derives from its "
                             "options (stored: " +
@@ -183,7 +214,7 @@ JetRecognizer JetRecognizer::load(const std::string& path) {
           throw IoError("JetRecognizer::load: a training label outside the classes", path, std::to_string(lab));
     }
     r.trained_ = true;
-    return r;
+    return std::move(*made);
   } catch (const cv::Exception& e) {
     throw IoError("JetRecognizer::load: malformed model file (" + std::string(e.what()) + ")", path);
   }

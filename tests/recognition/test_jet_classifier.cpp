@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <numbers>
 #include <sstream>
@@ -204,4 +205,42 @@ TEST(JetRecognizer, ModelFilesRoundTripAndRefuseBadFiles) {
                                       "%YAML:1.0\n---\nformat: \"horopter-jet-model\"\nversion: 1\nlayout:\n  width: 40\n");
   EXPECT_THROW((void)JetRecognizer::load(truncated), horopter::IoError);
   for (const auto& p : {garbage, foreign, version, truncated}) std::filesystem::remove(p);
+}
+
+// The fuzz corpus's malformed models (fuzz/corpus/jet_model/): a layout key
+// of 1e300 (an int cast of it is undefined behaviour), stored options no
+// recognizer can have, a NUL byte (OpenCV's parser crashes on some): each an
+// IoError naming what is wrong, before any allocation from it.
+TEST(JetRecognizer, MalformedModelKeysAreIoErrors) {
+  JetRecognizer r(at(40, 30), JetClassifierKind::nnc);
+  const Set tr = make_set(r, 4, 2);
+  r.train(tr.features, tr.labels, {"a", "b", "c"});
+  const std::string good = temp_path("good_nnc.yml");
+  r.save(good);
+  std::ifstream in(good);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto with = [&](const std::string& name, const std::string& from, const std::string& to) {
+    std::string t = text;
+    const auto at_ = t.find(from);
+    EXPECT_NE(at_, std::string::npos) << from;
+    if (at_ != std::string::npos) t.replace(at_, from.size(), to);
+    const std::string p = temp_path(name);
+    std::ofstream(p, std::ios::binary) << t;
+    return p;
+  };
+  const auto expect_io = [](const std::string& p, const std::string& words) {
+    try {
+      (void)JetRecognizer::load(p);
+      ADD_FAILURE() << p << " accepted";
+    } catch (const horopter::IoError& e) {
+      EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
+    }
+    std::filesystem::remove(p);
+  };
+  expect_io(with("w1e300.yml", "width: 40", "width: 1e300"), "an integer key is not an integer in range");
+  expect_io(with("wfrac.yml", "width: 40", "width: 40.5"), "an integer key is not an integer in range");
+  expect_io(with("wrange.yml", "width: 40", "width: 100000"), "the stored options are malformed: jet_layout: width");
+  expect_io(with("nul.yml", "version: 1", std::string("version: 1\0\0", 12)), "the file is not text");
+  EXPECT_NO_THROW((void)JetRecognizer::load(good));
+  std::filesystem::remove(good);
 }

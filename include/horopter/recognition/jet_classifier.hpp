@@ -68,9 +68,11 @@ class JetRecognizer {
   /// name and version, the layout's options and description, the classes,
   /// the classifier. IoError when the file cannot be written.
   void save(const std::string& path) const;
-  /// Reads a model; IoError for a missing, unreadable or malformed file or
-  /// another format version; InvalidArgument when the stored layout does
-  /// not match the one this code derives from the stored options.
+  /// Reads a model; IoError for a missing, unreadable or malformed file
+  /// (a NUL byte in a .yml, integer keys that are not integers in range,
+  /// stored options no recognizer can have) or another format version;
+  /// InvalidArgument when the stored layout does not match the one this code
+  /// derives from the stored options.
   [[nodiscard]] static JetRecognizer load(const std::string& path);
   /// As load(path), and InvalidArgument when the model's layout differs
   /// from `expected` (features of another resolution, grid or kernel set).
