@@ -5,6 +5,7 @@
 //
 //   slam_run --sequence DIR --out OUT [--config FILE] [--variant V] [--frames N]
 //            [--max-features N] [--sigma-accel A] [--sigma-alpha A]
+//            [--landmarks CASCADE] [--landmark-every K]
 //   slam_run --print-config [options]      the options as JSON (for --config)
 //
 // The options are horopter::slam::SlamOptions: their defaults, then the
@@ -16,9 +17,18 @@
 // OUT/evaluation.json (ATE without / with SE(3) / with Sim(3) alignment, RPE
 // at 1 m and 1 s). With groundtruth.txt the filter starts at the first
 // ground-truth pose (the sim's world frame; no alignment afterwards).
+// --landmarks (front_end.landmarks.cascade: a cascade file or a name such as
+// poster_long_tour) adds the Viola-Jones landmark stage
+// (recognition::make_stereo_slam): the cascade is loaded before anything
+// is read or written (a missing or malformed one is an error, nothing
+// written), and OUT/landmarks.csv holds the landmarks mapped (the map file
+// holds them too), OUT/landmark_frames.csv what the stage did per frame.
 #include "horopter/detail/json.hpp"
 #include "horopter/detail/program_main.hpp"
 #include "horopter/error.hpp"
+#ifdef HOROPTER_SLAM_RUN_LANDMARKS
+#include "horopter/recognition/landmark_sensor.hpp"
+#endif
 #include "horopter/slam.hpp"
 
 #include <CLI/CLI.hpp>
@@ -27,9 +37,12 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace fs = std::filesystem;
 using namespace horopter::slam;
@@ -58,6 +71,9 @@ Command parse_command_line(int argc, char** argv, CLI::App& app) {
   app.add_option("--max-features", c.options.filter.max_features, "bounded map size");
   app.add_option("--sigma-accel", c.options.filter.sigma_accel, "linear acceleration noise (m/s^2)");
   app.add_option("--sigma-alpha", c.options.filter.sigma_alpha, "angular acceleration noise (rad/s^2)");
+  app.add_option("--landmarks", c.options.front_end.landmarks.cascade,
+                 "landmark cascade (file, or a name such as poster_long_tour): the Viola-Jones landmark stage");
+  app.add_option("--landmark-every", c.options.front_end.landmarks.every, "detect landmarks on every k-th frame");
   app.parse(argc, argv);
   c.options.filter.variant = variant_from_string(variant);
   validate(c.options);
@@ -80,18 +96,76 @@ Start start_of(const SequenceFolder& seq) {
   return s;
 }
 
-RunLog run(const SequenceFolder& seq, const SlamOptions& options, const Start& start, long frames,
-           std::optional<StereoSlam>& slam) {
+/// The landmark stage's sensor (null when no cascade is given): loaded
+/// first, so that a missing or malformed cascade stops the program before
+/// the sequence is read or anything is written.
+std::shared_ptr<LandmarkSensor> landmark_sensor(const SlamOptions& options) {
+  if (options.front_end.landmarks.cascade.empty()) return nullptr;
+#ifdef HOROPTER_SLAM_RUN_LANDMARKS
+  return std::make_shared<horopter::recognition::CascadeLandmarkSensor>(options.front_end.landmarks);
+#else
+  throw horopter::InvalidArgument("slam_run: built without the recognition module: no landmark stage",
+                                  {}, options.front_end.landmarks.cascade);
+#endif
+}
+
+/// Per frame, what the landmark stage did.
+struct LandmarkLog {
+  struct Row {
+    long frame = 0;
+    LandmarkStageReport report;
+  };
+  std::vector<Row> rows;
+  int relocalisations = 0;
+};
+
+RunLog run(const SequenceFolder& seq, const SlamOptions& options, const std::shared_ptr<LandmarkSensor>& sensor,
+           const Start& start, long frames, std::unique_ptr<StereoSlam>& slam, LandmarkLog& landmarks) {
   RunLog log;
-  slam.emplace(seq.calibration(), options, start.head);
+  if (sensor)
+    slam = std::make_unique<StereoSlam>(seq.calibration(), options, start.head, options.initial.covariance(), sensor);
+  else
+    slam = std::make_unique<StereoSlam>(seq.calibration(), options, start.head);
   double prev_t = 0;
   for (long i = 0; i < frames; ++i) {
     const StereoFrame f = seq.frame(i);
     const double dt = i == 0 ? 0.0 : f.time - prev_t;
     prev_t = f.time;
-    log.add(*slam, f.time, slam->process(f.left, f.right, dt, f.head_T_left, f.head_T_right));
+    FrontEndReport rep = slam->process(f.left, f.right, dt, f.head_T_left, f.head_T_right);
+    if (sensor) {
+      landmarks.relocalisations += rep.landmarks.relocalised ? 1 : 0;
+      landmarks.rows.push_back({i, rep.landmarks});
+    }
+    log.add(*slam, f.time, rep);
   }
   return log;
+}
+
+/// OUT/landmarks.csv: the map's landmarks (world centre, normal, the
+/// centre's standard deviations, sightings); OUT/landmark_frames.csv: the
+/// stage per frame.
+void write_landmarks(const fs::path& out, const StereoEkf& ekf, const LandmarkLog& log) {
+  std::ofstream m(out / "landmarks.csv");
+  m << "id,label,cx,cy,cz,nx,ny,nz,sigma_cx,sigma_cy,sigma_cz,times_matched,last_matched\n";
+  m.precision(9);
+  for (const MapLandmark& l : ekf.landmarks()) {
+    const Eigen::Matrix<double, 5, 5> P = ekf.landmark_covariance(l.id);
+    const Vec3 n = l.normal();
+    m << l.id << ',' << l.label << ',' << l.centre.x() << ',' << l.centre.y() << ',' << l.centre.z() << ',' << n.x()
+      << ',' << n.y() << ',' << n.z() << ',' << std::sqrt(P(0, 0)) << ',' << std::sqrt(P(1, 1)) << ','
+      << std::sqrt(P(2, 2)) << ',' << l.times_matched << ',' << l.last_matched << '\n';
+  }
+  if (!m) throw horopter::IoError("slam_run: cannot write landmarks.csv", (out / "landmarks.csv").string());
+  std::ofstream f(out / "landmark_frames.csv");
+  f << "frame,ran,detections,pairs,failed,observations,invalid,accepted,added,rejected,lost,relocalised,fix_landmarks\n";
+  for (const LandmarkLog::Row& r : log.rows) {
+    const LandmarkStageReport& s = r.report;
+    f << r.frame << ',' << int(s.ran) << ',' << s.detections << ',' << s.pairs << ',' << s.failed << ','
+      << s.observations.size() << ',' << s.invalid << ',' << s.update.accepted << ',' << s.update.added << ','
+      << s.update.rejected << ',' << int(s.lost) << ',' << int(s.relocalised) << ','
+      << (s.relocalised && s.fix ? s.fix->matched : 0) << '\n';
+  }
+  if (!f) throw horopter::IoError("slam_run: cannot write landmark_frames.csv", (out / "landmark_frames.csv").string());
 }
 
 void write_outputs(const fs::path& out, const RunLog& log, const StereoEkf& ekf, const SequenceFolder& seq,
@@ -175,12 +249,18 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (c.sequence.empty() || c.out.empty()) throw horopter::InvalidArgument("slam_run: give --sequence and --out");
+    const std::shared_ptr<LandmarkSensor> sensor = landmark_sensor(c.options);
     const SequenceFolder seq(c.sequence);
     const long frames = c.max_frames > 0 ? std::min(c.max_frames, seq.size()) : seq.size();
     const Start start = start_of(seq);
-    std::optional<StereoSlam> slam;
-    const RunLog log = run(seq, c.options, start, frames, slam);
+    std::unique_ptr<StereoSlam> slam;
+    LandmarkLog landmarks;
+    const RunLog log = run(seq, c.options, sensor, start, frames, slam, landmarks);
     write_outputs(c.out, log, slam->filter(), seq, start);
+    if (sensor) {
+      write_landmarks(c.out, slam->filter(), landmarks);
+      std::printf("landmarks in map %d, relocalisations %d\n", slam->filter().landmark_count(), landmarks.relocalisations);
+    }
     print_summary(log, slam->filter());
     evaluate(c.out, log, seq);
     for (const std::string& s : seq.notes()) std::printf("note: %s\n", s.c_str());

@@ -65,6 +65,35 @@ void validate(const FilterOptions& o) {
   at_least(t, "max_landmarks", o.max_landmarks, 0);
 }
 
+void validate(const LandmarkStageOptions& o) {
+  const char* t = "LandmarkStageOptions";
+  for (const std::string* s : {&o.cascade, &o.label})
+    for (const char c : *s)
+      if (static_cast<unsigned char>(c) < 0x20)
+        reject(t, std::string(s == &o.cascade ? "cascade" : "label") + " must not hold a control character", *s);
+  at_least(t, "every", o.every, 1);
+  if (!(o.scale_factor > 1) || !std::isfinite(o.scale_factor)) reject(t, "scale_factor must be finite and > 1", text(o.scale_factor));
+  at_least(t, "min_neighbors", o.min_neighbors, 0);
+  at_least(t, "min_size_px", o.min_size_px, 0);
+  positive(t, "min_depth", o.min_depth);
+  if (!(o.max_depth > o.min_depth)) reject(t, "max_depth must be > min_depth", text(o.max_depth));
+  non_negative(t, "min_object_size", o.min_object_size);
+  if (!(o.max_object_size > o.min_object_size)) reject(t, "max_object_size must be > min_object_size", text(o.max_object_size));
+  if (!(o.box_inset >= 0 && o.box_inset < 0.5)) reject(t, "box_inset must be in [0, 0.5)", text(o.box_inset));
+  positive(t, "sigma_px", o.sigma_px);
+  positive(t, "plane_threshold", o.plane_threshold);
+  at_least(t, "min_points", o.min_points, 3);
+  if (!(o.min_planarity >= 1) || !std::isfinite(o.min_planarity)) reject(t, "min_planarity must be finite and >= 1", text(o.min_planarity));
+  at_least(t, "lost_after", o.lost_after, 1);
+  at_least(t, "relocalise_min_landmarks", o.relocalise_min_landmarks, 2);
+  positive(t, "relocalise_max_centre_residual", o.relocalise_max_centre_residual);
+  positive(t, "relocalise_max_normal_residual", o.relocalise_max_normal_residual);
+  positive(t, "fix_sigma_rotation", o.fix_sigma_rotation);
+  positive(t, "fix_sigma_position", o.fix_sigma_position);
+  positive(t, "fix_sigma_velocity", o.fix_sigma_velocity);
+  positive(t, "fix_sigma_angular_velocity", o.fix_sigma_angular_velocity);
+}
+
 void validate(const FrontEndOptions& o) {
   const char* t = "FrontEndOptions";
   at_least(t, "patch_half", o.patch_half, 1);
@@ -95,6 +124,11 @@ void validate(const FrontEndOptions& o) {
     stereo::validate_epipolar(o.matcher);
   } catch (const InvalidArgument& e) {
     throw InvalidArgument(std::string(t) + ": matcher: " + e.message(), {}, e.value());
+  }
+  try {
+    validate(o.landmarks);
+  } catch (const InvalidArgument& e) {
+    throw InvalidArgument(std::string(t) + ": landmarks: " + e.message(), {}, e.value());
   }
 }
 

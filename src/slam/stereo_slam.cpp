@@ -16,6 +16,7 @@
 #include <cmath>
 #include <numbers>
 #include <string>
+#include <utility>
 
 namespace horopter::slam {
 
@@ -60,7 +61,26 @@ StereoSlam::StereoSlam(const stereo::StereoCalibration& calibration, const SlamO
     : cal_(calibration),
       fixed_rig_((validate(options), filter_rig(calibration))),  // options checked first
       opt_(options.front_end),
-      ekf_(fixed_rig_, options.filter, initial, initial_covariance) {
+      ekf_(fixed_rig_, options.filter, initial, initial_covariance),
+      lmk_(options.front_end.landmarks) {
+  if (!lmk_.cascade.empty())
+    throw InvalidArgument(
+        "StereoSlam: front_end.landmarks.cascade is set but no landmark sensor was given (the slam module loads no "
+        "cascade: build the front end with recognition::make_stereo_slam)",
+        {}, lmk_.cascade);
+  D1_ = cal_.D1.reshape(1, 1).clone();
+  D2_ = cal_.D2.reshape(1, 1).clone();
+}
+
+StereoSlam::StereoSlam(const stereo::StereoCalibration& calibration, const SlamOptions& options, const HeadState& initial,
+                       const Eigen::Matrix<double, 12, 12>& initial_covariance, std::shared_ptr<LandmarkSensor> sensor)
+    : cal_(calibration),
+      fixed_rig_((validate(options), filter_rig(calibration))),
+      opt_(options.front_end),
+      ekf_(fixed_rig_, options.filter, initial, initial_covariance),
+      sensor_(std::move(sensor)),
+      lmk_(options.front_end.landmarks) {
+  if (!sensor_) throw InvalidArgument("StereoSlam: the landmark sensor is null");
   D1_ = cal_.D1.reshape(1, 1).clone();
   D2_ = cal_.D2.reshape(1, 1).clone();
 }
@@ -218,6 +238,8 @@ FrontEndReport StereoSlam::process(const cv::Mat& left_in, const cv::Mat& right_
   cv::Mat left, right;
   const camera::Rigd rig = begin_frame(left_in, right_in, dt, left, right, head_T_left, head_T_right);
   FrontEndReport rep;
+  // 7a. the landmark sensor first: what it throws leaves the filter as it was.
+  if (sensor_ && (frames_ % lmk_.every == 0 || lost_)) sense_landmarks(left, right, rig, rep.landmarks);
 
   auto t0 = Clock::now();  // 1. predict (Eq. 13)
   if (frames_ > 0 && dt > 0) ekf_.predict(dt);
@@ -233,15 +255,94 @@ FrontEndReport StereoSlam::process(const cv::Mat& left_in, const cv::Mat& right_
   rep.update_us = us_since(t0);
   rep.observations = std::move(s.observations);
 
+  // 7b. landmarks: update, or relocalise a lost head.
+  if (sensor_) use_landmarks(rep);
+
   t0 = Clock::now();  // 5. manage the map, 6. initialise new features
   if (rep.update.accepted < opt_.target_in_view) {
     manage_map(rep);
     rep.initialised = initialise_features(left, right, s.tracked);
   }
   rep.init_us = us_since(t0);
+  if (sensor_ && starved_frames_ == 0 && !lost_) {
+    int next = id_watermark_;
+    for (const Feature& f : ekf_.features()) next = std::max(next, f.id + 1);
+    id_watermark_ = next;
+  }
   ++frames_;
   rep.total_us = us_since(t_start);
   return rep;
+}
+
+void StereoSlam::sense_landmarks(const cv::Mat& left, const cv::Mat& right, const camera::Rigd& rig,
+                                 LandmarkStageReport& rep) {
+  const auto t0 = Clock::now();
+  LandmarkSensing found = sensor_->sense(left, right, rig);
+  rep.ran = true;
+  rep.detections = found.detections;
+  rep.pairs = found.pairs;
+  rep.failed = found.failed;
+  for (LandmarkObservation& z : found.observations) {
+    try {
+      validate_landmark_observation(z, "StereoSlam::process");
+      rep.observations.push_back(std::move(z));
+    } catch (const InvalidArgument&) {
+      ++rep.invalid;  // e.g. behind the head: not used, the filter never sees it
+    }
+  }
+  rep.us = us_since(t0);
+}
+
+void StereoSlam::use_landmarks(FrontEndReport& rep) {
+  LandmarkStageReport& lr = rep.landmarks;
+  const auto t0 = Clock::now();
+  // Lost: enough features predicted in view, too few accepted, lost_after frames running.
+  const int need = ekf_.options().min_matched;
+  const bool starved = rep.update.predicted_in_view >= std::max(need, 1) && rep.update.accepted < need;
+  starved_frames_ = starved ? starved_frames_ + 1 : 0;
+  if (!lost_ && starved_frames_ >= lmk_.lost_after) lost_ = true;
+  lr.lost = lost_;
+  if (!lr.ran || lr.observations.empty()) {
+    lr.us += us_since(t0);
+    return;
+  }
+  if (!lost_) {
+    // No first sightings while starved: the pose may already be wrong (a kidnap not yet declared).
+    lr.update = ekf_.update_landmarks(lr.observations, starved_frames_ == 0);
+    lr.updated = true;
+    lr.us += us_since(t0);
+    return;
+  }
+  if (static_cast<int>(lr.observations.size()) >= lmk_.relocalise_min_landmarks && ekf_.landmark_count() >= 2) {
+    RelocalisationOptions ro;
+    ro.min_landmarks = lmk_.relocalise_min_landmarks;
+    ro.max_centre_residual = lmk_.relocalise_max_centre_residual;
+    ro.max_normal_residual = lmk_.relocalise_max_normal_residual;
+    lr.fix = relocalise(ekf_.landmarks(), lr.observations, ro);
+    if (lr.fix && !lr.fix->ambiguous && lr.fix->matched >= lmk_.relocalise_min_landmarks) {
+      // The features initialised since the last good frame were placed from an unknown pose.
+      std::vector<int> stale;
+      for (const Feature& f : ekf_.features())
+        if (f.id >= id_watermark_) stale.push_back(f.id);
+      for (int id : stale) ekf_.remove_feature(id);
+      lr.removed_features = static_cast<int>(stale.size());
+      Eigen::Matrix<double, 12, 12> P = Eigen::Matrix<double, 12, 12>::Zero();
+      const auto sq = [](double v) { return v * v; };
+      P.diagonal() << Vec3::Constant(sq(lmk_.fix_sigma_rotation)), Vec3::Constant(sq(lmk_.fix_sigma_position)),
+          Vec3::Constant(sq(lmk_.fix_sigma_velocity)), Vec3::Constant(sq(lmk_.fix_sigma_angular_velocity));
+      ekf_.reset_head(lr.fix->world_T_head, P);
+      // The matched observations restore the head-landmark correlation (no new landmarks from this frame).
+      std::vector<LandmarkObservation> matched;
+      for (std::size_t i = 0; i < lr.observations.size(); ++i)
+        if (lr.fix->landmark_ids[i] >= 0) matched.push_back(lr.observations[i]);
+      lr.update = ekf_.update_landmarks(matched, false);
+      lr.updated = true;
+      lr.relocalised = true;
+      lost_ = false;
+      starved_frames_ = 0;
+    }
+  }
+  lr.us += us_since(t0);
 }
 
 int StereoSlam::initialise_features(const cv::Mat& left, const cv::Mat& right, const std::vector<Vec2>& tracked) {

@@ -15,6 +15,11 @@ if(TARGET horopter::recognition)
     SOURCES test_landmark_observation.cpp
     LIBS horopter::slam horopter::recognition horopter_support_slam)
   horopter_eigen_gcc12_workaround(test_slam_landmark_observation)
+  # The front end's landmark stage: bad input and its wiring (synthetic sensor).
+  horopter_add_test(NAME test_slam_landmark_stage MODULE slam
+    SOURCES test_landmark_stage.cpp
+    LIBS horopter::slam horopter::recognition horopter_support_slam)
+  horopter_eigen_gcc12_workaround(test_slam_landmark_stage)
 endif()
 
 if(TARGET horopter::sim)
@@ -48,4 +53,18 @@ if(TARGET horopter::sim AND NOT HOROPTER_SANITIZE)
   horopter_eigen_gcc12_workaround(test_slam_integration)
   horopter_target_warnings(test_slam_integration)
   horopter_discover_tests(test_slam_integration TIMEOUT 600 LABELS slam integration COST 200)
+endif()
+
+# The long tour with the landmark stage (labels slam;slam_long): the sim's
+# long tour rendered once in memory, the front end with and without the
+# poster cascade's landmarks, the kidnaps relocalised (docs/slam.md, "Tests").
+# Not built for the sanitizer build (too slow there).
+if(TARGET horopter::sim AND TARGET horopter::recognition AND NOT HOROPTER_SANITIZE)
+  add_executable(test_slam_long test_slam_long.cpp)
+  target_link_libraries(test_slam_long PRIVATE GTest::gtest GTest::gtest_main horopter_support_sim_slam horopter::recognition)
+  target_compile_definitions(test_slam_long PRIVATE HOROPTER_SIM_SCENES_DIR="${PROJECT_SOURCE_DIR}/examples/sim/scenes"
+    HOROPTER_DATA_CACHE="${HOROPTER_DATA_CACHE}")
+  horopter_eigen_gcc12_workaround(test_slam_long)
+  horopter_target_warnings(test_slam_long)
+  horopter_discover_tests(test_slam_long TIMEOUT 1800 LABELS slam slam_long COST 600)
 endif()

@@ -67,6 +67,61 @@ inline stereo::ZnccParams front_end_matcher() {
   return p;
 }
 
+/// The front end's optional landmark stage (paper Secs. 4.2-4.5): a
+/// Viola-Jones cascade run on the stereo pair (left image, then the right
+/// image's epipolar band), each pair turned into a 3D landmark (Canny points,
+/// ZNCC, triangulation: plane centroid and normal with covariance) and given
+/// to StereoEkf::update_landmarks; a lost head is relocalised from them
+/// (relocalise, StereoEkf::reset_head). Off while `cascade` is empty. The
+/// slam module has no detector of its own: the stage is a LandmarkSensor
+/// (landmark_sensor.hpp) that recognition::make_stereo_slam builds from these
+/// options (recognition/landmark_sensor.hpp); the detection and geometry
+/// fields below are handed to recognition::DetectorOptions / LandmarkOptions.
+/// The defaults are the settings the long tour was measured with
+/// (docs/results.md).
+struct LandmarkStageOptions {
+  /// Cascade file, or a name recognition::resolve_cascade finds
+  /// (e.g. "poster_long_tour"); empty = no landmark stage.
+  std::string cascade;
+  /// Label of the landmarks it finds; empty = the cascade file's stem.
+  std::string label;
+  int every = 1;                  ///< detect on every k-th frame (1 = every frame)
+  // --- detection (recognition::DetectorOptions) ---
+  double scale_factor = 1.1;      ///< pyramid step, > 1
+  int min_neighbors = 3;          ///< grouping threshold, >= 0
+  int min_size_px = 32;           ///< smallest box searched (px, square), >= 0
+  double min_depth = 0.3;         ///< the right image's band: depth range along the left box's ray (m)
+  double max_depth = 20.0;
+  /// A pair is kept when the box height at its triangulated depth is within
+  /// these (m): the posters are 0.8-1 m high, their boxes 1.25-1.7x that.
+  double min_object_size = 0.4;
+  double max_object_size = 2.0;
+  // --- 3D landmark (recognition::LandmarkOptions) ---
+  double box_inset = 0.1;         ///< share of the box trimmed from each side before Canny, [0, 0.5)
+  double sigma_px = 0.5;          ///< pixel noise of the triangulation covariance (px)
+  double plane_threshold = 0.05;  ///< RANSAC inlier distance (m)
+  int min_points = 20;            ///< fewer triangulated points or plane inliers: no landmark
+  double min_planarity = 4.0;     ///< smallest lambda1/lambda0 of the inliers' scatter
+  // --- tracking lost, relocalisation (relocalisation.hpp) ---
+  /// The head counts as lost after this many consecutive frames in which at
+  /// least FilterOptions::min_matched features were predicted in view but
+  /// fewer were accepted (black frames, a kidnap). While lost, landmark
+  /// observations are not used for updates (their association rests on the
+  /// pose) but for relocalise(); features initialised while lost are
+  /// removed when the fix comes (they were placed from an unknown pose).
+  int lost_after = 3;
+  int relocalise_min_landmarks = 2;     ///< RelocalisationOptions::min_landmarks
+  double relocalise_max_centre_residual = 0.15;  ///< m
+  double relocalise_max_normal_residual = 0.1;   ///< rad
+  /// Standard deviations of the head restarted at a fix (reset_head's
+  /// covariance: rotation, position; velocities zero with sigma_velocity /
+  /// sigma_angular_velocity).
+  double fix_sigma_rotation = 0.05;          ///< rad
+  double fix_sigma_position = 0.1;           ///< m
+  double fix_sigma_velocity = 0.5;           ///< m/s
+  double fix_sigma_angular_velocity = 0.5;   ///< rad/s
+};
+
 struct FrontEndOptions {
   int patch_half = 5;            ///< searched template is (2h+1)^2
   /// The patch stored at initialisation is (2s+1)^2 (s >= patch_half) and
@@ -114,6 +169,8 @@ struct FrontEndOptions {
   /// ZNCC matching of new corners along the epipolar line of the current rig
   /// (stereo::ZnccMatcher::match_epipolar: the rectified-only fields must stay off).
   stereo::ZnccParams matcher = front_end_matcher();
+  /// The landmark stage (off by default: no cascade).
+  LandmarkStageOptions landmarks;
 };
 
 /// Standard deviations of the initial head state (the filter's 12x12 initial
@@ -158,6 +215,34 @@ void visit_fields(P& p, V&& v) {
 }
 
 template <class P, class V>
+  requires std::is_same_v<std::remove_const_t<P>, LandmarkStageOptions>
+void visit_fields(P& p, V&& v) {
+  v("cascade", p.cascade);
+  v("label", p.label);
+  v("every", p.every);
+  v("scale_factor", p.scale_factor);
+  v("min_neighbors", p.min_neighbors);
+  v("min_size_px", p.min_size_px);
+  v("min_depth", p.min_depth);
+  v("max_depth", p.max_depth);
+  v("min_object_size", p.min_object_size);
+  v("max_object_size", p.max_object_size);
+  v("box_inset", p.box_inset);
+  v("sigma_px", p.sigma_px);
+  v("plane_threshold", p.plane_threshold);
+  v("min_points", p.min_points);
+  v("min_planarity", p.min_planarity);
+  v("lost_after", p.lost_after);
+  v("relocalise_min_landmarks", p.relocalise_min_landmarks);
+  v("relocalise_max_centre_residual", p.relocalise_max_centre_residual);
+  v("relocalise_max_normal_residual", p.relocalise_max_normal_residual);
+  v("fix_sigma_rotation", p.fix_sigma_rotation);
+  v("fix_sigma_position", p.fix_sigma_position);
+  v("fix_sigma_velocity", p.fix_sigma_velocity);
+  v("fix_sigma_angular_velocity", p.fix_sigma_angular_velocity);
+}
+
+template <class P, class V>
   requires std::is_same_v<std::remove_const_t<P>, FrontEndOptions>
 void visit_fields(P& p, V&& v) {
   v("patch_half", p.patch_half);
@@ -181,6 +266,7 @@ void visit_fields(P& p, V&& v) {
   v("min_depth", p.min_depth);
   v("max_depth", p.max_depth);
   v("matcher", p.matcher);
+  v("landmarks", p.landmarks);
 }
 
 template <class P, class V>
@@ -208,6 +294,9 @@ void validate(const FilterOptions& options);
 /// The same for the front end, its matcher (as match_epipolar takes it:
 /// stereo::ZnccParams' ranges and its rectified-only fields off) included.
 void validate(const FrontEndOptions& options);
+/// The landmark stage's numbers (the cascade file is checked where it is
+/// loaded: recognition::make_stereo_slam, IoError).
+void validate(const LandmarkStageOptions& options);
 void validate(const InitialUncertainty& options);
 void validate(const SlamOptions& options);
 

@@ -20,21 +20,55 @@
 ///     (stereo::ZnccMatcher::match_epipolar through F, FrontEndOptions::matcher),
 ///     DLT triangulation with its first-order covariance (stereo module),
 ///     added with their cross-covariances (StereoEkf::add_feature).
+///  7. optional landmark stage (LandmarkStageOptions, landmark_sensor.hpp):
+///     on every k-th frame a LandmarkSensor (recognition::CascadeLandmarkSensor:
+///     Viola-Jones on the left image, then the right image's epipolar band of
+///     the current rig, 3D landmark with covariance) gives head-frame landmark
+///     observations; they update the filter after the points
+///     (StereoEkf::update_landmarks: association by label and Mahalanobis
+///     distance, first sightings added to the state). When tracking is lost
+///     (LandmarkStageOptions::lost_after starved frames: black frames, a
+///     kidnap) the observations go to relocalise() instead; an unambiguous
+///     fix from at least relocalise_min_landmarks restarts the head there
+///     (StereoEkf::reset_head), removes the features initialised while lost
+///     and updates with the observations.
 /// Per-frame wall-clock timings of the stages are reported.
 /// Bad input (image of the wrong size or type, a calibration whose size does
 /// not match the images, a non-rigid head_T_left/right) throws
 /// horopter::InvalidArgument before the filter is touched.
 
 #include "horopter/slam/active_search.hpp"
+#include "horopter/slam/landmark_sensor.hpp"
 #include "horopter/slam/options.hpp"
+#include "horopter/slam/relocalisation.hpp"
 #include "horopter/slam/stereo_ekf.hpp"
 #include "horopter/stereo/calibration.hpp"
 
 #include <opencv2/core.hpp>
 
+#include <memory>
 #include <optional>
 
 namespace horopter::slam {
+
+/// What the landmark stage did on one frame.
+struct LandmarkStageReport {
+  bool ran = false;      ///< the sensor was run on this frame
+  int detections = 0;    ///< the sensor's left boxes, pairs and failed 3D landmarks (LandmarkSensing)
+  int pairs = 0;
+  int failed = 0;
+  /// The sensor's observations that passed validate_landmark_observation
+  /// (head frame), given to the update or to relocalise().
+  std::vector<LandmarkObservation> observations;
+  int invalid = 0;       ///< observations refused by that check (e.g. behind the head): not used
+  bool updated = false;  ///< update_landmarks was called (its report below)
+  LandmarkUpdateReport update;
+  bool lost = false;         ///< the head counted as lost on this frame (before any fix)
+  bool relocalised = false;  ///< a fix restarted the head on this frame
+  std::optional<Relocalisation> fix;  ///< the relocalise() result tried while lost (used when relocalised)
+  int removed_features = 0;  ///< features initialised while lost, removed at the fix
+  double us = 0;             ///< sensor + update/relocalisation (wall clock)
+};
 
 /// What the front end did on one frame (besides the filter's UpdateReport).
 struct FrontEndReport {
@@ -49,6 +83,7 @@ struct FrontEndReport {
   /// The matches given to the update (raw pixels), e.g. for drawing; the
   /// update's rejected_ids say which of them the chi^2 gate refused.
   std::vector<StereoObservation> observations;
+  LandmarkStageReport landmarks;  ///< the landmark stage (ran = false when off or not this frame)
   double predict_us = 0, search_us = 0, update_us = 0, init_us = 0, total_us = 0;
 };
 
@@ -75,6 +110,14 @@ class StereoSlam {
   /// velocity, angular velocity) instead of options.initial.
   StereoSlam(const stereo::StereoCalibration& calibration, const SlamOptions& options, const HeadState& initial,
              const Eigen::Matrix<double, 12, 12>& initial_covariance);
+  /// With a landmark stage: `sensor` gives the landmark observations
+  /// (recognition::make_stereo_slam builds a Viola-Jones one from
+  /// options.front_end.landmarks.cascade). The constructors without a
+  /// sensor refuse options whose landmarks.cascade is set
+  /// (InvalidArgument: the slam module loads no cascade).
+  /// @throws horopter::InvalidArgument as above, a null sensor.
+  StereoSlam(const stereo::StereoCalibration& calibration, const SlamOptions& options, const HeadState& initial,
+             const Eigen::Matrix<double, 12, 12>& initial_covariance, std::shared_ptr<LandmarkSensor> sensor);
 
   /// One frame dt seconds after the previous one (dt ignored on the first).
   /// left/right: 8-bit grey or BGR, of the calibration's size. head_T_left /
@@ -88,6 +131,10 @@ class StereoSlam {
   [[nodiscard]] StereoEkf& filter() { return ekf_; }
   [[nodiscard]] const FrontEndOptions& options() const { return opt_; }
   [[nodiscard]] long frames_processed() const { return frames_; }
+  /// Whether the front end has a landmark stage.
+  [[nodiscard]] bool has_landmark_stage() const { return sensor_ != nullptr; }
+  /// Whether the head counts as lost (waiting for a landmark fix).
+  [[nodiscard]] bool lost() const { return lost_; }
 
  private:
   /// The matches of one frame's active search, before the update.
@@ -111,6 +158,10 @@ class StereoSlam {
   void defer_uncertain(Search& s, FrontEndReport& rep) const;
   void manage_map(FrontEndReport& rep);
   int initialise_features(const cv::Mat& left, const cv::Mat& right, const std::vector<Vec2>& tracked);
+  /// The sensor's valid observations of this frame (before the filter changes).
+  void sense_landmarks(const cv::Mat& left, const cv::Mat& right, const camera::Rigd& rig, LandmarkStageReport& rep);
+  /// After the point update: lost or not, then update or relocalise.
+  void use_landmarks(FrontEndReport& rep);
 
   stereo::StereoCalibration cal_;
   camera::Rigd fixed_rig_;
@@ -118,6 +169,11 @@ class StereoSlam {
   StereoEkf ekf_;
   cv::Mat D1_, D2_;
   long frames_ = 0;
+  std::shared_ptr<LandmarkSensor> sensor_;
+  LandmarkStageOptions lmk_;
+  bool lost_ = false;
+  int starved_frames_ = 0;
+  int id_watermark_ = 0;  ///< features with ids from here on were initialised since the last good frame
 };
 
 }  // namespace horopter::slam

@@ -1,0 +1,114 @@
+#pragma once
+/// @file
+/// The SLAM front end's Viola-Jones landmark stage (paper Secs. 4.2-4.5):
+/// slam::LandmarkSensor implemented with recognition's CascadeDetector
+/// (left image, then the right image's epipolar band of the current,
+/// verging rig), estimate_landmark (Canny points, ZNCC within the pair's
+/// disparity prior, triangulation: plane centroid and normal with
+/// covariance), make_landmark and to_observation; and make_stereo_slam, the
+/// StereoSlam whose landmark stage is that sensor, built from
+/// SlamOptions::front_end.landmarks.
+///
+/// Header only, like landmark_observation.hpp, so that neither the slam nor
+/// the recognition library depends on the other: include it where both are
+/// linked (slam_run, the long-tour tests).
+
+#include "horopter/recognition/detector.hpp"
+#include "horopter/recognition/landmark.hpp"
+#include "horopter/recognition/landmark3d.hpp"
+#include "horopter/recognition/landmark_observation.hpp"
+#include "horopter/slam/landmark_sensor.hpp"
+#include "horopter/slam/stereo_slam.hpp"
+
+#include <memory>
+#include <string>
+
+namespace horopter::recognition {
+
+/// recognition::DetectorOptions of the landmark stage's options.
+[[nodiscard]] inline DetectorOptions detector_options(const slam::LandmarkStageOptions& o) {
+  DetectorOptions d;
+  d.scale_factor = o.scale_factor;
+  d.min_neighbors = o.min_neighbors;
+  d.min_size = {o.min_size_px, o.min_size_px};
+  d.level_weights = false;
+  d.min_depth = o.min_depth;
+  d.max_depth = o.max_depth;
+  d.min_object_size = o.min_object_size;
+  d.max_object_size = o.max_object_size;
+  return d;
+}
+
+/// recognition::LandmarkOptions of the landmark stage's options.
+[[nodiscard]] inline LandmarkOptions landmark_options(const slam::LandmarkStageOptions& o) {
+  LandmarkOptions l;
+  l.box_inset = o.box_inset;
+  l.sigma_px = o.sigma_px;
+  l.plane_threshold = o.plane_threshold;
+  l.min_points = static_cast<std::size_t>(o.min_points);
+  l.min_planarity = o.min_planarity;
+  return l;
+}
+
+class CascadeLandmarkSensor final : public slam::LandmarkSensor {
+ public:
+  /// Loads options.cascade (a file, or a name resolve_cascade finds).
+  /// @throws horopter::IoError a missing or malformed cascade;
+  ///         horopter::InvalidArgument an empty cascade name, options out of range.
+  explicit CascadeLandmarkSensor(const slam::LandmarkStageOptions& options)
+      : detector_(checked(options).cascade, detector_options(options)),
+        label_(options.label.empty() ? detector_.file().stem().string() : options.label),
+        options_(landmark_options(options)) {
+    validate(options_);
+  }
+
+  /// Undistorts the pair with the rig's cameras, detect_stereo, then one
+  /// landmark per pair (the pairs whose 3D step throws InvalidArgument, e.g.
+  /// too few points or no plane, are counted as failed).
+  slam::LandmarkSensing sense(const cv::Mat& left, const cv::Mat& right, const camera::Rigd& rig) override {
+    slam::LandmarkSensing out;
+    cv::Mat ul, ur;
+    undistort_pair(left, right, rig, ul, ur);
+    const StereoDetections found = detector_.detect_stereo(ul, ur, rig);
+    out.detections = static_cast<int>(found.left.size());
+    out.pairs = static_cast<int>(found.pairs.size());
+    for (const StereoDetection& p : found.pairs) {
+      try {
+        out.observations.push_back(to_observation(make_landmark(label_, estimate_landmark(ul, ur, rig, p, options_))));
+      } catch (const InvalidArgument&) {
+        ++out.failed;
+      }
+    }
+    return out;
+  }
+
+  [[nodiscard]] const CascadeDetector& detector() const { return detector_; }
+  [[nodiscard]] const std::string& label() const { return label_; }
+
+ private:
+  static const slam::LandmarkStageOptions& checked(const slam::LandmarkStageOptions& o) {
+    if (o.cascade.empty()) throw InvalidArgument("CascadeLandmarkSensor: no cascade given (front_end.landmarks.cascade)");
+    slam::validate(o);
+    return o;
+  }
+  CascadeDetector detector_;
+  std::string label_;
+  LandmarkOptions options_;
+};
+
+/// The front end of `options`: with a CascadeLandmarkSensor when
+/// options.front_end.landmarks.cascade is set (loaded here, before the
+/// filter exists), a plain StereoSlam otherwise.
+/// @throws horopter::IoError a missing or malformed cascade;
+///         horopter::InvalidArgument what StereoSlam's constructor refuses.
+[[nodiscard]] inline std::unique_ptr<slam::StereoSlam> make_stereo_slam(const stereo::StereoCalibration& calibration,
+                                                                       const slam::SlamOptions& options,
+                                                                       const slam::HeadState& initial = {}) {
+  if (options.front_end.landmarks.cascade.empty())
+    return std::make_unique<slam::StereoSlam>(calibration, options, initial);
+  slam::validate(options);
+  auto sensor = std::make_shared<CascadeLandmarkSensor>(options.front_end.landmarks);
+  return std::make_unique<slam::StereoSlam>(calibration, options, initial, options.initial.covariance(), std::move(sensor));
+}
+
+}  // namespace horopter::recognition

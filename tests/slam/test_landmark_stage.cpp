@@ -1,0 +1,259 @@
+// The front end's landmark stage (StereoSlam with a LandmarkSensor;
+// recognition/landmark_sensor.hpp): bad input (a missing or malformed
+// cascade, options out of range, a landmark behind the head) and the stage's
+// wiring on a synthetic sequence with exact truth — the textured
+// fronto-parallel plane of test_stereo_slam.cpp seen by a translating
+// parallel rig, and a sensor that returns noise-free observations of two
+// world landmarks from the true pose: first sightings added, re-sightings
+// accepted; black frames with a jump of the head make it lost, the two
+// landmarks relocalise it at the true pose and the features initialised while
+// lost are removed.
+#include "horopter/recognition/landmark_sensor.hpp"
+#include "horopter/slam.hpp"
+
+#include <gtest/gtest.h>
+#include <opencv2/imgproc.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <string>
+#include <unistd.h>
+#include <vector>
+
+using namespace horopter::slam;
+namespace recognition = horopter::recognition;
+
+namespace {
+
+constexpr double kF = 500, kCx = 319.5, kCy = 239.5, kB = 0.12, kZ = 2.5;
+
+horopter::stereo::StereoCalibration parallel_calibration() {
+  horopter::stereo::StereoCalibration c;
+  c.M1 = (cv::Mat_<double>(3, 3) << kF, 0, kCx, 0, kF, kCy, 0, 0, 1);
+  c.M2 = c.M1.clone();
+  c.D1 = cv::Mat::zeros(1, 5, CV_64F);
+  c.D2 = cv::Mat::zeros(1, 5, CV_64F);
+  c.R = cv::Mat::eye(3, 3, CV_64F);
+  c.T = (cv::Mat_<double>(3, 1) << -kB, 0, 0);
+  const cv::Mat Tx = (cv::Mat_<double>(3, 3) << 0, 0, 0, 0, 0, kB, 0, -kB, 0);
+  c.E = Tx * c.R;
+  c.F = c.M2.inv().t() * c.E * c.M1.inv();
+  c.image_size = cv::Size(640, 480);
+  return c;
+}
+
+cv::Mat texture() {
+  cv::Mat img(700, 1600, CV_8UC1);
+  cv::RNG rng(7);
+  rng.fill(img, cv::RNG::UNIFORM, 0, 256);
+  cv::GaussianBlur(img, img, cv::Size(0, 0), 2.0);
+  cv::normalize(img, img, 0, 255, cv::NORM_MINMAX);
+  return img;
+}
+
+/// The plane Z = kZ seen by a camera at x = cam_x (identity rotation).
+cv::Mat view(const cv::Mat& tex, double cam_x) {
+  const cv::Mat M = (cv::Mat_<double>(2, 3) << 1, 0, kF * cam_x / kZ + 60, 0, 1, 60);
+  cv::Mat out;
+  cv::warpAffine(tex, out, M, cv::Size(640, 480), cv::INTER_LINEAR | cv::WARP_INVERSE_MAP);
+  return out;
+}
+
+/// Noise-free observations of world landmarks (centre, normal) from the true
+/// head position (identity rotation: head frame = world axes), plus optional
+/// extra observations returned as they are (e.g. one behind the head).
+struct TruthSensor final : LandmarkSensor {
+  std::vector<std::pair<Vec3, Vec3>> world;  // centre, normal
+  std::vector<LandmarkObservation> extra;
+  Vec3 head = Vec3::Zero();
+  int calls = 0;
+  LandmarkSensing sense(const cv::Mat&, const cv::Mat&, const horopter::camera::Rigd&) override {
+    ++calls;
+    LandmarkSensing s;
+    for (const auto& [c, n] : world) {
+      LandmarkObservation z;
+      z.label = "poster";
+      z.centre = c - head;
+      z.normal = n;
+      z.covariance = Mat6::Identity() * 1e-4;
+      s.observations.push_back(z);
+    }
+    for (const auto& z : extra) s.observations.push_back(z);
+    s.detections = s.pairs = static_cast<int>(s.observations.size());
+    return s;
+  }
+};
+
+LandmarkObservation behind_the_head() {
+  LandmarkObservation z;
+  z.label = "poster";
+  z.centre = Vec3(0.2, 0, -1.5);
+  z.normal = Vec3::UnitZ();
+  z.covariance = Mat6::Identity() * 1e-4;
+  return z;
+}
+
+SlamOptions options() {
+  SlamOptions o;
+  o.filter.sigma_accel = 0.5;
+  o.filter.sigma_alpha = 0.5;
+  return o;
+}
+
+std::filesystem::path temp_file(const std::string& name, const std::string& text) {
+  const auto p = std::filesystem::temp_directory_path() / ("horopter_lmk_" + std::to_string(::getpid()) + "_" + name);
+  std::ofstream(p) << text;
+  return p;
+}
+
+}  // namespace
+
+TEST(SlamLandmarkStage, MissingOrMalformedCascadeIsAnErrorAtConstruction) {
+  SlamOptions o = options();
+  o.front_end.landmarks.cascade = "/nonexistent/horopter_no_such_cascade.xml";
+  EXPECT_THROW((void)recognition::make_stereo_slam(parallel_calibration(), o), horopter::IoError);
+  o.front_end.landmarks.cascade = "horopter_no_such_cascade_name";
+  EXPECT_THROW((void)recognition::make_stereo_slam(parallel_calibration(), o), horopter::IoError);
+  const auto bad = temp_file("malformed.xml", "<?xml version=\"1.0\"?>\n<opencv_storage><cascade><stageType>BOOST");
+  o.front_end.landmarks.cascade = bad.string();
+  EXPECT_THROW((void)recognition::make_stereo_slam(parallel_calibration(), o), horopter::IoError);
+  const auto empty = temp_file("empty.xml", "");
+  o.front_end.landmarks.cascade = empty.string();
+  EXPECT_THROW((void)recognition::make_stereo_slam(parallel_calibration(), o), horopter::IoError);
+  std::filesystem::remove(bad);
+  std::filesystem::remove(empty);
+  // The slam module alone loads no cascade: a cascade without a sensor is refused.
+  o.front_end.landmarks.cascade = "poster_long_tour";
+  try {
+    StereoSlam s(parallel_calibration(), o);
+    ADD_FAILURE() << "no error";
+  } catch (const horopter::InvalidArgument& e) {
+    EXPECT_NE(std::string(e.what()).find("make_stereo_slam"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(StereoSlam(parallel_calibration(), o, {}, o.initial.covariance(), nullptr), horopter::InvalidArgument);
+  // The committed cascade loads by name; the label defaults to its name.
+  const auto slam = recognition::make_stereo_slam(parallel_calibration(), o);
+  EXPECT_TRUE(slam->has_landmark_stage());
+  recognition::CascadeLandmarkSensor sensor(o.front_end.landmarks);
+  EXPECT_EQ(sensor.label(), "poster_long_tour");
+  // No cascade: a plain front end.
+  EXPECT_FALSE(recognition::make_stereo_slam(parallel_calibration(), options())->has_landmark_stage());
+}
+
+TEST(SlamLandmarkStage, OptionsOutOfRangeAreNamedAndTheFileRoundTrips) {
+  const auto refused = [](auto edit, const std::string& key) {
+    SlamOptions o;
+    edit(o.front_end.landmarks);
+    try {
+      validate(o);
+      ADD_FAILURE() << key << ": no error";
+    } catch (const horopter::InvalidArgument& e) {
+      EXPECT_NE(std::string(e.what()).find("landmarks: LandmarkStageOptions: " + key), std::string::npos) << e.what();
+    }
+  };
+  refused([](LandmarkStageOptions& l) { l.every = 0; }, "every");
+  refused([](LandmarkStageOptions& l) { l.scale_factor = 1.0; }, "scale_factor");
+  refused([](LandmarkStageOptions& l) { l.min_size_px = -1; }, "min_size_px");
+  refused([](LandmarkStageOptions& l) { l.max_object_size = 0.1; }, "max_object_size");
+  refused([](LandmarkStageOptions& l) { l.box_inset = 0.5; }, "box_inset");
+  refused([](LandmarkStageOptions& l) { l.min_points = 2; }, "min_points");
+  refused([](LandmarkStageOptions& l) { l.lost_after = 0; }, "lost_after");
+  refused([](LandmarkStageOptions& l) { l.relocalise_min_landmarks = 1; }, "relocalise_min_landmarks");
+  refused([](LandmarkStageOptions& l) { l.fix_sigma_position = std::nan(""); }, "fix_sigma_position");
+  refused([](LandmarkStageOptions& l) { l.label = "a\nb"; }, "label");
+  SlamOptions o;
+  o.front_end.landmarks.cascade = "poster_long_tour";
+  o.front_end.landmarks.every = 3;
+  o.front_end.landmarks.min_object_size = 0.5;
+  const SlamOptions back = slam_options_from_json(to_json(o));
+  EXPECT_EQ(back.front_end.landmarks.cascade, "poster_long_tour");
+  EXPECT_EQ(back.front_end.landmarks.every, 3);
+  EXPECT_EQ(back.front_end.landmarks.min_object_size, 0.5);
+  EXPECT_EQ(to_json(back), to_json(o));
+  EXPECT_THROW((void)slam_options_from_json(R"({"front_end": {"landmarks": {"evry": 2}}})"), horopter::InvalidArgument);
+  EXPECT_THROW((void)slam_options_from_json(R"({"front_end": {"landmarks": {"every": 0}}})"), horopter::InvalidArgument);
+}
+
+TEST(SlamLandmarkStage, LandmarkBehindTheHeadIsRejectedAndTheFilterUnchanged) {
+  const cv::Mat tex = texture();
+  auto sensor = std::make_shared<TruthSensor>();
+  sensor->extra.push_back(behind_the_head());
+  const SlamOptions o = options();
+  HeadState h0;
+  h0.v = Vec3(0.3, 0, 0);
+  StereoSlam with(parallel_calibration(), o, h0, o.initial.covariance(), sensor);
+  StereoSlam without(parallel_calibration(), o, h0);
+  for (int k = 0; k < 5; ++k) {
+    const double tx = 0.3 * 0.05 * k;
+    const FrontEndReport a = with.process(view(tex, tx - kB / 2), view(tex, tx + kB / 2), 0.05);
+    (void)without.process(view(tex, tx - kB / 2), view(tex, tx + kB / 2), 0.05);
+    EXPECT_TRUE(a.landmarks.ran);
+    EXPECT_EQ(a.landmarks.invalid, 1);
+    EXPECT_TRUE(a.landmarks.observations.empty());
+    EXPECT_FALSE(a.landmarks.updated);
+    // The filter is exactly the one without a landmark stage.
+    EXPECT_EQ(with.filter().landmark_count(), 0);
+    ASSERT_EQ(with.filter().state_dim(), without.filter().state_dim());
+    EXPECT_EQ((with.filter().covariance() - without.filter().covariance()).cwiseAbs().maxCoeff(), 0.0);
+    EXPECT_EQ((with.filter().head_parameters() - without.filter().head_parameters()).cwiseAbs().maxCoeff(), 0.0);
+  }
+  EXPECT_EQ(sensor->calls, 5);
+}
+
+TEST(SlamLandmarkStage, SightingsUpdateAndAKidnappedHeadIsRelocalised) {
+  const cv::Mat tex = texture();
+  auto sensor = std::make_shared<TruthSensor>();
+  // Two posters 1 m apart, facing the head, behind the textured plane's edge.
+  sensor->world = {{Vec3(-0.5, -0.3, 2.4), -Vec3::UnitZ()}, {Vec3(0.6, 0.2, 2.3), Vec3(0.3, 0, -1).normalized()}};
+  SlamOptions o = options();
+  o.front_end.landmarks.every = 2;
+  HeadState h0;
+  h0.v = Vec3(0.3, 0, 0);
+  StereoSlam slam(parallel_calibration(), o, h0, o.initial.covariance(), sensor);
+  const double dt = 0.05;
+  int accepted = 0;
+  for (int k = 0; k < 20; ++k) {
+    const double tx = 0.3 * dt * k;
+    sensor->head = Vec3(tx, 0, 0);
+    const FrontEndReport r = slam.process(view(tex, tx - kB / 2), view(tex, tx + kB / 2), dt);
+    EXPECT_EQ(r.landmarks.ran, k % 2 == 0) << "frame " << k;
+    EXPECT_FALSE(r.landmarks.lost);
+    if (k == 0) {
+      EXPECT_EQ(r.landmarks.update.added, 2);
+    } else if (r.landmarks.ran) {
+      EXPECT_EQ(r.landmarks.update.added, 0) << "frame " << k;
+      accepted += r.landmarks.update.accepted;
+    }
+  }
+  EXPECT_EQ(slam.filter().landmark_count(), 2);
+  EXPECT_EQ(accepted, 18);
+  const int features = slam.filter().feature_count();
+  // Kidnap: black frames, the head carried 0.4 m on and 0.1 m up.
+  const Vec3 jumped(0.3 * dt * 20 + 0.4, -0.1, 0);
+  sensor->head = jumped;
+  const cv::Mat black = cv::Mat::zeros(480, 640, CV_8U);
+  int lost_at = -1, fixed_at = -1;
+  for (int k = 0; k < 6; ++k) {
+    const FrontEndReport r = slam.process(black, black, dt);
+    EXPECT_EQ(r.landmarks.update.added, 0) << "no first sighting while starved";
+    if (r.landmarks.lost && lost_at < 0) lost_at = k;
+    if (r.landmarks.relocalised) {
+      fixed_at = k;
+      ASSERT_TRUE(r.landmarks.fix);
+      EXPECT_EQ(r.landmarks.fix->matched, 2);
+      // The map's landmarks carry the filter's error when they were first seen (about a millimetre here).
+      EXPECT_NEAR((translation_of(r.landmarks.fix->world_T_head) - jumped).norm(), 0.0, 0.005);
+      EXPECT_EQ(r.landmarks.update.accepted, 2);
+      break;
+    }
+  }
+  EXPECT_EQ(lost_at, o.front_end.landmarks.lost_after - 1);
+  EXPECT_EQ(fixed_at, lost_at);
+  EXPECT_FALSE(slam.lost());
+  EXPECT_LE(slam.filter().feature_count(), features);  // nothing initialised in the dark stayed
+  EXPECT_NEAR((translation_of(slam.filter().world_T_head()) - jumped).norm(), 0.0, 0.01);
+  EXPECT_EQ(slam.filter().landmark_count(), 2);
+}
