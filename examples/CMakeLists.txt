@@ -29,7 +29,8 @@ if(HOROPTER_BUILD_TESTS AND NOT HOROPTER_SANITIZE)
     stereo_landmarks:calib_focal stereo_landmarks:calib_ok_control
     binocular_view:sgbm_negative binocular_view:sgbm_not_multiple binocular_view:grid_bins_huge
     sim_render:off_huge_count sim_render:scene_pixel_budget sim_render:scene_ok_control
-    stereo_landmarks:image_png_huge binocular_view:image_pgm_huge)
+    stereo_landmarks:image_png_huge binocular_view:image_pgm_huge
+    slam_run:landmark_cascade_missing slam_run:landmark_cascade_malformed)
   foreach(_c IN LISTS _bad_cases)
     string(REPLACE ":" ";" _pc ${_c})
     list(GET _pc 0 _p)

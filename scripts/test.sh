@@ -20,7 +20,7 @@ if [ "${1:-}" = "--sanitize" ]; then
   horopter_build "$dir"
   export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1"
   export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
-  ctest --test-dir "$dir" --output-on-failure --no-tests=error -LE "package|integration|examples|foveation_long|recognition_long" -j 2
+  ctest --test-dir "$dir" --output-on-failure --no-tests=error -LE "package|integration|examples|foveation_long|recognition_long|slam_long" -j 2
 else
   dir="$HOROPTER_ROOT/build"
   horopter_configure "$dir" -DHOROPTER_BUILD_TESTS=ON -DHOROPTER_BUILD_EXAMPLES=ON -DHOROPTER_BUILD_BENCH=ON

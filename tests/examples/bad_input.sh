@@ -130,6 +130,16 @@ case "$case_" in
     printf 'P5\n# big\n9000 9000\n255\n' >"$work/d.pgm"
     expect '^binocular_view: error: binocular_view: the image is larger than the budget .*\(9000x9000\) \[file: .*d.pgm\]$' \
       "$binocular" --left "$work/l.pgm" --disparity "$work/d.pgm" --focal 50 --baseline 0.1 --out "$work/out/v" ;;
+  landmark_cascade_missing)  # slam_run --landmarks: the cascade is loaded before the sequence is read
+    scene "$work/s.json" 160 120 1
+    "$sim" --scene "$work/s.json" --out "$work/seq" --quiet --frames 3 || fail "the scene failed"
+    expect '^slam_run: error: recognition::resolve_cascade: no cascade file of that name .*horopter_no_such_cascade' \
+      "$slam" --sequence "$work/seq" --out "$work/out/run" --landmarks horopter_no_such_cascade ;;
+  landmark_cascade_malformed)
+    scene "$work/s.json" 160 120 1
+    "$sim" --scene "$work/s.json" --out "$work/seq" --quiet --frames 3 || fail "the scene failed"
+    printf '<?xml version="1.0"?>\n<opencv_storage><cascade><stageType>BOOST' >"$work/bad.xml"
+    expect '^slam_run: error: .*bad\.xml' "$slam" --sequence "$work/seq" --out "$work/out/run" --landmarks "$work/bad.xml" ;;
   *) fail "unknown case" ;;
 esac
 echo "bad_input $case_: passed"
