@@ -84,6 +84,12 @@ void validate(const LandmarkStageOptions& o) {
   positive(t, "plane_threshold", o.plane_threshold);
   at_least(t, "min_points", o.min_points, 3);
   if (!(o.min_planarity >= 1) || !std::isfinite(o.min_planarity)) reject(t, "min_planarity must be finite and >= 1", text(o.min_planarity));
+  non_negative(t, "centre_sigma_fraction", o.centre_sigma_fraction);
+  at_least(t, "confirm_sightings", o.confirm_sightings, 1);
+  at_least(t, "confirm_within", o.confirm_within, 1);
+  positive(t, "confirm_distance", o.confirm_distance);
+  if (!(o.confirm_angle_deg > 0 && o.confirm_angle_deg <= 180))
+    reject(t, "confirm_angle_deg must be in (0, 180]", text(o.confirm_angle_deg));
   at_least(t, "lost_after", o.lost_after, 1);
   at_least(t, "relocalise_min_landmarks", o.relocalise_min_landmarks, 2);
   positive(t, "relocalise_max_centre_residual", o.relocalise_max_centre_residual);

@@ -293,6 +293,43 @@ void StereoSlam::sense_landmarks(const cv::Mat& left, const cv::Mat& right, cons
   rep.us = us_since(t0);
 }
 
+void StereoSlam::confirm_new_landmarks(LandmarkStageReport& lr) {
+  const long now = frames_;
+  std::erase_if(tentative_, [&](const Tentative& c) { return now - c.last_frame > lmk_.confirm_within; });
+  const double new_d2 = chi2_quantile(ekf_.options().landmark_new_probability, kLandmarkDim);
+  const cga::Motord world_T_head = ekf_.world_T_head();
+  const Mat3 R = rotation_of(world_T_head);
+  const Vec3 t = translation_of(world_T_head);
+  const double cos_max = std::cos(lmk_.confirm_angle_deg * std::numbers::pi / 180.0);
+  for (std::size_t i = 0; i < lr.observations.size(); ++i) {
+    if (lr.update.landmark_ids[i] >= 0 || !(lr.update.distances[i] > new_d2)) continue;  // explained, or ambiguous
+    const LandmarkObservation& z = lr.observations[i];
+    const Vec3 c = R * z.centre + t, n = R * z.normal;
+    auto it = std::find_if(tentative_.begin(), tentative_.end(), [&](const Tentative& k) {
+      return k.last.label == z.label && k.last_frame < now && (k.centre - c).norm() <= lmk_.confirm_distance &&
+             k.normal.dot(n) >= cos_max;
+    });
+    if (it == tentative_.end()) {
+      tentative_.push_back({z, c, n, 1, now});
+      it = tentative_.end() - 1;
+    } else {
+      *it = {z, c, n, it->seen + 1, now};
+    }
+    if (it->seen < lmk_.confirm_sightings) continue;
+    std::optional<int> id;
+    try {
+      id = ekf_.add_landmark(z);
+    } catch (const InvalidArgument&) {
+      id.reset();  // e.g. a degenerate covariance at this pose: the filter is unchanged
+    }
+    tentative_.erase(it);
+    if (!id) continue;
+    lr.update.landmark_ids[i] = *id;
+    ++lr.update.added;
+    --lr.update.rejected;
+  }
+}
+
 void StereoSlam::use_landmarks(FrontEndReport& rep) {
   LandmarkStageReport& lr = rep.landmarks;
   const auto t0 = Clock::now();
@@ -308,8 +345,11 @@ void StereoSlam::use_landmarks(FrontEndReport& rep) {
   }
   if (!lost_) {
     // No first sightings while starved: the pose may already be wrong (a kidnap not yet declared).
-    lr.update = ekf_.update_landmarks(lr.observations, starved_frames_ == 0);
+    const bool may_add = starved_frames_ == 0;
+    lr.update = ekf_.update_landmarks(lr.observations, may_add && lmk_.confirm_sightings <= 1);
     lr.updated = true;
+    if (may_add && lmk_.confirm_sightings > 1) confirm_new_landmarks(lr);
+    lr.tentative = static_cast<int>(tentative_.size());
     lr.us += us_since(t0);
     return;
   }
@@ -340,6 +380,7 @@ void StereoSlam::use_landmarks(FrontEndReport& rep) {
       lr.relocalised = true;
       lost_ = false;
       starved_frames_ = 0;
+      tentative_.clear();
     }
   }
   lr.us += us_since(t0);

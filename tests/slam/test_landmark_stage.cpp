@@ -4,8 +4,8 @@
 // wiring on a synthetic sequence with exact truth — the textured
 // fronto-parallel plane of test_stereo_slam.cpp seen by a translating
 // parallel rig, and a sensor that returns noise-free observations of two
-// world landmarks from the true pose: first sightings added, re-sightings
-// accepted; black frames with a jump of the head make it lost, the two
+// world landmarks from the true pose: first sightings added once confirmed
+// (the third sighting), re-sightings accepted; black frames with a jump of the head make it lost, the two
 // landmarks relocalise it at the true pose and the features initialised while
 // lost are removed.
 #include "horopter/recognition/landmark_sensor.hpp"
@@ -161,6 +161,8 @@ TEST(SlamLandmarkStage, OptionsOutOfRangeAreNamedAndTheFileRoundTrips) {
   refused([](LandmarkStageOptions& l) { l.box_inset = 0.5; }, "box_inset");
   refused([](LandmarkStageOptions& l) { l.min_points = 2; }, "min_points");
   refused([](LandmarkStageOptions& l) { l.lost_after = 0; }, "lost_after");
+  refused([](LandmarkStageOptions& l) { l.confirm_sightings = 0; }, "confirm_sightings");
+  refused([](LandmarkStageOptions& l) { l.centre_sigma_fraction = -0.1; }, "centre_sigma_fraction");
   refused([](LandmarkStageOptions& l) { l.relocalise_min_landmarks = 1; }, "relocalise_min_landmarks");
   refused([](LandmarkStageOptions& l) { l.fix_sigma_position = std::nan(""); }, "fix_sigma_position");
   refused([](LandmarkStageOptions& l) { l.label = "a\nb"; }, "label");
@@ -221,15 +223,15 @@ TEST(SlamLandmarkStage, SightingsUpdateAndAKidnappedHeadIsRelocalised) {
     const FrontEndReport r = slam.process(view(tex, tx - kB / 2), view(tex, tx + kB / 2), dt);
     EXPECT_EQ(r.landmarks.ran, k % 2 == 0) << "frame " << k;
     EXPECT_FALSE(r.landmarks.lost);
-    if (k == 0) {
-      EXPECT_EQ(r.landmarks.update.added, 2);
-    } else if (r.landmarks.ran) {
-      EXPECT_EQ(r.landmarks.update.added, 0) << "frame " << k;
+    // First sightings wait for confirm_sightings (3) sightings: frames 0, 2 and 4.
+    if (r.landmarks.ran) {
+      EXPECT_EQ(r.landmarks.update.added, k == 4 ? 2 : 0) << "frame " << k;
+      EXPECT_EQ(r.landmarks.tentative, k < 4 ? 2 : 0) << "frame " << k;
       accepted += r.landmarks.update.accepted;
     }
   }
   EXPECT_EQ(slam.filter().landmark_count(), 2);
-  EXPECT_EQ(accepted, 18);
+  EXPECT_EQ(accepted, 14);  // frames 6, 8, ..., 18
   const int features = slam.filter().feature_count();
   // Kidnap: black frames, the head carried 0.4 m on and 0.1 m up.
   const Vec3 jumped(0.3 * dt * 20 + 0.4, -0.1, 0);

@@ -107,6 +107,7 @@ const Tour& tour() {
     Eigen::Vector3d prev_p = Eigen::Vector3d::Zero();
     const long n = sp.frames;
     r.frames.reserve(static_cast<std::size_t>(n));
+    long pairs = 0, failed = 0, observed = 0, added = 0, accepted = 0, rejected = 0;
     for (long i = 0; i < n; ++i) {
       const sim::Frame f = simulator.render(i);
       const slam::StereoFrame frame = sim_slam::stereo_frame_of(f, li, ri);
@@ -132,6 +133,12 @@ const Tour& tour() {
         if (k == 1) fl.landmarks = std::move(rep.landmarks);
       }
       prev_t = frame.time;
+      pairs += fl.landmarks.pairs;
+      failed += fl.landmarks.failed;
+      observed += static_cast<long>(fl.landmarks.observations.size());
+      added += fl.landmarks.update.added;
+      accepted += fl.landmarks.update.accepted;
+      rejected += fl.landmarks.update.rejected;
       if (fl.landmarks.updated)
         for (int id : fl.landmarks.update.landmark_ids)
           if (id >= 0 && !r.first_seen.count(id)) r.first_seen[id] = i;
@@ -143,7 +150,9 @@ const Tour& tour() {
       r.frames.push_back(std::move(fl));
     }
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::printf("[slam_long] %ld frames rendered and run twice in %.0f s\n", n, r.seconds);
+    std::printf("[slam_long] %ld frames rendered and run twice in %.0f s; landmark stage: %ld stereo pairs, %ld without "
+                "a 3D landmark, %ld observations: %ld accepted, %ld added, %ld not used; %d landmarks in the map\n",
+                n, r.seconds, pairs, failed, observed, accepted, added, rejected, run[1]->filter().landmark_count());
     return r;
   }();
   return t;

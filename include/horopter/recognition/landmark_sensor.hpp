@@ -20,6 +20,7 @@
 #include "horopter/slam/landmark_sensor.hpp"
 #include "horopter/slam/stereo_slam.hpp"
 
+#include <cmath>
 #include <memory>
 #include <string>
 
@@ -58,7 +59,8 @@ class CascadeLandmarkSensor final : public slam::LandmarkSensor {
   explicit CascadeLandmarkSensor(const slam::LandmarkStageOptions& options)
       : detector_(checked(options).cascade, detector_options(options)),
         label_(options.label.empty() ? detector_.file().stem().string() : options.label),
-        options_(landmark_options(options)) {
+        options_(landmark_options(options)),
+        centre_sigma_fraction_(options.centre_sigma_fraction) {
     validate(options_);
   }
 
@@ -73,11 +75,18 @@ class CascadeLandmarkSensor final : public slam::LandmarkSensor {
     out.detections = static_cast<int>(found.left.size());
     out.pairs = static_cast<int>(found.pairs.size());
     for (const StereoDetection& p : found.pairs) {
+      slam::LandmarkObservation z;
       try {
-        out.observations.push_back(to_observation(make_landmark(label_, estimate_landmark(ul, ur, rig, p, options_))));
+        z = to_observation(make_landmark(label_, estimate_landmark(ul, ur, rig, p, options_)));
       } catch (const InvalidArgument&) {
         ++out.failed;
+        continue;
       }
+      // Where the box was placed moves the centroid in the plane (LandmarkStageOptions::centre_sigma_fraction).
+      const double s = centre_sigma_fraction_ * p.object_size;
+      if (s > 0 && std::isfinite(s))
+        z.covariance.topLeftCorner<3, 3>() += s * s * (Eigen::Matrix3d::Identity() - z.normal * z.normal.transpose());
+      out.observations.push_back(std::move(z));
     }
     return out;
   }
@@ -94,6 +103,7 @@ class CascadeLandmarkSensor final : public slam::LandmarkSensor {
   CascadeDetector detector_;
   std::string label_;
   LandmarkOptions options_;
+  double centre_sigma_fraction_ = 0;
 };
 
 /// The front end of `options`: with a CascadeLandmarkSensor when

@@ -102,6 +102,23 @@ struct LandmarkStageOptions {
   double plane_threshold = 0.05;  ///< RANSAC inlier distance (m)
   int min_points = 20;            ///< fewer triangulated points or plane inliers: no landmark
   double min_planarity = 4.0;     ///< smallest lambda1/lambda0 of the inliers' scatter
+  /// The plane centroid of the points inside a detection box moves with the
+  /// box (the cascade places it to a few per cent of its size), which the
+  /// triangulation covariance does not hold: the sensor adds an in-plane
+  /// variance (centre_sigma_fraction x the box's physical height)^2 (I - n n^T)
+  /// to the centre's covariance. 0 = off.
+  double centre_sigma_fraction = 0.05;
+  // --- first sightings ---
+  /// An observation that no landmark of its label explains (beyond
+  /// FilterOptions::landmark_new_probability) becomes a landmark only once it
+  /// was seen confirm_sightings times, each within confirm_within frames of
+  /// the previous, at world centres within confirm_distance and normals within
+  /// confirm_angle_deg (a cascade's false positives rarely repeat in place).
+  /// 1 = every first sighting is added at once.
+  int confirm_sightings = 3;
+  int confirm_within = 10;          ///< frames
+  double confirm_distance = 0.2;    ///< m
+  double confirm_angle_deg = 15.0;  ///< deg
   // --- tracking lost, relocalisation (relocalisation.hpp) ---
   /// The head counts as lost after this many consecutive frames in which at
   /// least FilterOptions::min_matched features were predicted in view but
@@ -232,6 +249,11 @@ void visit_fields(P& p, V&& v) {
   v("plane_threshold", p.plane_threshold);
   v("min_points", p.min_points);
   v("min_planarity", p.min_planarity);
+  v("centre_sigma_fraction", p.centre_sigma_fraction);
+  v("confirm_sightings", p.confirm_sightings);
+  v("confirm_within", p.confirm_within);
+  v("confirm_distance", p.confirm_distance);
+  v("confirm_angle_deg", p.confirm_angle_deg);
   v("lost_after", p.lost_after);
   v("relocalise_min_landmarks", p.relocalise_min_landmarks);
   v("relocalise_max_centre_residual", p.relocalise_max_centre_residual);

@@ -64,6 +64,7 @@ struct LandmarkStageReport {
   bool updated = false;  ///< update_landmarks was called (its report below)
   LandmarkUpdateReport update;
   bool lost = false;         ///< the head counted as lost on this frame (before any fix)
+  int tentative = 0;         ///< first sightings waiting for confirmation after this frame
   bool relocalised = false;  ///< a fix restarted the head on this frame
   std::optional<Relocalisation> fix;  ///< the relocalise() result tried while lost (used when relocalised)
   int removed_features = 0;  ///< features initialised while lost, removed at the fix
@@ -162,6 +163,15 @@ class StereoSlam {
   void sense_landmarks(const cv::Mat& left, const cv::Mat& right, const camera::Rigd& rig, LandmarkStageReport& rep);
   /// After the point update: lost or not, then update or relocalise.
   void use_landmarks(FrontEndReport& rep);
+  /// First sightings through confirmation (LandmarkStageOptions::confirm_sightings).
+  void confirm_new_landmarks(LandmarkStageReport& lr);
+  /// A first sighting waiting for confirmation.
+  struct Tentative {
+    LandmarkObservation last;
+    Vec3 centre = Vec3::Zero(), normal = Vec3::UnitZ();  ///< world, at the last sighting
+    int seen = 0;
+    long last_frame = 0;
+  };
 
   stereo::StereoCalibration cal_;
   camera::Rigd fixed_rig_;
@@ -173,7 +183,8 @@ class StereoSlam {
   LandmarkStageOptions lmk_;
   bool lost_ = false;
   int starved_frames_ = 0;
-  int id_watermark_ = 0;  ///< features with ids from here on were initialised since the last good frame
+  int id_watermark_ = 0;
+  std::vector<Tentative> tentative_;  ///< features with ids from here on were initialised since the last good frame
 };
 
 }  // namespace horopter::slam
