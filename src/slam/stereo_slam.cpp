@@ -338,6 +338,21 @@ void StereoSlam::use_landmarks(FrontEndReport& rep) {
   const bool starved = rep.update.predicted_in_view >= std::max(need, 1) && rep.update.accepted < need;
   starved_frames_ = starved ? starved_frames_ + 1 : 0;
   if (!lost_ && starved_frames_ >= lmk_.lost_after) lost_ = true;
+  if (lost_ && !starved) {
+    // Tracking regained on the map's own features (those from before the
+    // head was lost; features initialised since do not count): the pose is
+    // where the map says, no fix needed (black frames without a jump).
+    std::vector<int> refused = rep.update.rejected_ids;
+    std::sort(refused.begin(), refused.end());
+    int old_accepted = 0;
+    for (const StereoObservation& o : rep.observations)
+      if (o.id < id_watermark_ && !std::binary_search(refused.begin(), refused.end(), o.id)) ++old_accepted;
+    if (old_accepted >= std::max(need, 1)) {
+      lost_ = false;
+      lr.regained = true;
+      tentative_.clear();
+    }
+  }
   lr.lost = lost_;
   if (!lr.ran || lr.observations.empty()) {
     lr.us += us_since(t0);

@@ -259,3 +259,30 @@ TEST(SlamLandmarkStage, SightingsUpdateAndAKidnappedHeadIsRelocalised) {
   EXPECT_NEAR((translation_of(slam.filter().world_T_head()) - jumped).norm(), 0.0, 0.01);
   EXPECT_EQ(slam.filter().landmark_count(), 2);
 }
+
+TEST(SlamLandmarkStage, BlackFramesWithoutAJumpRegainTrackingOnTheMapsFeatures) {
+  const cv::Mat tex = texture();
+  auto sensor = std::make_shared<TruthSensor>();  // sees no landmark: no fix is possible
+  const SlamOptions o = options();
+  HeadState h0;
+  h0.v = Vec3(0.3, 0, 0);
+  StereoSlam slam(parallel_calibration(), o, h0, o.initial.covariance(), sensor);
+  const double dt = 0.05;
+  const cv::Mat black = cv::Mat::zeros(480, 640, CV_8U);
+  int lost_frames = 0, regained_at = -1;
+  for (int k = 0; k < 30; ++k) {
+    const double tx = 0.3 * dt * k;
+    const bool dark = k >= 10 && k < 14;
+    const FrontEndReport r =
+        dark ? slam.process(black, black, dt) : slam.process(view(tex, tx - kB / 2), view(tex, tx + kB / 2), dt);
+    lost_frames += r.landmarks.lost ? 1 : 0;
+    if (r.landmarks.regained) {
+      EXPECT_GE(k, 14);
+      if (regained_at < 0) regained_at = k;
+    }
+  }
+  EXPECT_EQ(lost_frames, 2);  // frames 12 and 13 (lost_after = 3 starved frames)
+  EXPECT_EQ(regained_at, 14);
+  EXPECT_FALSE(slam.lost());
+  EXPECT_NEAR((translation_of(slam.filter().world_T_head()) - Vec3(0.3 * dt * 29, 0, 0)).norm(), 0.0, 0.03);
+}

@@ -66,6 +66,9 @@ struct LandmarkStageReport {
   bool lost = false;         ///< the head counted as lost on this frame (before any fix)
   int tentative = 0;         ///< first sightings waiting for confirmation after this frame
   bool relocalised = false;  ///< a fix restarted the head on this frame
+  /// Lost, and on this frame at least FilterOptions::min_matched features of
+  /// the map from before were accepted again: no longer lost, no fix.
+  bool regained = false;
   std::optional<Relocalisation> fix;  ///< the relocalise() result tried while lost (used when relocalised)
   int removed_features = 0;  ///< features initialised while lost, removed at the fix
   double us = 0;             ///< sensor + update/relocalisation (wall clock)
