@@ -218,6 +218,16 @@ case "$case_" in
     grey "$work/l.pgm" 64 48; grey "$work/r.pgm" 64 48
     expect '^binocular_view: error: binocular_view: cx must be finite \(-?nan\)$' \
       "$binocular" --left "$work/l.pgm" --right "$work/r.pgm" --focal 50 --cx nan --baseline 0.1 --out "$work/out/v" ;;
+  landmark_cascade_missing)  # slam_run --landmarks: the cascade is loaded before the sequence is read
+    scene "$work/s.json" 160 120 1
+    "$sim" --scene "$work/s.json" --out "$work/seq" --quiet --frames 3 || fail "the scene failed"
+    expect '^slam_run: error: recognition::resolve_cascade: no cascade file of that name .*horopter_no_such_cascade' \
+      "$slam" --sequence "$work/seq" --out "$work/out/run" --landmarks horopter_no_such_cascade ;;
+  landmark_cascade_malformed)
+    scene "$work/s.json" 160 120 1
+    "$sim" --scene "$work/s.json" --out "$work/seq" --quiet --frames 3 || fail "the scene failed"
+    printf '<?xml version="1.0"?>\n<opencv_storage><cascade><stageType>BOOST' >"$work/bad.xml"
+    expect '^slam_run: error: .*bad\.xml' "$slam" --sequence "$work/seq" --out "$work/out/run" --landmarks "$work/bad.xml" ;;
   *) fail "unknown case" ;;
 esac
 echo "bad_input $case_: passed"
