@@ -67,7 +67,7 @@ Command parse_command_line(int argc, char** argv, CLI::App& app) {
   app.add_flag("--print-config", c.print_config, "print the options as JSON and exit");
   app.add_option("--variant", variant, "error_state | quaternion | motor")
       ->check(CLI::IsMember({"error_state", "quaternion", "motor"}));
-  app.add_option("--frames", c.max_frames, "process at most N frames");
+  app.add_option("--frames", c.max_frames, "process at most N frames (-1: all)");
   app.add_option("--max-features", c.options.filter.max_features, "bounded map size");
   app.add_option("--sigma-accel", c.options.filter.sigma_accel, "linear acceleration noise (m/s^2)");
   app.add_option("--sigma-alpha", c.options.filter.sigma_alpha, "angular acceleration noise (rad/s^2)");
@@ -75,6 +75,8 @@ Command parse_command_line(int argc, char** argv, CLI::App& app) {
                  "landmark cascade (file, or a name such as poster_long_tour): the Viola-Jones landmark stage");
   app.add_option("--landmark-every", c.options.front_end.landmarks.every, "detect landmarks on every k-th frame");
   app.parse(argc, argv);
+  if (c.max_frames == 0 || c.max_frames < -1)  // 0 ran no frame and wrote empty outputs
+    throw horopter::InvalidArgument("slam_run: --frames must be >= 1 (or -1: all)", {}, std::to_string(c.max_frames));
   c.options.filter.variant = variant_from_string(variant);
   validate(c.options);
   return c;

@@ -228,6 +228,12 @@ case "$case_" in
     "$sim" --scene "$work/s.json" --out "$work/seq" --quiet --frames 3 || fail "the scene failed"
     printf '<?xml version="1.0"?>\n<opencv_storage><cascade><stageType>BOOST' >"$work/bad.xml"
     expect '^slam_run: error: .*bad\.xml' "$slam" --sequence "$work/seq" --out "$work/out/run" --landmarks "$work/bad.xml" ;;
+  slam_frames_zero)  # used to run no frame and write empty outputs with exit 0
+    expect '^slam_run: error: slam_run: --frames must be >= 1 \(or -1: all\) \(0\)$' \
+      "$slam" --sequence "$work" --out "$work/out/s" --frames 0 ;;
+  slam_max_features_zero)  # used to run without a map (dead reckoning) without a word
+    expect '^slam_run: error: FilterOptions: max_features must be >= 1 \(0\)$' \
+      "$slam" --sequence "$work" --out "$work/out/s" --max-features 0 ;;
   *) fail "unknown case" ;;
 esac
 echo "bad_input $case_: passed"
