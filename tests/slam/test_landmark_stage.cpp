@@ -10,6 +10,7 @@
 // lost are removed.
 #include "horopter/recognition/landmark_sensor.hpp"
 #include "horopter/slam.hpp"
+#include "slam/plane_scene.hpp"
 
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
@@ -28,39 +29,7 @@ namespace recognition = horopter::recognition;
 
 namespace {
 
-constexpr double kF = 500, kCx = 319.5, kCy = 239.5, kB = 0.12, kZ = 2.5;
-
-horopter::stereo::StereoCalibration parallel_calibration() {
-  horopter::stereo::StereoCalibration c;
-  c.M1 = (cv::Mat_<double>(3, 3) << kF, 0, kCx, 0, kF, kCy, 0, 0, 1);
-  c.M2 = c.M1.clone();
-  c.D1 = cv::Mat::zeros(1, 5, CV_64F);
-  c.D2 = cv::Mat::zeros(1, 5, CV_64F);
-  c.R = cv::Mat::eye(3, 3, CV_64F);
-  c.T = (cv::Mat_<double>(3, 1) << -kB, 0, 0);
-  const cv::Mat Tx = (cv::Mat_<double>(3, 3) << 0, 0, 0, 0, 0, kB, 0, -kB, 0);
-  c.E = Tx * c.R;
-  c.F = c.M2.inv().t() * c.E * c.M1.inv();
-  c.image_size = cv::Size(640, 480);
-  return c;
-}
-
-cv::Mat texture() {
-  cv::Mat img(700, 1600, CV_8UC1);
-  cv::RNG rng(7);
-  rng.fill(img, cv::RNG::UNIFORM, 0, 256);
-  cv::GaussianBlur(img, img, cv::Size(0, 0), 2.0);
-  cv::normalize(img, img, 0, 255, cv::NORM_MINMAX);
-  return img;
-}
-
-/// The plane Z = kZ seen by a camera at x = cam_x (identity rotation).
-cv::Mat view(const cv::Mat& tex, double cam_x) {
-  const cv::Mat M = (cv::Mat_<double>(2, 3) << 1, 0, kF * cam_x / kZ + 60, 0, 1, 60);
-  cv::Mat out;
-  cv::warpAffine(tex, out, M, cv::Size(640, 480), cv::INTER_LINEAR | cv::WARP_INVERSE_MAP);
-  return out;
-}
+using namespace horopter::test_support::plane_scene;
 
 /// Noise-free observations of world landmarks (centre, normal) from the true
 /// head position (identity rotation: head frame = world axes), plus optional
