@@ -39,7 +39,8 @@ if(HOROPTER_BUILD_TESTS)
     sim_pursuit:pursuit_camera foveation_loop:foveation_frames_zero
     binocular_view:binocular_focal_inf binocular_view:binocular_cx_nan
     slam_run:landmark_cascade_missing slam_run:landmark_cascade_malformed
-    slam_run:slam_frames_zero slam_run:slam_max_features_zero)
+    slam_run:slam_frames_zero slam_run:slam_max_features_zero
+    sim_render:scene_cx_huge sim_render:scene_fx_tiny sim_render:scene_depth_range)
   foreach(_c IN LISTS _bad_cases)
     string(REPLACE ":" ";" _pc ${_c})
     list(GET _pc 0 _p)

@@ -409,6 +409,14 @@ struct Reader {
     k.fy = n.positive("fy", k.fx);
     k.cx = n.number("cx", (width - 1) / 2.0);
     k.cy = n.number("cy", (height - 1) / 2.0);
+    // A pinhole camera that renders something: a focal length of 1 px to
+    // 1e6 px (a field of view from about 180 degrees to a telescope's), the
+    // principal point within one image size of the image (1e300 rendered
+    // blank images without a word).
+    if (!(k.fx >= 1 && k.fx <= 1e6)) n.at("fx").fail("must be in [1, 1e6] pixels");
+    if (!(k.fy >= 1 && k.fy <= 1e6)) n.at("fy").fail("must be in [1, 1e6] pixels");
+    if (!(k.cx >= -width && k.cx <= 2.0 * width)) n.at("cx").fail("must be in [-width, 2 width]");
+    if (!(k.cy >= -height && k.cy <= 2.0 * height)) n.at("cy").fail("must be in [-height, 2 height]");
     k.skew = n.number("skew", 0);
     camera::Distortion<double> d;
     if (n.has("dist")) {
@@ -572,6 +580,12 @@ struct Reader {
       spec.render.near = r.positive("near", spec.render.near);
       spec.render.far = r.positive("far", spec.render.far);
       if (!(spec.render.far > spec.render.near)) r.at("far").fail("must be larger than near");
+      // The depth buffer's range: 1 micrometre to 1000 km, far / near at most
+      // 1e9 (beyond, the 24-bit depth test cannot order surfaces: blank or
+      // garbled images).
+      if (!(spec.render.near >= 1e-6)) r.at("near").fail("must be at least 1e-6 m");
+      if (!(spec.render.far <= 1e6)) r.at("far").fail("must be at most 1e6 m");
+      if (!(spec.render.far / spec.render.near <= 1e9)) r.at("far").fail("must be at most 1e9 times near");
       spec.render.anisotropy = r.integer("anisotropy", spec.render.anisotropy, 1, 16);
     }
     spec.scene.background = color(root, "background", spec.scene.background);

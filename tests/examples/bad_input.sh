@@ -234,6 +234,21 @@ case "$case_" in
   slam_max_features_zero)  # used to run without a map (dead reckoning) without a word
     expect '^slam_run: error: FilterOptions: max_features must be >= 1 \(0\)$' \
       "$slam" --sequence "$work" --out "$work/out/s" --max-features 0 ;;
+  scene_cx_huge)  # a principal point of 1e300 rendered blank images with exit 0
+    scene "$work/s.json" 160 120 1
+    sed -i '0,/"fx": 130}/s//"fx": 130, "cx": 1e300}/' "$work/s.json"
+    expect '^sim_render: error: .*cameras\[0\]\.cx.*must be in \[-width, 2 width\]' \
+      "$sim" --scene "$work/s.json" --out "$work/out/seq" --quiet ;;
+  scene_fx_tiny)
+    scene "$work/s.json" 160 120 1
+    sed -i '0,/"fx": 130}/s//"fx": 1e-300}/' "$work/s.json"
+    expect '^sim_render: error: .*cameras\[0\]\.fx.*must be in \[1, 1e6\] pixels' \
+      "$sim" --scene "$work/s.json" --out "$work/out/seq" --quiet ;;
+  scene_depth_range)  # near 1e-300, far 1e300: the depth test cannot order surfaces
+    scene "$work/s.json" 160 120 1
+    sed -i 's/"render": {"supersampling": 1}/"render": {"supersampling": 1, "near": 1e-300, "far": 10}/' "$work/s.json"
+    expect '^sim_render: error: .*render\.near.*must be at least 1e-6 m' \
+      "$sim" --scene "$work/s.json" --out "$work/out/seq" --quiet ;;
   *) fail "unknown case" ;;
 esac
 echo "bad_input $case_: passed"
