@@ -9,7 +9,7 @@
 set(HOROPTER_FUZZ_RUNS 20000 CACHE STRING "Mutations per target in the CI run of the libFuzzer targets (label libfuzzer)")
 
 function(horopter_fuzz_target name)
-  cmake_parse_arguments(HF "" "" "MODULES" ${ARGN})
+  cmake_parse_arguments(HF "NOT_IN_CI" "" "MODULES" ${ARGN})
   set(_mods "")
   foreach(m IN LISTS HF_MODULES)
     if(NOT m IN_LIST HOROPTER_MODULES)
@@ -27,6 +27,16 @@ function(horopter_fuzz_target name)
     # HOROPTER_FUZZ_RUNS mutations from the committed corpus with seed 1.
     # New inputs go to the build folder (the first corpus folder is the one
     # libFuzzer writes to), artifacts to findings/<name>/.
+    # NOT_IN_CI: the targets whose parser is OpenCV's cv::FileStorage (the
+    # calibration, cascade and jet-model readers): a 20000-run CI pass meets
+    # crashes and hangs inside OpenCV 4.6's YAML/XML/base64 parsers that the
+    # project cannot all check for beforehand (docs/fuzzing.md, "Crashes and
+    # hangs inside OpenCV"; inputs in fuzz/known-opencv-failures/, outside
+    # the corpus). They are fuzzed on demand by scripts/fuzz.sh and their
+    # corpora replayed by the test suite (label fuzz).
+    if(HF_NOT_IN_CI)
+      return()
+    endif()
     set(_work ${CMAKE_CURRENT_BINARY_DIR}/ci-corpus/${name})
     set(_findings ${CMAKE_CURRENT_BINARY_DIR}/findings/${name})
     file(MAKE_DIRECTORY ${_work} ${_findings})
@@ -48,11 +58,11 @@ endfunction()
 
 horopter_fuzz_target(scene_json MODULES sim)
 horopter_fuzz_target(options_json MODULES slam stereo)
-horopter_fuzz_target(stereo_calibration MODULES camera)
+horopter_fuzz_target(stereo_calibration MODULES camera NOT_IN_CI)
 horopter_fuzz_target(slam_map MODULES slam)
 horopter_fuzz_target(sequence_files MODULES camera slam)
 horopter_fuzz_target(mesh MODULES sim)
-horopter_fuzz_target(cascade_xml MODULES recognition)
-horopter_fuzz_target(jet_model MODULES recognition)
+horopter_fuzz_target(cascade_xml MODULES recognition NOT_IN_CI)
+horopter_fuzz_target(jet_model MODULES recognition NOT_IN_CI)
 horopter_fuzz_target(pfm MODULES sim)
 horopter_fuzz_target(image_header MODULES stereo)
