@@ -247,7 +247,17 @@ ChessboardCalibration calibrate_chessboard(
   k.D1 = k.D1.reshape(1, 1);
   k.D2 = k.D2.reshape(1, 1);
   k.image_size = *size;
-  stereo::validate(k);
+  try {
+    stereo::validate(k);
+  } catch (const InvalidArgument& e) {
+    // OpenCV converged on something that is not a camera pair: say what the
+    // reprojection errors were, the usual cause being pairs that are not pairs.
+    std::ostringstream m;
+    m << "calibrate_chessboard: the calibration is not a camera pair (stereo RMS " << out.rms << " px, left alone "
+      << out.rms_left << ", right alone " << out.rms_right << "; are the left and right images paired?): "
+      << e.message();
+    throw InvalidArgument(m.str(), {}, e.value());
+  }
   return out;
 }
 

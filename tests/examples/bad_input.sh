@@ -153,7 +153,9 @@ case "$case_" in
     grep -q "^note: dmax 100000 is beyond the image width; using 63$" "$work/log" || { cat "$work/log"; fail "no note"; } ;;
   calib_mispaired)  # each right image is the next pair's: used to write RMS 50 px, baseline 5.8 m, exit 0
     chessboard_pairs "$work/pairs" 1
-    expect '^stereo_landmarks: error: stereo_landmarks: the stereo RMS reprojection error is above max_rms 5 px \(left alone [0-9.]+ px, right alone [0-9.]+ px\); are the left and right images paired by name\? Nothing written \([0-9.]+\) \[file: .*pairs\]$' \
+    # Either check may see it first: the calibration that OpenCV converges on
+    # is not a lens pair (distortion folding the image), or its RMS is too large.
+    expect '^stereo_landmarks: error: (calibrate_chessboard: the calibration is not a camera pair \(stereo RMS [0-9.]+ px, left alone [0-9.]+, right alone [0-9.]+; are the left and right images paired\?\): validate: .*|stereo_landmarks: the stereo RMS reprojection error is above max_rms 5 px \(left alone [0-9.]+ px, right alone [0-9.]+ px\); are the left and right images paired by name\? Nothing written \([0-9.]+\) \[file: .*pairs\])$' \
       "$stereo" calibrate --pairs "$work/pairs" --left-names '*_left' --right-names '*_right' --out "$work/out/c.yml" ;;
   calib_mrpt_names_control)  # the same pairs, paired right: calibrated under 2 px RMS, no warning
     chessboard_pairs "$work/pairs" 0
