@@ -30,15 +30,8 @@ cv::Mat texture(int w, int h, unsigned seed) {
   return img;
 }
 
-JetOptions at(int w, int h) {
-  JetOptions o;
-  o.width = w;
-  o.height = h;
-  return o;
-}
-
 void extract(benchmark::State& state, int w, int h) {
-  const GaborJetExtractor ex(at(w, h));
+  const GaborJetExtractor ex(JetOptions::for_window(w, h));
   const cv::Mat img = texture(w, h, 1);
   for (auto _ : state) benchmark::DoNotOptimize(ex.jets(img).data);
   state.counters["dims"] = ex.layout().dimension();
@@ -49,7 +42,7 @@ void BM_extract_80(benchmark::State& s) { extract(s, 80, 60); }
 void BM_extract_40(benchmark::State& s) { extract(s, 40, 30); }
 
 void BM_spatial_160(benchmark::State& state) {
-  const JetLayout l = jet_layout(at(160, 120));
+  const JetLayout l = jet_layout(JetOptions::for_window(160, 120));
   const cv::Mat img = texture(160, 120, 1);
   for (auto _ : state) benchmark::DoNotOptimize(spatial_jets(img, l, 3.0, true).data);
   state.counters["dims"] = l.dimension();
@@ -69,7 +62,7 @@ cv::Mat grating(int c, cv::RNG& rng) {
 }
 
 void BM_predict_160(benchmark::State& state) {
-  JetRecognizer r(at(160, 120), JetClassifierKind::svm, {4, 10});
+  JetRecognizer r(JetOptions::for_window(160, 120), JetClassifierKind::svm, {4, 10});
   cv::RNG rng(2);
   cv::Mat f;
   std::vector<int> labels;

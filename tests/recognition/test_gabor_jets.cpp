@@ -19,13 +19,6 @@ using horopter::recognition::GaborJetExtractor;
 using horopter::recognition::JetOptions;
 using horopter::recognition::jet_layout;
 
-JetOptions at(int w, int h) {
-  JetOptions o;
-  o.width = w;
-  o.height = h;
-  return o;
-}
-
 // A textured test window: smoothed uniform noise plus an oblique edge.
 cv::Mat texture(int w, int h, unsigned seed) {
   cv::Mat img(h, w, CV_32F);
@@ -41,7 +34,7 @@ cv::Mat texture(int w, int h, unsigned seed) {
 }  // namespace
 
 TEST(GaborJets, LayoutCountsAtTheThreeResolutions) {
-  const auto l160 = jet_layout(at(160, 120));
+  const auto l160 = jet_layout(JetOptions::for_window(160, 120));
   EXPECT_EQ(l160.kernels.size(), 40u);
   EXPECT_EQ(l160.points.size(), 420u);
   EXPECT_EQ(l160.dimension(), 16800);
@@ -49,22 +42,22 @@ TEST(GaborJets, LayoutCountsAtTheThreeResolutions) {
   EXPECT_NEAR(l160.kernels.back().k, std::numbers::pi / 8, 1e-15);
   EXPECT_NEAR(l160.kernels[3].phi, 3 * std::numbers::pi / 8, 1e-15);
   // 80x60: k_0 = pi (dropped); 40x30: k_0 = 2pi, k_1 = 4.44, k_2 = pi (dropped).
-  const auto l80 = jet_layout(at(80, 60));
+  const auto l80 = jet_layout(JetOptions::for_window(80, 60));
   EXPECT_EQ(l80.kernels.size(), 32u);
   EXPECT_EQ(l80.kernels.front().nu, 1);
   EXPECT_EQ(l80.points.size(), 104u);
-  const auto l40 = jet_layout(at(40, 30));
+  const auto l40 = jet_layout(JetOptions::for_window(40, 30));
   EXPECT_EQ(l40.kernels.size(), 16u);
   EXPECT_EQ(l40.kernels.front().nu, 3);
   EXPECT_NEAR(l40.kernels.front().k, std::numbers::pi / std::numbers::sqrt2, 1e-15);
   EXPECT_NEAR(l40.kernels.back().k, std::numbers::pi / 2, 1e-15);
   EXPECT_EQ(l40.points.size(), 27u);
-  JetOptions clamp = at(40, 30);
+  JetOptions clamp = JetOptions::for_window(40, 30);
   clamp.high_frequency = horopter::recognition::HighFrequencyPolicy::clamp;
   const auto lc = jet_layout(clamp);
   EXPECT_EQ(lc.kernels.size(), 40u);
   EXPECT_NEAR(lc.kernels.front().k, std::numbers::pi / std::numbers::sqrt2, 1e-15);
-  JetOptions literal = at(160, 120);
+  JetOptions literal = JetOptions::for_window(160, 120);
   literal.frequency_set = horopter::recognition::GaborFrequencies::paper_literal;
   EXPECT_NEAR(jet_layout(literal).kernels.front().k, 0.5, 1e-15);
   EXPECT_NE(jet_layout(literal).description(), l160.description());
@@ -79,7 +72,7 @@ TEST(GaborJets, LayoutCountsAtTheThreeResolutions) {
 // A plane wave cos(k_j . x) gives its largest coefficient at kernel j, for
 // every frequency and several orientations (both ends of the half circle).
 TEST(GaborJets, SinusoidPeaksAtItsKernel) {
-  const GaborJetExtractor ex(at(160, 120));
+  const GaborJetExtractor ex(JetOptions::for_window(160, 120));
   const auto& l = ex.layout();
   for (const int nu : {0, 1, 2, 3, 4})
     for (const int mu : {0, 3, 5, 7}) {
@@ -116,7 +109,7 @@ TEST(GaborJets, SinusoidPeaksAtItsKernel) {
 TEST(GaborJets, FastJetsEqualDirectConvolution) {
   for (const auto& [w, h] : {std::pair{160, 120}, std::pair{80, 60}, std::pair{40, 30}}) {
     SCOPED_TRACE(std::to_string(w) + "x" + std::to_string(h));
-    const GaborJetExtractor ex(at(w, h));
+    const GaborJetExtractor ex(JetOptions::for_window(w, h));
     const auto& l = ex.layout();
     EXPECT_EQ(ex.dft_size().width % 6, 0);
     EXPECT_EQ(ex.dft_size().height % 6, 0);
@@ -155,7 +148,7 @@ TEST(GaborJets, FastJetsEqualDirectConvolution) {
 }
 
 TEST(GaborJets, BadInputIsRefused) {
-  const GaborJetExtractor ex(at(80, 60));
+  const GaborJetExtractor ex(JetOptions::for_window(80, 60));
   EXPECT_THROW((void)ex.jets(cv::Mat()), horopter::InvalidArgument);
   EXPECT_THROW((void)ex.jets(cv::Mat(60, 81, CV_8U, cv::Scalar(3))), horopter::InvalidArgument);
   EXPECT_THROW((void)ex.jets(cv::Mat(60, 80, CV_8UC2, cv::Scalar(3))), horopter::InvalidArgument);
@@ -164,12 +157,12 @@ TEST(GaborJets, BadInputIsRefused) {
   nan.at<float>(10, 10) = std::numeric_limits<float>::quiet_NaN();
   EXPECT_THROW((void)ex.jets(nan), horopter::InvalidArgument);
   EXPECT_NO_THROW((void)ex.jets(cv::Mat(60, 80, CV_8UC3, cv::Scalar(1, 2, 3))));
-  JetOptions bad = at(160, 120);
+  JetOptions bad = JetOptions::for_window(160, 120);
   bad.grid_offset_x = 6;
   EXPECT_THROW((void)jet_layout(bad), horopter::InvalidArgument);
-  bad = at(160, 120);
+  bad = JetOptions::for_window(160, 120);
   bad.sigma = std::numeric_limits<double>::quiet_NaN();
   EXPECT_THROW((void)jet_layout(bad), horopter::InvalidArgument);
-  bad = at(8, 8);  // every kernel k >= pi at 8 pixels wide
+  bad = JetOptions::for_window(8, 8);  // every kernel k >= pi at 8 pixels wide
   EXPECT_THROW((void)jet_layout(bad), horopter::InvalidArgument);
 }

@@ -53,13 +53,6 @@ Set make_set(const JetRecognizer& r, int per_class, unsigned seed) {
   return s;
 }
 
-JetOptions at(int w, int h) {
-  JetOptions o;
-  o.width = w;
-  o.height = h;
-  return o;
-}
-
 std::string temp_path(const std::string& name) {
   return (std::filesystem::temp_directory_path() / ("horopter_jets_" + std::to_string(::getpid()) + "_" + name)).string();
 }
@@ -131,10 +124,10 @@ TEST(JetEvaluation, BlockedFoldsAreContiguousPerClass) {
 // SVM and NNC recognise them; the precomputed-kernel SVM (used by the tables)
 // agrees with the RBF SVM of the recognizer.
 TEST(JetRecognizer, ClassifiesSyntheticGratingsAndMatchesPrecomputedSvm) {
-  JetRecognizer svm(at(80, 60), JetClassifierKind::svm, {4, 10});
+  JetRecognizer svm(JetOptions::for_window(80, 60), JetClassifierKind::svm, {4, 10});
   const Set tr = make_set(svm, 20, 1), te = make_set(svm, 20, 2);
   svm.train(tr.features, tr.labels, {"a", "b", "c"});
-  JetRecognizer nnc(at(80, 60), JetClassifierKind::nnc);
+  JetRecognizer nnc(JetOptions::for_window(80, 60), JetClassifierKind::nnc);
   nnc.train(tr.features, tr.labels, {"a", "b", "c"});
   std::vector<int> ps, pn;
   for (int i = 0; i < te.features.rows; ++i) {
@@ -149,7 +142,7 @@ TEST(JetRecognizer, ClassifiesSyntheticGratingsAndMatchesPrecomputedSvm) {
   EXPECT_GE(accuracy(pp, ps), 0.98);
   EXPECT_EQ(nearest_neighbour(squared_distances(te.features, tr.features), tr.labels), pn);
   EXPECT_THROW((void)svm.predict_features(cv::Mat(1, 10, CV_32F, cv::Scalar(0))), horopter::InvalidArgument);
-  JetRecognizer untrained(at(80, 60), JetClassifierKind::svm);
+  JetRecognizer untrained(JetOptions::for_window(80, 60), JetClassifierKind::svm);
   EXPECT_THROW((void)untrained.predict_features(te.features.row(0)), horopter::InvalidArgument);
   EXPECT_THROW(untrained.train(tr.features, std::vector<int>(tr.labels.size(), 0), {"a", "b"}),
                horopter::InvalidArgument);
@@ -160,7 +153,7 @@ TEST(JetRecognizer, ClassifiesSyntheticGratingsAndMatchesPrecomputedSvm) {
 // foreign or other-version file gives IoError.
 TEST(JetRecognizer, ModelFilesRoundTripAndRefuseBadFiles) {
   for (const JetClassifierKind kind : {JetClassifierKind::svm, JetClassifierKind::nnc}) {
-    JetRecognizer r(at(40, 30), kind, {2, 5});
+    JetRecognizer r(JetOptions::for_window(40, 30), kind, {2, 5});
     const Set tr = make_set(r, 12, 3), te = make_set(r, 15, 4);
     r.train(tr.features, tr.labels, {"a", "b", "c"});
     const std::string path = temp_path(kind == JetClassifierKind::svm ? "svm.yml.gz" : "nnc.yml");
@@ -172,9 +165,9 @@ TEST(JetRecognizer, ModelFilesRoundTripAndRefuseBadFiles) {
     for (int i = 0; i < te.features.rows; ++i)
       EXPECT_EQ(back.predict_features(te.features.row(i)), r.predict_features(te.features.row(i))) << i;
     // another layout: 80x60, or the clamp policy at 40x30
-    JetOptions other = at(40, 30);
+    JetOptions other = JetOptions::for_window(40, 30);
     other.high_frequency = HighFrequencyPolicy::clamp;
-    for (const JetOptions& o : {at(80, 60), other}) {
+    for (const JetOptions& o : {JetOptions::for_window(80, 60), other}) {
       try {
         (void)JetRecognizer::load(path, jet_layout(o));
         ADD_FAILURE() << "another layout accepted";
@@ -212,7 +205,7 @@ TEST(JetRecognizer, ModelFilesRoundTripAndRefuseBadFiles) {
 // recognizer can have, a NUL byte (OpenCV's parser crashes on some): each an
 // IoError naming what is wrong, before any allocation from it.
 TEST(JetRecognizer, MalformedModelKeysAreIoErrors) {
-  JetRecognizer r(at(40, 30), JetClassifierKind::nnc);
+  JetRecognizer r(JetOptions::for_window(40, 30), JetClassifierKind::nnc);
   const Set tr = make_set(r, 4, 2);
   r.train(tr.features, tr.labels, {"a", "b", "c"});
   const std::string good = temp_path("good_nnc.yml");

@@ -135,13 +135,6 @@ Cell run_cell(const RecognitionViews& train, const RecognitionViews& test, const
   return cell;
 }
 
-JetOptions at(int w, int h) {
-  JetOptions o;
-  o.width = w;
-  o.height = h;
-  return o;
-}
-
 }  // namespace
 
 TEST(JetTablesSmall, SvmBeatsNnc) {
@@ -180,7 +173,7 @@ TEST(JetTablesSmall, SvmBeatsNnc) {
   }
   std::map<int, Cell> cells;
   for (const auto& [w, h] : {std::pair{160, 120}, std::pair{40, 30}}) {
-    const JetOptions o = at(w, h);
+    const JetOptions o = JetOptions::for_window(w, h);
     const Features ftr = features_of(train, o), fte = features_of(test, o);
     const int nodes = static_cast<int>(jet_layout(o).points.size());
     const cv::Mat d2tr = squared_distances(ftr.jets, ftr.jets), d2te = squared_distances(fte.jets, ftr.jets);
@@ -219,7 +212,7 @@ TEST(JetTables, PaperProtocol) {
   for (const Run& run : {Run{160, 120, wk, drop}, Run{80, 60, wk, drop}, Run{40, 30, wk, drop},
                          Run{160, 120, GaborFrequencies::paper_literal, drop},
                          Run{40, 30, wk, HighFrequencyPolicy::clamp}}) {
-    JetOptions o = at(run.w, run.h);
+    JetOptions o = JetOptions::for_window(run.w, run.h);
     o.frequency_set = run.set;
     o.high_frequency = run.high;
     const Features ftr = features_of(train, o), fte = features_of(test, o);
@@ -302,7 +295,7 @@ TEST(JetDigits, OpenCvDigitsSplit) {
   const cv::Mat sheet = cv::imread(path, cv::IMREAD_GRAYSCALE);
   ASSERT_EQ(sheet.cols, 2000);
   ASSERT_EQ(sheet.rows, 1000);
-  JetOptions o = at(80, 60);
+  JetOptions o = JetOptions::for_window(80, 60);
   const JetRecognizer r(o, JetClassifierKind::nnc);
   cv::Mat feats, hists;
   std::vector<int> labels;

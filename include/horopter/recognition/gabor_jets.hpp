@@ -54,6 +54,15 @@ struct JetOptions {
   double sigma = 6.283185307179586;  ///< σ = 2π
   GaborFrequencies frequency_set = GaborFrequencies::wiskott;
   HighFrequencyPolicy high_frequency = HighFrequencyPolicy::drop;
+
+  /// The default layout for a width × height window (the filters scaled from
+  /// reference_width as for every other size).
+  static JetOptions for_window(int width, int height) {
+    JetOptions o;
+    o.width = width;
+    o.height = height;
+    return o;
+  }
 };
 
 /// One Gabor kernel of the set.
