@@ -24,9 +24,10 @@ set(_sources src/module.cpp src/arrays.cpp src/cga_entities.cpp src/cga_meets.cp
   src/cga_multivector.cpp src/cga_batch.cpp)
 set(_libs horopter::cga)
 set(_python_modules "")
-# sim and slam take and return stereo.StereoCalibration: bound only with stereo
-foreach(m IN ITEMS stereo binocular sim slam)
-  if((m STREQUAL "sim" OR m STREQUAL "slam") AND NOT "stereo" IN_LIST _python_modules)
+# sim and slam take and return stereo.StereoCalibration, recognition shares the
+# NumPy image conversion (images.cpp): bound only with stereo
+foreach(m IN ITEMS stereo binocular sim slam recognition)
+  if(m MATCHES "^(sim|slam|recognition)$" AND NOT "stereo" IN_LIST _python_modules)
     continue()
   endif()
   if(m IN_LIST HOROPTER_MODULES AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/${m}.cpp)

@@ -135,5 +135,6 @@ void bind_stereo(py::module_ m);
 void bind_binocular(py::module_ m);
 void bind_sim(py::module_ m);
 void bind_slam(py::module_ m);
+void bind_recognition(py::module_& m);
 
 }  // namespace horopter::python

@@ -25,4 +25,9 @@ PYBIND11_MODULE(_horopter, m) {
 #if HOROPTER_PYTHON_SLAM
   bind_slam(m.def_submodule("slam", "The stereo EKF SLAM frame by frame on NumPy images."));
 #endif
+#if HOROPTER_PYTHON_RECOGNITION
+  py::module_ recognition =
+      m.def_submodule("recognition", "Gabor jets, the jet-kernel SVM and nearest neighbour, Viola-Jones cascades.");
+  bind_recognition(recognition);
+#endif
 }
