@@ -136,5 +136,7 @@ void bind_binocular(py::module_ m);
 void bind_sim(py::module_ m);
 void bind_slam(py::module_ m);
 void bind_recognition(py::module_& m);
+void bind_camera(py::module_& m);
+void bind_foveation(py::module_& m);
 
 }  // namespace horopter::python

@@ -13,6 +13,11 @@ PYBIND11_MODULE(_horopter, m) {
   bind_cga_meets(cga);
   bind_cga_multivector(cga);
   bind_cga_batch(cga);
+#if HOROPTER_PYTHON_CAMERA
+  py::module_ camera =
+      m.def_submodule("camera", "The one camera model: pinhole, skew, OpenCV distortion, projection and Jacobians.");
+  bind_camera(camera);
+#endif
 #if HOROPTER_PYTHON_STEREO
   bind_stereo(m.def_submodule("stereo", "Stereo calibration, ZNCC matching, triangulation with covariance."));
 #endif
@@ -29,5 +34,10 @@ PYBIND11_MODULE(_horopter, m) {
   py::module_ recognition =
       m.def_submodule("recognition", "Gabor jets, the jet-kernel SVM and nearest neighbour, Viola-Jones cascades.");
   bind_recognition(recognition);
+#endif
+#if HOROPTER_PYTHON_FOVEATION
+  py::module_ foveation = m.def_submodule(
+      "foveation", "Wide/narrow geometry (Eqs. 1-8), object ellipses and windows, the colour tracker.");
+  bind_foveation(foveation);
 #endif
 }
