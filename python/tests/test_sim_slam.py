@@ -172,3 +172,68 @@ def test_threads_give_the_serial_results(frames):
     for r in results:
         assert [p[0] for p in r] == [p[0] for p in serial]
         assert all(np.array_equal(a[1].matrix(), b[1].matrix()) for a, b in zip(r, serial))
+
+
+def test_sequence_folder_reads_what_the_sim_wrote(corridor, frames, tmp_path):
+    exe = os.environ.get("HOROPTER_SIM_RENDER")
+    if not exe:
+        pytest.skip("the sim_render example was not built")
+    subprocess.run([exe, "--scene", CORRIDOR, "--out", str(tmp_path), "--frames", "3", "--depth", "none",
+                    "--data-cache", CACHE, "--quiet"], check=True)
+    seq = slam.SequenceFolder(tmp_path)
+    assert len(seq) == 3 and seq.has_rig
+    assert seq.calibration.image_size == (640, 480)
+    li, ri = corridor.stereo_pair
+    for i in range(3):
+        time, left, right, hl, hr, world_T_head = frames[i]
+        fr = seq[i]
+        assert fr["index"] == i and fr["time"] == pytest.approx(time, abs=1e-9) and seq.time(i) == fr["time"]
+        assert fr["left"].shape == (480, 640) and fr["left"].dtype == np.uint8
+        # OpenCV's BGR -> grey weights (fixed point: within one level)
+        grey = np.rint(left[:, :, 2] * 0.299 + left[:, :, 1] * 0.587 + left[:, :, 0] * 0.114)
+        assert np.abs(fr["left"].astype(int) - grey).max() <= 1
+        assert np.abs(fr["head_T_left"].matrix() - hl.matrix()).max() < 1e-9
+        assert np.abs(fr["head_T_right"].matrix() - hr.matrix()).max() < 1e-9
+        t, M = seq.ground_truth[i]
+        assert t == pytest.approx(time, abs=1e-9) and np.abs(M.matrix() - world_T_head.matrix()).max() < 1e-8
+    assert seq[-1]["index"] == 2
+    with pytest.raises(IndexError):
+        seq[3]
+    with pytest.raises(horopter.IoError):
+        slam.SequenceFolder(tmp_path / "missing")
+
+
+def test_map_and_trajectory_files(frames, tmp_path):
+    f, poses, _ = run(frames[:10])
+    f.save_map(str(tmp_path / "map.bin"))
+    m = slam.load_map(str(tmp_path / "map.bin"))
+    assert m["variant"] == "error_state" and m["frame"] == 9  # the last frame's index
+    assert m["feature_ids"] == f.feature_ids and m["feature_parameters"].shape == (len(f.feature_ids), 6)
+    assert np.array_equal(m["covariance"], f.covariance) and np.array_equal(m["head_parameters"], f.head_parameters)
+    assert np.allclose(m["feature_parameters"][:, :3], f.feature_positions, rtol=0, atol=1e-12)
+    f.write_map_ply(str(tmp_path / "map.ply"))
+    assert f"element vertex {len(f.feature_ids)}" in open(tmp_path / "map.ply").read()
+    slam.write_tum(str(tmp_path / "traj.tum"), poses)
+    back = slam.read_tum(tmp_path / "traj.tum")
+    assert len(back) == len(poses)
+    for (t0, M0), (t1, M1) in zip(poses, back):
+        assert t1 == pytest.approx(t0, abs=1e-9) and np.abs(M0.matrix() - M1.matrix()).max() < 1e-8
+    with pytest.raises(horopter.IoError):
+        slam.load_map(str(tmp_path / "missing.bin"))
+    (tmp_path / "bad.bin").write_bytes(b"not a map")
+    with pytest.raises(horopter.IoError):
+        slam.load_map(str(tmp_path / "bad.bin"))
+
+
+def test_landmark_stage_from_the_options(frames):
+    if not hasattr(horopter._horopter, "recognition"):
+        pytest.skip("the recognition module was not built")
+    opts = {"front_end": {"landmarks": {"cascade": "haarcascade_frontalface_default", "every": 1}}}
+    f, _, rep = run(frames[:3], opts)
+    assert f.has_landmark_stage and not f.lost
+    assert rep["landmarks"]["ran"] and rep["landmarks"]["detections"] == 0  # no faces in the corridor
+    assert f.landmarks == []
+    g, _, rep = run(frames[:2])
+    assert not g.has_landmark_stage and not rep["landmarks"]["ran"]
+    with pytest.raises(horopter.IoError):
+        run(frames[:1], {"front_end": {"landmarks": {"cascade": "/nonexistent/cascade.xml"}}})
