@@ -23,6 +23,15 @@ namespace horopter::python {
 
 namespace py = pybind11;
 
+/// Runs f() with the GIL released and returns its result: the long calls
+/// (file I/O, matching, rendering, filtering) let other Python threads run.
+/// f must not touch Python objects.
+template <class F>
+auto without_gil(F&& f) {
+  py::gil_scoped_release nogil;
+  return f();
+}
+
 /// A float64 C-contiguous NumPy array.
 using Array = py::array_t<double, py::array::c_style>;
 

@@ -44,13 +44,13 @@ void bind_camera(py::module_& m) {
            }),
            py::arg("width"), py::arg("height"), py::kw_only(), py::arg("fx"), py::arg("fy"), py::arg("cx"),
            py::arg("cy"), py::arg("skew") = 0.0, py::arg("distortion") = std::array<double, 5>{})
-      .def_property_readonly("width", &Camera::width)
-      .def_property_readonly("height", &Camera::height)
-      .def_property_readonly("fx", &Camera::fx)
-      .def_property_readonly("fy", &Camera::fy)
-      .def_property_readonly("cx", &Camera::cx)
-      .def_property_readonly("cy", &Camera::cy)
-      .def_property_readonly("skew", &Camera::skew)
+      .def_property_readonly("width", &Camera::width, "image width (pixels)")
+      .def_property_readonly("height", &Camera::height, "image height (pixels)")
+      .def_property_readonly("fx", &Camera::fx, "focal length along u (pixels; alpha)")
+      .def_property_readonly("fy", &Camera::fy, "focal length along v (pixels; beta)")
+      .def_property_readonly("cx", &Camera::cx, "principal point u (pixels; x0)")
+      .def_property_readonly("cy", &Camera::cy, "principal point v (pixels; y0)")
+      .def_property_readonly("skew", &Camera::skew, "skew gamma: u = fx x_d + skew y_d + cx")
       .def_property_readonly("distortion", [](const Camera& c) { return to_array(c.distortion().array()); },
                              "(5,) float64: k1, k2, p1, p2, k3 (OpenCV's order).")
       .def_property_readonly("K", [](const Camera& c) { return eigen_array(c.K()); }, "(3, 3) float64.")

@@ -59,23 +59,23 @@ void bind_foveation(py::module_& m) {
            py::arg("R"), py::arg("t"), "From R (3, 3), checked to be a rotation, and t (3,).")
       .def_static("from_motor", &Xf::from_motor, py::arg("wide_T_narrow"),
                   "From the motor wide_T_narrow (narrow coordinates -> wide coordinates).")
-      .def_property_readonly("R", [](const Xf& x) { return eigen_array(x.R); })
-      .def_property_readonly("t", [](const Xf& x) { return eigen_array(x.t).attr("reshape")(3); })
-      .def("wide_T_narrow", &Xf::wide_T_narrow)
+      .def_property_readonly("R", [](const Xf& x) { return eigen_array(x.R); }, "(3, 3) narrow -> wide rotation")
+      .def_property_readonly("t", [](const Xf& x) { return eigen_array(x.t).attr("reshape")(3); }, "(3,) the wide optical centre in narrow coordinates")
+      .def("wide_T_narrow", &Xf::wide_T_narrow, "The same map as a cga.Motor (narrow coordinates -> wide coordinates).")
       .def(
           "wide_from_narrow",
           [](const Xf& x, py::handle M) {
             return eigen_array(x.wide_from_narrow(eigen_of<3, 1>(M, "WideFromNarrow.wide_from_narrow", "M_n")))
                 .attr("reshape")(3);
           },
-          py::arg("M_n"))
+          py::arg("M_n"), "Eq. 2: M_w = R (M_n - t) of a narrow-camera point (3,).")
       .def(
           "narrow_from_wide",
           [](const Xf& x, py::handle M) {
             return eigen_array(x.narrow_from_wide(eigen_of<3, 1>(M, "WideFromNarrow.narrow_from_wide", "M_w")))
                 .attr("reshape")(3);
           },
-          py::arg("M_w"))
+          py::arg("M_w"), "The inverse: M_n = R^T M_w + t.")
       .def(
           "narrow_depth",
           [](const Xf& x, py::handle M) { return x.narrow_depth(eigen_of<3, 1>(M, "WideFromNarrow.narrow_depth", "M_w")); },
@@ -118,10 +118,10 @@ void bind_foveation(py::module_& m) {
            }),
            py::arg("centre"), py::arg("a"), py::arg("b"), py::arg("angle") = 0.0,
            "InvalidArgument for a degenerate ellipse (a semi-axis below half a pixel, a non-finite number).")
-      .def_property_readonly("centre", [](const Ellipse& e) { return vec2_array(e.centre); })
-      .def_readonly("a", &Ellipse::a)
-      .def_readonly("b", &Ellipse::b)
-      .def_readonly("angle", &Ellipse::angle)
+      .def_property_readonly("centre", [](const Ellipse& e) { return vec2_array(e.centre); }, "(2,) pixels")
+      .def_readonly("a", &Ellipse::a, "semi-axis along angle (pixels; the major one from the tracker)")
+      .def_readonly("b", &Ellipse::b, "semi-axis across it (pixels)")
+      .def_readonly("angle", &Ellipse::angle, "direction of axis a (radians, from image u towards v)")
       .def("point", [](const Ellipse& e, double s) { return vec2_array(e.point(s)); }, py::arg("s"),
            "The boundary point at parameter s.")
       .def_static(
@@ -143,11 +143,7 @@ void bind_foveation(py::module_& m) {
       "warp_window",
       [](py::handle image, const Ellipse& e, int width, int height, bool mask_outside) {
         auto [img, keep] = image_of(image, "warp_window", "image", true);
-        ObjectWindow w;
-        {
-          py::gil_scoped_release nogil;
-          w = warp_window(img, e, window_options(width, height, mask_outside));
-        }
+        const ObjectWindow w = without_gil([&] { return warp_window(img, e, window_options(width, height, mask_outside)); });
         py::dict d;
         d["image"] = to_numpy(w.image);
         d["mask"] = to_numpy(w.mask);
@@ -173,17 +169,13 @@ void bind_foveation(py::module_& m) {
           "track",
           [](ColourTracker& t, py::handle bgr) {
             auto [img, keep] = image_of(bgr, "ColourTracker.track", "bgr", true);
-            TrackResult r;
-            {
-              py::gil_scoped_release nogil;
-              r = t.track(img);
-            }
+            const TrackResult r = without_gil([&] { return t.track(img); });
             return track_dict(r);
           },
           py::arg("bgr"), "{'found', 'reacquired', 'ellipse' (or None), 'mass_px'} for the next frame.")
-      .def_property_readonly("lost", &ColourTracker::lost)
-      .def_property_readonly("frames_lost", &ColourTracker::frames_lost)
-      .def_property_readonly("last", &ColourTracker::last);
+      .def_property_readonly("lost", &ColourTracker::lost, "True while the object is lost")
+      .def_property_readonly("frames_lost", &ColourTracker::frames_lost, "consecutive frames without the object")
+      .def_property_readonly("last", &ColourTracker::last, "the last ellipse found");
 }
 
 }  // namespace horopter::python

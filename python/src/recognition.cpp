@@ -69,36 +69,44 @@ JetClassifierKind kind_of(const std::string& s) {
 }  // namespace
 
 void bind_recognition(py::module_& m) {
-  py::enum_<GaborFrequencies>(m, "GaborFrequencies", "Which wave numbers k_nu the kernels use.")
-      .value("wiskott", GaborFrequencies::wiskott, "k_nu = 2^(-(nu+2)/2) pi (the default)")
-      .value("paper_literal", GaborFrequencies::paper_literal, "k_nu = 2^(-(nu+2)/2), as the paper prints it");
-  py::enum_<HighFrequencyPolicy>(m, "HighFrequencyPolicy", "What happens to a kernel whose wave number reaches pi.")
-      .value("drop", HighFrequencyPolicy::drop, "left out of the jet (the default)")
-      .value("clamp", HighFrequencyPolicy::clamp, "its wave number set to pi/sqrt(2)");
-
   py::class_<JetOptions>(m, "JetOptions",
                          "The jet layout's options (docs/recognition.md): window size, grid, kernel set. "
                          "JetOptions(80, 60) is the default layout at 80x60.")
       .def(py::init([](int width, int height) { return JetOptions::for_window(width, height); }),
            py::arg("width") = 160, py::arg("height") = 120)
-      .def_readwrite("width", &JetOptions::width)
-      .def_readwrite("height", &JetOptions::height)
-      .def_readwrite("reference_width", &JetOptions::reference_width)
-      .def_readwrite("grid_step", &JetOptions::grid_step)
-      .def_readwrite("grid_offset_x", &JetOptions::grid_offset_x)
-      .def_readwrite("grid_offset_y", &JetOptions::grid_offset_y)
-      .def_readwrite("frequencies", &JetOptions::frequencies)
-      .def_readwrite("orientations", &JetOptions::orientations)
-      .def_readwrite("sigma", &JetOptions::sigma)
-      .def_readwrite("frequency_set", &JetOptions::frequency_set)
-      .def_readwrite("high_frequency", &JetOptions::high_frequency)
+      .def_readwrite("width", &JetOptions::width, "window width (pixels)")
+      .def_readwrite("height", &JetOptions::height, "window height (pixels)")
+      .def_readwrite("reference_width", &JetOptions::reference_width, "the width at which k_nu holds unscaled")
+      .def_readwrite("grid_step", &JetOptions::grid_step, "grid spacing (pixels)")
+      .def_readwrite("grid_offset_x", &JetOptions::grid_offset_x, "first grid column")
+      .def_readwrite("grid_offset_y", &JetOptions::grid_offset_y, "first grid row")
+      .def_readwrite("frequencies", &JetOptions::frequencies, "nu = 0 .. frequencies - 1")
+      .def_readwrite("orientations", &JetOptions::orientations, "mu = 0 .. orientations - 1, phi_mu = mu pi / orientations")
+      .def_readwrite("sigma", &JetOptions::sigma, "sigma of the kernels (2 pi)")
+      .def_property(
+          "frequency_set",
+          [](const JetOptions& o) { return std::string(o.frequency_set == GaborFrequencies::wiskott ? "wiskott" : "paper_literal"); },
+          [](JetOptions& o, const std::string& v) {
+            if (v != "wiskott" && v != "paper_literal")
+              throw InvalidArgument("JetOptions.frequency_set must be 'wiskott' or 'paper_literal'", {}, v);
+            o.frequency_set = v == "wiskott" ? GaborFrequencies::wiskott : GaborFrequencies::paper_literal;
+          },
+          "'wiskott': k_nu = 2^(-(nu+2)/2) pi (the default); 'paper_literal': without the pi, as the paper prints it")
+      .def_property(
+          "high_frequency",
+          [](const JetOptions& o) { return std::string(o.high_frequency == HighFrequencyPolicy::drop ? "drop" : "clamp"); },
+          [](JetOptions& o, const std::string& v) {
+            if (v != "drop" && v != "clamp") throw InvalidArgument("JetOptions.high_frequency must be 'drop' or 'clamp'", {}, v);
+            o.high_frequency = v == "drop" ? HighFrequencyPolicy::drop : HighFrequencyPolicy::clamp;
+          },
+          "a kernel whose wave number reaches pi: 'drop' (left out, the default) or 'clamp' (k = pi/sqrt(2))")
       .def("__repr__", [](const JetOptions& o) {
         return "JetOptions(" + std::to_string(o.width) + ", " + std::to_string(o.height) + ")";
       });
 
   py::class_<JetLayout>(m, "JetLayout", "The kernels and grid points a feature vector follows (point-major).")
-      .def_property_readonly("options", [](const JetLayout& l) { return l.options; })
-      .def_property_readonly("dimension", &JetLayout::dimension)
+      .def_property_readonly("options", [](const JetLayout& l) { return l.options; }, "the JetOptions it was made from")
+      .def_property_readonly("dimension", &JetLayout::dimension, "feature dimension: points x kernels")
       .def("description", &JetLayout::description, "One line naming everything the features depend on.")
       .def_property_readonly(
           "kernels",
@@ -130,16 +138,12 @@ void bind_recognition(py::module_& m) {
   py::class_<GaborJetExtractor>(m, "GaborJetExtractor",
                                 "Gabor jets by one forward DFT per window (docs/recognition.md, 'Fast jets').")
       .def(py::init<const JetOptions&>(), py::arg("options") = JetOptions{})
-      .def_property_readonly("layout", &GaborJetExtractor::layout)
+      .def_property_readonly("layout", &GaborJetExtractor::layout, "its JetLayout")
       .def(
           "jets",
           [](const GaborJetExtractor& ex, py::handle window) {
             auto [img, keep] = image_of(window, "GaborJetExtractor.jets", "window", true);
-            cv::Mat j;
-            {
-              py::gil_scoped_release nogil;
-              j = ex.jets(img);
-            }
+            const cv::Mat j = without_gil([&] { return ex.jets(img); });
             return float_array(j);
           },
           py::arg("window"),
@@ -149,11 +153,7 @@ void bind_recognition(py::module_& m) {
           "complex_jets",
           [](const GaborJetExtractor& ex, py::handle window) {
             auto [img, keep] = image_of(window, "GaborJetExtractor.complex_jets", "window", true);
-            cv::Mat c;
-            {
-              py::gil_scoped_release nogil;
-              c = ex.complex_jets(img);
-            }
+            const cv::Mat c = without_gil([&] { return ex.complex_jets(img); });
             py::array_t<std::complex<double>> r({c.rows, c.cols / 1});
             for (int p = 0; p < c.rows; ++p)
               for (int k = 0; k < c.cols; ++k) {
@@ -189,23 +189,19 @@ void bind_recognition(py::module_& m) {
            }),
            py::arg("options") = JetOptions{}, py::arg("kind") = "svm", py::arg("rho") = JetSvmParameters{}.rho,
            py::arg("c") = JetSvmParameters{}.c)
-      .def_property_readonly("layout", &JetRecognizer::layout)
-      .def_property_readonly("kind", [](const JetRecognizer& r) {
-        return std::string(r.kind() == JetClassifierKind::svm ? "svm" : "nnc");
-      })
-      .def_property_readonly("rho", [](const JetRecognizer& r) { return r.svm_parameters().rho; })
-      .def_property_readonly("c", [](const JetRecognizer& r) { return r.svm_parameters().c; })
-      .def_property_readonly("class_names", &JetRecognizer::class_names)
-      .def_property_readonly("trained", &JetRecognizer::trained)
+      .def_property_readonly("layout", &JetRecognizer::layout, "the feature layout (JetLayout)")
+      .def_property_readonly(
+          "kind", [](const JetRecognizer& r) { return std::string(r.kind() == JetClassifierKind::svm ? "svm" : "nnc"); },
+          "'svm' or 'nnc'")
+      .def_property_readonly("rho", [](const JetRecognizer& r) { return r.svm_parameters().rho; }, "rho of the jet kernel (Eq. 11)")
+      .def_property_readonly("c", [](const JetRecognizer& r) { return r.svm_parameters().c; }, "the SVM's soft-margin constant C")
+      .def_property_readonly("class_names", &JetRecognizer::class_names, "one name per class index")
+      .def_property_readonly("trained", &JetRecognizer::trained, "True once train() ran or a model was loaded")
       .def(
           "features",
           [](const JetRecognizer& r, py::handle window) {
             auto [img, keep] = image_of(window, "JetRecognizer.features", "window", true);
-            cv::Mat f;
-            {
-              py::gil_scoped_release nogil;
-              f = r.features(img);
-            }
+            const cv::Mat f = without_gil([&] { return r.features(img); });
             return float_array(f);
           },
           py::arg("window"), "The node-normalised jets of a window, float32 (dimension,).")
@@ -243,29 +239,25 @@ void bind_recognition(py::module_& m) {
   py::class_<DetectorOptions>(m, "DetectorOptions",
                               "cv::CascadeClassifier::detectMultiScale's settings (docs/recognition.md).")
       .def(py::init<>())
-      .def_readwrite("scale_factor", &DetectorOptions::scale_factor)
-      .def_readwrite("min_neighbors", &DetectorOptions::min_neighbors)
-      .def_readwrite("equalize", &DetectorOptions::equalize)
-      .def_readwrite("level_weights", &DetectorOptions::level_weights);
+      .def_readwrite("scale_factor", &DetectorOptions::scale_factor, "image pyramid step, > 1")
+      .def_readwrite("min_neighbors", &DetectorOptions::min_neighbors, "grouping threshold, >= 0")
+      .def_readwrite("equalize", &DetectorOptions::equalize, "cv::equalizeHist before the search")
+      .def_readwrite("level_weights", &DetectorOptions::level_weights, "attach each box's level weight (detectMultiScale3)");
 
   py::class_<CascadeDetector>(m, "CascadeDetector",
                               "A Viola-Jones cascade (OpenCV XML, HAAR or LBP; a path or a stock name such as "
                               "'haarcascade_frontalface_default').")
       .def(py::init<const std::string&, const DetectorOptions&>(), py::arg("name_or_path"),
            py::arg("options") = DetectorOptions{})
-      .def_property_readonly("file", &CascadeDetector::file)
-      .def_property_readonly("window", [](const CascadeDetector& d) {
-        return py::make_tuple(d.window().width, d.window().height);
-      })
+      .def_property_readonly("file", &CascadeDetector::file, "the cascade file loaded")
+      .def_property_readonly(
+          "window", [](const CascadeDetector& d) { return py::make_tuple(d.window().width, d.window().height); },
+          "the cascade's training window (width, height)")
       .def(
           "detect",
           [](CascadeDetector& d, py::handle image) {
             auto [img, keep] = image_of(image, "CascadeDetector.detect", "image", true);
-            std::vector<Detection> dets;
-            {
-              py::gil_scoped_release nogil;
-              dets = d.detect(img);
-            }
+            const std::vector<Detection> dets = without_gil([&] { return d.detect(img); });
             Array boxes = new_rows(static_cast<py::ssize_t>(dets.size()), 4);
             py::list neighbors, weights;
             for (std::size_t i = 0; i < dets.size(); ++i) {

@@ -135,11 +135,7 @@ void bind_slam(py::module_ m) {
               std::optional<cga::Motord> head_T_left, std::optional<cga::Motord> head_T_right) {
              const auto [l, keep_l] = image_of(left, "StereoSlam.process", "left", true);
              const auto [r, keep_r] = image_of(right, "StereoSlam.process", "right", true);
-             FrontEndReport rep;
-             {
-               py::gil_scoped_release nogil;
-               rep = self.process(l, r, dt, head_T_left, head_T_right);
-             }
+             const FrontEndReport rep = without_gil([&] { return self.process(l, r, dt, head_T_left, head_T_right); });
              return report_dict(rep);
            },
            py::arg("left"), py::arg("right"), py::arg("dt"), py::kw_only(), py::arg("head_T_left") = py::none(),
@@ -183,7 +179,7 @@ void bind_slam(py::module_ m) {
         o.front_end = self.options();
         return options_dict(o);
       }, "the filter and front-end options in use (the initial uncertainty is not kept: the defaults are shown)")
-      .def_property_readonly("has_landmark_stage", &StereoSlam::has_landmark_stage)
+      .def_property_readonly("has_landmark_stage", &StereoSlam::has_landmark_stage, "True when the front end runs the Viola-Jones landmark stage")
       .def_property_readonly("lost", &StereoSlam::lost, "the head counts as lost (waiting for a landmark fix)")
       .def_property_readonly("landmarks", [](const StereoSlam& self) {
         py::list l;
@@ -209,11 +205,7 @@ void bind_slam(py::module_ m) {
   m.def(
       "load_map",
       [](const std::string& path) {
-        FilterSnapshot snap;
-        {
-          py::gil_scoped_release nogil;
-          snap = load_map(path);
-        }
+        const FilterSnapshot snap = without_gil([&] { return load_map(path); });
         py::dict d;
         d["variant"] = std::string(to_string(snap.variant));
         Array h(static_cast<py::ssize_t>(snap.head.size()));
@@ -254,20 +246,16 @@ void bind_slam(py::module_ m) {
       .def(py::init<const std::filesystem::path&>(), py::arg("dir"),
            "Opens and checks the folder. IoError for missing parts, InvalidArgument for files that disagree.")
       .def("__len__", &SequenceFolder::size)
-      .def_property_readonly("dir", &SequenceFolder::dir)
-      .def_property_readonly("calibration", &SequenceFolder::calibration)
-      .def_property_readonly("notes", &SequenceFolder::notes)
-      .def_property_readonly("has_rig", &SequenceFolder::has_rig)
-      .def_property_readonly("has_ids", &SequenceFolder::has_ids)
+      .def_property_readonly("dir", &SequenceFolder::dir, "the folder")
+      .def_property_readonly("calibration", &SequenceFolder::calibration, "its stereo.StereoCalibration (image size resolved)")
+      .def_property_readonly("notes", &SequenceFolder::notes, "the calibration reader's notes (e.g. a file without its image size)")
+      .def_property_readonly("has_rig", &SequenceFolder::has_rig, "True when the folder has the per-frame rig (head_T_left.txt, head_T_right.txt)")
+      .def_property_readonly("has_ids", &SequenceFolder::has_ids, "True when the folder has object id images (ids_left/, ids_right/)")
       .def("time", &SequenceFolder::time, py::arg("i"), "Time of frame i (s).")
       .def(
           "frame",
           [](const SequenceFolder& s, long i) {
-            StereoFrame f;
-            {
-              py::gil_scoped_release nogil;
-              f = s.frame(i);
-            }
+            const StereoFrame f = without_gil([&] { return s.frame(i); });
             return frame_dict(f);
           },
           py::arg("i"),
@@ -277,11 +265,7 @@ void bind_slam(py::module_ m) {
            [](const SequenceFolder& s, long i) {
              if (i < 0) i += s.size();
              if (i < 0 || i >= s.size()) throw py::index_error("SequenceFolder index out of range");
-             StereoFrame f;
-             {
-               py::gil_scoped_release nogil;
-               f = s.frame(i);
-             }
+             const StereoFrame f = without_gil([&] { return s.frame(i); });
              return frame_dict(f);
            })
       .def_property_readonly("ground_truth", [](const SequenceFolder& s) { return poses_list(s.ground_truth()); },

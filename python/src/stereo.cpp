@@ -143,11 +143,7 @@ void bind_stereo(py::module_ m) {
       "read_calibration",
       [](const std::filesystem::path& file) {
         std::vector<std::string> notes;
-        StereoCalibration c;
-        {
-          py::gil_scoped_release nogil;
-          c = read_calibration(file, &notes);
-        }
+        const StereoCalibration c = without_gil([&] { return read_calibration(file, &notes); });
         return py::make_tuple(c, notes);
       },
       py::arg("file"),
@@ -224,11 +220,7 @@ void bind_stereo(py::module_ m) {
         const auto [r, ra] = image_of(right, "match_rectified", "right");
         const auto pts = points_of(points, "match_rectified", "points");
         MatchStats stats;
-        std::vector<Match> ms;
-        {
-          py::gil_scoped_release nogil;
-          ms = match_rectified(l, r, pts, params, &stats);
-        }
+        const std::vector<Match> ms = without_gil([&] { return match_rectified(l, r, pts, params, &stats); });
         return py::make_tuple(matches_dict(ms), stats_dict(stats));
       },
       py::arg("left"), py::arg("right"), py::arg("points"), py::arg("params") = ZnccParams{},
@@ -264,11 +256,7 @@ void bind_stereo(py::module_ m) {
         CannyParams p;
         p.low = low;
         p.high = high;
-        std::vector<cv::Point2f> pts;
-        {
-          py::gil_scoped_release nogil;
-          pts = canny_points(im, roi_of(roi, im), p);
-        }
+        const std::vector<cv::Point2f> pts = without_gil([&] { return canny_points(im, roi_of(roi, im), p); });
         return points_array(pts);
       },
       py::arg("image"), py::arg("roi") = py::none(), py::arg("low") = 50.0, py::arg("high") = 150.0,
@@ -279,11 +267,7 @@ void bind_stereo(py::module_ m) {
         const auto [im, keep] = image_of(image, "shi_tomasi_corners", "image");
         CornerParams p;
         p.max_corners = max_corners;
-        std::vector<cv::Point2f> pts;
-        {
-          py::gil_scoped_release nogil;
-          pts = shi_tomasi_corners(im, roi_of(roi, im), p);
-        }
+        const std::vector<cv::Point2f> pts = without_gil([&] { return shi_tomasi_corners(im, roi_of(roi, im), p); });
         return points_array(pts);
       },
       py::arg("image"), py::arg("roi") = py::none(), py::arg("max_corners") = 500,

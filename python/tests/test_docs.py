@@ -8,7 +8,8 @@ import pytest
 
 import horopter
 
-MODULES = ["horopter.cga"] + [f"horopter.{m}" for m in ("stereo", "binocular", "sim", "slam") if hasattr(horopter._horopter, m)]
+MODULES = ["horopter.cga"] + [f"horopter.{m}" for m in ("camera", "stereo", "binocular", "sim", "slam", "recognition", "foveation")
+                                   if hasattr(horopter._horopter, m)]
 
 
 def has_text(obj):

@@ -55,6 +55,15 @@ def test_layout_at_80x60():
     cx, cy = (80 - 1) / 2, (60 - 1) / 2
     assert np.all(((p[:, 0] - cx) / 40) ** 2 + ((p[:, 1] - cy) / 30) ** 2 <= 1)
     assert np.all((p - 3) % 6 == 0)
+    assert o.frequency_set == "wiskott" and o.high_frequency == "drop"
+    o.frequency_set = "paper_literal"  # no pi: every scaled wave number below pi, none dropped
+    lit = rec.jet_layout(o).kernels
+    assert lit.shape == (40, 4)
+    np.testing.assert_allclose(lit[8:, 2], k[:, 2] / math.pi, rtol=1e-15)
+    o.frequency_set, o.high_frequency = "wiskott", "clamp"
+    assert rec.jet_layout(o).kernels.shape == (40, 4)
+    with pytest.raises(ValueError, match="frequency_set"):
+        o.frequency_set = "gabor"
 
 
 def test_complex_jets_equal_direct_convolution():
