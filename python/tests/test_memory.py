@@ -49,3 +49,40 @@ def test_rss_growth_over_1e5_calls_is_below_1_mb():
     grown = rss_bytes() - before
     print(f"RSS growth after 1e5 more iterations (10 calls each): {grown / 1024:.0f} KiB")
     assert grown <= 1 << 20, grown
+
+
+
+def test_module_bindings_rss_growth_over_1e5_calls_is_below_1_mb():
+    """The camera, foveation and recognition bindings: arrays in and out, an object, an error."""
+    import pytest
+    try:
+        import horopter.camera as cam
+        import horopter.foveation as fov
+        import horopter.recognition as rec
+    except ImportError:
+        pytest.skip("camera, foveation or recognition not built")
+    c = cam.PinholeCamera(640, 480, fx=500.0, fy=500.0, cx=320.0, cy=240.0, distortion=(-0.1, 0.01, 0, 0, 0))
+    xf = fov.WideFromNarrow(np.eye(3), [0.02, 0.0, 0.0])
+    ex = rec.GaborJetExtractor(rec.JetOptions(40, 30))
+    window = np.random.default_rng(1).integers(0, 255, (30, 40)).astype(np.uint8)
+    ahead = X + [0.0, 0.0, 3.0]
+
+    def module_calls():
+        c.project(ahead[0], jacobian=True)
+        c.project_points(ahead)
+        fov.wide_position(c, xf, 2.0)
+        ex.jets(window)
+        rec.jet_similarity(X[:, 0], X[:, 1])
+        try:
+            c.project([0.0, 0.0, -1.0])
+        except ValueError:
+            pass
+
+    for _ in range(1000):
+        module_calls()
+    before = rss_bytes()
+    for _ in range(100_000):
+        module_calls()
+    grown = rss_bytes() - before
+    print(f"RSS growth after 1e5 more iterations (module bindings): {grown / 1024:.0f} KiB")
+    assert grown <= 1 << 20, grown
