@@ -137,6 +137,8 @@ if(HOROPTER_BUILD_BENCH)
 endif()
 if(HOROPTER_BUILD_EXAMPLES)
   add_subdirectory(examples)
+  # `horopter demo` (docs/demo.md): horopter_demo_lib and horopter-demo.
+  add_subdirectory(apps/demo)
 endif()
 if(HOROPTER_BUILD_PYTHON)
   add_subdirectory(python)
