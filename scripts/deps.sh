@@ -16,6 +16,7 @@ HOROPTER_DEB_PACKAGES=(
   pybind11-dev python3-dev                    # the Python package (python/), for Debian's /usr/bin/python3
   python3-numpy python3-pytest                # its arrays and its tests
   python3-matplotlib                          # its example's plots
+  libjs-three                                 # the demo report's offline 3D view (three.min.js, OrbitControls.js)
 )
 
 horopter_install_deps() {

@@ -18,6 +18,7 @@ endif()
 find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(Threads REQUIRED)  # the tour is rendered on a second thread
 
 set(_scene ${CMAKE_CURRENT_SOURCE_DIR}/demo_scene.json)
 set(_scene_hpp ${CMAKE_CURRENT_BINARY_DIR}/generated/demo_scene_text.hpp)
@@ -40,7 +41,7 @@ else()  # support/ is configured only with tests or benchmarks
 endif()
 target_link_libraries(horopter_demo_lib
   PUBLIC horopter::sim horopter::slam horopter::recognition horopter::foveation horopter::binocular
-  PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json opencv_imgproc opencv_imgcodecs)
+  PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json opencv_imgproc opencv_imgcodecs Threads::Threads)
 target_compile_definitions(horopter_demo_lib PRIVATE HOROPTER_THREE_JS_DIR="${HOROPTER_THREE_JS_DIR}")
 horopter_target_warnings(horopter_demo_lib)
 horopter_eigen_gcc12_workaround(horopter_demo_lib)

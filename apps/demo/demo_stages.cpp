@@ -4,6 +4,11 @@
 #include "demo_internal.hpp"
 
 #include <algorithm>
+#include <condition_variable>
+#include <deque>
+#include <exception>
+#include <mutex>
+#include <thread>
 #include <cmath>
 #include <numbers>
 #include <set>
@@ -90,6 +95,73 @@ class TourFrames {
   std::filesystem::path dir_;
 };
 
+/// The tour's frames made on a second thread (the simulator and its
+/// off-screen GL context live there), at most `depth` frames ahead of the
+/// filters that take them on the calling thread: rendering and the two
+/// filters share the machine's two cores. An exception on the producer is
+/// rethrown by next().
+class FramePipeline {
+ public:
+  struct Item {
+    slam::StereoFrame frame;
+    cga::Motord world_T_head;
+    double render_ms = 0;
+    bool cached = false;
+  };
+  FramePipeline(const sim::SimulationSpec& spec, const std::filesystem::path& cache, long frames, std::size_t depth = 4)
+      : depth_(depth) {
+    thread_ = std::thread([this, &spec, cache, frames] {
+      try {
+        TourFrames source(spec, cache);
+        for (long i = 0; i < frames; ++i) {
+          Item it;
+          const Stopwatch sw;
+          it.frame = source.frame(i, it.cached);
+          it.world_T_head = sim_slam::pose_of(source.truth(i).world_T_head);
+          it.render_ms = sw.ms();
+          std::unique_lock lock(mutex_);
+          room_.wait(lock, [&] { return queue_.size() < depth_ || stop_; });
+          if (stop_) return;
+          queue_.push_back(std::move(it));
+          ready_.notify_one();
+        }
+      } catch (...) {
+        const std::lock_guard lock(mutex_);
+        error_ = std::current_exception();
+        ready_.notify_one();
+      }
+    });
+  }
+  FramePipeline(const FramePipeline&) = delete;
+  FramePipeline& operator=(const FramePipeline&) = delete;
+  ~FramePipeline() {
+    {
+      const std::lock_guard lock(mutex_);
+      stop_ = true;
+      room_.notify_all();
+    }
+    thread_.join();
+  }
+  Item next() {
+    std::unique_lock lock(mutex_);
+    ready_.wait(lock, [&] { return !queue_.empty() || error_; });
+    if (queue_.empty()) std::rethrow_exception(error_);
+    Item it = std::move(queue_.front());
+    queue_.pop_front();
+    room_.notify_one();
+    return it;
+  }
+
+ private:
+  std::size_t depth_;
+  std::mutex mutex_;
+  std::condition_variable ready_, room_;
+  std::deque<Item> queue_;
+  std::exception_ptr error_;
+  bool stop_ = false;
+  std::thread thread_;
+};
+
 /// Re-sightings: an accepted landmark update whose landmark was last seen
 /// (first sighting or accepted update) at least `gap` frames before.
 std::vector<Resighting> find_resightings(const std::vector<TourFrame>& frames, const slam::StereoEkf& ekf, long gap,
@@ -128,8 +200,8 @@ TourResult run_tour(const DemoScene& scene, const slam::SlamOptions& points, con
   TourResult r;
   const auto& spec = scene.tour;
   const stereo::StereoCalibration cal = sim::stereo_calibration(spec, spec.stereo_pair[0], spec.stereo_pair[1]);
-  TourFrames source(spec, cache);
   const long n = spec.frames;
+  FramePipeline source(spec, cache, n);
   r.frames.reserve(static_cast<std::size_t>(n));
   progress("tour: " + std::to_string(n) + " stereo frames " + std::to_string(spec.cameras[0].camera.width()) + "x" +
            std::to_string(spec.cameras[0].camera.height()) + ", two EKF front ends (motor variant): points only, and "
@@ -138,14 +210,13 @@ TourResult run_tour(const DemoScene& scene, const slam::SlamOptions& points, con
   double prev_t = 0;
   for (long i = 0; i < n; ++i) {
     TourFrame tf;
-    Stopwatch sw;
-    bool cached = false;
-    const slam::StereoFrame f = source.frame(i, cached);
-    tf.render_ms = sw.ms();
-    r.cached_frames += cached ? 1 : 0;
+    const FramePipeline::Item item = source.next();
+    const slam::StereoFrame& f = item.frame;
+    tf.render_ms = item.render_ms;
+    r.cached_frames += item.cached ? 1 : 0;
     tf.index = i;
     tf.time = f.time;
-    tf.truth = sim_slam::pose_of(source.truth(i).world_T_head);
+    tf.truth = item.world_T_head;
     if (i == 0) {
       const slam::HeadState start = slam::head_state_at(tf.truth);
       r.slam[0] = std::make_unique<slam::StereoSlam>(cal, points, start);

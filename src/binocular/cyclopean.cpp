@@ -3,6 +3,7 @@
 #include "horopter/detail/atomic_file.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -24,9 +25,15 @@ cv::Point2d cyclopean_pixel(const Vec3d& p, const CyclopeanOptions& o, double s)
 cv::Vec3b sigma_colour(double sigma, double lo, double hi) {
   double t = hi > lo ? (sigma - lo) / (hi - lo) : 0.5;
   t = std::clamp(t, 0.0, 1.0);
-  cv::Mat g(1, 1, CV_8U, cv::Scalar(static_cast<int>(std::lround(255 * t)))), c;
-  cv::applyColorMap(g, c, cv::COLORMAP_JET);
-  return c.at<cv::Vec3b>(0, 0);
+  // The JET map's 256 colours, made once: cv::applyColorMap builds its table
+  // on every call (about 1 ms per call here, per point of a view before).
+  static const cv::Mat lut = [] {
+    cv::Mat ramp(1, 256, CV_8U), c;
+    for (int i = 0; i < 256; ++i) ramp.at<std::uint8_t>(0, i) = static_cast<std::uint8_t>(i);
+    cv::applyColorMap(ramp, c, cv::COLORMAP_JET);
+    return c;
+  }();
+  return lut.at<cv::Vec3b>(0, static_cast<int>(std::lround(255 * t)));
 }
 
 namespace {

@@ -174,6 +174,20 @@ void write_map_ply(const std::string& path, const StereoEkf& ekf) {
   });
 }
 
+void write_landmarks_csv(const std::string& path, const StereoEkf& ekf) {
+  horopter::detail::write_stream_atomically(path, [&](std::ostream& os) {
+    os << "id,label,cx,cy,cz,nx,ny,nz,sigma_cx,sigma_cy,sigma_cz,times_matched,last_matched\n";
+    os.precision(9);
+    for (const MapLandmark& l : ekf.landmarks()) {
+      const Eigen::Matrix<double, 5, 5> P = ekf.landmark_covariance(l.id);
+      const Vec3 n = l.normal();
+      os << l.id << ',' << l.label << ',' << l.centre.x() << ',' << l.centre.y() << ',' << l.centre.z() << ',' << n.x()
+         << ',' << n.y() << ',' << n.z() << ',' << std::sqrt(P(0, 0)) << ',' << std::sqrt(P(1, 1)) << ','
+         << std::sqrt(P(2, 2)) << ',' << l.times_matched << ',' << l.last_matched << '\n';
+    }
+  });
+}
+
 void save_map(const std::string& path, const StereoEkf& ekf) {
   const FilterSnapshot s = ekf.snapshot();
   horopter::detail::write_stream_atomically(path, [&](std::ostream& os) {

@@ -219,3 +219,23 @@ TEST(Cyclopean, PointsColouredBySigmaAndViethMuellerCircleDrawn) {
   bad.width = 4;
   EXPECT_THROW(render_cyclopean(rig, pts, bad), InvalidArgument);
 }
+
+// sigma_colour is OpenCV's JET map of the normalised sigma (0 = lo = blue,
+// 1 = hi = red), rounded to one of its 256 entries, clamped outside [lo, hi]:
+// checked against cv::applyColorMap on each grey level, far outside the range
+// and with an empty range (the middle colour).
+TEST(Cyclopean, SigmaColourIsTheJetColourMap) {
+  const double lo = 0.02, hi = 0.3;
+  for (int i = 0; i < 256; ++i) {
+    cv::Mat g(1, 1, CV_8U, cv::Scalar(i)), c;
+    cv::applyColorMap(g, c, cv::COLORMAP_JET);
+    const double sigma = lo + (hi - lo) * i / 255.0;
+    EXPECT_EQ(sigma_colour(sigma, lo, hi), c.at<cv::Vec3b>(0, 0)) << i;
+  }
+  EXPECT_EQ(sigma_colour(-5.0, lo, hi), sigma_colour(lo, lo, hi));
+  EXPECT_EQ(sigma_colour(5.0, lo, hi), sigma_colour(hi, lo, hi));
+  EXPECT_EQ(sigma_colour(0.1, 0.1, 0.1), sigma_colour(0.5, 0.0, 1.0));
+  const cv::Vec3b far = sigma_colour(lo, lo, hi), near = sigma_colour(hi, lo, hi);  // BGR
+  EXPECT_GT(far[0], far[2]);    // blue: far (small vergence)
+  EXPECT_GT(near[2], near[0]);  // red: near
+}

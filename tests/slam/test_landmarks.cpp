@@ -13,6 +13,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <limits>
 #include <numbers>
 #include <random>
@@ -605,4 +606,49 @@ TEST(SlamLandmarks, KidnappedHeadRelocalisedFromLandmarksAlone) {
   // an observation behind the head is refused as the filter refuses it
   EXPECT_THROW((void)relocalise({}, {make_obs(Vec3(0, 0, -1), Vec3(0, 0, 1))}), horopter::InvalidArgument);
   EXPECT_FALSE(relocalise({}, {make_obs(Vec3(0, 0, 2), Vec3(0, 0, -1))}).has_value());
+}
+
+// The landmarks CSV (write_landmarks_csv): one row per map landmark with the
+// world centre and normal of its sighting (the head at the identity: world =
+// head frame), the centre's standard deviations from its covariance block,
+// and the sightings; a second, re-sighted landmark counts its match.
+TEST(SlamLandmarks, LandmarksCsvHoldsCentreNormalSigmaAndSightings) {
+  StereoEkf ekf = identity_filter();
+  const Vec3 a(-0.5, 0.25, 3.0), b(1.5, -0.25, 4.0), n(0, 0, -1);
+  ASSERT_EQ(ekf.update_landmarks({make_obs(a, n)}).added, 1);
+  ASSERT_EQ(ekf.update_landmarks({make_obs(b, Vec3(-0.6, 0, -0.8))}).added, 1);
+  ASSERT_EQ(ekf.update_landmarks({make_obs(b, Vec3(-0.6, 0, -0.8))}).accepted, 1);
+  const fs::path file = scratch("landmarks.csv");
+  write_landmarks_csv(file.string(), ekf);
+  std::ifstream in(file);
+  std::string line;
+  ASSERT_TRUE(std::getline(in, line));
+  EXPECT_EQ(line, "id,label,cx,cy,cz,nx,ny,nz,sigma_cx,sigma_cy,sigma_cz,times_matched,last_matched");
+  std::vector<std::vector<std::string>> rows;
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
+    ASSERT_EQ(cells.size(), 13u) << line;
+    rows.push_back(cells);
+  }
+  ASSERT_EQ(rows.size(), 2u);
+  const Vec3 truth[2] = {a, b}, normal[2] = {n, Vec3(-0.6, 0, -0.8)};
+  for (std::size_t k = 0; k < 2; ++k) {
+    const auto& r = rows[k];
+    const MapLandmark& l = ekf.landmarks()[k];
+    EXPECT_EQ(std::stoi(r[0]), l.id);
+    EXPECT_EQ(r[1], "poster");
+    for (int i = 0; i < 3; ++i) {
+      // the first sighting's centre (the second's agrees with it: the same point)
+      EXPECT_NEAR(std::stod(r[2 + static_cast<std::size_t>(i)]), truth[k][i], 1e-6) << k << ' ' << i;
+      EXPECT_NEAR(std::stod(r[5 + static_cast<std::size_t>(i)]), normal[k][i], 1e-6) << k << ' ' << i;
+      const double sigma = std::stod(r[8 + static_cast<std::size_t>(i)]);
+      EXPECT_NEAR(sigma, std::sqrt(ekf.landmark_covariance(l.id)(i, i)), 1e-8 * sigma);
+      // the head's position sigma (1e-2 m) and the sighting's (1e-2 m) combined, more from the head's rotation
+      EXPECT_GT(sigma, 0.01);
+      EXPECT_LT(sigma, 0.2);
+    }
+    EXPECT_EQ(std::stoi(r[11]), k == 0 ? 0 : 1);
+  }
 }

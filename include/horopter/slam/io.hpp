@@ -77,6 +77,12 @@ void write_timings(const std::string& path, const std::vector<FrameRecord>& fram
 /// ASCII PLY of the map's Euclidean feature positions (xyz white, inverse depth orange).
 void write_map_ply(const std::string& path, const StereoEkf& ekf);
 
+/// CSV of the map's landmarks, one row each: "id,label,cx,cy,cz,nx,ny,nz,
+/// sigma_cx,sigma_cy,sigma_cz,times_matched,last_matched" (world centre and
+/// normal, the standard deviations of the centre from the landmark's
+/// covariance block, the sightings; 9 significant digits).
+void write_landmarks_csv(const std::string& path, const StereoEkf& ekf);
+
 /// Binary map file: head, features (type, parameters, counters, patch), full covariance.
 void save_map(const std::string& path, const StereoEkf& ekf);
 /// Reads a map file (IoError if missing/malformed, InvalidArgument if inconsistent).
