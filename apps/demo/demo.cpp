@@ -35,13 +35,13 @@ struct Command {
 
 /// The output folder: absent, or empty, or (with --overwrite) anything; a
 /// file that is not a folder is refused.
-void check_output(const Command& c, const std::string& program) {
-  if (c.out.empty()) throw InvalidArgument(program + ": give --out DIR (the report folder)");
+void check_output(const Command& c) {
+  if (c.out.empty()) throw InvalidArgument("demo: give --out DIR (the report folder)");
   const fs::path out(c.out);
   if (fs::exists(out)) {
-    if (!fs::is_directory(out)) throw IoError(program + ": --out is not a folder", c.out);
+    if (!fs::is_directory(out)) throw IoError("demo: --out is not a folder", c.out);
     if (!c.overwrite && !fs::is_empty(out))
-      throw IoError(program + ": the output folder is not empty (give --overwrite to write into it)", c.out);
+      throw IoError("demo: the output folder is not empty (give --overwrite to write into it)", c.out);
   }
 }
 
@@ -56,8 +56,7 @@ int demo(int argc, char** argv) {
   app.add_option("--out", c.out, "report folder (created; refused when not empty unless --overwrite)");
   app.add_flag("--overwrite", c.overwrite, "write into a non-empty --out (the demo's files are replaced)");
   app.add_option("--cache", c.cache, "folder for the rendered tour frames (reused when they are there)");
-  app.add_option("--scene", c.scene, "a demo scene document instead of the embedded one (as apps/demo/demo_scene.json)")
-      ->check(CLI::ExistingFile);
+  app.add_option("--scene", c.scene, "a demo scene document instead of the embedded one (as apps/demo/demo_scene.json)");
   app.add_option("--landmark-every", c.landmark_every, "run the landmark detector on every k-th frame")
       ->check(CLI::Range(1, 1000));
   app.add_flag("--quiet", c.quiet, "no progress lines on stderr");
@@ -66,7 +65,7 @@ int demo(int argc, char** argv) {
     const demo::Stopwatch wall;
     const demo::Progress progress{program, c.quiet};
     // Every input first: the folder, the scene, the cascade, the 3D view's scripts.
-    check_output(c, program);
+    check_output(c);
     const std::string text =
         c.scene.empty() ? std::string(demo::embedded_scene_text()) : detail::read_text_file(c.scene, "demo scene");
     const demo::DemoScene scene = demo::load_demo_scene(text, c.scene.empty() ? "embedded demo scene" : c.scene);
@@ -115,7 +114,7 @@ int demo(int argc, char** argv) {
       }
     }
     const double n = std::max<double>(1, static_cast<double>(tour.frames.size()));
-    rep.timings_ms = {{"tour render (or cache read), per frame", render / n},
+    rep.timings_ms = {{"tour render (second thread) or cache read, per frame", render / n},
                       {"EKF without landmarks, per frame", s0 / n},
                       {"EKF with landmarks, per frame", s1 / n},
                       {"landmark stage, per frame it ran", ran > 0 ? lmk / static_cast<double>(ran) : 0.0},

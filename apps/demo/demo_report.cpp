@@ -130,10 +130,10 @@ cv::Mat line_plot(const std::string& title, const std::string& xlabel, const std
     }
     flush();
   }
-  int ly = T + 20;
+  int ly = T + 20;  // the legend, top right
   for (const auto& s : series) {
-    cv::line(img, {L + 15, ly - 5}, {L + 45, ly - 5}, s.colour, 3);
-    cv::putText(img, s.name, {L + 52, ly}, cv::FONT_HERSHEY_SIMPLEX, 0.5, black, 1, cv::LINE_AA);
+    cv::line(img, {W - R - 250, ly - 5}, {W - R - 220, ly - 5}, s.colour, 3);
+    cv::putText(img, s.name, {W - R - 213, ly}, cv::FONT_HERSHEY_SIMPLEX, 0.5, black, 1, cv::LINE_AA);
     ly += 20;
   }
   cv::putText(img, title, {L, 25}, cv::FONT_HERSHEY_SIMPLEX, 0.6, black, 1, cv::LINE_AA);
@@ -175,21 +175,6 @@ cv::Mat confusion_plot(const RecognitionResult& r) {
 }
 
 // --- data files ---
-
-std::string landmarks_csv(const slam::StereoEkf& ekf) {
-  std::ostringstream m;
-  m << "id,label,cx,cy,cz,nx,ny,nz,sigma_cx,sigma_cy,sigma_cz,sphere_radius,times_matched,last_matched\n";
-  m.precision(9);
-  for (const slam::MapLandmark& l : ekf.landmarks()) {
-    const Eigen::Matrix<double, 5, 5> P = ekf.landmark_covariance(l.id);
-    const Eigen::Vector3d n = l.normal();
-    const double r = sphere_radius(ekf, l.id);
-    m << l.id << ',' << l.label << ',' << l.centre.x() << ',' << l.centre.y() << ',' << l.centre.z() << ',' << n.x()
-      << ',' << n.y() << ',' << n.z() << ',' << std::sqrt(P(0, 0)) << ',' << std::sqrt(P(1, 1)) << ','
-      << std::sqrt(P(2, 2)) << ',' << r << ',' << l.times_matched << ',' << l.last_matched << '\n';
-  }
-  return m.str();
-}
 
 /// The map's landmarks as spheres: centre, radius 3 sigma of the centre's
 /// largest axis (the uncertainty sphere), the plane's normal.
@@ -301,7 +286,7 @@ const char* kViewScript = R"js(
   let lo = [1e9, 1e9, 1e9], hi = [-1e9, -1e9, -1e9];
   for (const p of D.truth.concat(D.map_points)) for (let i = 0; i < 3; ++i) { lo[i] = Math.min(lo[i], p[i]); hi[i] = Math.max(hi[i], p[i]); }
   const c = new THREE.Vector3((lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, (lo[2] + hi[2]) / 2);
-  camera.position.set(c.x - 6, c.y - 9, c.z + 9);
+  camera.position.set(c.x - 2, c.y - 7, c.z + 6);
   let controls = null;
   if (THREE.OrbitControls) { controls = new THREE.OrbitControls(camera, renderer.domElement); controls.target.copy(c); controls.update(); }
   else camera.lookAt(c);
@@ -374,9 +359,10 @@ ThreeJs find_three_js() {
 std::vector<Figure> figures_of(const TourResult& tour, const GazeResult& gaze, const RecognitionResult& rec) {
   std::vector<Figure> f;
   const double ate0 = tour.errors[0].ate_rmse, ate1 = tour.errors[1].ate_rmse;
-  f.push_back({"ate_with_landmarks_m", "m", "ATE RMSE, EKF with the landmark stage (no alignment)", ate1, 0.08, true});
-  f.push_back({"ate_without_landmarks_m", "m", "ATE RMSE, EKF without landmarks (no alignment)", ate0, 0.08, true});
-  f.push_back({"ate_ratio_with_over_without", "", "ATE with landmarks / ATE without", ate1 / ate0, 1.0, true});
+  // The bounds: what the system achieves on the embedded scene with a margin (docs/demo.md).
+  f.push_back({"ate_with_landmarks_m", "m", "ATE RMSE, EKF with the landmark stage (no alignment)", ate1, 0.04, true});
+  f.push_back({"ate_without_landmarks_m", "m", "ATE RMSE, EKF without landmarks (no alignment)", ate0, 0.12, true});
+  f.push_back({"ate_ratio_with_over_without", "", "ATE with landmarks / ATE without", ate1 / ate0, 0.6, true});
   double worst = 0, mean_ratio = 0;
   for (const auto& r : tour.resightings) {
     worst = std::max(worst, r.ratio);
@@ -386,7 +372,7 @@ std::vector<Figure> figures_of(const TourResult& tour, const GazeResult& gaze, c
                static_cast<double>(tour.resightings.size()), 2, false});
   f.push_back({"resighting_trace_ratio_max", "",
                "largest position-covariance trace 10 frames after a re-sighting / the frame before",
-               tour.resightings.empty() ? std::nan("") : worst, 1.0, true});
+               tour.resightings.empty() ? std::nan("") : worst, 0.97, true});
   double motor = 0;
   for (const auto& r : tour.log[1].frames) motor = std::max(motor, r.motor_error);
   for (const auto& r : tour.log[0].frames) motor = std::max(motor, r.motor_error);
@@ -395,10 +381,10 @@ std::vector<Figure> figures_of(const TourResult& tour, const GazeResult& gaze, c
                true});
   if (gaze.settling_s < 0) f.back().value = std::nan("");
   f.push_back({"gaze_rms_last_second_px", "px", "RMS centring error, both narrow views, over the last second",
-               gaze.rms_tail_px, 6.0, true});
-  f.push_back({"recognition_accuracy", "", "share of the test windows recognised", rec.accuracy, 0.8, false});
+               gaze.rms_tail_px, 2.0, true});
+  f.push_back({"recognition_accuracy", "", "share of the test windows recognised", rec.accuracy, 0.9, false});
   f.push_back({"cyclopean_points", "", "points drawn in the cyclopean view", static_cast<double>(gaze.cyclopean_points),
-               5000, false});
+               15000, false});
   double s0 = 0, s1 = 0;
   for (const auto& x : tour.frames) {
     s0 += x.slam_ms[0];
@@ -406,9 +392,9 @@ std::vector<Figure> figures_of(const TourResult& tour, const GazeResult& gaze, c
   }
   const double n = std::max<double>(1, static_cast<double>(tour.frames.size()));
   f.push_back({"slam_without_landmarks_ms_per_frame", "ms", "EKF front end without landmarks, mean per frame", s0 / n,
-               60, true});
+               80, true});
   f.push_back({"slam_with_landmarks_ms_per_frame", "ms", "EKF front end with the landmark stage, mean per frame", s1 / n,
-               150, true});
+               250, true});
   return f;
 }
 
@@ -426,7 +412,7 @@ void write_report(const fs::path& out, const Report& rep, const ThreeJs& three, 
   lj["frame"] = "world (the sim's, z up), metres";
   lj["spheres"] = landmark_spheres(ekf);
   write_text(out / "landmarks.json", lj.dump(1) + "\n");
-  write_text(out / "landmarks.csv", landmarks_csv(ekf));
+  slam::write_landmarks_csv((out / "landmarks.csv").string(), ekf);
   write_text(out / "timings.csv", timings_csv(t));
   // plots
   std::vector<Eigen::Vector3d> truth;
@@ -443,13 +429,14 @@ void write_report(const fs::path& out, const Report& rep, const ThreeJs& three, 
   cov[1] = {"with landmarks", cv::Scalar(47, 159, 255), {}, {}};
   for (const auto& f : t.frames)
     for (int k = 0; k < 2; ++k) {
+      if (f.index < 10) continue;  // the filter's start-up (its initial covariance is tiny)
       cov[static_cast<std::size_t>(k)].x.push_back(f.time);
       cov[static_cast<std::size_t>(k)].y.push_back(position_trace(f.cov[k]));
     }
   std::vector<double> marks;
   for (const auto& rs : t.resightings) marks.push_back(t.frames[static_cast<std::size_t>(rs.frame)].time);
   write_png(out / "covariance_trace.png",
-            line_plot("position covariance trace (m^2)", "time (s)", "m^2", cov, true, marks));
+            line_plot("position covariance trace (m^2), from frame 10", "time (s)", "m^2", cov, true, marks));
   write_png(out / "cyclopean.png", g.cyclopean);
   std::vector<Series> ce(2);
   ce[0] = {"left narrow view", cv::Scalar(200, 80, 0), g.t, g.error_left_px};
@@ -471,6 +458,8 @@ void write_report(const fs::path& out, const Report& rep, const ThreeJs& three, 
   OJson s;
   s["program"] = "horopter demo";
   s["scene"] = {{"tour_frames", t.frames.size()},
+                {"filter_variant", slam::to_string(ekf.variant())},
+                {"landmark_every", t.slam[1]->options().landmarks.every},
                 {"tour_frames_from_cache", t.cached_frames},
                 {"tour_path_m", t.errors[1].path_length},
                 {"gaze_frames", g.t.size()},

@@ -26,8 +26,8 @@ namespace {
 using Json = nlohmann::json;
 
 const Json& member(const Json& j, const char* key, const std::string& where) {
-  if (!j.is_object() || !j.contains(key))
-    throw InvalidArgument("demo scene: key '" + where + "." + key + "' missing", where + "." + key);
+  const std::string path = where.empty() ? std::string(key) : where + "." + key;
+  if (!j.is_object() || !j.contains(key)) throw InvalidArgument("demo scene: key '" + path + "' missing", {}, path);
   return j.at(key);
 }
 
@@ -58,7 +58,7 @@ Eigen::Vector3d object_centre(const Json& world, const std::string& name) {
     if (o.at("type").get<std::string>() == "cylinder") c.z() += 0.5 * o.at("height").get<double>();
     return c;
   }
-  throw InvalidArgument("demo scene: recognition.objects names no world object with a motion", name);
+  throw InvalidArgument("demo scene: recognition.objects names no world object with a motion", {}, name);
 }
 
 /// Camera circling `centre` at `radius`: keyframe k at azimuth az[k]

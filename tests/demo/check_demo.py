@@ -9,7 +9,7 @@
                                         image and script it needs.
   check_demo.py bad-input DEMO WORKDIR  bad command lines: exit status 1, one line on stderr naming the
                                         problem, nothing written (a non-empty --out without --overwrite,
-                                        --out naming a file, a missing --scene, a malformed scene).
+                                        --out naming a file, a missing or malformed --scene, no --out).
 """
 import json
 import os
@@ -142,11 +142,11 @@ def bad_input(demo, work):
     expect_refusal(demo, ["--out", empty, "--scene", no_world], "--scene without a world", "world")
     if os.path.exists(empty):
         fail("--scene without a world: the output folder was created")
-    p = subprocess.run([demo, "--out", empty, "--scene", os.path.join(work, "missing.json")], capture_output=True,
-                       text=True, timeout=60)
-    if p.returncode == 0 or os.path.exists(empty):
-        fail("a missing --scene was accepted")
-    print("ok: missing --scene refused (exit %d)" % p.returncode)
+    expect_refusal(demo, ["--out", empty, "--scene", os.path.join(work, "missing.json")], "missing --scene",
+                   "cannot open")
+    if os.path.exists(empty):
+        fail("missing --scene: the output folder was created")
+    expect_refusal(demo, [], "no --out", "--out")
 
 
 def main():
