@@ -52,14 +52,24 @@ horopter_target_warnings(horopter-demo)
 
 # The demo's test (label integration): a whole run into a fresh folder,
 # every file present and every figure of summary.json inside its bound
-# (tests/demo/check_demo.py); and the bad-input cases (label examples).
+# (tests/demo/check_demo.py; not in the sanitizer build, where the run is
+# far over its 120 s bound); and the bad-input cases (labels integration and
+# examples, sanitized too).
 if(HOROPTER_BUILD_TESTS)
   find_package(Python3 COMPONENTS Interpreter QUIET)
-  if(Python3_Interpreter_FOUND)
+  if(Python3_Interpreter_FOUND AND NOT HOROPTER_SANITIZE)
     add_test(NAME Demo.RunsAndMeetsItsBounds
       COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/demo/check_demo.py run $<TARGET_FILE:horopter-demo>
               ${PROJECT_BINARY_DIR}/demo-test)
     set_tests_properties(Demo.RunsAndMeetsItsBounds PROPERTIES LABELS integration TIMEOUT 600 COST 120)
+  endif()
+  # The scene document: the set-ups, the recognition cameras' aim, bad documents.
+  find_package(GTest REQUIRED)  # imported targets are per folder
+  include(GoogleTest)
+  horopter_add_test(NAME test_demo_scene MODULE examples
+    SOURCES ${PROJECT_SOURCE_DIR}/tests/demo/test_demo_scene.cpp ${PROJECT_SOURCE_DIR}/tests/sim/lsan_suppressions.cpp
+    LIBS horopter_demo_lib)
+  if(Python3_Interpreter_FOUND)
     add_test(NAME Demo.BadInput
       COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/demo/check_demo.py bad-input $<TARGET_FILE:horopter-demo>
               ${PROJECT_BINARY_DIR}/demo-test-bad)

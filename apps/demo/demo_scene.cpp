@@ -108,7 +108,7 @@ DemoScene load_demo_scene(const std::string& text, const std::string& name) {
     for (const bool training : {true, false}) {
       const Json& set = training ? train : test;
       Json setup;
-      setup["head"] = {{"baseline", 0.06}};
+      setup["head"] = {{"baseline", 0.002}};  // the left eye 1 mm off the head's centre, which looks at the object
       Json right = camera;  // the scene's stereo pair; only the left camera is rendered
       right["name"] = camera.at("name").get<std::string>() + "_right";
       right["eye"] = "right";
