@@ -146,7 +146,7 @@ cv::Mat line_plot(const std::string& title, const std::string& xlabel, const std
 /// the row's share, with the counts.
 cv::Mat confusion_plot(const RecognitionResult& r) {
   const int n = static_cast<int>(r.classes.size()), cell = 90, L = 110, T = 70;
-  cv::Mat img(T + n * cell + 30, L + n * cell + 20, CV_8UC3, cv::Scalar::all(255));
+  cv::Mat img(T + n * cell + 30, std::max(L + n * cell + 20, 560), CV_8UC3, cv::Scalar::all(255));
   const cv::Scalar black(0, 0, 0);
   for (int i = 0; i < n; ++i) {
     int row = 0;
@@ -168,8 +168,8 @@ cv::Mat confusion_plot(const RecognitionResult& r) {
                 0.55, black, 1, cv::LINE_AA);
   }
   std::ostringstream t;
-  t << "rows: true class, columns: predicted; accuracy " << std::fixed << std::setprecision(1) << 100 * r.accuracy
-    << " % of " << r.test_views;
+  t << "accuracy " << std::fixed << std::setprecision(1) << 100 * r.accuracy << " % of " << r.test_views
+    << " test windows (rows: true, columns: predicted)";
   cv::putText(img, t.str(), {8, 25}, cv::FONT_HERSHEY_SIMPLEX, 0.5, black, 1, cv::LINE_AA);
   return img;
 }
@@ -329,7 +329,9 @@ std::string html_page(const Report& rep, const OJson& summary) {
       {"confusion.png", "Recognition confusion matrix (jet-kernel SVM trained in this run)"},
       {"recognition_windows.png", "One test window per object (80x60)"}};
   for (const auto& [file, caption] : images)
-    h << "<figure><img src=\"" << file << "\" alt=\"" << file << "\"><figcaption>" << caption << "</figcaption></figure>\n";
+    h << "<figure><img src=\"" << file << "\" alt=\"" << file << "\""
+      << (std::string(file) == "recognition_windows.png" ? " style=\"width:640px;image-rendering:pixelated\"" : "")
+      << "><figcaption>" << caption << "</figcaption></figure>\n";
   h << "<h2>Files</h2><ul>";
   for (const std::string& f : report_files()) h << "<li><a href=\"" << f << "\">" << f << "</a></li>";
   h << "</ul>\n<script src=\"three.min.js\"></script>\n<script src=\"OrbitControls.js\"></script>\n<script>\nconst DEMO_DATA = "

@@ -6,7 +6,8 @@
 //   "gaze"        head, cameras (wide + narrow per eye), stereo_pair,
 //                 actuators, trajectory, and "target" (the object to centre);
 //   "recognition" objects (names of world objects), camera, radius, window
-//                 [w, h], train / test {elevation_deg, azimuth_deg[]}: per
+//                 [w, h], train / test {elevation_deg (one or a list),
+//                 azimuth_deg[]}: per
 //                 object a scene whose one camera circles the object (frame k
 //                 at azimuth k, looking at the object's middle).
 #include "demo_internal.hpp"
@@ -61,14 +62,18 @@ Eigen::Vector3d object_centre(const Json& world, const std::string& name) {
   throw InvalidArgument("demo scene: recognition.objects names no world object with a motion", {}, name);
 }
 
-/// Camera circling `centre` at `radius`: keyframe k at azimuth az[k]
-/// (degrees, from +x toward +y) and the elevation, the head turned to look
-/// at the centre (yaw = azimuth + 180, tilt = -elevation).
-Json orbit(const Eigen::Vector3d& centre, double radius, double elevation_deg, const Json& azimuths) {
+/// Camera circling `centre` at `radius`: one keyframe per elevation and
+/// azimuth (degrees; azimuth from +x toward +y; elevation one number or a
+/// list), the head turned to look at the centre (yaw = azimuth + 180, tilt =
+/// -elevation).
+Json orbit(const Eigen::Vector3d& centre, double radius, const Json& elevations, const Json& azimuths) {
   constexpr double kDeg = std::numbers::pi / 180.0;
   Json kf = Json::array();
   int k = 0;
+  const Json els = elevations.is_array() ? elevations : Json::array({elevations});
+  for (const Json& e : els)
   for (const Json& a : azimuths) {
+    const double elevation_deg = e.get<double>();
     const double az = a.get<double>() * kDeg, el = elevation_deg * kDeg;
     const Eigen::Vector3d p = centre + radius * Eigen::Vector3d(std::cos(az) * std::cos(el),
                                                                 std::sin(az) * std::cos(el), std::sin(el));
@@ -113,7 +118,7 @@ DemoScene load_demo_scene(const std::string& text, const std::string& name) {
       right["name"] = camera.at("name").get<std::string>() + "_right";
       right["eye"] = "right";
       setup["cameras"] = Json::array({camera, right});
-      setup["trajectory"] = orbit(t.centre, radius, set.at("elevation_deg").get<double>(), set.at("azimuth_deg"));
+      setup["trajectory"] = orbit(t.centre, radius, set.at("elevation_deg"), set.at("azimuth_deg"));
       const std::string what = (training ? "training" : "test") + std::string(" views of ") + t.name;
       (training ? s.train_views : s.test_views).push_back(parse(scene_text(world, setup, what), name + " (" + what + ")"));
     }

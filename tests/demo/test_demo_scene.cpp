@@ -36,8 +36,8 @@ TEST(DemoScene, EmbeddedSetUpsAreTheDocumented) {
   EXPECT_NEAR((s.objects[1].centre - Eigen::Vector3d(9.55, 0.35, 0.75)).norm(), 0, 1e-12);
   ASSERT_EQ(s.train_views.size(), 4u);
   ASSERT_EQ(s.test_views.size(), 4u);
-  EXPECT_EQ(s.train_views[0].frames, 8);
-  EXPECT_EQ(s.test_views[0].frames, 7);
+  EXPECT_EQ(s.train_views[0].frames, 14);  // 2 elevations x 7 azimuths
+  EXPECT_EQ(s.test_views[0].frames, 12);
   EXPECT_EQ(s.window_width, 80);
   EXPECT_EQ(s.window_height, 60);
   // the same text, the same hash (the cache key); another text, another one
