@@ -365,16 +365,20 @@ std::vector<Figure> figures_of(const TourResult& tour, const GazeResult& gaze, c
   f.push_back({"ate_with_landmarks_m", "m", "ATE RMSE, EKF with the landmark stage (no alignment)", ate1, 0.04, true});
   f.push_back({"ate_without_landmarks_m", "m", "ATE RMSE, EKF without landmarks (no alignment)", ate0, 0.12, true});
   f.push_back({"ate_ratio_with_over_without", "", "ATE with landmarks / ATE without", ate1 / ate0, 0.6, true});
-  double worst = 0, mean_ratio = 0;
-  for (const auto& r : tour.resightings) {
-    worst = std::max(worst, r.ratio);
-    mean_ratio += r.ratio / static_cast<double>(tour.resightings.size());
-  }
+  double worst = 0;
+  for (const auto& r : tour.resightings) worst = std::max(worst, r.ratio);
   f.push_back({"landmark_resightings", "", "landmarks seen again after >= 2 s out of sight",
                static_cast<double>(tour.resightings.size()), 2, false});
   f.push_back({"resighting_trace_ratio_max", "",
                "largest position-covariance trace 10 frames after a re-sighting / the frame before",
                tour.resightings.empty() ? std::nan("") : worst, 0.97, true});
+  for (const auto& r : tour.resightings)  // each re-sighting with the same bound
+    f.push_back({"resighting_landmark" + std::to_string(r.landmark) + "_frame" + std::to_string(r.frame) +
+                     "_trace_ratio",
+                 "",
+                 "position-covariance trace 10 frames after this re-sighting / the frame before (last seen at frame " +
+                     std::to_string(r.previous) + ")",
+                 r.ratio, 0.97, true});
   double motor = 0;
   for (const auto& r : tour.log[1].frames) motor = std::max(motor, r.motor_error);
   for (const auto& r : tour.log[0].frames) motor = std::max(motor, r.motor_error);
