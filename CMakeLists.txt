@@ -136,6 +136,9 @@ if(HOROPTER_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
 if(HOROPTER_BUILD_EXAMPLES)
+  # The horopter program (apps/horopter: one subcommand per module), then
+  # the short examples of the library API and the programs' tests.
+  add_subdirectory(apps/horopter)
   add_subdirectory(examples)
 endif()
 if(HOROPTER_BUILD_PYTHON)

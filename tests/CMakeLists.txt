@@ -49,6 +49,14 @@ foreach(m IN LISTS HOROPTER_MODULES)
   endif()
 endforeach()
 
+# The horopter program's top level: the subcommand table with modules that
+# were not built, --help, --version, the dispatch; the progress lines (label examples).
+if(HOROPTER_BUILD_EXAMPLES)
+  find_package(CLI11 CONFIG REQUIRED)
+  horopter_add_test(NAME test_horopter_dispatch MODULE examples SOURCES apps/test_dispatch.cpp LIBS CLI11::CLI11)
+  target_include_directories(test_horopter_dispatch PRIVATE ${PROJECT_SOURCE_DIR}/apps/horopter)
+endif()
+
 # Package test: install this build into a scratch prefix, then configure,
 # build and run a small consumer project that uses
 # find_package(horopter CONFIG REQUIRED COMPONENTS cga) (program consumer)

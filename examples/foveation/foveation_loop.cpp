@@ -24,6 +24,7 @@
 
 #include "foveation_loop.hpp"
 #include "horopter/detail/atomic_file.hpp"
+#include "horopter/detail/frame_count.hpp"
 #include "horopter/detail/program_main.hpp"
 #include "horopter/foveation/window.hpp"
 #include "horopter/sim/simulator.hpp"
@@ -75,8 +76,7 @@ int main(int argc, char** argv) {
   app.add_option("--window-every", window_every, "write every k-th window (0: none)")->check(CLI::NonNegativeNumber);
   return horopter::detail::guarded_main<CLI::ParseError>("foveation_loop", app, [&]() -> int {
     app.parse(argc, argv);
-    if (frames == 0 || frames < -1)
-      throw horopter::InvalidArgument("foveation_loop: --frames must be >= 1 (or -1: the scene's)", {}, std::to_string(frames));
+    horopter::detail::check_frame_count(frames, "foveation_loop: --frames", "the scene's");
     const auto runs = parse_laws(laws);
     const std::filesystem::path dir(out);
     std::filesystem::create_directories(dir);

@@ -14,6 +14,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "horopter/detail/frame_count.hpp"
 #include "horopter/detail/program_main.hpp"
 #include "horopter/sim.hpp"
 
@@ -32,8 +33,7 @@ int main(int argc, char** argv) {
   app.add_option("--data-cache", data_cache, "folder for ${HOROPTER_DATA_CACHE} in the scene file");
   return horopter::detail::guarded_main<CLI::ParseError>("sim_pursuit", app, [&]() -> int {
     app.parse(argc, argv);
-    if (frames == 0 || frames < -1)
-      throw horopter::InvalidArgument("sim_pursuit: --frames must be >= 1 (or -1: the scene's)", {}, std::to_string(frames));
+    horopter::detail::check_frame_count(frames, "sim_pursuit: --frames", "the scene's");
     if (!std::isfinite(gain))
       throw horopter::InvalidArgument("sim_pursuit: --gain must be finite", {}, std::to_string(gain));
     horopter::sim::SceneFileOptions opt;

@@ -19,8 +19,8 @@ set(_env
   "HOROPTER_TEST_DATA_DIR=${PROJECT_SOURCE_DIR}/tests/data"
   "HOROPTER_DATA_CACHE=${HOROPTER_DATA_CACHE}"
   "HOROPTER_PY_REFERENCE=$<TARGET_FILE:horopter_py_reference>")
-if(TARGET sim_render)
-  list(APPEND _env "HOROPTER_SIM_RENDER=$<TARGET_FILE:sim_render>")
+if(TARGET horopter AND "sim" IN_LIST HOROPTER_MODULES)
+  list(APPEND _env "HOROPTER_PROGRAM=$<TARGET_FILE:horopter>")
 endif()
 file(GLOB _tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.py)
 # the tests of a module that was not built are left out (test_example needs stereo and binocular)

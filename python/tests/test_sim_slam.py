@@ -1,5 +1,5 @@
 """horopter.sim and horopter.slam: frames rendered into NumPy arrays are the
-sim_render program's frames (pixel for pixel) with its ground truth; the
+`horopter sim` program's frames (pixel for pixel) with its ground truth; the
 SLAM filter stepped from Python follows the sim's truth, refuses bad input
 without changing, and runs in threads (the GIL released) with the serial
 results."""
@@ -47,12 +47,12 @@ def frames(corridor):
     return out
 
 
-def test_frames_are_the_sim_render_programs(corridor, tmp_path):
-    exe = os.environ.get("HOROPTER_SIM_RENDER")
+def test_frames_are_the_horopter_sim_programs(corridor, tmp_path):
+    exe = os.environ.get("HOROPTER_PROGRAM")
     if not exe:
-        pytest.skip("the sim_render example was not built")
+        pytest.skip("the horopter program was not built")
     import matplotlib.image
-    subprocess.run([exe, "--scene", CORRIDOR, "--out", str(tmp_path), "--frames", "3", "--depth", "none",
+    subprocess.run([exe, "sim", "--scene", CORRIDOR, "--out", str(tmp_path), "--frames", "3", "--depth", "none",
                     "--data-cache", CACHE, "--quiet"], check=True)
     truth = [l.split() for l in open(tmp_path / "groundtruth.txt") if not l.startswith("#")]
     assert corridor.cameras == ["left", "right"]

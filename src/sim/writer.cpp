@@ -241,6 +241,21 @@ void SequenceWriter::write(const Frame& f) {
   ++frames_;
 }
 
+std::vector<std::string> SequenceWriter::entries(const std::vector<std::string>& camera_names) {
+  std::vector<std::string> out;
+  for (const std::string& n : camera_names)
+    for (const std::string& e : {n, "depth_" + n, "ids_" + n, "head_T_" + n + ".txt"}) out.push_back(e);
+  out.emplace_back("calib.yml");
+  for (const std::string& l : camera_names)
+    for (const std::string& r : camera_names)
+      if (l != r) out.push_back("calib_" + l + "_" + r + ".yml");
+  for (const char* f : {"groundtruth.txt", "joints.csv", "landmarks.csv", "lights.csv", "objects.csv", "commands.csv",
+                        "events.csv"})
+    out.emplace_back(f);
+  out.emplace_back("info.json");
+  return out;
+}
+
 void SequenceWriter::finish() {
   const fs::path d(dir_);
   write_file_atomic((d / "groundtruth.txt").string(), gt_);

@@ -1,9 +1,11 @@
 // Determinism (seed), the output files of a sequence, and the calibration
 // file read back with cv::FileStorage under the stereo module's names.
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <opencv2/calib3d.hpp>
@@ -151,6 +153,23 @@ TEST(SimWriter, CalibrationReadsBackWithOpenCvNames) {
   fs::remove_all(dir);
 }
 
+// Every entry of a written sequence folder is one SequenceWriter::entries()
+// names (what `horopter sim --overwrite` removes), info.json last.
+namespace {
+void expect_entries_named(const fs::path& dir, const std::vector<std::string>& cameras) {
+  const std::vector<std::string> named = SequenceWriter::entries(cameras);
+  ASSERT_FALSE(named.empty());
+  EXPECT_EQ(named.back(), "info.json");
+  int n = 0;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    ++n;
+    EXPECT_NE(std::find(named.begin(), named.end(), e.path().filename().string()), named.end())
+        << e.path().filename() << " is written but not named by SequenceWriter::entries";
+  }
+  EXPECT_GT(n, 5);
+}
+}  // namespace
+
 TEST(SimWriter, SequenceFilesAndFormats) {
   SceneFileOptions o;
   Simulator sim(parse_scene(sim_test::small_scene(), "t", ".", o));
@@ -166,6 +185,7 @@ TEST(SimWriter, SequenceFilesAndFormats) {
     EXPECT_TRUE(fs::exists(dir / f)) << f;
   for (const auto& e : fs::recursive_directory_iterator(dir))
     EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << "left-over temporary " << e.path();
+  expect_entries_named(dir, {"left", "right"});
   // TUM lines: t tx ty tz qx qy qz qw = world_T_head.
   std::ifstream gt(dir / "groundtruth.txt");
   std::string line;
@@ -304,6 +324,7 @@ TEST(SimWriter, ObjectsLightsCommandsAndSkewKey) {
     }
     w.finish();
   }
+  expect_entries_named(dir, {"left", "right"});
   const auto objects = read_objects_csv((dir / "objects.csv").string());
   ASSERT_EQ(objects.size(), 4u * 2u);
   for (const auto& o : objects) {

@@ -33,7 +33,7 @@ endif()
 # Integration tests (labels slam;integration): render the sim's corridor loop,
 # room loop, fast corridor, figure-of-eight hall and Fig. 9 sequences in
 # memory and run the image front end on them; the corridor loop also through
-# sim_render + slam_run (docs/slam.md, "Tests", for the times). Not built for
+# `horopter sim` + `horopter slam` (docs/slam.md, "Tests", for the times). Not built for
 # the sanitizer build (too slow there).
 if(TARGET horopter::sim AND NOT HOROPTER_SANITIZE)
   add_executable(test_slam_integration test_slam_integration.cpp)
@@ -44,11 +44,10 @@ if(TARGET horopter::sim AND NOT HOROPTER_SANITIZE)
   find_package(nlohmann_json 3 REQUIRED)
   target_link_libraries(test_slam_integration PRIVATE nlohmann_json::nlohmann_json)
   if(HOROPTER_BUILD_EXAMPLES)
-    # The corridor loop also through the programs: sim_render writes the
-    # folder, slam_run reads it (defined after tests/, in examples/).
-    target_compile_definitions(test_slam_integration PRIVATE HOROPTER_SIM_RENDER="$<TARGET_FILE:sim_render>"
-      HOROPTER_SLAM_RUN="$<TARGET_FILE:slam_run>")
-    add_dependencies(test_slam_integration sim_render slam_run)
+    # The corridor loop also through the program: `horopter sim` writes the
+    # folder, `horopter slam` reads it (defined after tests/, in apps/horopter/).
+    target_compile_definitions(test_slam_integration PRIVATE HOROPTER_PROGRAM="$<TARGET_FILE:horopter>")
+    add_dependencies(test_slam_integration horopter)
   endif()
   horopter_eigen_gcc12_workaround(test_slam_integration)
   horopter_target_warnings(test_slam_integration)

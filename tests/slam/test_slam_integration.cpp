@@ -4,7 +4,7 @@
 //    ATE RMSE <= 1 % of the path for the error_state filter, the pose
 //    covariance trace shrinks when the start's features are re-observed at
 //    the end of the loop, the motor variant keeps |M M~ - 1| <= 1e-12 and its
-//    ATE is within 10 % of the quaternion variant's; and sim_render + slam_run
+//    ATE is within 10 % of the quaternion variant's; and `horopter sim` + `horopter slam`
 //    on the written folder (its first 240 frames) give every variant's ATE
 //    within 10 % of the in-memory run's over the same frames (when the
 //    examples are built);
@@ -16,7 +16,7 @@
 //  - long tour: with front_end.evict_unseen_after = 600 the bounded map holds
 //    none of corridor A's features when the head returns to it.
 // Each sequence is rendered once in memory and every variant processes the
-// same frames with the default options (SlamOptions{}, as slam_run); no
+// same frames with the default options (SlamOptions{}, as `horopter slam`); no
 // alignment: the filters start at the first true pose.
 
 #include "horopter/sim/simulator.hpp"
@@ -98,7 +98,7 @@ std::vector<RunSpec> specs_of(const std::vector<Variant>& variants) {
 
 const std::vector<Variant> kAllVariants = {Variant::ErrorState, Variant::Quaternion, Variant::Motor};
 
-// Renders `scene` (its photo textures from the data cache, as sim_render
+// Renders `scene` (its photo textures from the data cache, as `horopter sim`
 // does) with the sensor seed `seed` (the file's when empty), at most
 // `frames` frames (all when negative), and runs one StereoSlam per spec on it
 // (the default options).
@@ -208,8 +208,8 @@ TEST(SlamIntegration, CorridorLoopAteLoopClosureAndFolderRun) {
   // Motor variant: constraint every frame, ATE within 10 % of the quaternion variant's or better.
   EXPECT_LE(s.runs[2].max_motor_error(), 1e-12);
   EXPECT_LE(e[2].ate_rmse, 1.10 * e[1].ate_rmse);
-#if defined(HOROPTER_SIM_RENDER) && defined(HOROPTER_SLAM_RUN)
-  // The programs on the folder sim_render writes (PNG images, calib.yml, TUM
+#if defined(HOROPTER_PROGRAM)
+  // The program on the folder `horopter sim` writes (PNG images, calib.yml, TUM
   // rig and truth) agree with the in-memory runs within 10 % of their ATE, on
   // the first kFolderFrames frames (the whole loop through the files took
   // most of the integration label's time; the filters are causal, so the
@@ -217,7 +217,7 @@ TEST(SlamIntegration, CorridorLoopAteLoopClosureAndFolderRun) {
   // whole loop the two were measured equal to 0.05 %, docs/results.md).
   constexpr long kFolderFrames = 240;
   const fs::path dir = fs::temp_directory_path() / ("horopter_slam_folder_" + std::to_string(::getpid()));
-  const std::string render = std::string(HOROPTER_SIM_RENDER) + " --scene " HOROPTER_SIM_SCENES_DIR
+  const std::string render = std::string(HOROPTER_PROGRAM) + " sim --quiet --scene " HOROPTER_SIM_SCENES_DIR
                              "/corridor_loop.json --depth none --frames " + std::to_string(kFolderFrames) +
                              " --data-cache " HOROPTER_DATA_CACHE " --out " +
                              (dir / "seq").string() + " > " + (dir / "render.log").string();
@@ -225,7 +225,7 @@ TEST(SlamIntegration, CorridorLoopAteLoopClosureAndFolderRun) {
   ASSERT_EQ(std::system(render.c_str()), 0) << render;
   for (std::size_t k = 0; k < 3; ++k) {
     const fs::path out = dir / to_string(s.runs[k].spec.variant);
-    const std::string run = std::string(HOROPTER_SLAM_RUN) + " --sequence " + (dir / "seq").string() + " --out " +
+    const std::string run = std::string(HOROPTER_PROGRAM) + " slam --quiet --sequence " + (dir / "seq").string() + " --out " +
                             out.string() + " --variant " + to_string(s.runs[k].spec.variant) + " > " +
                             (dir / "run.log").string();
     ASSERT_EQ(std::system(run.c_str()), 0) << run;
@@ -235,7 +235,7 @@ TEST(SlamIntegration, CorridorLoopAteLoopClosureAndFolderRun) {
     const std::vector<TimedPose> est(r.log.trajectory.begin(), r.log.trajectory.begin() + kFolderFrames);
     const std::vector<TimedPose> truth(r.truth.begin(), r.truth.begin() + kFolderFrames);
     const double memory = evaluate_trajectory(est, truth).ate_rmse;
-    std::printf("[slam] corridor %s, first %ld frames: slam_run on the folder ATE %.4f m, in memory %.4f m (%+.1f %%)\n",
+    std::printf("[slam] corridor %s, first %ld frames: horopter slam on the folder ATE %.4f m, in memory %.4f m (%+.1f %%)\n",
                 to_string(r.spec.variant), kFolderFrames, ate, memory, 100 * (ate / memory - 1));
     EXPECT_NEAR(ate, memory, 0.10 * memory) << to_string(r.spec.variant);
   }

@@ -69,6 +69,14 @@ class SequenceWriter {
   /// Writes the text files (ground truth, joints, extrinsics, landmarks, info).
   void finish();
 
+  /// The entries (files and folders, names relative to the sequence folder)
+  /// that a sequence of cameras with these names may hold, whatever the
+  /// options and the scene: every one this writer can create (calib_<l>_<r>.yml
+  /// for each ordered pair of two cameras), info.json last, so that a removal
+  /// in this order that is cut short leaves the folder recognisable.
+  /// (`horopter sim --overwrite` removes these and nothing else.)
+  [[nodiscard]] static std::vector<std::string> entries(const std::vector<std::string>& camera_names);
+
  private:
   std::string dir_;
   const SimulationSpec& spec_;

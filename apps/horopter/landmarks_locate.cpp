@@ -1,7 +1,7 @@
-// detect_landmarks: Viola–Jones landmarks in 3D (paper Secs. 4.2–4.3) on a
+// horopter landmarks locate: Viola–Jones landmarks in 3D (paper Secs. 4.2–4.3) on a
 // folder of stereo pairs.
 //
-//   detect_landmarks --calib calib.yml --left-dir DL --right-dir DR --out landmarks.csv
+//   horopter landmarks locate --calib calib.yml --left-dir DL --right-dir DR --out landmarks.csv
 //       [--cascade haarcascade_frontalface_default] [--label face]
 //       [--head-left head_T_left.txt --head-right head_T_right.txt]
 //       [--min-depth 0.3] [--max-depth 20] [--min-size 0] [--max-size inf] [--sigma 0.5] [--share 0.9] [--plane-threshold 0.05]
@@ -27,11 +27,11 @@
 
 #include <CLI/CLI.hpp>
 
+#include "landmarks_locate.hpp"
 #include "horopter/camera/convert.hpp"
 #include "horopter/camera/stereo_calibration.hpp"
 #include "horopter/detail/atomic_file.hpp"
 #include "horopter/detail/grey.hpp"
-#include "horopter/detail/program_main.hpp"
 #include "horopter/detail/tum.hpp"
 #include "horopter/error.hpp"
 #include "horopter/recognition.hpp"
@@ -43,7 +43,7 @@ using namespace horopter;
 namespace {
 
 std::vector<fs::path> images_in(const fs::path& dir) {
-  if (!fs::is_directory(dir)) throw IoError("detect_landmarks: not a folder", dir.string());
+  if (!fs::is_directory(dir)) throw IoError("horopter landmarks locate: not a folder", dir.string());
   std::vector<fs::path> out;
   for (const auto& e : fs::directory_iterator(dir)) {
     std::string ext = e.path().extension().string();
@@ -62,43 +62,46 @@ void upper(std::ostream& o, const Eigen::Matrix3d& C) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  CLI::App app{"Viola-Jones landmarks in 3D on a folder of stereo pairs (CSV of landmarks in the head frame)"};
-  fs::path calib_file, left_dir, right_dir, out, head_left, head_right;
-  std::string cascade = "haarcascade_frontalface_default", label = "face";
-  recognition::DetectorOptions dopt;
-  recognition::LandmarkOptions lopt;
-  app.add_option("--calib", calib_file, "stereo calibration (OpenCV YAML: M1 D1 M2 D2 R T)")->required();
-  app.add_option("--left-dir", left_dir, "left images")->required();
-  app.add_option("--right-dir", right_dir, "right images")->required();
-  app.add_option("--out", out, "CSV of the landmarks")->required();
-  app.add_option("--cascade", cascade, "cascade file or stock name (/usr/share/opencv4/{haar,lbp}cascades)");
-  app.add_option("--label", label, "label of the landmarks");
-  app.add_option("--head-left", head_left, "per-pair head_T_left poses (TUM), with --head-right");
-  app.add_option("--head-right", head_right, "per-pair head_T_right poses (TUM)");
-  app.add_option("--min-depth", dopt.min_depth, "nearest landmark (m)");
-  app.add_option("--max-depth", dopt.max_depth, "farthest landmark (m)");
-  app.add_option("--min-size", dopt.min_object_size, "smallest physical size of the landmark class (m)");
-  app.add_option("--max-size", dopt.max_object_size, "largest physical size of the landmark class (m)");
-  app.add_option("--sigma", lopt.sigma_px, "pixel noise of the triangulation covariance");
-  app.add_option("--share", lopt.share, "share of the points inside the covering sphere");
-  app.add_option("--plane-threshold", lopt.plane_threshold, "RANSAC plane inlier distance (m)");
-  return horopter::detail::guarded_main<CLI::ParseError>("detect_landmarks", app, [&]() -> int {
-    app.parse(argc, argv);
+namespace horopter::cli {
+
+CLI::App* add_locate_subcommand(CLI::App& parent, LocateCommand& c) {
+  CLI::App* app = parent.add_subcommand(
+      "locate", "Viola-Jones landmarks in 3D on a folder of stereo pairs (CSV of landmarks in the head frame)");
+  app->add_option("--calib", c.calib_file, "stereo calibration (OpenCV YAML: M1 D1 M2 D2 R T)")->required();
+  app->add_option("--left-dir", c.left_dir, "left images")->required();
+  app->add_option("--right-dir", c.right_dir, "right images")->required();
+  app->add_option("--out", c.out, "CSV of the landmarks")->required();
+  app->add_option("--cascade", c.cascade, "cascade file or stock name (/usr/share/opencv4/{haar,lbp}cascades)")
+      ->capture_default_str();
+  app->add_option("--label", c.label, "label of the landmarks")->capture_default_str();
+  app->add_option("--head-left", c.head_left, "per-pair head_T_left poses (TUM), with --head-right");
+  app->add_option("--head-right", c.head_right, "per-pair head_T_right poses (TUM)");
+  app->add_option("--min-depth", c.dopt.min_depth, "nearest landmark (m)");
+  app->add_option("--max-depth", c.dopt.max_depth, "farthest landmark (m)");
+  app->add_option("--min-size", c.dopt.min_object_size, "smallest physical size of the landmark class (m)");
+  app->add_option("--max-size", c.dopt.max_object_size, "largest physical size of the landmark class (m)");
+  app->add_option("--sigma", c.lopt.sigma_px, "pixel noise of the triangulation covariance");
+  app->add_option("--share", c.lopt.share, "share of the points inside the covering sphere");
+  app->add_option("--plane-threshold", c.lopt.plane_threshold, "RANSAC plane inlier distance (m)");
+  return app;
+}
+
+int run_locate(const LocateCommand& c) {
+    const auto& [calib_file, left_dir, right_dir, out, head_left, head_right, cascade, label, dopt, lopt] = c;
     const stereo::StereoCalibration calib = stereo::read_calibration(calib_file);
     camera::Rigd rig = camera::rig_from_calibration(calib);
     const auto L = images_in(left_dir), R = images_in(right_dir);
     if (L.empty() || L.size() != R.size())
-      throw InvalidArgument("detect_landmarks: the left and right folders must hold the same, non-zero number of images", {},
+      throw InvalidArgument("horopter landmarks locate: the left and right folders must hold the same, non-zero number of images", {},
                             std::to_string(L.size()) + " vs " + std::to_string(R.size()));
     if (head_left.empty() != head_right.empty())
-      throw InvalidArgument("detect_landmarks: give both --head-left and --head-right or neither");
+      throw InvalidArgument("horopter landmarks locate: give both --head-left and --head-right or neither");
     std::vector<detail::TumRow> pl, pr;
     if (!head_left.empty()) {
-      pl = detail::read_tum(head_left, "detect_landmarks");
-      pr = detail::read_tum(head_right, "detect_landmarks");
+      pl = detail::read_tum(head_left, "horopter landmarks locate");
+      pr = detail::read_tum(head_right, "horopter landmarks locate");
       if (pl.size() != L.size() || pr.size() != L.size())
-        throw InvalidArgument("detect_landmarks: the pose files need one row per pair", {},
+        throw InvalidArgument("horopter landmarks locate: the pose files need one row per pair", {},
                               std::to_string(pl.size()) + ", " + std::to_string(pr.size()) + " for " + std::to_string(L.size()));
     }
     recognition::validate(lopt);
@@ -117,7 +120,7 @@ int main(int argc, char** argv) {
         std::vector<cga::Motord> poses{pose_of(pl[k]), pose_of(pr[k])};
         rig.set_head_T_cameras(poses);
       }
-      const cv::Mat left = detail::read_grey(L[k], "detect_landmarks"), right = detail::read_grey(R[k], "detect_landmarks");
+      const cv::Mat left = detail::read_grey(L[k], "horopter landmarks locate"), right = detail::read_grey(R[k], "horopter landmarks locate");
       cv::Mat ul, ur;
       recognition::undistort_pair(left, right, rig, ul, ur);
       const auto found = det.detect_stereo(ul, ur, rig);
@@ -149,5 +152,6 @@ int main(int argc, char** argv) {
     detail::write_stream_atomically(out, [&](std::ostream& o) { o << csv.str(); });
     std::cout << "wrote " << total << " landmarks to " << out.string() << "\n";
     return 0;
-  });
 }
+
+}  // namespace horopter::cli

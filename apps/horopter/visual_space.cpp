@@ -1,6 +1,6 @@
-// binocular_view: a rectified stereo pair (or a disparity map) and its
-// calibration in; the cortical image (wedge–dipole model, both hemifields),
-// the cyclopean view and the 3D log-polar voxel grid summary out
+// horopter visual-space: a rectified stereo pair (or a disparity map) and its
+// calibration in; the cyclopean view and the 3D log-polar voxel grid summary
+// out (the 2D cortical image of an image is `horopter retina`)
 // (docs/binocular.md, "Example program"). Every output is written to a
 // temporary file and renamed. --print-config prints the options as JSON (for
 // --config FILE): their defaults, then the file, then the command line.
@@ -28,6 +28,7 @@
 #include "horopter/detail/grey.hpp"
 #include "horopter/detail/json.hpp"
 #include "horopter/detail/program_main.hpp"
+#include "programs.hpp"
 
 using namespace horopter;
 using namespace horopter::binocular;
@@ -73,14 +74,14 @@ void visit_fields(P& p, V&& v) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  CLI::App app{"Horopter binocular view: cortical image, cyclopean view, log-polar voxel grid"};
-  return horopter::detail::guarded_main<CLI::ParseError>("binocular_view", app, [&]() -> int {
+int horopter::programs::visual_space(int argc, char** argv) {
+  CLI::App app{"Horopter visual space: cyclopean view and 3D log-polar voxel grid of a stereo pair or disparity map"};
+  return horopter::detail::guarded_main<CLI::ParseError>(argv[0], app, [&]() -> int {
     // Defaults, then the --config file, then the command line.
     ViewConfig c;
     if (const std::string f = horopter::detail::config_argument(argc, argv); !f.empty())
-      c = horopter::detail::options_from_text<ViewConfig>(horopter::detail::read_text_file(f, "binocular_view config"),
-                                                          "binocular_view config", f);
+      c = horopter::detail::options_from_text<ViewConfig>(horopter::detail::read_text_file(f, "horopter visual-space config"),
+                                                          "horopter visual-space config", f);
     std::string left, right, disparity_path, calib, out, config;
     bool print_config = false;
     app.add_option("--config", config, "options file (JSON, as --print-config writes it)");
@@ -109,22 +110,22 @@ int main(int argc, char** argv) {
                                   {"baseline", c.baseline}, {"doffs", c.doffs}, {"disparity_scale", c.disparity_scale},
                                   {"fixation_depth", c.fixation_depth}})
       if (!std::isfinite(v))
-        throw InvalidArgument(std::string("binocular_view: ") + name + " must be finite", {}, std::to_string(v));
-    if (!(c.disparity_scale > 0)) throw InvalidArgument("binocular_view: disparity_scale must be > 0", {}, std::to_string(c.disparity_scale));
+        throw InvalidArgument(std::string("horopter visual-space: ") + name + " must be finite", {}, std::to_string(v));
+    if (!(c.disparity_scale > 0)) throw InvalidArgument("horopter visual-space: disparity_scale must be > 0", {}, std::to_string(c.disparity_scale));
     // Every option's range before any file is read or written (docs/inputs.md).
     if (c.grid_bins < 1 || c.grid_bins > kMaxGridBins)
-      throw InvalidArgument("binocular_view: grid_bins must be in [1, 512] (512^3 cells is LogPolarGrid's budget)", {},
+      throw InvalidArgument("horopter visual-space: grid_bins must be in [1, 512] (512^3 cells is LogPolarGrid's budget)", {},
                             std::to_string(c.grid_bins));
     if (c.num_disparities < 16 || c.num_disparities > 4096 || c.num_disparities % 16 != 0)
-      throw InvalidArgument("binocular_view: num_disparities must be a positive multiple of 16, at most 4096", {},
+      throw InvalidArgument("horopter visual-space: num_disparities must be a positive multiple of 16, at most 4096", {},
                             std::to_string(c.num_disparities));
     if (c.sgbm_block < 1 || c.sgbm_block % 2 == 0)
-      throw InvalidArgument("binocular_view: sgbm_block must be odd and >= 1", {}, std::to_string(c.sgbm_block));
+      throw InvalidArgument("horopter visual-space: sgbm_block must be odd and >= 1", {}, std::to_string(c.sgbm_block));
     if (print_config) {
       std::cout << horopter::detail::options_to_text(c);
       return 0;
     }
-    if (left.empty() || out.empty()) throw InvalidArgument("binocular_view: give --left and --out");
+    if (left.empty() || out.empty()) throw InvalidArgument("horopter visual-space: give --left and --out");
     RectifiedCamera cam{c.focal, c.cx, c.cy, c.baseline, c.doffs};
     const double disparity_scale = c.disparity_scale, fixation_depth = c.fixation_depth;
     const int num_disp = c.num_disparities, block = c.sgbm_block, grid_bins = c.grid_bins;
@@ -132,48 +133,38 @@ int main(int argc, char** argv) {
     spec.sigma = {0.0, 0.3, 60};
     spec.tau = {-1.0, 1.0, 40};
     spec.kappa = {-1.0, 1.0, 40};
-    const cv::Mat img = horopter::detail::read_grey(left, "binocular_view");
+    const cv::Mat img = horopter::detail::read_grey(left, "horopter visual-space");
     if (!calib.empty()) {
       const horopter::camera::StereoCalibration calibration = horopter::camera::read_stereo_calibration(calib, {"Q"});
       cv::Matx44d Q;
       calibration.Q.copyTo(cv::Mat(4, 4, CV_64F, Q.val));
       cam = RectifiedCamera::from_Q(Q);
     } else {
-      if (!(cam.focal > 0 && cam.baseline > 0)) throw InvalidArgument("binocular_view: give --calib, or --focal and --baseline (> 0)");
+      if (!(cam.focal > 0 && cam.baseline > 0)) throw InvalidArgument("horopter visual-space: give --calib, or --focal and --baseline (> 0)");
       if (cam.cx < 0) cam.cx = (img.cols - 1) / 2.0;
       if (cam.cy < 0) cam.cy = (img.rows - 1) / 2.0;
     }
     cv::Mat disp;
     if (!disparity_path.empty()) {
-      cv::Mat raw = horopter::detail::read_image_file(disparity_path, cv::IMREAD_UNCHANGED, "binocular_view");
-      if (raw.channels() != 1) throw InvalidArgument("binocular_view: the disparity map must have one channel", disparity_path);
+      cv::Mat raw = horopter::detail::read_image_file(disparity_path, cv::IMREAD_UNCHANGED, "horopter visual-space");
+      if (raw.channels() != 1) throw InvalidArgument("horopter visual-space: the disparity map must have one channel", disparity_path);
       raw.convertTo(disp, CV_32F, 1.0 / disparity_scale);
     } else if (!right.empty()) {
-      const cv::Mat r = horopter::detail::read_grey(right, "binocular_view");
-      if (r.size() != img.size()) throw InvalidArgument("binocular_view: the left and right images differ in size", right);
+      const cv::Mat r = horopter::detail::read_grey(right, "horopter visual-space");
+      if (r.size() != img.size()) throw InvalidArgument("horopter visual-space: the left and right images differ in size", right);
       auto sgbm = cv::StereoSGBM::create(0, num_disp, block, 8 * block * block, 32 * block * block, 1, 63, 10, 100, 2,
                                          cv::StereoSGBM::MODE_SGBM);
       cv::Mat d16;
       sgbm->compute(img, r, d16);
       d16.convertTo(disp, CV_32F, 1.0 / 16.0);
     } else {
-      throw InvalidArgument("binocular_view: give --disparity or --right");
+      throw InvalidArgument("horopter visual-space: give --disparity or --right");
     }
-    if (disp.size() != img.size()) throw InvalidArgument("binocular_view: the disparity map and the image differ in size");
+    if (disp.size() != img.size()) throw InvalidArgument("horopter visual-space: the disparity map and the image differ in size");
     std::filesystem::create_directories(out);
     const std::filesystem::path dir(out);
 
-    // 1. cortical image: wedge–dipole model (V1), both hemifields side by side
-    const Hemifields<WedgeDipoleMap<>> map{{{0.3, 0.35, 0.3, 1}, {40.0, 2.0, 0.6 * std::max(img.cols, img.rows)}}};
-    const cv::Point2d fovea((img.cols - 1) / 2.0, (img.rows - 1) / 2.0);
-    const auto win =
-        RetinotopicRemap::fit_window([map](std::complex<double> z) { return map.forward(z); }, img.size(), fovea);
-    // the window is much wider than tall (V1 compresses the angle): shown stretched vertically
-    const int cw = 640, chh = 320;
-    const RetinotopicRemap remap = RetinotopicRemap::of(map, img.size(), fovea, cv::Size(cw, chh), win);
-    write_image_atomic((dir / "cortical.png").string(), remap.to_cortical(img));
-
-    // 2. points, binocular coordinates, voxel grid
+    // 1. points, binocular coordinates, voxel grid
     const DisparityPoints pts = points_from_disparity(disp, cam.Q());
     const StereoRig rig = cam.rig();
     const BinocularFrame frame(rig);
@@ -202,7 +193,7 @@ int main(int argc, char** argv) {
     LogPolarGrid grid(spec);
     grid.add(b, st);
 
-    // 3. cyclopean view (rectified rig: parallel axes, so the fixation circle is optional)
+    // 2. cyclopean view (rectified rig: parallel axes, so the fixation circle is optional)
     CyclopeanOptions o;
     o.width = 900;
     o.height = 700;
@@ -214,12 +205,11 @@ int main(int argc, char** argv) {
     const CyclopeanView view = render_cyclopean(rig, sub, o);
     write_image_atomic((dir / "cyclopean.png").string(), view.image);
 
-    // 4. summary
+    // 3. summary
     nlohmann::json j;
     j["image"] = {{"width", img.cols}, {"height", img.rows}};
     j["camera"] = {{"focal", cam.focal}, {"cx", cam.cx}, {"cy", cam.cy}, {"baseline", cam.baseline}, {"doffs", cam.doffs}};
     j["pixels"] = {{"valid_disparity", pts.points.size()}, {"invalid_disparity", pts.invalid}, {"binocular_ok", ok}};
-    j["cortical"] = {{"width", cw}, {"height", chh}, {"window", {win.u_min, win.u_max, win.v_min, win.v_max}}};
     j["grid"] = {{"sigma", {spec.sigma.min, spec.sigma.max, spec.sigma.n}},
                  {"tau", {spec.tau.min, spec.tau.max, spec.tau.n}},
                  {"kappa", {spec.kappa.min, spec.kappa.max, spec.kappa.n}},
@@ -241,8 +231,8 @@ int main(int argc, char** argv) {
     j["grid"]["top_cells"] = top;
     j["cyclopean"] = {{"drawn", view.drawn}, {"skipped", view.skipped}, {"sigma_range", {view.sigma_min, view.sigma_max}}};
     write_text_atomic(dir / "voxels.json", j.dump(2) + "\n");
-    std::cout << "binocular_view: " << pts.points.size() << " points, " << grid.occupied() << " occupied voxels of "
-              << grid.cells() << "; wrote " << (dir / "cortical.png").string() << ", cyclopean.png, voxels.json\n";
+    std::cout << "horopter visual-space: " << pts.points.size() << " points, " << grid.occupied() << " occupied voxels of "
+              << grid.cells() << "; wrote " << (dir / "cyclopean.png").string() << ", voxels.json\n";
     return 0;
   });
 }

@@ -1,18 +1,18 @@
-// stereo_landmarks: the stereo pipeline of Sec. 4.3 on real image pairs.
+// horopter stereo: the stereo pipeline of Sec. 4.3 on real image pairs.
 //
-//   stereo_landmarks calibrate --pairs DIR [--board 9x6] [--square 0.025]
+//   horopter stereo calibrate --pairs DIR [--board 9x6] [--square 0.025]
 //       [--left-names 'left*'] [--right-names 'right*'] [--max-rms 5] --out calib.yml
 //       chessboard calibration from DIR/left*.{jpg,png} + DIR/right*.{jpg,png}
 //       (MRPT-style names: --left-names '*_left' --right-names '*_right');
 //       paired by sorted name; an RMS above 2 px is a warning, above --max-rms
 //       an error (nothing written: mis-paired images give tens of pixels)
-//   stereo_landmarks match --calib calib.yml (--left L --right R | --left-dir DL --right-dir DR)
+//   horopter stereo match --calib calib.yml (--left L --right R | --left-dir DL --right-dir DR)
 //       [--roi x,y,w,h] [--points canny|corners] [--preset paper|middlebury] [--dmin 0 --dmax 63]
 //       [--window 11] [--sigma 0.5] [--share 0.9] --out DIR
 //       per pair: <stem>_matches.csv, <stem>_cloud.ply (per-point covariance trace),
 //       <stem>_disparity.png; the landmark's centre of gravity, covering sphere and
 //       plane on stdout. Every file is written to a temporary name and renamed.
-//   stereo_landmarks --print-config [subcommand options]   the options as JSON (for --config FILE)
+//   horopter stereo --print-config [subcommand options]   the options as JSON (for --config FILE)
 // The options: their defaults, then the --config file, then the command line
 // (--preset replaces the whole matcher, the matcher flags then change it).
 #include <algorithm>
@@ -35,6 +35,7 @@
 #include "horopter/detail/program_main.hpp"
 #include "horopter/error.hpp"
 #include "horopter/stereo.hpp"
+#include "programs.hpp"
 
 namespace fs = std::filesystem;
 using namespace horopter::stereo;
@@ -66,7 +67,7 @@ bool glob_match(const std::string& pattern, const std::string& name) {
 /// extension matches `stem_pattern` ("" or "*": every image), sorted by name.
 std::vector<fs::path> images_matching(const fs::path& dir, const std::string& stem_pattern) {
   std::vector<fs::path> out;
-  if (!fs::is_directory(dir)) throw horopter::IoError("stereo_landmarks: not a folder", dir.string());
+  if (!fs::is_directory(dir)) throw horopter::IoError("horopter stereo: not a folder", dir.string());
   for (const auto& e : fs::directory_iterator(dir)) {
     std::string ext = e.path().extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
@@ -84,7 +85,7 @@ void write_atomic(const fs::path& file, const std::string& text) {
 
 void write_png_atomic(const fs::path& file, const cv::Mat& img) {
   std::vector<uchar> buf;
-  if (!cv::imencode(".png", img, buf)) throw horopter::IoError("stereo_landmarks: cannot encode the image", file.string());
+  if (!cv::imencode(".png", img, buf)) throw horopter::IoError("horopter stereo: cannot encode the image", file.string());
   horopter::detail::write_stream_atomically(
       file, [&](std::ostream& o) { o.write(reinterpret_cast<const char*>(buf.data()), static_cast<std::streamsize>(buf.size())); },
       true);
@@ -96,7 +97,7 @@ cv::Rect parse_roi(const std::string& s, cv::Size size) {
   char c1, c2, c3;
   std::istringstream in(s);
   if (!(in >> x >> c1 >> y >> c2 >> w >> c3 >> h) || c1 != ',' || c2 != ',' || c3 != ',')
-    throw horopter::InvalidArgument("stereo_landmarks: --roi must be x,y,w,h", {}, s);
+    throw horopter::InvalidArgument("horopter stereo: --roi must be x,y,w,h", {}, s);
   return {x, y, w, h};
 }
 
@@ -150,22 +151,22 @@ void visit_fields(P& p, V&& v) {
 int run_calibrate(const fs::path& dir, const CalibrateOptions& o, const fs::path& out) {
   int bw = 0, bh = 0;
   if (std::sscanf(o.board.c_str(), "%dx%d", &bw, &bh) != 2)
-    throw horopter::InvalidArgument("stereo_landmarks: --board must be WxH", {}, o.board);
+    throw horopter::InvalidArgument("horopter stereo: --board must be WxH", {}, o.board);
   const ChessboardOptions co{{bw, bh}, o.square, 0.0};
   validate(co);  // before any folder is listed or image read
   if (!(o.max_rms > 0) || !std::isfinite(o.max_rms))
-    throw horopter::InvalidArgument("stereo_landmarks: max_rms must be finite and > 0", {}, std::to_string(o.max_rms));
+    throw horopter::InvalidArgument("horopter stereo: max_rms must be finite and > 0", {}, std::to_string(o.max_rms));
   if (o.left_names == o.right_names)
-    throw horopter::InvalidArgument("stereo_landmarks: left_names and right_names must differ", {}, o.left_names);
+    throw horopter::InvalidArgument("horopter stereo: left_names and right_names must differ", {}, o.left_names);
   const auto L = images_matching(dir, o.left_names), R = images_matching(dir, o.right_names);
   if (L.size() != R.size() || L.empty())
-    throw horopter::InvalidArgument("stereo_landmarks: the folder must hold as many left as right images (names '" + o.left_names +
+    throw horopter::InvalidArgument("horopter stereo: the folder must hold as many left as right images (names '" + o.left_names +
                                         "' and '" + o.right_names + "', without the extension)",
                                     dir.string(), std::to_string(L.size()) + " left, " + std::to_string(R.size()) + " right");
   std::vector<std::pair<fs::path, fs::path>> pairs;
   for (std::size_t i = 0; i < L.size(); ++i) {
     for (const auto& r : R)
-      if (r == L[i]) throw horopter::InvalidArgument("stereo_landmarks: an image matches both name patterns", r.string());
+      if (r == L[i]) throw horopter::InvalidArgument("horopter stereo: an image matches both name patterns", r.string());
     pairs.emplace_back(L[i], R[i]);
   }
   const auto c = calibrate_chessboard(pairs, co);
@@ -176,13 +177,13 @@ int run_calibrate(const fs::path& dir, const CalibrateOptions& o, const fs::path
   // (each camera calibrates well, the pairs disagree on R, T).
   if (!(c.rms <= o.max_rms)) {
     std::ostringstream m;
-    m << "stereo_landmarks: the stereo RMS reprojection error is above max_rms " << o.max_rms << " px (left alone "
+    m << "horopter stereo: the stereo RMS reprojection error is above max_rms " << o.max_rms << " px (left alone "
       << c.rms_left << " px, right alone " << c.rms_right
       << " px); are the left and right images paired by name? Nothing written";
     throw horopter::InvalidArgument(m.str(), dir.string(), std::to_string(c.rms));
   }
   if (c.rms > 2.0)
-    std::cerr << "stereo_landmarks: warning: the stereo RMS reprojection error is " << c.rms
+    std::cerr << "horopter stereo: warning: the stereo RMS reprojection error is " << c.rms
               << " px (above 2 px): check the board size, the pairing and the images\n";
   write_calibration(out, c.calib);
   std::cout << "wrote " << out.string() << "\n";
@@ -199,28 +200,28 @@ int run_match(const MatchFiles& io, const MatchOptions& o) {
   for (const auto& n : notes) std::cout << "note: " << n << "\n";
   std::vector<std::pair<fs::path, fs::path>> pairs;
   if (!io.left.empty() || !io.right.empty()) {
-    if (io.left.empty() || io.right.empty()) throw horopter::InvalidArgument("stereo_landmarks: give both --left and --right");
+    if (io.left.empty() || io.right.empty()) throw horopter::InvalidArgument("horopter stereo: give both --left and --right");
     pairs.emplace_back(io.left, io.right);
   } else {
     const auto L = images_matching(io.left_dir, ""), R = images_matching(io.right_dir, "");
     if (L.size() != R.size() || L.empty())
-      throw horopter::InvalidArgument("stereo_landmarks: --left-dir and --right-dir must hold the same number of images");
+      throw horopter::InvalidArgument("horopter stereo: --left-dir and --right-dir must hold the same number of images");
     for (std::size_t i = 0; i < L.size(); ++i) pairs.emplace_back(L[i], R[i]);
   }
   if (o.points != "canny" && o.points != "corners")
-    throw horopter::InvalidArgument("stereo_landmarks: points must be canny or corners", {}, o.points);
+    throw horopter::InvalidArgument("horopter stereo: points must be canny or corners", {}, o.points);
   validate(o.matcher);  // a bad matcher stops before anything is read or written
   // The landmark options too: they are used after the first pair's files are written.
   if (!(o.share > 0 && o.share <= 1))
-    throw horopter::InvalidArgument("stereo_landmarks: share must be in (0, 1]", {}, std::to_string(o.share));
+    throw horopter::InvalidArgument("horopter stereo: share must be in (0, 1]", {}, std::to_string(o.share));
   if (!(o.plane_threshold > 0) || !std::isfinite(o.plane_threshold))
-    throw horopter::InvalidArgument("stereo_landmarks: plane_threshold must be finite and > 0", {},
+    throw horopter::InvalidArgument("horopter stereo: plane_threshold must be finite and > 0", {},
                                     std::to_string(o.plane_threshold));
   if (!(o.sigma >= 0) || !std::isfinite(o.sigma))
-    throw horopter::InvalidArgument("stereo_landmarks: sigma must be finite and >= 0", {}, std::to_string(o.sigma));
+    throw horopter::InvalidArgument("horopter stereo: sigma must be finite and >= 0", {}, std::to_string(o.sigma));
   if (o.max_corners < 1)
-    throw horopter::InvalidArgument("stereo_landmarks: max_corners must be >= 1", {}, std::to_string(o.max_corners));
-  if (!fs::is_directory(io.out)) throw horopter::IoError("stereo_landmarks: the output folder does not exist", io.out.string());
+    throw horopter::InvalidArgument("horopter stereo: max_corners must be >= 1", {}, std::to_string(o.max_corners));
+  if (!fs::is_directory(io.out)) throw horopter::IoError("horopter stereo: the output folder does not exist", io.out.string());
   // Read every image first: a bad input stops before anything is written.
   std::vector<std::pair<cv::Mat, cv::Mat>> images;
   for (const auto& [l, r] : pairs) images.emplace_back(read_grey(l), read_grey(r));
@@ -236,11 +237,11 @@ int run_match(const MatchFiles& io, const MatchOptions& o) {
     std::cout << "note: dmax " << zp.d_max << " is beyond the image width; using " << calib.image_size->width - 1 << "\n";
     zp.d_max = calib.image_size->width - 1;
     if (zp.d_min > zp.d_max)
-      throw horopter::InvalidArgument("stereo_landmarks: dmin is beyond the image width", {}, std::to_string(zp.d_min));
+      throw horopter::InvalidArgument("horopter stereo: dmin is beyond the image width", {}, std::to_string(zp.d_min));
   }
   const cv::Rect roi = parse_roi(o.roi, *calib.image_size);
   if (roi.width <= 0 || roi.height <= 0 || (roi & cv::Rect(cv::Point(), *calib.image_size)) != roi)
-    throw horopter::InvalidArgument("stereo_landmarks: --roi is empty or not inside the image", {}, o.roi);
+    throw horopter::InvalidArgument("horopter stereo: --roi is empty or not inside the image", {}, o.roi);
   for (std::size_t k = 0; k < pairs.size(); ++k) {
     const auto [l, r] = rectify_pair(rect, images[k].first, images[k].second);
     const auto pts = o.points == "corners" ? shi_tomasi_corners(l, roi, {o.max_corners, 0.01, 5.0, 3}) : canny_points(l, roi);
@@ -258,7 +259,7 @@ int run_match(const MatchFiles& io, const MatchOptions& o) {
       csv << m.index << ',' << m.left.x << ',' << m.left.y << ',' << m.right.x << ',' << m.right.y << ',' << m.disparity << ','
           << m.score << ',' << t->X.x() << ',' << t->X.y() << ',' << t->X.z() << ',' << t->cov.trace() << '\n';
     }
-    ply << "ply\nformat ascii 1.0\ncomment horopter stereo_landmarks: rectified left camera frame, units of T\n"
+    ply << "ply\nformat ascii 1.0\ncomment horopter horopter stereo: rectified left camera frame, units of T\n"
         << "element vertex " << cloud.size() << "\nproperty float x\nproperty float y\nproperty float z\n"
         << "property float cov_trace\nend_header\n";
     for (std::size_t i = 0; i < cloud.size(); ++i)
@@ -287,7 +288,7 @@ int run_match(const MatchFiles& io, const MatchOptions& o) {
     // and piles the best scores at its bounds: say so (the output stays).
     const std::size_t tried = pts.size() - st.border - st.no_texture;
     if (tried >= 50 && (st.at_bound * 5 >= tried || matches.size() * 10 < tried))
-      std::cerr << "stereo_landmarks: warning: " << stem << ": " << st.at_bound << " of " << tried
+      std::cerr << "horopter stereo: warning: " << stem << ": " << st.at_bound << " of " << tried
                 << " textured points had their best score at a bound of the disparity range [" << zp.d_min << ", "
                 << zp.d_max << "] and " << matches.size() << " matched: the true disparities may lie outside it (--dmin, --dmax)\n";
     if (cloud.size() >= 3) {
@@ -304,14 +305,14 @@ int run_match(const MatchFiles& io, const MatchOptions& o) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+int horopter::programs::stereo(int argc, char** argv) {
   CLI::App app{"Horopter stereo: calibration, ZNCC matching, triangulation and landmark geometry (Sec. 4.3)"};
-  return horopter::detail::guarded_main<CLI::ParseError>("stereo_landmarks", app, [&]() -> int {
+  return horopter::detail::guarded_main<CLI::ParseError>(argv[0], app, [&]() -> int {
     // Defaults, then the --config file, then the command line.
     Options opt;
     if (const std::string f = horopter::detail::config_argument(argc, argv); !f.empty())
-      opt = horopter::detail::options_from_text<Options>(horopter::detail::read_text_file(f, "stereo_landmarks config"),
-                                                         "stereo_landmarks config", f);
+      opt = horopter::detail::options_from_text<Options>(horopter::detail::read_text_file(f, "horopter stereo config"),
+                                                         "horopter stereo config", f);
     std::string config, preset;
     bool print_config = false;
     app.add_option("--config", config, "options file (JSON, as --print-config writes it)");
@@ -362,12 +363,12 @@ int main(int argc, char** argv) {
     ZnccParams& zp = o.matcher;
     if (!preset.empty()) zp = ZnccParams::preset(preset);
     if (*o_window) {
-      if (window < 3 || window % 2 == 0) throw horopter::InvalidArgument("stereo_landmarks: --window must be odd and >= 3", {}, std::to_string(window));
+      if (window < 3 || window % 2 == 0) throw horopter::InvalidArgument("horopter stereo: --window must be odd and >= 3", {}, std::to_string(window));
       zp.half_window = window / 2;
     }
     if (*o_sub) {
       if (subpixel_window != 0 && (subpixel_window < 3 || subpixel_window % 2 == 0))
-        throw horopter::InvalidArgument("stereo_landmarks: --subpixel-window must be 0 or odd and >= 3", {},
+        throw horopter::InvalidArgument("horopter stereo: --subpixel-window must be 0 or odd and >= 3", {},
                                         std::to_string(subpixel_window));
       zp.subpixel_half_window = subpixel_window / 2;
     }
@@ -382,13 +383,13 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*cal) {
-      if (pairs_dir.empty() || calib_out.empty()) throw horopter::InvalidArgument("stereo_landmarks: calibrate needs --pairs and --out");
+      if (pairs_dir.empty() || calib_out.empty()) throw horopter::InvalidArgument("horopter stereo: calibrate needs --pairs and --out");
       return run_calibrate(pairs_dir, opt.calibrate, calib_out);
     }
     if (*mat) {
-      if (io.calib.empty() || io.out.empty()) throw horopter::InvalidArgument("stereo_landmarks: match needs --calib and --out");
+      if (io.calib.empty() || io.out.empty()) throw horopter::InvalidArgument("horopter stereo: match needs --calib and --out");
       return run_match(io, o);
     }
-    throw horopter::InvalidArgument("stereo_landmarks: give a subcommand (calibrate or match) or --print-config");
+    throw horopter::InvalidArgument("horopter stereo: give a subcommand (calibrate or match) or --print-config");
   });
 }

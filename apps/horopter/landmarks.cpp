@@ -1,27 +1,29 @@
-// cascade_tool: Horopter's Viola–Jones cascade trainer (OpenCV 4 ships no
+// horopter landmarks: Horopter's Viola–Jones cascade trainer (OpenCV 4 ships no
 // opencv_createsamples / opencv_traincascade). The cascades it writes are
 // OpenCV cascade XML files that cv::CascadeClassifier loads.
 //
-//   cascade_tool create-samples --landmark IMG --backgrounds DIR --count N --out DIR
+//   horopter landmarks create-samples --landmark IMG --backgrounds DIR --count N --out DIR
 //       [--width 24 --height 24 --seed 1 --max-tilt 20 --max-roll 10 --noise 4 ...]
 //       N samples DIR/000000.png ...: the landmark warped, lit and composited over backgrounds
-//   cascade_tool train --positives DIR --backgrounds DIR [--negatives DIR] --out cascade.xml
+//   horopter landmarks train --positives DIR --backgrounds DIR [--negatives DIR] --out cascade.xml
 //       [--feature haar|lbp --mode basic|core|all --width 24 --height 24 --stages 10
 //        --min-hit-rate 0.995 --max-false-alarm 0.5 --weight-trim-rate 0.95 --max-weak-count 100
 //        --negatives-per-stage 0 --max-features 0 --seed 1 --threads 0 --resize --mirror]
 //       per stage: weak classifiers, positives, negatives, hit rate, false alarms, time;
 //       the XML is rewritten after every stage (an interrupted run keeps its stages)
-//   cascade_tool evaluate --cascade cascade.xml --positives DIR --negatives DIR [--resize] [--stages N]
+//   horopter landmarks evaluate --cascade cascade.xml --positives DIR --negatives DIR [--resize] [--stages N]
 //       window-level hit rate and false-alarm rate, by Horopter's evaluator and by
 //       cv::CascadeClassifier (detectMultiScale at the window size), and their agreement
-//   cascade_tool detect --cascade cascade.xml --image IMG [--out annotated.png]
+//   horopter landmarks detect --cascade cascade.xml --image IMG [--out annotated.png]
 //       [--scale-factor 1.1 --min-neighbors 3 --min-size 0]   cv::CascadeClassifier::detectMultiScale
 //       [--windows-out DIR]   also every box, resized (bilinear) to the cascade's window, as
 //       DIR/<image name>_<k>.png: with --min-neighbors 0 on images without the landmark these are
 //       its hard negatives (false alarms) for a further training's --negatives
+//   horopter landmarks locate --calib calib.yml --left-dir DL --right-dir DR --out landmarks.csv ...
+//       the landmarks in 3D on a folder of stereo pairs (landmarks_locate.cpp)
 // Images are read as 8-bit grey (*.png, *.jpg, *.jpeg, *.pgm, *.bmp, sorted by name).
 // Errors (missing or malformed files, an empty training set, samples that do
-// not have the window's size) print one line "error: ..." and exit with 1.
+// not have the window's size) print one line "horopter landmarks: error: ..." and exit with 1.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -46,6 +48,8 @@
 #include "horopter/recognition/cascade_samples.hpp"
 #include "horopter/recognition/cascade_trainer.hpp"
 #include "horopter/recognition/cascade_xml.hpp"
+#include "landmarks_locate.hpp"
+#include "programs.hpp"
 
 namespace fs = std::filesystem;
 using namespace horopter::recognition;
@@ -54,7 +58,7 @@ namespace {
 
 std::vector<fs::path> image_files(const fs::path& dir, const std::string& what) {
   std::error_code ec;
-  if (!fs::is_directory(dir, ec)) throw horopter::IoError("cascade_tool: the " + what + " folder does not exist", dir.string());
+  if (!fs::is_directory(dir, ec)) throw horopter::IoError("horopter landmarks: the " + what + " folder does not exist", dir.string());
   std::vector<fs::path> out;
   for (const auto& e : fs::directory_iterator(dir)) {
     std::string ext = e.path().extension().string();
@@ -65,13 +69,13 @@ std::vector<fs::path> image_files(const fs::path& dir, const std::string& what) 
       out.push_back(e.path());
   }
   std::sort(out.begin(), out.end());
-  if (out.empty()) throw horopter::InvalidArgument("cascade_tool: the " + what + " folder holds no image", dir.string());
+  if (out.empty()) throw horopter::InvalidArgument("horopter landmarks: the " + what + " folder holds no image", dir.string());
   return out;
 }
 
 std::vector<cv::Mat> read_images(const fs::path& dir, const std::string& what) {
   std::vector<cv::Mat> out;
-  for (const auto& f : image_files(dir, what)) out.push_back(horopter::detail::read_grey(f, "cascade_tool"));
+  for (const auto& f : image_files(dir, what)) out.push_back(horopter::detail::read_grey(f, "horopter landmarks"));
   return out;
 }
 
@@ -79,10 +83,10 @@ std::vector<cv::Mat> read_images(const fs::path& dir, const std::string& what) {
 std::vector<cv::Mat> read_windows(const fs::path& dir, const std::string& what, cv::Size window, bool resize) {
   std::vector<cv::Mat> out;
   for (const auto& f : image_files(dir, what)) {
-    cv::Mat g = horopter::detail::read_grey(f, "cascade_tool");
+    cv::Mat g = horopter::detail::read_grey(f, "horopter landmarks");
     if (g.size() != window) {
       if (!resize)
-        throw horopter::InvalidArgument("cascade_tool: a " + what + " sample does not have the window size " +
+        throw horopter::InvalidArgument("horopter landmarks: a " + what + " sample does not have the window size " +
                                             std::to_string(window.width) + "x" + std::to_string(window.height) +
                                             " (use --resize, or --width/--height)",
                                         f.string(), std::to_string(g.cols) + "x" + std::to_string(g.rows));
@@ -97,7 +101,7 @@ std::vector<cv::Mat> read_windows(const fs::path& dir, const std::string& what, 
 
 void write_png(const fs::path& file, const cv::Mat& img) {
   std::vector<uchar> buf;
-  if (!cv::imencode(".png", img, buf)) throw horopter::IoError("cascade_tool: cannot encode the image", file.string());
+  if (!cv::imencode(".png", img, buf)) throw horopter::IoError("horopter landmarks: cannot encode the image", file.string());
   horopter::detail::write_stream_atomically(
       file, [&](std::ostream& o) { o.write(reinterpret_cast<const char*>(buf.data()), static_cast<std::streamsize>(buf.size())); },
       true);
@@ -105,13 +109,13 @@ void write_png(const fs::path& file, const cv::Mat& img) {
 
 void require_dir(const fs::path& dir) {
   std::error_code ec;
-  if (!fs::is_directory(dir, ec)) throw horopter::IoError("cascade_tool: the output folder does not exist", dir.string());
+  if (!fs::is_directory(dir, ec)) throw horopter::IoError("horopter landmarks: the output folder does not exist", dir.string());
 }
 
 cv::CascadeClassifier load_opencv(const fs::path& file) {
   (void)read_cascade_xml(file);  // clear errors for missing or malformed files
   cv::CascadeClassifier cc;
-  if (!cc.load(file.string())) throw horopter::IoError("cascade_tool: cv::CascadeClassifier cannot load the cascade", file.string());
+  if (!cc.load(file.string())) throw horopter::IoError("horopter landmarks: cv::CascadeClassifier cannot load the cascade", file.string());
   return cc;
 }
 
@@ -123,10 +127,10 @@ bool opencv_accepts(cv::CascadeClassifier& cc, const cv::Mat& w) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  CLI::App app{"Viola-Jones cascade trainer writing OpenCV cascade XML"};
+int horopter::programs::landmarks(int argc, char** argv) {
+  CLI::App app{"Viola-Jones landmarks: cascade samples, training (OpenCV cascade XML), evaluation, detection, 3D landmarks"};
   app.require_subcommand(1, 1);
-  return horopter::detail::guarded_main<CLI::ParseError>("cascade_tool", app, [&]() -> int {
+  return horopter::detail::guarded_main<CLI::ParseError>(argv[0], app, [&]() -> int {
     // create-samples
     auto* cs = app.add_subcommand("create-samples", "Positive samples from one landmark image over background images");
     fs::path landmark, backgrounds, samples_out;
@@ -201,12 +205,17 @@ int main(int argc, char** argv) {
     de->add_option("--min-neighbors", min_neighbors, "Grouping threshold")->capture_default_str();
     de->add_option("--min-size", min_size, "Smallest object width (px)")->capture_default_str();
 
+    // locate: 3D landmarks of a folder of stereo pairs (landmarks_locate.cpp)
+    horopter::cli::LocateCommand locate;
+    auto* lo = horopter::cli::add_locate_subcommand(app, locate);
+
     app.parse(argc, argv);
     cv::ocl::setUseOpenCL(false);
 
+    if (*lo) return horopter::cli::run_locate(locate);
     if (*cs) {
       require_dir(samples_out);
-      const cv::Mat lm = horopter::detail::read_grey(landmark, "cascade_tool");
+      const cv::Mat lm = horopter::detail::read_grey(landmark, "horopter landmarks");
       const auto samples = synthesize_positives(lm, read_images(backgrounds, "backgrounds"), count, so);
       for (std::size_t i = 0; i < samples.size(); ++i) {
         char name[32];
@@ -218,14 +227,14 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*tr) {
-      if (threads < 0) throw horopter::InvalidArgument("cascade_tool: --threads must be >= 0", {}, std::to_string(threads));
+      if (threads < 0) throw horopter::InvalidArgument("horopter landmarks: --threads must be >= 0", {}, std::to_string(threads));
       if (threads > 0) cv::setNumThreads(threads);
       if (train_bg.empty() && ready_negs.empty())
-        throw horopter::InvalidArgument("cascade_tool: train needs --backgrounds and/or --negatives");
+        throw horopter::InvalidArgument("horopter landmarks: train needs --backgrounds and/or --negatives");
       to.type = feature == "lbp" ? CascadeFeatureType::Lbp : CascadeFeatureType::Haar;
       to.haar_mode = mode == "all" ? HaarMode::All : mode == "core" ? HaarMode::Core : HaarMode::Basic;
       if (to.window.width < 3 || to.window.height < 3)
-        throw horopter::InvalidArgument("cascade_tool: the window must be at least 3x3", {},
+        throw horopter::InvalidArgument("horopter landmarks: the window must be at least 3x3", {},
                                         std::to_string(to.window.width) + "x" + std::to_string(to.window.height));
       auto pos = read_windows(positives, "positives", to.window, resize);
       if (mirror) {
@@ -264,14 +273,14 @@ int main(int argc, char** argv) {
     if (*ev) {
       CascadeModel m = read_cascade_xml(cascade_in);
       if (eval_stages < 0 || eval_stages > static_cast<int>(m.stages.size()))
-        throw horopter::InvalidArgument("cascade_tool: --stages must be in [0, " + std::to_string(m.stages.size()) + "]", {},
+        throw horopter::InvalidArgument("horopter landmarks: --stages must be in [0, " + std::to_string(m.stages.size()) + "]", {},
                                         std::to_string(eval_stages));
       fs::path cascade_file = cascade_in;
       fs::path tmp;
       if (eval_stages > 0 && eval_stages < static_cast<int>(m.stages.size())) {
         // OpenCV reads the first N stages from a file of its own
         m.stages.resize(static_cast<std::size_t>(eval_stages));
-        tmp = fs::temp_directory_path() / ("cascade_tool_" + std::to_string(::getpid()) + ".xml");
+        tmp = fs::temp_directory_path() / ("horopter_landmarks_" + std::to_string(::getpid()) + ".xml");
         write_cascade_xml(m, tmp);
         cascade_file = tmp;
       }
@@ -299,10 +308,10 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*de) {
-      if (!(scale_factor > 1.0)) throw horopter::InvalidArgument("cascade_tool: --scale-factor must be > 1", {}, std::to_string(scale_factor));
+      if (!(scale_factor > 1.0)) throw horopter::InvalidArgument("horopter landmarks: --scale-factor must be > 1", {}, std::to_string(scale_factor));
       if (!det_windows.empty()) require_dir(det_windows);
       cv::CascadeClassifier cc = load_opencv(det_cascade);
-      const cv::Mat img = horopter::detail::read_grey(det_image, "cascade_tool");
+      const cv::Mat img = horopter::detail::read_grey(det_image, "horopter landmarks");
       std::vector<cv::Rect> found;
       cc.detectMultiScale(img, found, scale_factor, min_neighbors, 0, cv::Size(min_size, min_size));
       std::cout << found.size() << " detections\n";

@@ -1,10 +1,10 @@
-// recognize: view-based object recognition by Gabor jets (the second
-// paper's Secs. 3-5; docs/recognition.md, "The recognize program").
+// horopter recognize: view-based object recognition by Gabor jets (the second
+// paper's Secs. 3-5; docs/recognition.md, "The horopter recognize program").
 //
-//   recognize train --data DIR --model OUT.yml.gz [--classifier svm|nnc]
+//   horopter recognize train --data DIR --model OUT.yml.gz [--classifier svm|nnc]
 //       [--width 160 --height 120] [--frequencies wiskott|paper_literal] [--high-frequency drop|clamp]
 //       [--rho 4 --c 10 | --cross-validate [--folds 4]] [--test DIR]
-//   recognize test --model MODEL --data DIR [--predictions OUT.csv]
+//   horopter recognize test --model MODEL --data DIR [--predictions OUT.csv]
 //
 // DIR holds one sub-folder per class (its name is the class name) of object
 // windows (PNG/JPEG, any size: resized to the model's window with
@@ -35,6 +35,7 @@
 #include "horopter/error.hpp"
 #include "horopter/recognition/jet_classifier.hpp"
 #include "horopter/recognition/jet_evaluation.hpp"
+#include "programs.hpp"
 
 namespace fs = std::filesystem;
 using namespace horopter;
@@ -56,7 +57,7 @@ bool is_image(const fs::path& p) {
 
 /// The class folders of `dir` (sorted) and their images (name order).
 ImageSet scan(const fs::path& dir) {
-  if (!fs::is_directory(dir)) throw IoError("recognize: not a folder", dir.string());
+  if (!fs::is_directory(dir)) throw IoError("horopter recognize: not a folder", dir.string());
   ImageSet s;
   std::vector<fs::path> sub;
   for (const auto& e : fs::directory_iterator(dir))
@@ -74,7 +75,7 @@ ImageSet scan(const fs::path& dir) {
       s.labels.push_back(static_cast<int>(s.classes.size()) - 1);
     }
   }
-  if (s.classes.empty()) throw IoError("recognize: no class sub-folder with PNG/JPEG images", dir.string());
+  if (s.classes.empty()) throw IoError("horopter recognize: no class sub-folder with PNG/JPEG images", dir.string());
   return s;
 }
 
@@ -85,7 +86,7 @@ cv::Mat features_of(const ImageSet& s, const JetRecognizer& r, const char* what)
   const cv::Size size(r.layout().options.width, r.layout().options.height);
   for (std::size_t i = 0; i < s.files.size(); ++i) {
     const cv::Mat img = cv::imread(s.files[i].string(), cv::IMREAD_COLOR);
-    if (img.empty()) throw IoError("recognize: cannot read the image", s.files[i].string());
+    if (img.empty()) throw IoError("horopter recognize: cannot read the image", s.files[i].string());
     cv::Mat win;
     if (img.size() == size)
       win = img;
@@ -104,7 +105,7 @@ std::vector<int> labels_in(const ImageSet& test, const std::vector<std::string>&
   std::vector<int> map;
   for (const std::string& c : test.classes) {
     const auto it = std::find(classes.begin(), classes.end(), c);
-    if (it == classes.end()) throw IoError("recognize: a class folder the model does not know", dir.string(), c);
+    if (it == classes.end()) throw IoError("horopter recognize: a class folder the model does not know", dir.string(), c);
     map.push_back(static_cast<int>(it - classes.begin()));
   }
   std::vector<int> out;
@@ -140,13 +141,13 @@ std::vector<int> evaluate(const JetRecognizer& r, const ImageSet& test, const cv
 
 void check_writable(const fs::path& out) {
   const fs::path parent = out.parent_path().empty() ? fs::path(".") : out.parent_path();
-  if (!fs::is_directory(parent)) throw IoError("recognize: the output's folder does not exist", out.string());
-  if (fs::is_directory(out)) throw IoError("recognize: the output is a folder", out.string());
+  if (!fs::is_directory(parent)) throw IoError("horopter recognize: the output's folder does not exist", out.string());
+  if (fs::is_directory(out)) throw IoError("horopter recognize: the output is a folder", out.string());
 }
 
 }  // namespace
 
-int main(int argc, char** argv) {
+int horopter::programs::recognize(int argc, char** argv) {
   CLI::App app{"object recognition by Gabor jets: jet-kernel SVM or nearest neighbour (folders of object windows)"};
   app.require_subcommand(1, 1);
   auto* tr = app.add_subcommand("train", "Train a model on DIR (one sub-folder per class)");
@@ -176,7 +177,7 @@ int main(int argc, char** argv) {
   te->add_option("--model", model_path, "Model file")->required();
   te->add_option("--data", data, "Test folder (one sub-folder per class)")->required();
   te->add_option("--predictions", predictions, "CSV of file,true,predicted to write");
-  return horopter::detail::guarded_main<CLI::ParseError>("recognize", app, [&]() -> int {
+  return horopter::detail::guarded_main<CLI::ParseError>(argv[0], app, [&]() -> int {
     app.parse(argc, argv);
     if (tr->parsed()) {
       opt.frequency_set = frequencies == "wiskott" ? GaborFrequencies::wiskott : GaborFrequencies::paper_literal;
@@ -184,7 +185,7 @@ int main(int argc, char** argv) {
       // every input first: the layout, the folders, every image; then the output's folder
       JetRecognizer probe(opt, JetClassifierKind::nnc, svm);
       const ImageSet train = scan(data);
-      if (train.classes.size() < 2) throw IoError("recognize: at least two class folders are needed", data.string());
+      if (train.classes.size() < 2) throw IoError("horopter recognize: at least two class folders are needed", data.string());
       std::optional<ImageSet> test;
       if (!test_dir.empty()) test = scan(test_dir);
       check_writable(model_path);

@@ -1,12 +1,12 @@
-// slam_run: runs the stereo EKF SLAM front end (horopter::slam::StereoSlam)
-// on a stereo sequence folder as written by sim_render (horopter::slam::
+// horopter slam: runs the stereo EKF SLAM front end (horopter::slam::StereoSlam)
+// on a stereo sequence folder as written by horopter sim (horopter::slam::
 // SequenceFolder: left/, right/, calib.yml, optional head_T_left/right.txt,
 // groundtruth.txt, joints.csv).
 //
-//   slam_run --sequence DIR --out OUT [--config FILE] [--variant V] [--frames N]
+//   horopter slam --sequence DIR --out OUT [--config FILE] [--variant V] [--frames N]
 //            [--max-features N] [--sigma-accel A] [--sigma-alpha A]
-//            [--landmarks CASCADE] [--landmark-every K]
-//   slam_run --print-config [options]      the options as JSON (for --config)
+//            [--landmarks CASCADE] [--landmark-every K] [--quiet]
+//   horopter slam --print-config [options]      the options as JSON (for --config)
 //
 // The options are horopter::slam::SlamOptions: their defaults, then the
 // --config file, then the command-line options. Writes OUT/trajectory.tum,
@@ -23,13 +23,16 @@
 // is read or written (a missing or malformed one is an error, nothing
 // written), and OUT/landmarks.csv holds the landmarks mapped (the map file
 // holds them too), OUT/landmark_frames.csv what the stage did per frame.
+#include "horopter/detail/frame_count.hpp"
 #include "horopter/detail/json.hpp"
 #include "horopter/detail/program_main.hpp"
 #include "horopter/error.hpp"
-#ifdef HOROPTER_SLAM_RUN_LANDMARKS
+#ifdef HOROPTER_HAVE_RECOGNITION
 #include "horopter/recognition/landmark_sensor.hpp"
 #endif
 #include "horopter/slam.hpp"
+#include "programs.hpp"
+#include "progress.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -53,7 +56,7 @@ struct Command {
   SlamOptions options;
   std::string sequence, out;
   long max_frames = -1;
-  bool print_config = false;
+  bool print_config = false, quiet = false;
 };
 
 /// Defaults, then the --config file, then the command line.
@@ -74,9 +77,9 @@ Command parse_command_line(int argc, char** argv, CLI::App& app) {
   app.add_option("--landmarks", c.options.front_end.landmarks.cascade,
                  "landmark cascade (file, or a name such as poster_long_tour): the Viola-Jones landmark stage");
   app.add_option("--landmark-every", c.options.front_end.landmarks.every, "detect landmarks on every k-th frame");
+  app.add_flag("--quiet", c.quiet, "no progress output (frames done, rate, ETA on stderr)");
   app.parse(argc, argv);
-  if (c.max_frames == 0 || c.max_frames < -1)  // 0 ran no frame and wrote empty outputs
-    throw horopter::InvalidArgument("slam_run: --frames must be >= 1 (or -1: all)", {}, std::to_string(c.max_frames));
+  horopter::detail::check_frame_count(c.max_frames, "horopter slam: --frames");
   c.options.filter.variant = variant_from_string(variant);
   validate(c.options);
   return c;
@@ -103,10 +106,10 @@ Start start_of(const SequenceFolder& seq) {
 /// the sequence is read or anything is written.
 std::shared_ptr<LandmarkSensor> landmark_sensor(const SlamOptions& options) {
   if (options.front_end.landmarks.cascade.empty()) return nullptr;
-#ifdef HOROPTER_SLAM_RUN_LANDMARKS
+#ifdef HOROPTER_HAVE_RECOGNITION
   return std::make_shared<horopter::recognition::CascadeLandmarkSensor>(options.front_end.landmarks);
 #else
-  throw horopter::InvalidArgument("slam_run: built without the recognition module: no landmark stage",
+  throw horopter::InvalidArgument("horopter slam: built without the recognition module: no landmark stage",
                                   {}, options.front_end.landmarks.cascade);
 #endif
 }
@@ -122,7 +125,8 @@ struct LandmarkLog {
 };
 
 RunLog run(const SequenceFolder& seq, const SlamOptions& options, const std::shared_ptr<LandmarkSensor>& sensor,
-           const Start& start, long frames, std::unique_ptr<StereoSlam>& slam, LandmarkLog& landmarks) {
+           const Start& start, long frames, std::unique_ptr<StereoSlam>& slam, LandmarkLog& landmarks,
+           horopter::cli::Progress& progress) {
   RunLog log;
   if (sensor)
     slam = std::make_unique<StereoSlam>(seq.calibration(), options, start.head, options.initial.covariance(), sensor);
@@ -139,7 +143,9 @@ RunLog run(const SequenceFolder& seq, const SlamOptions& options, const std::sha
       landmarks.rows.push_back({i, rep.landmarks});
     }
     log.add(*slam, f.time, rep);
+    progress.step();
   }
+  progress.finish();
   return log;
 }
 
@@ -157,7 +163,7 @@ void write_landmarks(const fs::path& out, const StereoEkf& ekf, const LandmarkLo
       << ',' << n.y() << ',' << n.z() << ',' << std::sqrt(P(0, 0)) << ',' << std::sqrt(P(1, 1)) << ','
       << std::sqrt(P(2, 2)) << ',' << l.times_matched << ',' << l.last_matched << '\n';
   }
-  if (!m) throw horopter::IoError("slam_run: cannot write landmarks.csv", (out / "landmarks.csv").string());
+  if (!m) throw horopter::IoError("horopter slam: cannot write landmarks.csv", (out / "landmarks.csv").string());
   std::ofstream f(out / "landmark_frames.csv");
   f << "frame,ran,detections,pairs,failed,observations,invalid,accepted,added,rejected,lost,relocalised,fix_landmarks\n";
   for (const LandmarkLog::Row& r : log.rows) {
@@ -167,7 +173,7 @@ void write_landmarks(const fs::path& out, const StereoEkf& ekf, const LandmarkLo
       << s.update.rejected << ',' << int(s.lost) << ',' << int(s.relocalised) << ','
       << (s.relocalised && s.fix ? s.fix->matched : 0) << '\n';
   }
-  if (!f) throw horopter::IoError("slam_run: cannot write landmark_frames.csv", (out / "landmark_frames.csv").string());
+  if (!f) throw horopter::IoError("horopter slam: cannot write landmark_frames.csv", (out / "landmark_frames.csv").string());
 }
 
 void write_outputs(const fs::path& out, const RunLog& log, const StereoEkf& ekf, const SequenceFolder& seq,
@@ -242,22 +248,23 @@ void evaluate(const fs::path& out, const RunLog& log, const SequenceFolder& seq)
 
 }  // namespace
 
-int main(int argc, char** argv) {
+int horopter::programs::slam(int argc, char** argv) {
   CLI::App app{"stereo EKF SLAM (horopter::slam) on a stereo image sequence folder"};
-  return horopter::detail::guarded_main<CLI::ParseError>("slam_run", app, [&]() -> int {
+  return horopter::detail::guarded_main<CLI::ParseError>(argv[0], app, [&]() -> int {
     const Command c = parse_command_line(argc, argv, app);
     if (c.print_config) {
       std::cout << to_json(c.options);
       return 0;
     }
-    if (c.sequence.empty() || c.out.empty()) throw horopter::InvalidArgument("slam_run: give --sequence and --out");
+    if (c.sequence.empty() || c.out.empty()) throw horopter::InvalidArgument("horopter slam: give --sequence and --out");
     const std::shared_ptr<LandmarkSensor> sensor = landmark_sensor(c.options);
     const SequenceFolder seq(c.sequence);
     const long frames = c.max_frames > 0 ? std::min(c.max_frames, seq.size()) : seq.size();
     const Start start = start_of(seq);
     std::unique_ptr<StereoSlam> slam;
     LandmarkLog landmarks;
-    const RunLog log = run(seq, c.options, sensor, start, frames, slam, landmarks);
+    horopter::cli::Progress progress(argv[0], frames, "frames", c.quiet, std::cerr);
+    const RunLog log = run(seq, c.options, sensor, start, frames, slam, landmarks, progress);
     write_outputs(c.out, log, slam->filter(), seq, start);
     if (sensor) {
       write_landmarks(c.out, slam->filter(), landmarks);

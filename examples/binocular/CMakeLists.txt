@@ -1,5 +1,0 @@
-find_package(CLI11 CONFIG REQUIRED)
-find_package(nlohmann_json 3 REQUIRED)
-add_executable(binocular_view binocular_view.cpp)
-target_link_libraries(binocular_view PRIVATE horopter::binocular CLI11::CLI11 nlohmann_json::nlohmann_json)
-horopter_target_warnings(binocular_view)
