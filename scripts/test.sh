@@ -33,8 +33,7 @@ elif [ "${1:-}" = "--valgrind" ]; then
   dir="$HOROPTER_ROOT/build-valgrind"
   horopter_configure "$dir" -DHOROPTER_VALGRIND=ON -DHOROPTER_NATIVE_ARCH=OFF -DCMAKE_BUILD_TYPE=Debug \
     -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g" -DHOROPTER_BUILD_TESTS=ON -DHOROPTER_BUILD_BENCH=OFF -DHOROPTER_BUILD_EXAMPLES=ON -DHOROPTER_BUILD_PYTHON=OFF
-  horopter_build "$dir" cga_demo sim_render slam_run stereo_landmarks binocular_view foveation_loop sim_pursuit \
-    cascade_tool detect_landmarks poster_textures
+  horopter_build "$dir" cga_demo horopter foveation_loop sim_pursuit poster_textures
   ctest --test-dir "$dir" --output-on-failure --no-tests=error -L valgrind -j 2
 else
   dir="$HOROPTER_ROOT/build"

@@ -8,8 +8,9 @@
 //   horopter landmarks train --positives DIR --backgrounds DIR [--negatives DIR] --out cascade.xml
 //       [--feature haar|lbp --mode basic|core|all --width 24 --height 24 --stages 10
 //        --min-hit-rate 0.995 --max-false-alarm 0.5 --weight-trim-rate 0.95 --max-weak-count 100
-//        --negatives-per-stage 0 --max-features 0 --seed 1 --threads 0 --resize --mirror]
-//       per stage: weak classifiers, positives, negatives, hit rate, false alarms, time;
+//        --negatives-per-stage 0 --max-features 0 --seed 1 --threads 0 --resize --mirror --quiet]
+//       per stage: weak classifiers, positives, negatives, hit rate, false alarms, time
+//       (stdout); stages done, rate and ETA on stderr (not with --quiet);
 //       the XML is rewritten after every stage (an interrupted run keeps its stages)
 //   horopter landmarks evaluate --cascade cascade.xml --positives DIR --negatives DIR [--resize] [--stages N]
 //       window-level hit rate and false-alarm rate, by Horopter's evaluator and by
@@ -50,6 +51,7 @@
 #include "horopter/recognition/cascade_xml.hpp"
 #include "landmarks_locate.hpp"
 #include "programs.hpp"
+#include "progress.hpp"
 
 namespace fs = std::filesystem;
 using namespace horopter::recognition;
@@ -180,6 +182,8 @@ int horopter::programs::landmarks(int argc, char** argv) {
     tr->add_option("--threads", threads, "Threads (0: all cores)")->capture_default_str();
     tr->add_flag("--resize", resize, "Resize samples that do not have the window size");
     tr->add_flag("--mirror", mirror, "Also train on the positives mirrored left-right");
+    bool quiet = false;
+    tr->add_flag("--quiet", quiet, "No progress output (stages done, rate, ETA on stderr)");
 
     // evaluate
     auto* ev = app.add_subcommand("evaluate", "Window-level hit rate and false alarms of a cascade");
@@ -253,15 +257,20 @@ int horopter::programs::landmarks(int argc, char** argv) {
                 << to.stages << " stages, window " << to.window.width << "x" << to.window.height << ", " << pos.size()
                 << " positives, " << cv::getNumThreads() << " threads\n";
       std::cout << "stage  weak  positives  negatives  hit_rate  false_alarm  cum_hit_rate  neg_acceptance  features  seconds\n";
-      to.on_stage = [&cascade_out](const StageReport& r, const CascadeModel& so_far) {
+      // Progress on stderr: the ETA takes the stages so far as the measure
+      // (later stages take longer: their negatives are harder to find).
+      horopter::cli::Progress progress{std::string(argv[0]) + " train", to.stages, "stages", quiet, std::cerr};
+      to.on_stage = [&cascade_out, &progress](const StageReport& r, const CascadeModel& so_far) {
         std::printf("%5d  %4d  %9zu  %9zu  %8.4f  %11.4f  %12.4f  %14.3g  %8zu  %7.2f\n", r.stage, r.weak_count, r.positives,
                     r.negatives, r.hit_rate, r.false_alarm, r.cumulative_hit_rate, r.negative_acceptance, r.features, r.seconds);
         std::fflush(stdout);
         write_cascade_xml(so_far, cascade_out);  // the stages so far, complete or not at all
+        progress.step();
       };
       const auto t0 = std::chrono::steady_clock::now();
       const auto res = train_cascade(pos, negs, to);
       const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      progress.finish();
       if (res.positives_gated > 0)
         std::cout << "note: " << res.positives_gated << " positives are flat (std <= 10): OpenCV's Haar evaluator rejects them\n";
       if (!res.stopped_early.empty()) std::cout << "stopped after " << res.stages.size() << " stages: " << res.stopped_early << "\n";

@@ -7,7 +7,7 @@
 //   horopter recognize test --model MODEL --data DIR [--predictions OUT.csv]
 //
 // DIR holds one sub-folder per class (its name is the class name) of object
-// windows (PNG/JPEG, any size: resized to the model's window with
+// windows (PNG/JPEG/PGM, any size: resized to the model's window with
 // cv::INTER_AREA). The images of a class are taken in name order, which is
 // taken to be time order: --cross-validate chooses rho and C on the training
 // views by blocked folds (contiguous runs of each class). Every input is read
@@ -52,7 +52,7 @@ struct ImageSet {
 bool is_image(const fs::path& p) {
   std::string ext = p.extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return ext == ".png" || ext == ".jpg" || ext == ".jpeg";
+  return ext == ".png" || ext == ".jpg" || ext == ".jpeg" || ext == ".pgm";
 }
 
 /// The class folders of `dir` (sorted) and their images (name order).
@@ -75,7 +75,7 @@ ImageSet scan(const fs::path& dir) {
       s.labels.push_back(static_cast<int>(s.classes.size()) - 1);
     }
   }
-  if (s.classes.empty()) throw IoError("horopter recognize: no class sub-folder with PNG/JPEG images", dir.string());
+  if (s.classes.empty()) throw IoError("horopter recognize: no class sub-folder with PNG/JPEG/PGM images", dir.string());
   return s;
 }
 

@@ -3,7 +3,8 @@
 # --print-config and read back with --config FILE give the same run, with
 # byte-identical outputs.
 #   config_round_trip.sh <program> <build dir> <source dir> <data cache>
-# <program>: sim_render | slam_run | stereo_landmarks | binocular_view.
+# <program>: horopter_sim | horopter_slam | horopter_stereo | horopter_visual_space
+# (the horopter program's subcommands).
 # Exit 77 (skipped) when the real data a program needs is absent, unless
 # CI=true (then it fails).
 set -euo pipefail
@@ -42,9 +43,15 @@ idempotent() {
 }
 
 scene="$src/examples/sim/scenes/corridor_loop.json"
+hor="$build/apps/horopter/horopter"
+# The subcommands as commands (one word, for the "$bin" calls below).
+h_sim() { "$hor" sim "$@"; }
+h_slam() { "$hor" slam "$@"; }
+h_stereo() { "$hor" stereo "$@"; }
+h_visual_space() { "$hor" visual-space "$@"; }
 case "$prog" in
-  sim_render)
-    bin="$build/examples/sim/sim_render"
+  horopter_sim)
+    bin=h_sim
     args=(--frames 6 --step 5 --first 3 --depth pfm --seed 2)
     "$bin" --print-config "${args[@]}" >"$work/c.json"
     idempotent "$work/c.json" "$bin"
@@ -52,9 +59,9 @@ case "$prog" in
     "$bin" --scene "$scene" --out "$work/b" --config "$work/c.json" --quiet
     same "$work/a" "$work/b"
     ;;
-  slam_run)
-    "$build/examples/sim/sim_render" --scene "$scene" --out "$work/seq" --frames 30 --depth none --quiet
-    bin="$build/examples/slam/slam_run"
+  horopter_slam)
+    h_sim --scene "$scene" --out "$work/seq" --frames 30 --depth none --quiet
+    bin=h_slam
     # The defaults, and options changed on the command line.
     for args in "" "--variant motor --max-features 120 --sigma-accel 1.5"; do
       # shellcheck disable=SC2086
@@ -62,15 +69,15 @@ case "$prog" in
       idempotent "$work/c.json" "$bin"
       rm -rf "$work/a" "$work/b"
       # shellcheck disable=SC2086
-      "$bin" --sequence "$work/seq" --out "$work/a" $args >/dev/null
-      "$bin" --sequence "$work/seq" --out "$work/b" --config "$work/c.json" >/dev/null
+      "$bin" --sequence "$work/seq" --out "$work/a" $args --quiet >/dev/null
+      "$bin" --sequence "$work/seq" --out "$work/b" --config "$work/c.json" --quiet >/dev/null
       same "$work/a" "$work/b" timings.csv  # wall-clock times: the one output that differs between runs
     done
     ;;
-  stereo_landmarks)
+  horopter_stereo)
     d="$cache/stereo/chessboard"
     need "$d/left12.jpg"
-    bin="$build/examples/stereo/stereo_landmarks"
+    bin=h_stereo
     mkdir -p "$work/pairs" "$work/a" "$work/b"
     for i in 01 02 03 04 05 06; do cp "$d/left$i.jpg" "$d/right$i.jpg" "$work/pairs/"; done
     "$bin" calibrate --pairs "$work/pairs" --out "$work/calib.yml" >/dev/null
@@ -81,10 +88,10 @@ case "$prog" in
     "$bin" --config "$work/c.json" match --calib "$work/calib.yml" --left "$d/left12.jpg" --right "$d/right12.jpg" --out "$work/b" >/dev/null
     same "$work/a" "$work/b"
     ;;
-  binocular_view)
+  horopter_visual_space)
     d="$cache/binocular/aloe"
     need "$d/aloeGT.png"
-    bin="$build/examples/binocular/binocular_view"
+    bin=h_visual_space
     args=(--focal 3740 --baseline 0.16 --fixation-depth 8 --grid-bins 20)
     "$bin" --print-config "${args[@]}" >"$work/c.json"
     idempotent "$work/c.json" "$bin"
