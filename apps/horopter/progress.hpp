@@ -3,7 +3,7 @@
 /// Progress of a long run of the horopter program (sim, slam, landmarks
 /// train) on stderr: "<program>: 120/811 frames, 31.4 frames/s, ETA 22 s",
 /// at most one line per `interval` seconds (rewritten in place with '\r' on a
-/// terminal, one line each otherwise), and a final line
+/// terminal, twice a second; one line each otherwise, every 5 s), and a final line
 /// "<program>: 811 frames in 25.8 s (31.4 frames/s)". Silenced by --quiet
 /// (`quiet`: nothing is printed).
 
@@ -18,21 +18,22 @@
 
 namespace horopter::cli {
 
-/// "4.7 s", "3 min 20 s", "1 h 05 min": a duration for a person.
+/// "4.7 s", "24 s", "3 min 20 s", "1 h 05 min": a duration for a person.
 inline std::string human_seconds(double s) {
-  std::ostringstream o;
   if (!(s >= 0)) return "?";
-  if (s < 60) {
-    o.precision(s < 10 ? 2 : 3);
-    o << s << " s";
+  char b[48];
+  if (s < 10) {
+    std::snprintf(b, sizeof b, "%.1f s", s);
+  } else if (s < 60) {
+    std::snprintf(b, sizeof b, "%.0f s", s);
   } else if (s < 3600) {
     const long t = static_cast<long>(s + 0.5);
-    o << t / 60 << " min " << t % 60 << " s";
+    std::snprintf(b, sizeof b, "%ld min %ld s", t / 60, t % 60);
   } else {
     const long m = static_cast<long>(s / 60 + 0.5);
-    o << m / 60 << " h " << (m % 60 < 10 ? "0" : "") << m % 60 << " min";
+    std::snprintf(b, sizeof b, "%ld h %02ld min", m / 60, m % 60);
   }
-  return o.str();
+  return b;
 }
 
 class Progress {
@@ -42,9 +43,12 @@ class Progress {
            double interval = 0.5)
       : program_(std::move(program)), unit_(std::move(unit)), out_(out), total_(total), quiet_(quiet),
         in_place_(in_place), interval_(interval), start_(std::chrono::steady_clock::now()) {}
-  /// On stderr, in place when stderr is a terminal.
+  /// On stderr: in place twice a second when stderr is a terminal, else a
+  /// line every 5 s (a log file stays short).
   Progress(std::string program, long total, std::string unit, bool quiet, std::ostream& err)
-      : Progress(std::move(program), total, std::move(unit), quiet, err, ::isatty(STDERR_FILENO) == 1) {}
+      : Progress(std::move(program), total, std::move(unit), quiet, err, ::isatty(STDERR_FILENO) == 1) {
+    if (!in_place_) interval_ = 5.0;
+  }
 
   /// `n` more units done.
   void step(long n = 1) { update(done_ + n, elapsed()); }

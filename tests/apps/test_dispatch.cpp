@@ -101,13 +101,14 @@ TEST(HoropterProgress, LinesRateEtaAndFinal) {
   EXPECT_EQ(o.str(),
             "horopter sim: 1/10 frames, 4.00 frames/s, ETA 2.2 s\n"
             "horopter sim: 4/10 frames, 4.00 frames/s, ETA 1.5 s\n"
-            "horopter sim: 10 frames in 2 s (5.00 frames/s); written to out\n");
+            "horopter sim: 10 frames in 2.0 s (5.00 frames/s); written to out\n");
   std::ostringstream q;
   horopter::cli::Progress quiet("horopter slam", 10, "frames", true, q, false);
   quiet.update(5, 1.0);
   quiet.finish_at(2.0);
   EXPECT_TRUE(q.str().empty());
   EXPECT_EQ(horopter::cli::human_seconds(200), "3 min 20 s");
+  EXPECT_EQ(horopter::cli::human_seconds(24.4), "24 s");
   EXPECT_EQ(horopter::cli::human_seconds(3 * 3600 + 5 * 60), "3 h 05 min");
   EXPECT_EQ(horopter::cli::human_seconds(-1), "?");
 }

@@ -33,7 +33,7 @@ inline bool ci() {
   } while (0)
 #define CASCADE_NEED_BACKGROUNDS() CASCADE_NEED_DATA(::cascade_test::cache("backgrounds/brick.png"))
 
-// The background images as cascade_tool reads its --backgrounds folder:
+// The background images as `horopter landmarks` reads its --backgrounds folder:
 // sorted by name, decoded as BGR and converted with cv::cvtColor.
 inline std::vector<cv::Mat> backgrounds() {
   std::vector<cv::Mat> out;

@@ -74,7 +74,7 @@ struct CascadeTrainingOptions {
   std::size_t max_features = 0;  ///< 0: every feature; else a random subset of this size per stage
   std::uint64_t seed = 1;
   /// Called after every stage with its figures and the cascade so far
-  /// (progress output; cascade_tool writes the XML there, so that an
+  /// (progress output; `horopter landmarks train` writes the XML there, so that an
   /// interrupted training keeps its stages).
   std::function<void(const StageReport&, const CascadeModel&)> on_stage;
 };

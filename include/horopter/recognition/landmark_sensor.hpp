@@ -11,7 +11,7 @@
 ///
 /// Header only, like landmark_observation.hpp, so that neither the slam nor
 /// the recognition library depends on the other: include it where both are
-/// linked (slam_run, the long-tour tests).
+/// linked (`horopter slam`, the long-tour tests).
 
 #include "horopter/recognition/detector.hpp"
 #include "horopter/recognition/landmark.hpp"
