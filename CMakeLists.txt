@@ -136,12 +136,12 @@ if(HOROPTER_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
 if(HOROPTER_BUILD_EXAMPLES)
-  # The horopter program (apps/horopter: one subcommand per module), then
-  # the short examples of the library API and the programs' tests.
+  # `horopter demo` (docs/demo.md: horopter_demo_lib), the horopter program
+  # (apps/horopter: one subcommand per module, and the demo), then the short
+  # examples of the library API and the programs' tests.
+  add_subdirectory(apps/demo)
   add_subdirectory(apps/horopter)
   add_subdirectory(examples)
-  # `horopter demo` (docs/demo.md): horopter_demo_lib and horopter-demo.
-  add_subdirectory(apps/demo)
 endif()
 if(HOROPTER_BUILD_PYTHON)
   add_subdirectory(python)

@@ -1,7 +1,7 @@
 # horopter demo: the end-to-end perception demo (docs/demo.md).
 #   horopter_demo_lib  STATIC: all of the demo's code, horopter::programs::demo
-#                      (demo.hpp); linked into the `horopter` program.
-#   horopter-demo      an executable that only calls it.
+#                      (demo.hpp); linked into the `horopter` program
+#                      (apps/horopter), which runs it as `horopter demo`.
 # The demo's scene (demo_scene.json) is compiled in: CMake turns it into the
 # generated header demo_scene_text.hpp (a raw string literal), so that the
 # demo needs no file at run time besides the poster cascade
@@ -46,22 +46,27 @@ target_compile_definitions(horopter_demo_lib PRIVATE HOROPTER_THREE_JS_DIR="${HO
 horopter_target_warnings(horopter_demo_lib)
 horopter_eigen_gcc12_workaround(horopter_demo_lib)
 
-add_executable(horopter-demo main.cpp)
-target_link_libraries(horopter-demo PRIVATE horopter_demo_lib)
-horopter_target_warnings(horopter-demo)
-
 # The demo's test (label integration): a whole run into a fresh folder,
 # every file present and every figure of summary.json inside its bound
 # (tests/demo/check_demo.py; not in the sanitizer build, where the run is
-# far over its 120 s bound); and the bad-input cases (labels integration and
-# examples, sanitized too).
+# far over its 120 s bound); the report in headless Chromium
+# (tests/apps/check_report.py: every image loaded, the 3D view drawn, a
+# screenshot that is not blank; on the run's folder); and the bad-input cases
+# (labels integration and examples, sanitized too). The tests run
+# `horopter demo` (the target is defined after this folder: generator expressions).
 if(HOROPTER_BUILD_TESTS)
-  find_package(Python3 COMPONENTS Interpreter QUIET)
-  if(Python3_Interpreter_FOUND AND NOT HOROPTER_SANITIZE)
+  # the interpreter the top level pins (Debian's /usr/bin/python3: python3-pil for the screenshot check)
+  if(Python_Interpreter_FOUND AND NOT HOROPTER_SANITIZE)
     add_test(NAME Demo.RunsAndMeetsItsBounds
-      COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/demo/check_demo.py run $<TARGET_FILE:horopter-demo>
-              ${PROJECT_BINARY_DIR}/demo-test)
-    set_tests_properties(Demo.RunsAndMeetsItsBounds PROPERTIES LABELS integration TIMEOUT 600 COST 120)
+      COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/demo/check_demo.py run ${PROJECT_BINARY_DIR}/demo-test
+              $<TARGET_FILE:horopter> demo)
+    set_tests_properties(Demo.RunsAndMeetsItsBounds PROPERTIES LABELS integration TIMEOUT 600 COST 120
+      FIXTURES_SETUP horopter_demo_report)
+    add_test(NAME Demo.ReportInBrowser
+      COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/apps/check_report.py
+              ${PROJECT_BINARY_DIR}/demo-test/out/index.html ${PROJECT_BINARY_DIR}/demo-test/screenshot.png)
+    set_tests_properties(Demo.ReportInBrowser PROPERTIES LABELS integration TIMEOUT 300 SKIP_RETURN_CODE 77
+      FIXTURES_REQUIRED horopter_demo_report)
   endif()
   # The scene document: the set-ups, the recognition cameras' aim, bad documents.
   find_package(GTest REQUIRED)  # imported targets are per folder
@@ -69,10 +74,10 @@ if(HOROPTER_BUILD_TESTS)
   horopter_add_test(NAME test_demo_scene MODULE examples
     SOURCES ${PROJECT_SOURCE_DIR}/tests/demo/test_demo_scene.cpp ${PROJECT_SOURCE_DIR}/tests/sim/lsan_suppressions.cpp
     LIBS horopter_demo_lib)
-  if(Python3_Interpreter_FOUND)
+  if(Python_Interpreter_FOUND)
     add_test(NAME Demo.BadInput
-      COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/demo/check_demo.py bad-input $<TARGET_FILE:horopter-demo>
-              ${PROJECT_BINARY_DIR}/demo-test-bad)
+      COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/demo/check_demo.py bad-input
+              ${PROJECT_BINARY_DIR}/demo-test-bad $<TARGET_FILE:horopter> demo)
     set_tests_properties(Demo.BadInput PROPERTIES LABELS "integration;examples" TIMEOUT 60)
   endif()
 endif()

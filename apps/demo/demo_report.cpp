@@ -292,7 +292,37 @@ const char* kViewScript = R"js(
   else camera.lookAt(c);
   function draw() { if (controls) controls.update(); renderer.render(scene, camera); requestAnimationFrame(draw); }
   draw();
+  window.horopterView = {renderer: renderer, scene: scene, camera: camera, clear: [0x10, 0x14, 0x1c]};
 })();
+)js";
+
+// The page's self-check, read by tests/apps/check_report.py from the DOM that
+// headless Chromium dumps: how many images loaded (and which did not), and
+// the share of the 3D view's pixels that differ from its clear colour, as
+// JSON in <pre id="selfcheck"> (hidden). Runs after every image loaded or failed.
+const char* kSelfCheckScript = R"js(
+window.addEventListener('load', function () {
+  const imgs = Array.from(document.images);
+  const missing = imgs.filter(function (i) { return !(i.complete && i.naturalWidth > 0); })
+                      .map(function (i) { return i.getAttribute('src'); });
+  const out = {images: imgs.length, images_loaded: imgs.length - missing.length, missing: missing,
+               canvas_changed: 0, webgl: 'none'};
+  try {
+    const v = window.horopterView;
+    v.renderer.render(v.scene, v.camera);
+    const gl = v.renderer.getContext(), w = gl.drawingBufferWidth, h = gl.drawingBufferHeight;
+    const px = new Uint8Array(w * h * 4);
+    gl.readPixels(0, 0, w, h, gl.RGBA, gl.UNSIGNED_BYTE, px);
+    let n = 0;
+    for (let i = 0; i < px.length; i += 4)
+      if (px[i] !== v.clear[0] || px[i + 1] !== v.clear[1] || px[i + 2] !== v.clear[2]) ++n;
+    out.canvas_changed = n / (w * h);
+    out.webgl = gl.getParameter(gl.VERSION);
+  } catch (e) {
+    out.webgl = 'error: ' + e;
+  }
+  document.getElementById('selfcheck').textContent = JSON.stringify(out);
+});
 )js";
 
 std::string html_page(const Report& rep, const OJson& summary) {
@@ -335,7 +365,8 @@ std::string html_page(const Report& rep, const OJson& summary) {
   h << "<h2>Files</h2><ul>";
   for (const std::string& f : report_files()) h << "<li><a href=\"" << f << "\">" << f << "</a></li>";
   h << "</ul>\n<script src=\"three.min.js\"></script>\n<script src=\"OrbitControls.js\"></script>\n<script>\nconst DEMO_DATA = "
-    << scene_data(rep).dump() << ";\n" << kViewScript << "</script>\n</body></html>\n";
+    << scene_data(rep).dump() << ";\n" << kViewScript << "</script>\n<script>" << kSelfCheckScript
+    << "</script>\n<pre id=\"selfcheck\" style=\"display:none\">pending</pre>\n</body></html>\n";
   return h.str();
 }
 

@@ -5,6 +5,9 @@
 
 #include "dispatch.hpp"
 #include "programs.hpp"
+#ifdef HOROPTER_HAVE_DEMO
+#include "demo.hpp"
+#endif
 
 namespace {
 
@@ -33,6 +36,11 @@ constexpr Run kLandmarks = &p::landmarks, kRecognize = &p::recognize;
 #else
 constexpr Run kLandmarks = nullptr, kRecognize = nullptr;
 #endif
+#ifdef HOROPTER_HAVE_DEMO
+constexpr Run kDemo = &p::demo;
+#else
+constexpr Run kDemo = nullptr;
+#endif
 #ifdef HOROPTER_HAVE_BINOCULAR
 constexpr Run kVisualSpace = &p::visual_space, kRetina = &p::retina;
 #else
@@ -40,6 +48,8 @@ constexpr Run kVisualSpace = nullptr, kRetina = nullptr;
 #endif
 
 constexpr horopter::cli::Subcommand kSubcommands[] = {
+    {"demo", "sim, slam, recognition, foveation and binocular",
+     "The whole system on the embedded scene: SLAM with landmarks, gaze, recognition; a report folder", kDemo},
     {"sim", "sim", "Render a scene file into a stereo sequence folder with ground truth", kSim},
     {"stereo", "stereo", "Stereo calibration from chessboard pairs; match a pair: matches CSV, PLY cloud, disparity PNG",
      kStereo},

@@ -1,13 +1,14 @@
 #!/usr/bin/env python3
 """The demo's tests (apps/demo, docs/demo.md).
 
-  check_demo.py run DEMO WORKDIR        runs `DEMO --out WORKDIR/out --quiet` into a fresh folder and checks
+  check_demo.py run WORKDIR DEMO...     runs `DEMO... --out WORKDIR/out --quiet` (DEMO...: the command, e.g.
+                                        `build/apps/horopter/horopter demo`) into a fresh folder and checks
                                         the exit status (0), that every file of summary.json's list exists
                                         and is not empty, that summary.json's figures are each inside their
                                         bound (value <= bound for kind max, >= for kind min; a null value
                                         fails), that the PNGs decode as PNG and index.html names each
                                         image and script it needs.
-  check_demo.py bad-input DEMO WORKDIR  bad command lines: exit status 1, one line on stderr naming the
+  check_demo.py bad-input WORKDIR DEMO... bad command lines: exit status 1, one line on stderr naming the
                                         problem, nothing written (a non-empty --out without --overwrite,
                                         --out naming a file, a missing or malformed --scene, no --out).
 """
@@ -41,7 +42,7 @@ def fresh(path):
 def run(demo, work):
     fresh(work)
     out = os.path.join(work, "out")
-    p = subprocess.run([demo, "--out", out, "--quiet"], capture_output=True, text=True, timeout=560)
+    p = subprocess.run(demo + ["--out", out, "--quiet"], capture_output=True, text=True, timeout=560)
     sys.stdout.write(p.stdout)
     sys.stdout.write(p.stderr)
     summary_path = os.path.join(out, "summary.json")
@@ -104,7 +105,7 @@ def run(demo, work):
 
 
 def expect_refusal(demo, args, what, must_name, keep=None):
-    p = subprocess.run([demo] + args, capture_output=True, text=True, timeout=60)
+    p = subprocess.run(demo + args, capture_output=True, text=True, timeout=60)
     lines = [l for l in p.stderr.splitlines() if l.strip()]
     if p.returncode != 1:
         fail("%s: exit status %d, not 1 (stderr: %s)" % (what, p.returncode, p.stderr))
@@ -150,10 +151,10 @@ def bad_input(demo, work):
 
 
 def main():
-    if len(sys.argv) != 4 or sys.argv[1] not in ("run", "bad-input"):
+    if len(sys.argv) < 4 or sys.argv[1] not in ("run", "bad-input"):
         print(__doc__)
         sys.exit(2)
-    (run if sys.argv[1] == "run" else bad_input)(sys.argv[2], sys.argv[3])
+    (run if sys.argv[1] == "run" else bad_input)(sys.argv[3:], sys.argv[2])
 
 
 if __name__ == "__main__":
