@@ -104,7 +104,7 @@ case "$case_" in
     ls "$work/out" | grep -q _matches.csv || fail "no matches file" ;;
   sgbm_negative)
     grey "$work/l.pgm" 64 48; grey "$work/r.pgm" 64 48
-    expect '^horopter visual-space: error: horopter visual-space: num_disparities must be a positive multiple of 16, at most 4096 \(-16\)$' \
+    expect '^horopter visual-space: error: num_disparities must be a positive multiple of 16, at most 4096 \(-16\)$' \
       h_visual_space --left "$work/l.pgm" --right "$work/r.pgm" --focal 50 --baseline 0.1 --num-disparities -16 --out "$work/out/v" ;;
   sgbm_not_multiple)
     grey "$work/l.pgm" 64 48; grey "$work/r.pgm" 64 48
@@ -135,10 +135,10 @@ case "$case_" in
   image_pgm_huge)  # the same budget from a PNM header, in horopter visual-space's disparity map
     grey "$work/l.pgm" 64 48
     printf 'P5\n# big\n9000 9000\n255\n' >"$work/d.pgm"
-    expect '^horopter visual-space: error: horopter visual-space: the image is larger than the budget .*\(9000x9000\) \[file: .*d.pgm\]$' \
+    expect '^horopter visual-space: error: the image is larger than the budget .*\(9000x9000\) \[file: .*d.pgm\]$' \
       h_visual_space --left "$work/l.pgm" --disparity "$work/d.pgm" --focal 50 --baseline 0.1 --out "$work/out/v" ;;
   share_zero)  # used to fail only after the CSV, PLY and PNG were written
-    expect '^horopter stereo: error: horopter stereo: share must be in \(0, 1\] \(0\.0+\)$' \
+    expect '^horopter stereo: error: share must be in \(0, 1\] \(0\.0+\)$' \
       match_with "$M_OK" "$R_OK" "$T_OK" --share 0 ;;
   dmax_clamped_control)  # --dmax beyond the image width: clamped with a note, the run goes on
     match_with "$M_OK" "$R_OK" "$T_OK" --dmax 100000 >"$work/log" 2>&1 || { cat "$work/log"; fail "the run failed"; }
@@ -167,26 +167,26 @@ case "$case_" in
       h_stereo calibrate --pairs "$work/pairs" --out "$work/out/c.yml" ;;
   sim_frames_zero)  # used to write an empty sequence
     scene "$work/s.json" 160 120 1
-    expect '^horopter sim: error: horopter sim: frames must be >= 1 \(or -1: all\) \(0\)$' \
+    expect '^horopter sim: error: frames must be >= 1 \(or -1: all\) \(0\)$' \
       h_sim --scene "$work/s.json" --out "$work/out/seq" --frames 0 --quiet ;;
   sim_frames_negative)
     scene "$work/s.json" 160 120 1
-    expect '^horopter sim: error: horopter sim: frames must be >= 1 \(or -1: all\) \(-5\)$' \
+    expect '^horopter sim: error: frames must be >= 1 \(or -1: all\) \(-5\)$' \
       h_sim --scene "$work/s.json" --out "$work/out/seq" --frames -5 --quiet ;;
   sim_first_past_end)  # the scene has 11 frames (1 s at 10 fps)
     scene "$work/s.json" 160 120 1
-    expect '^horopter sim: error: horopter sim: first is past the last frame of the scene \(11 frames\) \(11\)$' \
+    expect '^horopter sim: error: first is past the last frame of the scene \(11 frames\) \(11\)$' \
       h_sim --scene "$work/s.json" --out "$work/out/seq" --first 11 --quiet ;;
   sim_out_not_empty)  # used to leave stale frames beside the new ground truth
     scene "$work/s.json" 160 120 1
     mkdir -p "$work/seq"; echo keep >"$work/seq/notes.txt"
-    expect '^horopter sim: error: horopter sim: the output folder is not empty \(--overwrite replaces an earlier sequence in it\) \[file: .*seq\]$' \
+    expect '^horopter sim: error: the output folder is not empty \(--overwrite replaces an earlier sequence in it\) \[file: .*seq\]$' \
       h_sim --scene "$work/s.json" --out "$work/seq" --quiet
     [ "$(ls "$work/seq")" = notes.txt ] || fail "the folder was changed" ;;
   sim_overwrite_not_sequence)  # --overwrite removes only an earlier sequence's parts
     scene "$work/s.json" 160 120 1
     mkdir -p "$work/seq"; echo keep >"$work/seq/notes.txt"
-    expect '^horopter sim: error: horopter sim: --overwrite: the folder does not hold a horopter sim sequence' \
+    expect '^horopter sim: error: --overwrite: the folder does not hold a horopter sim sequence' \
       h_sim --scene "$work/s.json" --out "$work/seq" --overwrite --quiet
     [ "$(ls "$work/seq")" = notes.txt ] || fail "the folder was changed" ;;
   sim_overwrite_control)  # 4 frames, then 2 with --overwrite: 2 images and 2 ground-truth rows, other files kept
@@ -199,18 +199,18 @@ case "$case_" in
     [ -f "$work/seq/notes.txt" ] || fail "a file the sequence does not own was removed" ;;
   pursuit_camera)  # --camera out of range used to end in std::out_of_range
     scene "$work/s.json" 160 120 1
-    expect '^sim_pursuit: error: sim_pursuit: --camera is not a camera of the scene \(2 cameras\) \(5\) \[file: .*s.json\]$' \
+    expect '^sim_pursuit: error: --camera is not a camera of the scene \(2 cameras\) \(5\) \[file: .*s.json\]$' \
       "$pursuit" --scene "$work/s.json" --camera 5 ;;
   foveation_frames_zero)  # used to run the scene's whole length
-    expect '^foveation_loop: error: foveation_loop: --frames must be >= 1 \(or -1: the scene.s\) \(0\)$' \
+    expect '^foveation_loop: error: --frames must be >= 1 \(or -1: the scene.s\) \(0\)$' \
       "$fov" --frames 0 --out "$work/out/f" ;;
   binocular_focal_inf)  # used to report "0 points" and exit 0
     grey "$work/l.pgm" 64 48; grey "$work/r.pgm" 64 48
-    expect '^horopter visual-space: error: horopter visual-space: focal must be finite \(inf\)$' \
+    expect '^horopter visual-space: error: focal must be finite \(inf\)$' \
       h_visual_space --left "$work/l.pgm" --right "$work/r.pgm" --focal inf --baseline 0.1 --out "$work/out/v" ;;
   binocular_cx_nan)
     grey "$work/l.pgm" 64 48; grey "$work/r.pgm" 64 48
-    expect '^horopter visual-space: error: horopter visual-space: cx must be finite \(-?nan\)$' \
+    expect '^horopter visual-space: error: cx must be finite \(-?nan\)$' \
       h_visual_space --left "$work/l.pgm" --right "$work/r.pgm" --focal 50 --cx nan --baseline 0.1 --out "$work/out/v" ;;
   landmark_cascade_missing)  # horopter slam --landmarks: the cascade is loaded before the sequence is read
     scene "$work/s.json" 160 120 1
@@ -223,7 +223,7 @@ case "$case_" in
     printf '<?xml version="1.0"?>\n<opencv_storage><cascade><stageType>BOOST' >"$work/bad.xml"
     expect '^horopter slam: error: .*bad\.xml' h_slam --sequence "$work/seq" --out "$work/out/run" --landmarks "$work/bad.xml" ;;
   slam_frames_zero)  # used to run no frame and write empty outputs with exit 0
-    expect '^horopter slam: error: horopter slam: --frames must be >= 1 \(or -1: all\) \(0\)$' \
+    expect '^horopter slam: error: --frames must be >= 1 \(or -1: all\) \(0\)$' \
       h_slam --sequence "$work" --out "$work/out/s" --frames 0 ;;
   slam_max_features_zero)  # used to run without a map (dead reckoning) without a word
     expect '^horopter slam: error: FilterOptions: max_features must be >= 1 \(0\)$' \
@@ -244,23 +244,23 @@ case "$case_" in
     expect '^horopter sim: error: .*render\.near.*must be at least 1e-6 m' \
       h_sim --scene "$work/s.json" --out "$work/out/seq" --quiet ;;
   retina_missing_image)
-    expect '^horopter retina: error: horopter retina: the image file does not exist \[file: .*none\.png\]$' \
+    expect '^horopter retina: error: the image file does not exist \[file: .*none\.png\]$' \
       "$hor" retina --image "$work/none.png" --out "$work/out/r" ;;
   retina_not_an_image)  # the folder's second image cannot be decoded: nothing written for the first either
     mkdir -p "$work/imgs"; grey "$work/imgs/a.pgm" 64 48; printf 'not an image' >"$work/imgs/b.png"
-    expect '^horopter retina: error: horopter retina: the image file cannot be decoded \[file: .*b\.png\]$' \
+    expect '^horopter retina: error: the image file cannot be decoded \[file: .*b\.png\]$' \
       "$hor" retina --images "$work/imgs" --out "$work/out/r" ;;
   retina_size_huge)  # checked before any image is read
     grey "$work/l.pgm" 64 48
-    expect '^horopter retina: error: horopter retina: --width and --height must be in \[1, 8192\] \(100000x320\)$' \
+    expect '^horopter retina: error: --width and --height must be in \[1, 8192\] \(100000x320\)$' \
       "$hor" retina --image "$work/l.pgm" --width 100000 --out "$work/out/r" ;;
   retina_empty_folder)
     mkdir -p "$work/imgs"; printf 'text' >"$work/imgs/notes.txt"
-    expect '^horopter retina: error: horopter retina: the folder holds no image .*\[file: .*imgs\]$' \
+    expect '^horopter retina: error: the folder holds no image .*\[file: .*imgs\]$' \
       "$hor" retina --images "$work/imgs" --out "$work/out/r" ;;
   retina_same_stem)  # a.png and a.pgm would both write a_cortical.png
     mkdir -p "$work/imgs"; grey "$work/imgs/a.pgm" 64 48; cp "$work/imgs/a.pgm" "$work/imgs/a.bmp"
-    expect '^horopter retina: error: horopter retina: two images have the same name without the extension' \
+    expect '^horopter retina: error: two images have the same name without the extension' \
       "$hor" retina --images "$work/imgs" --out "$work/out/r" ;;
   recognize_missing_model)
     mkdir -p "$work/data/a"; grey "$work/data/a/0.pgm" 64 48
@@ -268,7 +268,7 @@ case "$case_" in
       "$hor" recognize test --model "$work/none.yml" --data "$work/data" --predictions "$work/out/p.csv" ;;
   landmarks_scale_factor)
     grey "$work/l.pgm" 64 48
-    expect '^horopter landmarks: error: horopter landmarks: --scale-factor must be > 1 \(1\.0+\)$' \
+    expect '^horopter landmarks: error: --scale-factor must be > 1 \(1\.0+\)$' \
       "$hor" landmarks detect --cascade "$src/data/cascades/poster_long_tour.xml" --image "$work/l.pgm" \
       --scale-factor 1 --out "$work/out/d.png" ;;
   locate_missing_calib)

@@ -3,7 +3,8 @@
 /// The guarded main of the example programs: every exception ends the
 /// program with one line on stderr and exit status 1 (docs/inputs.md).
 ///
-/// A horopter::Error prints "<program>: error: <what>"; any other
+/// A horopter::Error prints "<program>: error: <what>" (a leading
+/// "<program>: " of <what> dropped); any other
 /// std::exception (cv::Exception, std::filesystem::filesystem_error,
 /// std::bad_alloc, nlohmann::json's errors) prints
 /// "<program>: error: <kind>: <what>"; anything else "<program>: error:
@@ -41,6 +42,13 @@ inline std::string one_line(const std::string& text) {
   return s;
 }
 
+/// `text` without a leading "<program>: " (a message that names the program
+/// itself would otherwise print it twice: "horopter sim: error: horopter sim: ...").
+inline std::string without_prefix(const std::string& text, const char* program) {
+  const std::string prefix = std::string(program) + ": ";
+  return text.rfind(prefix, 0) == 0 ? text.substr(prefix.size()) : text;
+}
+
 /// Runs `body()` (returns the exit status) and turns every exception into
 /// one line on stderr and status 1; `ParseError` exceptions go to `app.exit(e)`.
 template <class ParseError, class App, class Body>
@@ -51,7 +59,7 @@ int guarded_main(const char* program, App& app, Body&& body) noexcept {
     } catch (const ParseError& e) {
       return app.exit(e);
     } catch (const horopter::Error& e) {
-      std::cerr << program << ": error: " << one_line(e.what()) << '\n';
+      std::cerr << program << ": error: " << without_prefix(one_line(e.what()), program) << '\n';
     } catch (const std::bad_alloc&) {
       std::cerr << program << ": error: out of memory (std::bad_alloc): an input asks for more than this machine has\n";
     } catch (const std::exception& e) {
