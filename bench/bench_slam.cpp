@@ -10,6 +10,13 @@
 //                            one dense product, S = H PHt + R, K = PHt S^-1 by
 //                            a Cholesky solve, P <- P - (K S) K^T as full
 //                            (non-symmetric) matrix products.
+//   slam/zncc_windows        the active search's scoring: stereo's
+//                            zncc_unit_template at the 441 integer windows of
+//                            a 12 px circle (11x11 patch, 8-bit image);
+//   baseline/own_zncc_windows   the same with the active search's own loop
+//                            from before it called stereo's (a copy).
+//   slam/active_search       one active_search of that patch (S = 16 I, 3 sigma,
+//                            uniqueness margin 0.05, parabola refinement).
 //   slam/landmark_frame/<N>  one predict + update_landmarks of the error_state
 //                            filter with N map features and 4 landmarks, all 4
 //                            seen (20 rows: association, gate, the same joint
@@ -17,10 +24,18 @@
 //                            (20 point features, 80 rows) in the same run.
 // Run: ./build-slam/bench/bench_slam --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include "horopter/slam.hpp"
+#include "horopter/slam/active_search.hpp"
+#include "horopter/stereo/zncc_score.hpp"
 
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Cholesky>
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <optional>
 #include <random>
 
 #include "slam_landmark_sim.hpp"  // landmark observations (support/)
@@ -180,8 +195,94 @@ void BM_dense_frame(benchmark::State& state) {
   state.counters["rows"] = m;
 }
 
+// ---- ZNCC of the active search ----
+// An 11x11 patch of a blurred random texture searched inside the 3-sigma
+// ellipse of S = 16 I (a 12 px circle: 441 candidate windows).
+cv::Mat search_texture() {
+  cv::Mat img(240, 320, CV_8UC1);
+  cv::RNG rng(9);
+  rng.fill(img, cv::RNG::UNIFORM, 0, 256);
+  cv::GaussianBlur(img, img, cv::Size(0, 0), 1.5);
+  cv::normalize(img, img, 0, 255, cv::NORM_MINMAX);
+  return img;
+}
+
+std::vector<double> unit_template(const Patch& p) {
+  std::vector<double> t(p.pixels.begin(), p.pixels.end());
+  double mean = 0, nrm = 0;
+  for (double v : t) mean += v;
+  mean /= static_cast<double>(t.size());
+  for (double& v : t) v -= mean, nrm += v * v;
+  for (double& v : t) v /= std::sqrt(nrm);
+  return t;
+}
+
+// The active search's own ZNCC loop before it called stereo's (the baseline).
+double own_zncc_at(const cv::Mat& img, const std::vector<double>& t, int size, int cx, int cy) {
+  const int h = size / 2;
+  double s = 0, s2 = 0, st = 0;
+  int k = 0;
+  for (int y = cy - h; y <= cy + h; ++y) {
+    const std::uint8_t* row = img.ptr<std::uint8_t>(y);
+    for (int x = cx - h; x <= cx + h; ++x, ++k) {
+      const double v = row[x];
+      s += v;
+      s2 += v * v;
+      st += v * t[k];
+    }
+  }
+  const double n = static_cast<double>(size) * size;
+  const double var = s2 - s * s / n;
+  if (var <= 1e-9) return -1.0;
+  return st / std::sqrt(var);
+}
+
+template <class Score>
+void run_zncc_windows(benchmark::State& state, Score score) {
+  const cv::Mat img = search_texture();
+  const Patch p = *extract_patch(img, Vec2(160, 120), 5);
+  const std::vector<double> t = unit_template(p);
+  double best = -2;
+  for (auto _ : state) {
+    best = -2;
+    for (int y = 108; y <= 132; ++y)
+      for (int x = 148; x <= 172; ++x)
+        if ((x - 160) * (x - 160) + (y - 120) * (y - 120) <= 144) best = std::max(best, score(img, t, x, y));
+    benchmark::DoNotOptimize(best);
+  }
+  if (!(best > 0.999)) state.SkipWithError("the patch was not found");
+}
+
+void BM_shared_zncc_windows(benchmark::State& state) {
+  run_zncc_windows(state, [](const cv::Mat& img, const std::vector<double>& t, int x, int y) {
+    return horopter::stereo::zncc_unit_template(t.data(), img.ptr<std::uint8_t>(y - 5) + (x - 5),
+                                                static_cast<std::ptrdiff_t>(img.step1()), 11)
+        .value_or(-1.0);
+  });
+}
+void BM_own_zncc_windows(benchmark::State& state) {
+  run_zncc_windows(state, [](const cv::Mat& img, const std::vector<double>& t, int x, int y) {
+    return own_zncc_at(img, t, 11, x, y);
+  });
+}
+
+void BM_active_search(benchmark::State& state) {
+  const cv::Mat img = search_texture();
+  const Patch p = *extract_patch(img, Vec2(160, 120), 5);
+  const Eigen::Matrix2d S = Eigen::Matrix2d::Identity() * 16.0;
+  std::optional<SearchResult> r;
+  for (auto _ : state) {
+    r = active_search(img, p, Vec2(163.5, 118.2), S, 3.0, 0.8, 60, 0.05);
+    benchmark::DoNotOptimize(r);
+  }
+  if (!r) state.SkipWithError("the patch was not found");
+}
+
 }  // namespace
 
+BENCHMARK(BM_shared_zncc_windows)->Name("slam/zncc_windows")->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_own_zncc_windows)->Name("baseline/own_zncc_windows")->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_active_search)->Name("slam/active_search")->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_frame)->Name("slam/frame")->Arg(50)->Arg(100)->Arg(200)->Arg(400)->Arg(800)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_frame_error_state)->Name("slam/frame_error_state")->Arg(50)->Arg(100)->Arg(200)->Arg(400)->Arg(800)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_landmark_frame)->Name("slam/landmark_frame")->Arg(50)->Arg(100)->Arg(200)->Arg(400)->Arg(800)->Unit(benchmark::kMillisecond);

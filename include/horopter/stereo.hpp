@@ -7,5 +7,6 @@
 #include "horopter/stereo/rectification.hpp"
 #include "horopter/stereo/features.hpp"
 #include "horopter/stereo/zncc.hpp"
+#include "horopter/stereo/zncc_score.hpp"
 #include "horopter/stereo/triangulation.hpp"
 #include "horopter/stereo/landmark.hpp"

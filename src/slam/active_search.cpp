@@ -1,5 +1,7 @@
 #include "horopter/slam/active_search.hpp"
 
+#include "horopter/stereo/zncc_score.hpp"
+
 #include <Eigen/Cholesky>
 #include <opencv2/imgproc.hpp>
 #include <cmath>
@@ -74,30 +76,18 @@ std::optional<Patch> warp_patch(const Patch& source, const Eigen::Matrix2d& A_so
 }
 
 namespace {
-// ZNCC of the zero-mean unit-norm template t against the window at (cx, cy).
+// ZNCC of the zero-mean unit-norm template t against the window centred at
+// (cx, cy) (inside the image); -1 for a flat window.
 double zncc_at(const cv::Mat& img, const std::vector<double>& t, int size, int cx, int cy) {
   const int h = size / 2;
-  double s = 0, s2 = 0, st = 0;
-  int k = 0;
-  for (int y = cy - h; y <= cy + h; ++y) {
-    const std::uint8_t* row = img.ptr<std::uint8_t>(y);
-    for (int x = cx - h; x <= cx + h; ++x, ++k) {
-      const double v = row[x];
-      s += v;
-      s2 += v * v;
-      st += v * t[k];
-    }
-  }
-  const double n = static_cast<double>(size) * size;
-  const double var = s2 - s * s / n;
-  if (var <= 1e-9) return -1.0;
-  return st / std::sqrt(var);  // sum t = 0, |t| = 1
+  const std::uint8_t* window = img.ptr<std::uint8_t>(cy - h) + (cx - h);
+  return stereo::zncc_unit_template(t.data(), window, static_cast<std::ptrdiff_t>(img.step1()), size).value_or(-1.0);
 }
 }  // namespace
 
 std::optional<SearchResult> active_search(const cv::Mat& grey, const Patch& patch, const Vec2& z,
                                           const Eigen::Matrix2d& S, double n_sigma, double min_score, int max_radius,
-                                          double min_margin) {
+                                          double uniqueness_margin) {
   if (grey.empty() || grey.type() != CV_8UC1) throw InvalidArgument("active_search: needs an 8-bit single-channel image");
   if (patch.size < 3 || patch.size % 2 == 0 || patch.pixels.size() != static_cast<std::size_t>(patch.size) * patch.size)
     throw InvalidArgument("active_search: patch must be odd-sized and complete");
@@ -141,9 +131,9 @@ std::optional<SearchResult> active_search(const cv::Mat& grey, const Patch& patc
       }
     }
   if (best < min_score) return std::nullopt;
-  if (min_margin > 0) {
-    // Ambiguity (repeated texture): the best other local maximum, more than
-    // 2 px away from the peak, must score at least min_margin lower.
+  if (uniqueness_margin > 0) {
+    // Uniqueness (repeated texture): the best other local maximum, more than
+    // 2 px away from the peak, must score at least uniqueness_margin lower.
     auto at = [&](int x, int y) {
       return x < x0 || x > x1 || y < y0 || y > y1 ? -2.0 : score[static_cast<std::size_t>(y - y0) * W + (x - x0)];
     };
@@ -151,7 +141,7 @@ std::optional<SearchResult> active_search(const cv::Mat& grey, const Patch& patc
       for (int x = x0; x <= x1; ++x) {
         if (std::abs(x - bx) <= 2 && std::abs(y - by) <= 2) continue;
         const double c = at(x, y);
-        if (c <= best - min_margin) continue;
+        if (c <= best - uniqueness_margin) continue;
         bool peak = true;
         for (int dy = -1; dy <= 1 && peak; ++dy)
           for (int dx = -1; dx <= 1; ++dx)
@@ -163,15 +153,13 @@ std::optional<SearchResult> active_search(const cv::Mat& grey, const Patch& patc
       }
   }
   // sub-pixel: 1D parabolas through the neighbours (when they exist)
-  auto refine = [&](double cm, double c0, double cp) {
-    const double den = cm - 2 * c0 + cp;
-    return den < 0 ? std::clamp(0.5 * (cm - cp) / den, -0.5, 0.5) : 0.0;
-  };
   double ox = 0, oy = 0;
   if (bx - 1 >= h && bx + 1 < grey.cols - h)
-    ox = refine(zncc_at(grey, t, patch.size, bx - 1, by), best, zncc_at(grey, t, patch.size, bx + 1, by));
+    ox = stereo::parabola_peak_offset(zncc_at(grey, t, patch.size, bx - 1, by), best,
+                                      zncc_at(grey, t, patch.size, bx + 1, by));
   if (by - 1 >= h && by + 1 < grey.rows - h)
-    oy = refine(zncc_at(grey, t, patch.size, bx, by - 1), best, zncc_at(grey, t, patch.size, bx, by + 1));
+    oy = stereo::parabola_peak_offset(zncc_at(grey, t, patch.size, bx, by - 1), best,
+                                      zncc_at(grey, t, patch.size, bx, by + 1));
   return SearchResult{Vec2(bx + ox, by + oy), best};
 }
 

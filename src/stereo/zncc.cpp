@@ -1,5 +1,7 @@
 #include "horopter/stereo/zncc.hpp"
 
+#include "horopter/stereo/zncc_score.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -176,17 +178,11 @@ cv::Mat sample_block(const cv::Mat& img, float x0, float y0, int cols, int rows,
   return buf;
 }
 
-/// Score of one sampled window against a zero-mean unit-norm template.
-float window_score(const float* tmpl, const cv::Mat& win, int n) {
-  const float* v = win.ptr<float>();
-  double s = 0, ss = 0, dot = 0;
-  for (int i = 0; i < n; ++i) {
-    s += v[i];
-    ss += static_cast<double>(v[i]) * v[i];
-    dot += static_cast<double>(tmpl[i]) * v[i];
-  }
-  const double var = ss - s * s / n;
-  return var > 1e-6 * n ? static_cast<float>(std::clamp(dot / std::sqrt(var), -1.0, 1.0)) : kInvalid;
+/// Score of one sampled w x w window (continuous) against a zero-mean
+/// unit-norm template: zncc_unit_template, clamped to [-1, 1].
+float window_score(const float* tmpl, const cv::Mat& win, int w) {
+  const std::optional<double> z = zncc_unit_template(tmpl, win.ptr<float>(), w, w);
+  return z ? static_cast<float>(std::clamp(*z, -1.0, 1.0)) : kInvalid;
 }
 
 bool inside(double x, double y, int h, const cv::Size& sz) {
@@ -224,9 +220,7 @@ float subpixel(const std::vector<float>& sc, int best) {
   const double sm = sc[static_cast<std::size_t>(best - 1)], s0 = sc[static_cast<std::size_t>(best)],
                sp = sc[static_cast<std::size_t>(best + 1)];
   if (sm == kInvalid || sp == kInvalid) return 0.f;
-  const double den = sm - 2 * s0 + sp;
-  if (!(den < 0)) return 0.f;
-  return static_cast<float>(std::clamp(0.5 * (sm - sp) / den, -0.5, 0.5));
+  return static_cast<float>(parabola_peak_offset(sm, s0, sp));
 }
 
 /// Gauss-Newton refinement of a rectified disparity (1-D Lucas-Kanade on the
@@ -814,7 +808,7 @@ std::vector<Match> ZnccMatcher::match_epipolar(const std::vector<cv::Point2f>& p
         continue;
       }
       cv::getRectSubPix(right_, cv::Size(w, w), cv::Point2f(static_cast<float>(xr), static_cast<float>(yr)), rwin, CV_32F);
-      sc[static_cast<std::size_t>(di)] = window_score(win.ptr<float>(), rwin, N);
+      sc[static_cast<std::size_t>(di)] = window_score(win.ptr<float>(), rwin, w);
     }
     int best = -1;
     const Verdict v = pick(sc, p, true, best);
@@ -837,7 +831,7 @@ std::vector<Match> ZnccMatcher::match_epipolar(const std::vector<cv::Point2f>& p
             continue;
           }
           cv::getRectSubPix(left_, cv::Size(w, w), cv::Point2f(static_cast<float>(x), static_cast<float>(y)), rwin, CV_32F);
-          back[static_cast<std::size_t>(di)] = window_score(best_win.ptr<float>(), rwin, N);
+          back[static_cast<std::size_t>(di)] = window_score(best_win.ptr<float>(), rwin, w);
         }
         const auto it = std::max_element(back.begin(), back.end());
         if (*it != kInvalid) best_back = static_cast<int>(it - back.begin());

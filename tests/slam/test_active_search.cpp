@@ -59,6 +59,27 @@ TEST(SlamActiveSearch, SubPixelPeak) {
   EXPECT_NEAR(r->uv.y(), 119.7, 0.15);
 }
 
+TEST(SlamActiveSearch, UniquenessMarginRejectsARepeatedTexture) {
+  // the patch's 11x11 neighbourhood copied 11 px to the right (a repeated texture):
+  // two peaks of ZNCC 1, 11 px apart, both inside the 3-sigma ellipse
+  cv::Mat img = texture(320, 240, 5);
+  img(cv::Rect(195, 145, 11, 11)).clone().copyTo(img(cv::Rect(206, 145, 11, 11)));
+  const auto patch = extract_patch(img, Vec2(200, 150), 5);
+  ASSERT_TRUE(patch);
+  const Eigen::Matrix2d S = Eigen::Matrix2d::Identity() * 16.0;  // 3 sigma = 12 px
+  const Vec2 z(205.5, 150.0);
+  EXPECT_FALSE(active_search(img, *patch, z, S, 3.0, 0.8, 60, 0.05));  // ambiguous: refused
+  const auto r = active_search(img, *patch, z, S, 3.0, 0.8, 60, 0.0);  // the test off: a match
+  ASSERT_TRUE(r);
+  EXPECT_GT(r->score, 0.999);
+  // without the copy the same search is unique
+  const cv::Mat plain = texture(320, 240, 5);
+  const auto u = active_search(plain, *patch, z, S, 3.0, 0.8, 60, 0.05);
+  ASSERT_TRUE(u);
+  EXPECT_NEAR(u->uv.x(), 200.0, 0.05);
+  EXPECT_NEAR(u->uv.y(), 150.0, 0.05);
+}
+
 TEST(SlamActiveSearch, BadFramesAndInputs) {
   const camera::Rigd rig = camera::Rigd::from_stereo_calibration(vga(), vga(), Mat3::Identity(), Vec3(-0.1, 0, 0));
   const cv::Mat good(480, 640, CV_8UC1, cv::Scalar(0));

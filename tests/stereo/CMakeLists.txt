@@ -4,6 +4,7 @@ horopter_add_test(NAME test_stereo MODULE stereo
   SOURCES
     test_calibration.cpp
     test_zncc.cpp
+    test_zncc_score.cpp
     test_middlebury.cpp
     test_triangulation.cpp
     test_landmark.cpp

@@ -3,8 +3,7 @@
 /// Image side of the filter (MonoSLAM's active search, Sec. 4.1): patches
 /// stored at initialisation and a ZNCC search restricted to the n-sigma
 /// innovation ellipse of a predicted measurement; frame/calibration checks.
-/// (The full front end -- feature detection, stereo triangulation of new
-/// features, the example program -- is not built yet; see docs/slam.md.)
+/// The front end that uses them is StereoSlam (stereo_slam.hpp).
 
 #include "horopter/slam/stereo_ekf.hpp"
 
@@ -42,15 +41,21 @@ struct SearchResult {
 };
 
 /// Best ZNCC match of `patch` among the integer pixels inside the ellipse
-/// (x - z)^T S^-1 (x - z) <= n_sigma^2 (never more than max_radius px from z);
-/// nullopt when no candidate reaches min_score, or (min_margin > 0) when
-/// another local maximum more than 2 px from the best scores within
-/// min_margin of it (an ambiguous match, e.g. on a repeated texture).
+/// (x - z)^T S^-1 (x - z) <= n_sigma^2 (never more than max_radius px from z),
+/// scored by stereo's zncc_unit_template and refined by its
+/// parabola_peak_offset (horopter/stereo/zncc_score.hpp, the matcher's own).
+/// nullopt when no candidate reaches min_score, or when the uniqueness test
+/// fails (uniqueness_margin > 0): another local maximum more than 2 px from
+/// the best scores within uniqueness_margin of it (an ambiguous match, e.g.
+/// on a repeated texture). The test is the same idea as
+/// stereo::ZnccParams::uniqueness, in another form: a margin on the score,
+/// over the 2-D local maxima of the search region, where the matcher's is a
+/// ratio on the cost 1 - ZNCC over the 1-D candidates more than 1 px away.
 /// Throws InvalidArgument for a non-8-bit-grey image, an empty patch, or an S
 /// that is not positive definite.
 std::optional<SearchResult> active_search(const cv::Mat& grey, const Patch& patch, const Vec2& z,
                                           const Eigen::Matrix2d& S, double n_sigma = 3.0, double min_score = 0.8,
-                                          int max_radius = 80, double min_margin = 0.0);
+                                          int max_radius = 80, double uniqueness_margin = 0.0);
 
 /// Throws InvalidArgument unless both frames are 8-bit single-channel images
 /// of the sizes of the rig's calibration.

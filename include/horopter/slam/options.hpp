@@ -153,9 +153,13 @@ struct FrontEndOptions {
   double max_view_angle_deg = 45.0;
   double search_sigma = 3.0;     ///< active search inside the n-sigma ellipse
   double min_score = 0.8;        ///< ZNCC acceptance of the active search
-  /// Ambiguity test of the active search: a second ZNCC peak within this
-  /// margin of the best rejects the match (repeated textures; matters most
-  /// when the search regions are large, e.g. at a loop closure). 0 = off.
+  /// Uniqueness test of the active search (active_search's
+  /// uniqueness_margin): a second ZNCC peak within this margin of the best
+  /// rejects the match (repeated textures; matters most when the search
+  /// regions are large, e.g. at a loop closure). 0 = off. A margin on the
+  /// score, not stereo's ratio on the cost (ZnccParams::uniqueness); the
+  /// option keeps its name "search_margin" so that the option files written
+  /// before still load.
   double search_margin = 0.05;
   /// Association of uncertain predictions (e.g. the start's features when the
   /// head comes back at the end of a loop): matches whose search region has a
