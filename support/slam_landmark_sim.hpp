@@ -5,8 +5,11 @@
 // landmark (world centre c, unit normal n) is seen as c_z = R^T (c - t) +
 // N(0, sc^2 I) and n_z = Exp(n_h x B e) n_h, e ~ N(0, sn^2 I_2), B =
 // tangent_basis(n_h), with covariance diag(sc^2 I_3, sn^2 B B^T).
+#include "horopter/slam/camera.hpp"
+#include "horopter/slam/head_model.hpp"
 #include "horopter/slam/landmark_model.hpp"
 #include "horopter/slam/rotation.hpp"
+#include "so3.hpp"
 
 #include <random>
 #include <string>
@@ -31,7 +34,7 @@ inline horopter::slam::LandmarkObservation observe_landmark(const TrueLandmark& 
   const Mat32 B = tangent_basis(nh);
   const Eigen::Vector2d e(sigma_normal * N(g), sigma_normal * N(g));
   z.centre = R.transpose() * (l.centre - t) + sigma_centre * Vec3(N(g), N(g), N(g));
-  z.normal = (so3_exp(nh.cross(B * e)) * nh).normalized();
+  z.normal = (slamtest::so3_exp(nh.cross(B * e)) * nh).normalized();
   z.covariance.setZero();
   z.covariance.topLeftCorner<3, 3>() = sigma_centre * sigma_centre * Mat3::Identity();
   z.covariance.bottomRightCorner<3, 3>() = sigma_normal * sigma_normal * B * B.transpose();
@@ -45,9 +48,9 @@ inline void step_true_head(horopter::slam::HeadState& h, double dt, double sigma
   std::normal_distribution<double> N(0, 1);
   const Vec3 V = sigma_accel * dt * Vec3(N(g), N(g), N(g));
   const Vec3 W = sigma_alpha * dt * Vec3(N(g), N(g), N(g));
-  h.t += (h.v + V) * dt;
-  h.q = qmul(h.q, qexp((h.w + W) * dt));
-  h.q.normalize();
+  const Vec3 t = translation_of(h.world_T_head) + (h.v + V) * dt;
+  const Vec4 q = qmul(quaternion_of(h.world_T_head.rotor()), qexp((h.w + W) * dt)).normalized();
+  h.world_T_head = horopter::cga::Motord(rotor_of(q), horopter::cga::to_vec3(t));
   h.v += V;
   h.w += W;
 }
@@ -58,8 +61,9 @@ inline Eigen::Matrix<double, 6, 1> pose_error(const horopter::slam::HeadState& e
                                               const horopter::slam::HeadState& tru) {
   using namespace horopter::slam;
   Eigen::Matrix<double, 6, 1> e;
-  e.head<3>() = so3_log(rotation_matrix(tru.q).transpose() * rotation_matrix(est.q / est.q.norm()));
-  e.tail<3>() = est.t - tru.t;
+  e.head<3>() = horopter::cga::to_eigen(
+      horopter::cga::log(tru.world_T_head.rotor().inverse() * est.world_T_head.rotor()));
+  e.tail<3>() = translation_of(est.world_T_head) - translation_of(tru.world_T_head);
   return e;
 }
 

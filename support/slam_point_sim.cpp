@@ -41,12 +41,17 @@ std::vector<FrameStats> run_point_sim(Variant var, const SimConfig& cfg, unsigne
   for (Vec3& l : L) l += cfg.world_offset;
   // estimate start and truth start = estimate perturbed by the initial covariance
   HeadState est0;
-  est0.t = cfg.world_offset;
+  est0.world_T_head = horopter::cga::Motord(horopter::cga::Rotord(), horopter::cga::to_vec3(cfg.world_offset));
   est0.w = cfg.w0;
   est0.v = cfg.v0;
-  HeadState tru = est0;
-  tru.q = qmul(est0.q, qexp(cfg.sig_theta0 * n3()));
-  tru.t = est0.t + cfg.sig_t0 * n3();
+  // The truth in (t, q) form, stepped by Eq. 13 below with its own arithmetic.
+  struct {
+    Vec3 t;
+    Vec4 q;
+    Vec3 v, w;
+  } tru;
+  tru.q = qexp(cfg.sig_theta0 * n3());
+  tru.t = cfg.world_offset + cfg.sig_t0 * n3();
   tru.v = est0.v + cfg.sig_v0 * n3();
   tru.w = est0.w + cfg.sig_w0 * n3();
 
@@ -154,12 +159,13 @@ std::vector<FrameStats> run_point_sim(Variant var, const SimConfig& cfg, unsigne
     if (!blackout) add_features();
     const HeadState e = ekf.head();
     Eigen::Matrix<double, 6, 1> err;
-    err.head<3>() = so3_log(rotation_matrix(tru.q).transpose() * rotation_matrix(e.q / e.q.norm()));
-    err.tail<3>() = e.t - tru.t;
+    err.head<3>() = horopter::cga::to_eigen(horopter::cga::log(rotor_of(tru.q).inverse() * e.world_T_head.rotor()));
+    const Vec3 e_t = translation_of(e.world_T_head);
+    err.tail<3>() = e_t - tru.t;
     const Eigen::Matrix<double, 6, 6> Pe = ekf.pose_covariance();
     s.nees = err.dot(Pe.ldlt().solve(err));
     s.pos_err2 = err.tail<3>().squaredNorm();
-    s.t_est = e.t;
+    s.t_est = e_t;
     s.cov_trace = Pe.bottomRightCorner<3, 3>().trace();
     s.motor_err = ekf.motor_constraint_error();
     out.push_back(s);

@@ -9,11 +9,11 @@ namespace horopter::slam {
 VecX head_to_params(Variant var, const HeadState& s) {
   VecX x(head_params(var));
   if (var == Variant::Motor) {
-    x.head<8>() = motor_from_pose(s.q, s.t);
+    x.head<8>() = coefficients_of(s.world_T_head);
     x.segment<3>(8) = s.v;
     x.segment<3>(11) = s.w;
   } else {
-    x << s.t, s.q, s.v, s.w;
+    x << cga::to_eigen(s.world_T_head.translation()), quaternion_of(s.world_T_head.rotor()), s.v, s.w;
   }
   return x;
 }
@@ -21,14 +21,12 @@ VecX head_to_params(Variant var, const HeadState& s) {
 HeadState params_to_head(Variant var, const VecX& x) {
   HeadState s;
   if (var == Variant::Motor) {
-    const Vec8 m = x.head<8>();
-    s.q = motor_rotor_quat(m);
-    s.t = motor_translation(m);
+    s.world_T_head = motor_of(x.head<8>());
     s.v = x.segment<3>(8);
     s.w = x.segment<3>(11);
   } else {
-    s.t = x.segment<3>(0);
-    s.q = x.segment<4>(3);
+    const Vec4 q = x.segment<4>(3);
+    s.world_T_head = cga::Motord(rotor_of(q.normalized()), cga::to_vec3(x.segment<3>(0)));
     s.v = x.segment<3>(7);
     s.w = x.segment<3>(10);
   }
@@ -36,7 +34,7 @@ HeadState params_to_head(Variant var, const VecX& x) {
 }
 
 Mat3 rotation_error_rate(const Vec4& q_next, const Vec3& w, double dt) {
-  return rotation_matrix(q_next) * so3_right_jacobian(w * dt) * dt;
+  return rotation_matrix(q_next) * cga::to_eigen(cga::so3_right_jacobian(cga::to_vec3(Vec3(w * dt)))) * dt;
 }
 
 VecX head_predict(Variant var, const VecX& x, double dt, MatX* F, MatX* G) {
@@ -142,16 +140,12 @@ void head_pose(Variant var, const VecX& x, Mat3& R, Vec3& t) {
 void head_rotate_jacobian(Variant var, const VecX& x, const Vec3& a, Eigen::Matrix<double, 3, Eigen::Dynamic>& J) {
   J.setZero(3, head_dim(var));
   if (var == Variant::Quaternion) {
-    Mat34 jq;
-    rotate(x.segment<4>(3), a, &jq);
-    J.block<3, 4>(0, 3) = jq;
+    J.block<3, 4>(0, 3) = rotation_jacobian(x.segment<4>(3), a);
   } else if (var == Variant::ErrorState) {
     const Mat3 R = rotation_matrix(x.segment<4>(3));
     J.block<3, 3>(0, 3) = -skew(R * a);  // Exp(theta) R a
   } else {
-    Mat34 jq;
-    rotate(motor_rotor_quat(x.head<8>()), a, &jq);
-    J.block<3, 4>(0, 0) = jq * detail::rotor_to_quat_matrix();
+    J.block<3, 4>(0, 0) = rotation_jacobian(motor_rotor_quat(x.head<8>()), a) * detail::rotor_to_quat_matrix();
   }
 }
 
@@ -172,10 +166,9 @@ void head_translation_jacobian(Variant var, const VecX& x, Eigen::Matrix<double,
 Vec3 head_inverse_map(Variant var, const VecX& x, const Vec3& b, double s,
                       Eigen::Matrix<double, 3, Eigen::Dynamic>* J) {
   if (var == Variant::ErrorState) {
-    const Vec4 q = x.segment<4>(3);
-    const Vec3 h = rotate_inverse(q, b - s * x.segment<3>(0));
+    const Mat3 RT = rotation_matrix(x.segment<4>(3)).transpose();
+    const Vec3 h = RT * (b - s * x.segment<3>(0));
     if (J) {
-      const Mat3 RT = rotation_matrix(q).transpose();
       J->setZero(3, 12);
       J->block<3, 3>(0, 0) = -s * RT;
       J->block<3, 3>(0, 3) = RT * skew(b);  // b held fixed (see feature_rotation_coupling)
@@ -192,12 +185,12 @@ Vec3 head_inverse_map(Variant var, const VecX& x, const Vec3& b, double s,
     q = motor_rotor_quat(x.head<8>());
     t = motor_translation(x.head<8>(), J ? &jt : nullptr);
   }
-  Mat34 jq;
   const Vec3 a = b - s * t;
-  const Vec3 h = rotate_inverse(q, a, J ? &jq : nullptr);
+  const Mat3 RT = rotation_matrix(q).transpose();
+  const Vec3 h = RT * a;
   if (J) {
+    const Mat34 jq = rotation_inverse_jacobian(q, a);
     J->setZero(3, head_dim(var));
-    const Mat3 RT = rotation_matrix(q).transpose();
     if (var == Variant::Quaternion) {
       J->block<3, 3>(0, 0) = -s * RT;
       J->block<3, 4>(0, 3) = jq;
@@ -221,7 +214,8 @@ VecX head_correct(Variant var, const VecX& x, const VecX& dx, MatX* J_norm) {
     if (J_norm) J_norm->block<4, 4>(3, 3) = (Mat4::Identity() - q * q.transpose() / (n * n)) / n;
   } else if (var == Variant::ErrorState) {
     const Vec3 th = dx.segment<3>(3);
-    const Mat3 E = so3_exp(th), Jl = so3_left_jacobian(th);
+    const Mat3 E = cga::to_eigen(cga::exp_rotor(cga::to_vec3(th)).matrix());
+    const Mat3 Jl = cga::to_eigen(cga::so3_left_jacobian(cga::to_vec3(th)));
     xn.segment<3>(0) = E * x.segment<3>(0) + Jl * dx.segment<3>(0);
     const Vec4 qn = qmul(qexp(th), x.segment<4>(3));
     xn.segment<4>(3) = qn / qn.norm();

@@ -46,7 +46,7 @@ Mat3 normal_frame(const Vec3& n) {
 Mat3 retract_frame(const Mat3& frame, const Eigen::Vector2d& delta) {
   const Vec3 n = frame.col(2);
   const Vec3 v = frame.leftCols<2>() * delta;
-  const Mat3 Q = so3_exp(n.cross(v)) * frame;
+  const Mat3 Q = cga::to_eigen(cga::exp_rotor(cga::to_vec3(Vec3(n.cross(v)))).matrix()) * frame;
   // Gram-Schmidt against the rounding drift of repeated corrections.
   Mat3 out;
   out.col(2) = Q.col(2).normalized();

@@ -119,11 +119,11 @@ std::optional<Relocalisation> relocalise(const std::vector<MapLandmark>& map,
   search(0);
   if (best) {
     best->hypotheses = tried;
-    const Mat3 Rb = rotation_of(best->world_T_head);
+    const cga::Rotord Rb_inverse = best->world_T_head.rotor().inverse();
     const Vec3 tb = translation_of(best->world_T_head);
     for (const cga::Motord& m : passing)
       if ((translation_of(m) - tb).norm() > o.ambiguity_distance ||
-          so3_log(Rb.transpose() * rotation_of(m)).norm() > o.ambiguity_distance)
+          cga::norm(cga::log(Rb_inverse * m.rotor())) > o.ambiguity_distance)
         best->ambiguous = true;
   }
   return best;

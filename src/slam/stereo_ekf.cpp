@@ -81,14 +81,16 @@ StereoEkf::StereoEkf(const camera::Rigd& rig, const FilterOptions& options, cons
   validate(opt_);
   for (int m = 1; m <= 5; ++m) gate_[m] = chi2_quantile(opt_.gate_probability, m);
   landmark_new_ = chi2_quantile(opt_.landmark_new_probability, kLandmarkDim);
-  if (!initial.t.allFinite() || !initial.q.allFinite() || !initial.v.allFinite() || !initial.w.allFinite() ||
+  if (!is_finite(initial.world_T_head) || !initial.v.allFinite() || !initial.w.allFinite() ||
       !initial_covariance.allFinite())
     throw InvalidArgument("StereoEkf: non-finite initial state or covariance");
-  if (std::abs(initial.q.norm() - 1.0) > 1e-6) throw InvalidArgument("StereoEkf: initial quaternion is not unit");
+  if (!(initial.world_T_head.unit_error() <= 1e-6))
+    throw InvalidArgument("StereoEkf: the initial pose is not a unit motor (|M M~ - 1|)", {},
+                          std::to_string(initial.world_T_head.unit_error()));
   if ((initial_covariance - initial_covariance.transpose()).cwiseAbs().maxCoeff() > 1e-12 * (1 + initial_covariance.cwiseAbs().maxCoeff()))
     throw InvalidArgument("StereoEkf: initial covariance is not symmetric");
   HeadState h = initial;
-  h.q.normalize();
+  h.world_T_head = cga::orthogonalize(initial.world_T_head);
   head_ = head_to_params(opt_.variant, h);
   nh_ = head_dim(opt_.variant);
   n_ = nh_;
@@ -528,7 +530,7 @@ void StereoEkf::correct(const Eigen::VectorXd& dx) {
   MatX J;
   head_ = head_correct(opt_.variant, head_, dx.head(nh_), &J);
   const Vec3 th = opt_.variant == Variant::ErrorState ? Vec3(dx.segment<3>(3)) : Vec3::Zero();
-  const Mat3 E = so3_exp(th), Jl = so3_left_jacobian(th);
+  const Mat3 E = cga::to_eigen(cga::exp_rotor(cga::to_vec3(th)).matrix()), Jl = cga::to_eigen(cga::so3_left_jacobian(cga::to_vec3(th)));
   for (Feature& f : features_) f.y = corrected_feature(f, dx, E, Jl);
   for (MapLandmark& l : landmarks_) {  // additive centre, frame carried by the tangent correction
     l.centre += dx.segment<3>(l.offset);
@@ -618,7 +620,7 @@ std::vector<int> StereoEkf::consensus(const std::vector<StereoObservation>& obse
     // The hypothesised state (same correction rule as update()).
     const VecX head = head_correct(opt_.variant, head_, dx.head(nh_));
     const Vec3 th = opt_.variant == Variant::ErrorState ? Vec3(dx.segment<3>(3)) : Vec3::Zero();
-    const Mat3 E = so3_exp(th), Jl = so3_left_jacobian(th);
+    const Mat3 E = cga::to_eigen(cga::exp_rotor(cga::to_vec3(th)).matrix()), Jl = cga::to_eigen(cga::so3_left_jacobian(cga::to_vec3(th)));
     std::vector<int> support;
     int nh_support = 0;
     for (std::size_t i = 0; i < observations.size(); ++i) {
@@ -708,8 +710,7 @@ void StereoEkf::reset_head(const cga::Motord& world_T_head, const Eigen::Matrix<
   if (Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 12, 12>>(cov).eigenvalues().minCoeff() < 0)
     throw InvalidArgument("StereoEkf::reset_head: covariance is not positive semi-definite");
   HeadState h;
-  h.t = translation_of(world_T_head);
-  h.q = to_wxyz(Eigen::Quaterniond(rotation_of(world_T_head)).normalized());
+  h.world_T_head = cga::orthogonalize(world_T_head);
   const VecX x = head_to_params(opt_.variant, h);
   const MatX T = head_perturbation_map(opt_.variant, x);
   head_ = x;
@@ -798,8 +799,7 @@ LandmarkUpdateReport StereoEkf::update_landmarks(const std::vector<LandmarkObser
 }
 
 cga::Motord StereoEkf::world_T_head() const {
-  const HeadState h = head();
-  return cga::motor(Eigen::Quaterniond(h.q[0], h.q[1], h.q[2], h.q[3]), Eigen::Vector3d(h.t));
+  return head().world_T_head;
 }
 
 Eigen::Matrix<double, 6, 6> StereoEkf::pose_covariance() const {

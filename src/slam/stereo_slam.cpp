@@ -38,8 +38,7 @@ void check_camera(const camera::PinholeCamerad& c, const char* name) {
 
 HeadState head_state_at(const cga::Motord& world_T_head) {
   HeadState h;
-  h.t = translation_of(world_T_head);
-  h.q = to_wxyz(cga::to_eigen(world_T_head.rotor()).normalized());
+  h.world_T_head = cga::orthogonalize(world_T_head);
   return h;
 }
 

@@ -7,6 +7,7 @@
 
 #include <random>
 
+#include "poses.hpp"
 #include "slam_point_sim.hpp"
 
 using namespace horopter::slam;
@@ -22,8 +23,7 @@ StereoEkf make_filter(Variant var, int nfeat, std::mt19937& g, FilterOptions opt
   const horopter::camera::Rigd rig = slamtest::sim_rig();
   opt.variant = var;
   HeadState h;
-  h.t = Vec3(0.1, -0.05, 0.2);
-  h.q = qexp(Vec3(0.05, 0.3, -0.02));
+  h.world_T_head = slamtest::pose_q(qexp(Vec3(0.05, 0.3, -0.02)), Vec3(0.1, -0.05, 0.2));
   h.v = Vec3(0.1, 0, 0.2);
   h.w = Vec3(0, 0.2, 0.05);
   slamtest::SimConfig cfg;
@@ -137,10 +137,24 @@ TEST(SlamFilter, MotorCoefficientsAgreeWithTheCore) {
   for (int trial = 0; trial < 5; ++trial) {
     const Vec4 q = Vec4(N(g), N(g), N(g), N(g)).normalized();
     const Vec3 t(N(g), N(g), N(g));
-    const Vec8 m = motor_from_pose(q, t);
     const horopter::cga::Motor<double> c(horopter::cga::Rotor<double>::from_quaternion(q[0], q[1], q[2], q[3]),
                                          horopter::cga::Vec3<double>{t.x(), t.y(), t.z()});
-    for (int i = 0; i < 8; ++i) EXPECT_NEAR(m[i], c[i], 1e-14) << i;
+    HeadState h;
+    h.world_T_head = c;
+    const Vec8 m = head_to_params(Variant::Motor, h).head<8>();
+    for (int i = 0; i < 8; ++i) EXPECT_EQ(m[i], c[i]) << i;
+    // the other variants hold t and the rotor's quaternion
+    const VecX xq = head_to_params(Variant::Quaternion, h);
+    EXPECT_LT((xq.segment<3>(0) - t).norm(), 1e-14);
+    EXPECT_LT((xq.segment<4>(3) - q).norm(), 1e-15);
+    // and back: the same motor
+    for (Variant var : {Variant::Quaternion, Variant::ErrorState, Variant::Motor}) {
+      const horopter::cga::Motord back = params_to_head(var, head_to_params(var, h)).world_T_head;
+      for (int i = 0; i < 8; ++i) EXPECT_NEAR(back[i], c[i], 1e-14) << to_string(var) << " " << i;
+    }
+    // the motor's quaternion halves (motor.hpp): r = q, o = 1/2 t (x) q
+    EXPECT_LT((motor_rotor_quat(m) - q).norm(), 1e-15);
+    EXPECT_LT((motor_dual_quat(m) - 0.5 * qmul(qpure(t), q)).norm(), 1e-14);
     EXPECT_LT((motor_translation(m) - t).norm(), 1e-14);
     EXPECT_LE(motor_constraint_error(m), 1e-14);
     // rotation of the core's motor equals our quaternion rotation

@@ -32,8 +32,7 @@ StereoEkf small_filter(Variant var) {
   FilterOptions opt;
   opt.variant = var;
   HeadState h;
-  h.t = Vec3(0.3, -0.1, 0.5);
-  h.q = qexp(Vec3(0.1, -0.4, 0.05));
+  h.world_T_head = slamtest::pose_q(qexp(Vec3(0.1, -0.4, 0.05)), Vec3(0.3, -0.1, 0.5));
   StereoEkf ekf(slamtest::sim_rig(), opt, h, slamtest::sim_initial_cov(cfg));
   for (int i = 0; i < 6; ++i) {
     Patch p;

@@ -7,10 +7,16 @@
 #include <random>
 
 #include "numdiff.hpp"
+#include "so3.hpp"
 
 using namespace horopter::slam;
 using slamtest::jacobian_matches;
 using slamtest::numdiff;
+using slamtest::so3_exp;
+using slamtest::so3_left_jacobian;
+using slamtest::so3_log;
+using slamtest::so3_right_jacobian;
+namespace cga = horopter::cga;
 
 namespace {
 
@@ -19,11 +25,24 @@ const Variant kVariants[] = {Variant::Quaternion, Variant::ErrorState, Variant::
 HeadState sample_head(std::mt19937& g) {
   std::normal_distribution<double> n(0, 1);
   HeadState h;
-  h.t = Vec3(n(g), n(g), n(g)) * 0.5;
-  h.q = Vec4(n(g), n(g), n(g), n(g)).normalized();
+  const Vec3 t = Vec3(n(g), n(g), n(g)) * 0.5;
+  const Vec4 q = Vec4(n(g), n(g), n(g), n(g)).normalized();
+  h.world_T_head = cga::Motord(rotor_of(q), cga::to_vec3(t));
   h.v = Vec3(n(g), n(g), n(g)) * 0.3;
   h.w = Vec3(n(g), n(g), n(g)) * 0.4;
   return h;
+}
+
+// The rotation (w,x,y,z, not normalised) and translation that the nominal
+// parameters hold: the ones pose_error_jacobian and the Jacobians differentiate
+// (the Motor variant's t = 2 <R' R~>_1 without dividing by R R~).
+struct ParamPose {
+  Vec4 q;
+  Vec3 t;
+};
+ParamPose pose_of(Variant var, const VecX& x) {
+  if (var == Variant::Motor) return {motor_rotor_quat(x.head<8>()), motor_translation(x.head<8>())};
+  return {x.segment<4>(3), x.segment<3>(0)};
 }
 
 // boxplus / boxminus of the covariance coordinates
@@ -34,15 +53,15 @@ VecX boxplus(Variant var, const VecX& x, const VecX& d) {
 VecX boxminus(Variant var, const VecX& x1, const VecX& x0) {
   if (var != Variant::ErrorState) return x1 - x0;
   // right-invariant error: R1 = Exp(th) R0, t1 = Exp(th) t0 + J_l xi_t, v likewise
-  const HeadState a = params_to_head(var, x1), b = params_to_head(var, x0);
+  const ParamPose a = pose_of(var, x1), b = pose_of(var, x0);
   VecX d(12);
   const Mat3 R0 = rotation_matrix(b.q), R1 = rotation_matrix(a.q);
   const Vec3 th = so3_log(R1 * R0.transpose());
   const Mat3 E = so3_exp(th), Jli = so3_left_jacobian(th).inverse();
   d.segment<3>(0) = Jli * (a.t - E * b.t);
   d.segment<3>(3) = th;
-  d.segment<3>(6) = Jli * (a.v - E * b.v);
-  d.segment<3>(9) = a.w - b.w;
+  d.segment<3>(6) = Jli * (Vec3(x1.segment<3>(7)) - E * x0.segment<3>(7));
+  d.segment<3>(9) = x1.segment<3>(10) - x0.segment<3>(10);
   return d;
 }
 
@@ -61,11 +80,13 @@ TEST(SlamJacobians, QuaternionHelpers) {
   for (int trial = 0; trial < 5; ++trial) {
     const Vec4 q(n(g), n(g), n(g), n(g));
     const Vec3 a(n(g), n(g), n(g));
-    Mat34 J;
-    rotate(q, a, &J);
-    EXPECT_TRUE(jacobian_matches(J, numdiff([&](const VecX& d) -> VecX { return rotate(q + d, a); }, 4)));
-    rotate_inverse(q, a, &J);
-    EXPECT_TRUE(jacobian_matches(J, numdiff([&](const VecX& d) -> VecX { return rotate_inverse(q + d, a); }, 4)));
+    EXPECT_TRUE(jacobian_matches(rotation_jacobian(q, a), numdiff([&](const VecX& d) -> VecX {
+      return rotation_matrix(q + d) * a;
+    }, 4)));
+    EXPECT_TRUE(jacobian_matches(rotation_inverse_jacobian(q, a), numdiff([&](const VecX& d) -> VecX {
+      return rotation_matrix(q + d).transpose() * a;
+    }, 4)));
+    // qexp: the core's rotor as a quaternion, its Jacobian slam's own
     for (double s : {1.0, 1e-2, 1e-4}) {
       const Vec3 phi = Vec3(n(g), n(g), n(g)) * s;
       Mat43 Je;
@@ -85,9 +106,20 @@ TEST(SlamJacobians, QuaternionHelpers) {
       return so3_log(rotation_matrix(q0).transpose() * rotation_matrix(qq / qq.norm()));
     }, 4)));
   }
-  // quaternion <-> rotation matrix agree with Eigen's convention
+  // quaternion <-> rotation matrix agree with Eigen's convention and the core's rotor
   const Vec4 q = Vec4(0.3, -0.2, 0.5, 0.7).normalized();
-  EXPECT_LT((rotation_matrix(q) - from_wxyz(q).toRotationMatrix()).cwiseAbs().maxCoeff(), 1e-15);
+  EXPECT_LT((rotation_matrix(q) - Eigen::Quaterniond(q[0], q[1], q[2], q[3]).toRotationMatrix()).cwiseAbs().maxCoeff(),
+            1e-15);
+  EXPECT_LT((rotation_matrix(q) - cga::to_eigen(rotor_of(q).matrix())).cwiseAbs().maxCoeff(), 1e-15);
+  EXPECT_TRUE(quaternion_of(rotor_of(q)) == q);
+  // qexp against the closed form (cos(th/2), sin(th/2) axis), at both signs and at every scale
+  for (double s : {2.5, -2.5, 1.0, 1e-3, -1e-6, 1e-9}) {
+    const Vec3 phi = s * Vec3(0.48, -0.6, 0.64);  // |phi| = |s|
+    const double th = std::abs(s);
+    const Vec4 truth(std::cos(0.5 * th), std::sin(0.5 * th) / th * phi.x(), std::sin(0.5 * th) / th * phi.y(),
+                     std::sin(0.5 * th) / th * phi.z());
+    EXPECT_LT((qexp(phi) - truth).cwiseAbs().maxCoeff(), 1e-15) << s;
+  }
 }
 
 // The projection and its Jacobian are the camera module's
@@ -153,7 +185,7 @@ TEST(SlamJacobians, MotorOrthogonalisationAndTranslation) {
   std::normal_distribution<double> n(0, 1);
   for (int trial = 0; trial < 6; ++trial) {
     const HeadState h = sample_head(g);
-    Vec8 m = motor_from_pose(h.q, h.t);
+    Vec8 m = coefficients_of(h.world_T_head);
     for (int i = 0; i < 8; ++i) m[i] += 0.05 * n(g);  // not a motor any more
     Mat8 J;
     const Vec8 mo = motor_orthogonalise(m, &J);
@@ -250,8 +282,8 @@ TEST(SlamJacobians, PoseErrorAndPerturbationMaps) {
     const auto Je = pose_error_jacobian(var, x);
     const MatX Jen = numdiff([&](const VecX& d) -> VecX {
       const bool es = var == Variant::ErrorState;
-      const HeadState est = es ? h : params_to_head(var, x + d);
-      const HeadState tru = es ? params_to_head(var, head_correct(var, x, d)) : h;
+      const ParamPose est = pose_of(var, es ? x : VecX(x + d));
+      const ParamPose tru = pose_of(var, es ? head_correct(var, x, d) : x);
       Eigen::VectorXd out(6);
       out.head<3>() = so3_log(rotation_matrix(tru.q / tru.q.norm()).transpose() * rotation_matrix(est.q / est.q.norm()));
       out.tail<3>() = est.t - tru.t;
@@ -262,8 +294,8 @@ TEST(SlamJacobians, PoseErrorAndPerturbationMaps) {
     const MatX T = head_perturbation_map(var, x);
     const MatX Tn = numdiff([&](const VecX& p) -> VecX {
       HeadState hh = h;
-      hh.q = qmul(h.q, qexp(p.segment<3>(0)));
-      hh.t += p.segment<3>(3);
+      const Vec4 q = qmul(quaternion_of(h.world_T_head.rotor()), qexp(p.segment<3>(0)));
+      hh.world_T_head = cga::Motord(rotor_of(q), cga::to_vec3(translation_of(h.world_T_head) + p.segment<3>(3)));
       hh.v += p.segment<3>(6);
       hh.w += p.segment<3>(9);
       return boxminus(var, head_to_params(var, hh), x);

@@ -6,13 +6,15 @@
 
 #include <gtest/gtest.h>
 
+#include "poses.hpp"
 #include "slam_point_sim.hpp"
+#include "so3.hpp"
 
 using namespace horopter;
 
 TEST(SlamLandmarkObservation, RecognitionLandmarkEntersTheFilterInItsWorldPlace) {
   // 7 x 7 points on a plane 2.2 m ahead, tilted 20 degrees about y, in the head frame
-  const slam::Mat3 Rp = slam::so3_exp(slam::Vec3(0, 0.35, 0));
+  const slam::Mat3 Rp = slamtest::so3_exp(slam::Vec3(0, 0.35, 0));
   std::vector<Eigen::Vector3d> pts;
   std::vector<Eigen::Matrix3d> covs;
   for (int i = -3; i <= 3; ++i)
@@ -31,8 +33,7 @@ TEST(SlamLandmarkObservation, RecognitionLandmarkEntersTheFilterInItsWorldPlace)
   EXPECT_NO_THROW(slam::validate_landmark_observation(z, "test"));
 
   slam::HeadState h;
-  h.t = slam::Vec3(40, -25, 12);
-  h.q = slam::qexp(slam::Vec3(0.1, -0.6, 0.05));
+  h.world_T_head = slamtest::pose_q(slam::qexp(slam::Vec3(0.1, -0.6, 0.05)), slam::Vec3(40, -25, 12));
   Eigen::Matrix<double, 12, 12> P0 = Eigen::Matrix<double, 12, 12>::Identity() * 1e-6;
   slam::StereoEkf ekf(slamtest::sim_rig(), slam::FilterOptions{}, h, P0);
   const std::optional<int> id = ekf.add_landmark(z);

@@ -19,12 +19,16 @@
 #include <unistd.h>
 
 #include "numdiff.hpp"
+#include "poses.hpp"
 #include "slam_landmark_sim.hpp"
 #include "slam_point_sim.hpp"
 
 using namespace horopter::slam;
 using slamtest::jacobian_matches;
 using slamtest::numdiff;
+using slamtest::so3_exp;
+using slamtest::so3_log;
+namespace cga = horopter::cga;
 namespace fs = std::filesystem;
 
 namespace {
@@ -39,8 +43,8 @@ VecX boxplus(Variant var, const VecX& x, const VecX& d) {
 HeadState random_head(std::mt19937& g) {
   std::normal_distribution<double> n(0, 1);
   HeadState h;
-  h.t = Vec3(n(g), n(g), n(g)) * 0.5 + Vec3(40, -25, 12);  // far from the origin
-  h.q = qexp(Vec3(n(g), n(g), n(g)) * 0.6);
+  const Vec3 t = Vec3(n(g), n(g), n(g)) * 0.5 + Vec3(40, -25, 12);  // far from the origin
+  h.world_T_head = cga::Motord(rotor_of(qexp(Vec3(n(g), n(g), n(g)) * 0.6)), cga::to_vec3(t));
   h.v = Vec3(n(g), n(g), n(g)) * 0.3;
   h.w = Vec3(n(g), n(g), n(g)) * 0.4;
   return h;
@@ -107,11 +111,11 @@ TEST(SlamLandmarks, MeasurementJacobians) {
     for (int trial = 0; trial < 4; ++trial) {
       const HeadState h = random_head(g);
       const VecX x = head_to_params(var, h);
-      const Mat3 R = rotation_matrix(h.q);
+      const Mat3 R = rotation_of(h.world_T_head);
       // landmark 2.5 m ahead of the head, its normal roughly toward the head
       const Vec3 ph(0.3 * n(g), 0.2 * n(g), 2.5 + 0.3 * n(g));
       const Vec3 nh = (-ph.normalized() + 0.3 * Vec3(n(g), n(g), n(g))).normalized();
-      const Vec3 cw = R * ph + h.t;
+      const Vec3 cw = R * ph + translation_of(h.world_T_head);
       const Mat3 Qw = normal_frame(R * nh);
       // an observation a little off the prediction (both signs of the residual occur)
       const LandmarkObservation z = make_obs(ph + 0.02 * Vec3(n(g), n(g), n(g)),
@@ -137,7 +141,7 @@ TEST(SlamLandmarks, MeasurementJacobians) {
       Eigen::Matrix<double, 5, Eigen::Dynamic> Jh;
       Eigen::Matrix<double, 5, 6> Jz;
       landmark_from_observation(var, x, z, c0, Q0, &Jh, &Jz);
-      EXPECT_LT((c0 - (R * z.centre + h.t)).norm(), 1e-12);
+      EXPECT_LT((c0 - (R * z.centre + translation_of(h.world_T_head))).norm(), 1e-12);
       EXPECT_LT((Q0.col(2) - R * z.normal).norm(), 1e-12);
       auto state = [&](const Vec3& c, const Mat3& Q) -> VecX {  // (c - c0, Q0_12^T n): the tangent coordinates
         VecX y(5);
@@ -192,14 +196,14 @@ TEST(SlamLandmarks, ResightingShrinksPoseCovarianceWithConsistentNees) {
       std::vector<slamtest::TrueLandmark> lm = wall;
       for (auto& l : lm) l.centre += offset;
       HeadState est;
-      est.t = offset;
+      est.world_T_head = cga::Motord(cga::Rotord(), cga::to_vec3(offset));
       Eigen::Matrix<double, 12, 12> P0 = Eigen::Matrix<double, 12, 12>::Zero();
       const double st = 0.01, sth = 0.01, sv = 0.05, sww = 0.05;
       P0.diagonal() << Vec3::Constant(sth * sth), Vec3::Constant(st * st), Vec3::Constant(sv * sv),
           Vec3::Constant(sww * sww);
       HeadState tru = est;
-      tru.q = qmul(est.q, qexp(sth * Vec3(N(g), N(g), N(g))));
-      tru.t = est.t + st * Vec3(N(g), N(g), N(g));
+      const Vec4 q0 = qexp(sth * Vec3(N(g), N(g), N(g)));
+      tru.world_T_head = cga::Motord(rotor_of(q0), cga::to_vec3(Vec3(offset + st * Vec3(N(g), N(g), N(g)))));
       tru.v = est.v + sv * Vec3(N(g), N(g), N(g));
       tru.w = est.w + sww * Vec3(N(g), N(g), N(g));
       FilterOptions opt;
@@ -215,7 +219,8 @@ TEST(SlamLandmarks, ResightingShrinksPoseCovarianceWithConsistentNees) {
         if (k < lost_begin || k >= resight) {
           std::vector<LandmarkObservation> obs;
           for (const auto& l : lm)
-            obs.push_back(slamtest::observe_landmark(l, rotation_matrix(tru.q), tru.t, sc, sn, g));
+            obs.push_back(slamtest::observe_landmark(l, rotation_of(tru.world_T_head), translation_of(tru.world_T_head),
+                                                     sc, sn, g));
           const LandmarkUpdateReport rep = ekf.update_landmarks(obs);
           for (std::size_t i = 0; i < lm.size(); ++i) {
             if (k == 0) {
@@ -525,7 +530,7 @@ TEST(SlamLandmarks, KidnappedHeadRelocalisedFromLandmarksAlone) {
     std::mt19937 g(sign > 0 ? 7 : 8);
     // the map: 10 frames seeing every landmark from the start pose
     HeadState start;
-    start.t = offset;
+    start.world_T_head = cga::Motord(cga::Rotord(), cga::to_vec3(offset));
     Eigen::Matrix<double, 12, 12> P0 = Eigen::Matrix<double, 12, 12>::Zero();
     P0.diagonal() << Vec3::Constant(1e-6), Vec3::Constant(1e-6), Vec3::Constant(1e-6), Vec3::Constant(1e-6);
     FilterOptions opt;
@@ -576,8 +581,7 @@ TEST(SlamLandmarks, KidnappedHeadRelocalisedFromLandmarksAlone) {
         EXPECT_EQ(r.accepted, 4);
         EXPECT_EQ(r.landmark_ids, std::vector<int>(ids.begin(), ids.begin() + 4));
         HeadState tru;
-        tru.t = t;
-        tru.q = to_wxyz(Eigen::Quaterniond(R));
+        tru.world_T_head = slamtest::pose(R, t);
         const Eigen::Matrix<double, 6, 1> e1 = slamtest::pose_error(ekf.head(), tru);
         const double nees = e1.dot(ekf.pose_covariance().ldlt().solve(e1));
         // then 30 frames of the (static) kidnapped head seeing the four landmarks
@@ -589,7 +593,8 @@ TEST(SlamLandmarks, KidnappedHeadRelocalisedFromLandmarksAlone) {
           EXPECT_EQ(rk.landmark_ids, std::vector<int>(ids.begin(), ids.begin() + 4));
         }
         const HeadState h = ekf.head();
-        const double pe = (h.t - t).norm(), re = so3_log(R.transpose() * rotation_matrix(h.q)).norm();
+        const double pe = (translation_of(h.world_T_head) - t).norm(),
+                     re = so3_log(R.transpose() * rotation_of(h.world_T_head)).norm();
         std::printf("  filter: NEES after the first update %.2f; after 30 frames %.4f m, %.3f deg\n", nees, pe,
                     re * 180 / std::numbers::pi);
         EXPECT_LT(nees, chi2_quantile(0.999, 6));

@@ -26,7 +26,7 @@
 ///    of motor.hpp, covariance on x (14); M is orthogonalised after each update
 ///    (Eqs. 10-12) and P projected through the correction's Jacobian.
 /// v is the linear velocity in the world frame, w the angular velocity in the
-/// head frame (MonoSLAM's omega^R); t, R are world_T_head.
+/// head frame (MonoSLAM's omega^R); t, R are world_T_head (HeadState::world_T_head).
 /// Eq. 13: t+ = t + (v + V) dt, R+ = R q((w + W) dt), v+ = v + V, w+ = w + W,
 /// with impulses V = a dt, W = alpha dt, a ~ N(0, sa^2 I), alpha ~ N(0, sw^2 I).
 
@@ -71,18 +71,21 @@ inline int head_dim(Variant v) {
 /// Offsets of v and w inside the covariance head block.
 inline int velocity_offset(Variant v) { return head_dim(v) - 6; }
 
-/// Head state in plain form.
+/// Head state in plain form: the pose as the core's motor, and the velocities.
 struct HeadState {
-  Vec3 t = Vec3::Zero();
-  Vec4 q = Vec4(1, 0, 0, 0);  ///< world_R_head as (w,x,y,z)
+  cga::Motord world_T_head;   ///< the head pose (a unit motor)
   Vec3 v = Vec3::Zero();      ///< world-frame linear velocity
   Vec3 w = Vec3::Zero();      ///< head-frame angular velocity
 };
 
-/// Nominal parameter vector of a head state.
+/// Nominal parameter vector of a head state: the Motor variant stores the
+/// motor's coefficients, the other two t = world_T_head.translation() and the
+/// rotor's (w,x,y,z) coefficients (cga::Rotor::quaternion).
 VecX head_to_params(Variant var, const HeadState& s);
 
-/// Head state from nominal parameters.
+/// Head state from nominal parameters: the Motor variant's coefficients as
+/// they are, the others' motor from t and q / |q| (the Quaternion variant's q
+/// is free between its renormalisations).
 HeadState params_to_head(Variant var, const VecX& x);
 
 /// Variant::ErrorState: the rotation error moves by B (dw + W) in a step,

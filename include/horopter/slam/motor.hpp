@@ -71,9 +71,6 @@ inline Vec8 motor_from_quats(const Vec4& r, const Vec4& o) {
   return m;
 }
 
-/// M = T R for the pose (rotation q as (w,x,y,z), translation t): R' = 1/2 t R.
-inline Vec8 motor_from_pose(const Vec4& q, const Vec3& t) { return motor_from_quats(q, 0.5 * qmul(qpure(t), q)); }
-
 /// t = 2 <R' R~>_1 and, optionally, its Jacobian with respect to the 8 coefficients (3x8).
 inline Vec3 motor_translation(const Vec8& m, Eigen::Matrix<double, 3, 8>* J_out_m = nullptr) {
   const Vec4 r = motor_rotor_quat(m), o = motor_dual_quat(m);

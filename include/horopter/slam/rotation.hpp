@@ -1,13 +1,29 @@
 #pragma once
 /// @file
-/// Quaternion and SO(3) helpers of the slam module, with analytic Jacobians.
+/// The coefficient forms of rotations that the slam filter's Jacobians need
+/// and the algebra core does not provide. Rotations themselves, their
+/// exp/log and the SO(3) Jacobians are the core's (cga::Rotor,
+/// cga::exp_rotor, cga::log, cga::so3_left_jacobian, ...; Eigen types through
+/// cga/eigen.hpp); what stays here is:
+///  - the Hamilton product qmul and its two linear maps qleft / qright (its
+///    Jacobians with respect to either factor), qconj, qpure: the Quaternion
+///    variant keeps q as four free coefficients (renormalised after each
+///    update, MonoSLAM), so its prediction Jacobian is d(q (x) qe)/dq = qright(qe)
+///    and d/dqe = qleft(q); the Motor variant's rotor and dual halves are
+///    quaternions too (motor.hpp) and use the same maps;
+///  - rotation_matrix / rotation_jacobian / rotation_inverse_jacobian: R(q) a
+///    by the quadratic formula and its derivative with respect to the four
+///    coefficients (the core's Jacobians are with respect to tangent
+///    perturbations);
+///  - qexp's coefficient Jacobian d q / d phi (its value is the core's);
+///  - rotation_error_jacobian: d theta / dq of the body-frame error;
+///  - skew, the cross-product matrix on Eigen types (the core's cga::hat is
+///    on its own types).
 ///
 /// Quaternions are Eigen::Vector4d in the order (w, x, y, z) so that Jacobians
 /// have a fixed column order. A unit quaternion q is isomorphic to the rotor
 /// R = s + b12 e12 + b13 e13 + b23 e23 of docs/conventions.md by w = s, x = -b23,
-/// y = b13, z = -b12 (see motor.hpp). rotate(q, a) = R(q) a uses the
-/// quadratic formula, which for a non-unit q equals |q|^2 times a rotation
-/// (MonoSLAM's convention; the filter renormalises after each update).
+/// y = b13, z = -b12 (cga::Rotor::quaternion).
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -15,6 +31,7 @@
 
 #include "horopter/cga/eigen.hpp"
 #include "horopter/cga/motor.hpp"
+#include "horopter/cga/rotor.hpp"
 
 namespace horopter::slam {
 
@@ -62,10 +79,10 @@ inline Vec4 qconj(const Vec4& q) { return {q[0], -q[1], -q[2], -q[3]}; }
 /// Pure quaternion (0, a).
 inline Vec4 qpure(const Vec3& a) { return {0.0, a.x(), a.y(), a.z()}; }
 
-inline Vec4 to_wxyz(const Eigen::Quaterniond& q) { return {q.w(), q.x(), q.y(), q.z()}; }
-inline Eigen::Quaterniond from_wxyz(const Vec4& q) { return Eigen::Quaterniond(q[0], q[1], q[2], q[3]); }
-
-/// R(q) by the quadratic formula (|q|^2 times a rotation for non-unit q).
+/// R(q) by the quadratic formula (|q|^2 times a rotation for non-unit q):
+/// the rotation of the Quaternion variant's free coefficients, consistent
+/// with rotation_jacobian. (For a unit rotor the core's cga::Rotor::matrix
+/// gives the same matrix.)
 inline Mat3 rotation_matrix(const Vec4& q) {
   const double w = q[0], x = q[1], y = q[2], z = q[3];
   Mat3 r;
@@ -75,63 +92,57 @@ inline Mat3 rotation_matrix(const Vec4& q) {
   return r;
 }
 
-/// R(q) a and, optionally, its Jacobian with respect to q (3x4).
-inline Vec3 rotate(const Vec4& q, const Vec3& a, Mat34* J_out_q = nullptr) {
+/// d (R(q) a) / dq (3x4) of the quadratic formula, for the Jacobians of the
+/// Quaternion variant (and of the Motor variant's rotor half, whose
+/// coefficients are a signed permutation of q): the derivative with respect
+/// to the four coefficients, which the core's Jacobians (with respect to a
+/// tangent perturbation, cga::transform) are not.
+inline Mat34 rotation_jacobian(const Vec4& q, const Vec3& a) {
   const double w = q[0];
   const Vec3 v = q.tail<3>();
-  if (J_out_q) {
-    J_out_q->col(0) = 2.0 * (w * a + v.cross(a));
-    J_out_q->rightCols<3>() = -2.0 * a * v.transpose() + 2.0 * v.dot(a) * Mat3::Identity() +
-                              2.0 * v * a.transpose() - 2.0 * w * skew(a);
-  }
-  return (w * w - v.dot(v)) * a + 2.0 * v.dot(a) * v + 2.0 * w * v.cross(a);
+  Mat34 J;
+  J.col(0) = 2.0 * (w * a + v.cross(a));
+  J.rightCols<3>() = -2.0 * a * v.transpose() + 2.0 * v.dot(a) * Mat3::Identity() + 2.0 * v * a.transpose() -
+                     2.0 * w * skew(a);
+  return J;
 }
 
-/// R(q)^T a (= R(q*) a) and, optionally, its Jacobian with respect to q.
-inline Vec3 rotate_inverse(const Vec4& q, const Vec3& a, Mat34* J_out_q = nullptr) {
-  const Vec3 r = rotate(qconj(q), a, J_out_q);
-  if (J_out_q) J_out_q->rightCols<3>() *= -1.0;
-  return r;
+/// d (R(q)^T a) / dq (3x4) (R(q)^T = R(q*)).
+inline Mat34 rotation_inverse_jacobian(const Vec4& q, const Vec3& a) {
+  Mat34 J = rotation_jacobian(qconj(q), a);
+  J.rightCols<3>() *= -1.0;
+  return J;
 }
 
-/// Unit quaternion of the rotation vector phi (angle |phi| about phi/|phi|),
-/// optionally with its Jacobian (4x3).
+/// The (w,x,y,z) coefficients of a rotor, and the rotor of (w,x,y,z)
+/// coefficients (cga::Rotor's quaternion order).
+inline Vec4 quaternion_of(const cga::Rotord& r) {
+  const auto q = r.quaternion();
+  return {q[0], q[1], q[2], q[3]};
+}
+inline cga::Rotord rotor_of(const Vec4& q) { return cga::Rotord::from_quaternion(q[0], q[1], q[2], q[3]); }
+
+/// Unit quaternion of the rotation vector phi: the core's rotor
+/// cga::exp_rotor(phi) as (w,x,y,z); optionally d q / d phi (4x3), the
+/// coefficient Jacobian the Quaternion and Motor variants' predictions need.
 inline Vec4 qexp(const Vec3& phi, Mat43* J_out_phi = nullptr) {
-  const double th2 = phi.squaredNorm();
-  const double th = std::sqrt(th2);
-  double s, ds_over_th;  // s = sin(th/2)/th, (ds/dth)/th
-  if (th < 1e-3) {
-    s = 0.5 - th2 / 48.0;
-    ds_over_th = -1.0 / 24.0 + th2 / 960.0;
-  } else {
-    s = std::sin(0.5 * th) / th;
-    ds_over_th = (0.5 * std::cos(0.5 * th) * th - std::sin(0.5 * th)) / (th2 * th);
-  }
-  const double c = std::cos(0.5 * th);
+  const Vec4 q = quaternion_of(cga::exp_rotor(cga::to_vec3(phi)));
   if (J_out_phi) {
+    const double th2 = phi.squaredNorm();
+    const double th = std::sqrt(th2);
+    double s, ds_over_th;  // s = sin(th/2)/th, (ds/dth)/th
+    if (th < 1e-3) {
+      s = 0.5 - th2 / 48.0;
+      ds_over_th = -1.0 / 24.0 + th2 / 960.0;
+    } else {
+      s = std::sin(0.5 * th) / th;
+      ds_over_th = (0.5 * std::cos(0.5 * th) * th - std::sin(0.5 * th)) / (th2 * th);
+    }
     J_out_phi->row(0) = -0.5 * s * phi.transpose();
     J_out_phi->bottomRows<3>() = s * Mat3::Identity() + ds_over_th * phi * phi.transpose();
   }
-  return {c, s * phi.x(), s * phi.y(), s * phi.z()};
+  return q;
 }
-
-/// SO(3) exponential: the algebra core's rotor of the rotation vector
-/// (cga::exp_rotor) as a matrix.
-inline Mat3 so3_exp(const Vec3& phi) { return cga::to_eigen(cga::exp_rotor(cga::to_vec3(phi)).matrix()); }
-
-/// SO(3) logarithm as a rotation vector (|phi| in [0, pi]): the core's log of
-/// the rotor of r.
-inline Vec3 so3_log(const Mat3& r) {
-  return cga::to_eigen(cga::log(cga::Motord::from_matrix(cga::from_eigen(r), {}).rotor()));
-}
-
-/// Left Jacobian of SO(3) (the V matrix of the SE(3) exponential): the core's
-/// cga::so3_left_jacobian on Eigen types.
-inline Mat3 so3_left_jacobian(const Vec3& phi) { return cga::to_eigen(cga::so3_left_jacobian(cga::to_vec3(phi))); }
-
-/// Right Jacobian of SO(3): Exp(phi + d) ~ Exp(phi) Exp(J_r(phi) d); the
-/// core's cga::so3_right_jacobian (J_r(phi) = J_l(-phi)).
-inline Mat3 so3_right_jacobian(const Vec3& phi) { return cga::to_eigen(cga::so3_right_jacobian(cga::to_vec3(phi))); }
 
 /// Derivative of the body-frame rotation error theta = 2 vec(q0* (x) q) with
 /// respect to q at q = q0 (3x4): the map from a quaternion perturbation to the

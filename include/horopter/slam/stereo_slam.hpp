@@ -91,8 +91,8 @@ struct FrontEndReport {
   double predict_us = 0, search_us = 0, update_us = 0, init_us = 0, total_us = 0;
 };
 
-/// The head at rest at a pose (e.g. the first ground-truth pose): t and q of
-/// world_T_head, zero velocities.
+/// The head at rest at a pose (e.g. the first ground-truth pose): world_T_head
+/// (orthogonalised, cga::orthogonalize), zero velocities.
 [[nodiscard]] HeadState head_state_at(const cga::Motord& world_T_head);
 
 /// The filter's rig from a stereo calibration (X_r = R X_l + T) whose image
