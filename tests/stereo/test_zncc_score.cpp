@@ -79,10 +79,11 @@ TEST(ZnccScore, GainAndOffsetInvariantInFloatAndOne) {
   const std::optional<double> z = zncc_unit_template(tf.data(), win.data(), w, w);
   ASSERT_TRUE(z.has_value());
   EXPECT_NEAR(*z, 1.0, 2e-4);  // float rounding of 1e4-sized samples
-  // a negative gain: -1
+  // a negative gain: -1 (to the one-pass variance's rounding, which grows with mean^2 / sigma^2 =
+  // (300 / 60)^2 here: 26 x 2.2e-16 x a few)
   std::vector<double> neg;
   for (double v : raw) neg.push_back(-3.0 * v + 7.0);
-  EXPECT_NEAR(zncc_unit_template(t.data(), neg.data(), w, w).value(), -1.0, 1e-14);
+  EXPECT_NEAR(zncc_unit_template(t.data(), neg.data(), w, w).value(), -1.0, 1e-13);
 }
 
 TEST(ZnccScore, FlatWindowsHaveNoScore) {
