@@ -7,6 +7,7 @@
 
 #include <random>
 
+#include "error_of.hpp"
 #include "poses.hpp"
 #include "slam_point_sim.hpp"
 
@@ -189,6 +190,33 @@ TEST(SlamFilter, InitialisationCrossCovariances) {
     EXPECT_LT((P1.block(n, 0, 3, n) - cross).cwiseAbs().maxCoeff(), 1e-15);
     const MatX Pyy = Jh3 * P0.topLeftCorner(nh, nh) * Jh3.transpose() + Jp3 * S * Jp3.transpose();
     EXPECT_LT((P1.block(n, n, 3, 3) - Pyy).cwiseAbs().maxCoeff(), 1e-15);
+  }
+}
+
+TEST(SlamFilter, InitialPoseMustBeAFiniteUnitMotor) {
+  const horopter::camera::Rigd rig = slamtest::sim_rig();
+  const Eigen::Matrix<double, 12, 12> P0 = Eigen::Matrix<double, 12, 12>::Identity() * 1e-4;
+  HeadState h;
+  h.world_T_head = slamtest::pose_q(qexp(Vec3(0.2, -0.1, 0.3)), Vec3(40, -25, 12));
+  for (Variant var : {Variant::Quaternion, Variant::ErrorState, Variant::Motor}) {
+    FilterOptions opt;
+    opt.variant = var;
+    // twice the motor: the same motion, not a unit motor
+    HeadState twice = h;
+    twice.world_T_head = horopter::cga::Motord(horopter::cga::Motord::Base(h.world_T_head * 2.0));
+    const auto e = test_util::error_of<horopter::InvalidArgument>([&] { StereoEkf(rig, opt, twice, P0); });
+    EXPECT_NE(e.what.find("not a unit motor"), std::string::npos) << e.what;
+    EXPECT_EQ(e.value.substr(0, 3), "3.0") << e.value;  // |(2M)(2M)~ - 1| = 3
+    HeadState nan = h;
+    nan.world_T_head = horopter::cga::Motord(horopter::cga::Motord::Base(h.world_T_head * std::nan("")));
+    EXPECT_NE(test_util::error_of<horopter::InvalidArgument>([&] { StereoEkf(rig, opt, nan, P0); }).what.find("non-finite"),
+              std::string::npos);
+    // a motor off by 1e-9 is accepted and orthogonalised: the filter's pose is the unit motor
+    HeadState near = h;
+    near.world_T_head = horopter::cga::Motord(horopter::cga::Motord::Base(h.world_T_head * (1.0 + 1e-9)));
+    const StereoEkf ekf(rig, opt, near, P0);
+    EXPECT_LE(ekf.world_T_head().unit_error(), 1e-13) << to_string(var);  // rounding of 50 m translations
+    EXPECT_LT((translation_of(ekf.world_T_head()) - Vec3(40, -25, 12)).norm(), 1e-12) << to_string(var);
   }
 }
 
