@@ -17,7 +17,7 @@ HOROPTER_DEB_PACKAGES=(
   python3-numpy python3-pytest                # its arrays and its tests
   python3-matplotlib                          # its example's plots
   libjs-three                                 # the demo report's offline 3D view (three.min.js, OrbitControls.js)
-  chromium                                    # tests: the demo report in a headless browser (SwiftShader WebGL)
+  chromium fonts-liberation                   # tests: the demo report in a headless browser (SwiftShader WebGL)
 )
 
 horopter_install_deps() {
