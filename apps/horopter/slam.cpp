@@ -153,17 +153,7 @@ RunLog run(const SequenceFolder& seq, const SlamOptions& options, const std::sha
 /// centre's standard deviations, sightings); OUT/landmark_frames.csv: the
 /// stage per frame.
 void write_landmarks(const fs::path& out, const StereoEkf& ekf, const LandmarkLog& log) {
-  std::ofstream m(out / "landmarks.csv");
-  m << "id,label,cx,cy,cz,nx,ny,nz,sigma_cx,sigma_cy,sigma_cz,times_matched,last_matched\n";
-  m.precision(9);
-  for (const MapLandmark& l : ekf.landmarks()) {
-    const Eigen::Matrix<double, 5, 5> P = ekf.landmark_covariance(l.id);
-    const Vec3 n = l.normal();
-    m << l.id << ',' << l.label << ',' << l.centre.x() << ',' << l.centre.y() << ',' << l.centre.z() << ',' << n.x()
-      << ',' << n.y() << ',' << n.z() << ',' << std::sqrt(P(0, 0)) << ',' << std::sqrt(P(1, 1)) << ','
-      << std::sqrt(P(2, 2)) << ',' << l.times_matched << ',' << l.last_matched << '\n';
-  }
-  if (!m) throw horopter::IoError("horopter slam: cannot write landmarks.csv", (out / "landmarks.csv").string());
+  write_landmarks_csv((out / "landmarks.csv").string(), ekf);
   std::ofstream f(out / "landmark_frames.csv");
   f << "frame,ran,detections,pairs,failed,observations,invalid,accepted,added,rejected,lost,relocalised,fix_landmarks\n";
   for (const LandmarkLog::Row& r : log.rows) {
