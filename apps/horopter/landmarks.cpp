@@ -42,6 +42,7 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/objdetect.hpp>
 
+#include "image_files.hpp"
 #include "horopter/detail/atomic_file.hpp"
 #include "horopter/detail/grey.hpp"
 #include "horopter/detail/program_main.hpp"
@@ -61,16 +62,7 @@ namespace {
 std::vector<fs::path> image_files(const fs::path& dir, const std::string& what) {
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) throw horopter::IoError("horopter landmarks: the " + what + " folder does not exist", dir.string());
-  std::vector<fs::path> out;
-  for (const auto& e : fs::directory_iterator(dir)) {
-    std::string ext = e.path().extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    const std::string name = e.path().filename().string();
-    if (e.is_regular_file() && !name.empty() && name[0] != '.' &&
-        (ext == ".png" || ext == ".jpg" || ext == ".jpeg" || ext == ".pgm" || ext == ".bmp"))
-      out.push_back(e.path());
-  }
-  std::sort(out.begin(), out.end());
+  const std::vector<fs::path> out = horopter::cli::image_files_in(dir, "horopter landmarks");
   if (out.empty()) throw horopter::InvalidArgument("horopter landmarks: the " + what + " folder holds no image", dir.string());
   return out;
 }

@@ -27,6 +27,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "image_files.hpp"
 #include "landmarks_locate.hpp"
 #include "horopter/camera/convert.hpp"
 #include "horopter/camera/stereo_calibration.hpp"
@@ -43,15 +44,7 @@ using namespace horopter;
 namespace {
 
 std::vector<fs::path> images_in(const fs::path& dir) {
-  if (!fs::is_directory(dir)) throw IoError("horopter landmarks locate: not a folder", dir.string());
-  std::vector<fs::path> out;
-  for (const auto& e : fs::directory_iterator(dir)) {
-    std::string ext = e.path().extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    if (e.is_regular_file() && (ext == ".png" || ext == ".jpg" || ext == ".jpeg")) out.push_back(e.path());
-  }
-  std::sort(out.begin(), out.end());
-  return out;
+  return horopter::cli::image_files_in(dir, "horopter landmarks locate");
 }
 
 cga::Motord pose_of(const detail::TumRow& r) { return camera::motor_from_rotation(r.q.toRotationMatrix(), r.t); }

@@ -30,6 +30,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "image_files.hpp"
 #include "horopter/detail/atomic_file.hpp"
 #include "horopter/detail/program_main.hpp"
 #include "horopter/error.hpp"
@@ -49,12 +50,6 @@ struct ImageSet {
   std::vector<int> labels;
 };
 
-bool is_image(const fs::path& p) {
-  std::string ext = p.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return ext == ".png" || ext == ".jpg" || ext == ".jpeg" || ext == ".pgm";
-}
-
 /// The class folders of `dir` (sorted) and their images (name order).
 ImageSet scan(const fs::path& dir) {
   if (!fs::is_directory(dir)) throw IoError("horopter recognize: not a folder", dir.string());
@@ -66,7 +61,7 @@ ImageSet scan(const fs::path& dir) {
   for (const fs::path& d : sub) {
     std::vector<fs::path> files;
     for (const auto& e : fs::directory_iterator(d))
-      if (e.is_regular_file() && is_image(e.path())) files.push_back(e.path());
+      if (horopter::cli::is_image_file(e)) files.push_back(e.path());
     if (files.empty()) continue;
     std::sort(files.begin(), files.end());
     s.classes.push_back(d.filename().string());

@@ -32,6 +32,7 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include "image_files.hpp"
 #include "horopter/binocular/cyclopean.hpp"
 #include "horopter/binocular/remap.hpp"
 #include "horopter/binocular/retinotopic.hpp"
@@ -50,21 +51,13 @@ namespace {
 /// The largest cortical image side.
 constexpr int kMaxSide = 8192;
 
-/// The images (.png, .jpg, .jpeg, .pgm, .ppm, .bmp, any case) of `dir`, sorted by name.
+/// The images of `dir` (image_files.hpp), sorted by name.
 std::vector<fs::path> images_in(const fs::path& dir) {
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) throw IoError("horopter retina: --images is not a folder", dir.string());
-  std::vector<fs::path> out;
-  for (const auto& e : fs::directory_iterator(dir)) {
-    std::string ext = e.path().extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    const std::string name = e.path().filename().string();
-    if (e.is_regular_file() && !name.empty() && name[0] != '.' &&
-        (ext == ".png" || ext == ".jpg" || ext == ".jpeg" || ext == ".pgm" || ext == ".ppm" || ext == ".bmp"))
-      out.push_back(e.path());
-  }
-  std::sort(out.begin(), out.end());
-  if (out.empty()) throw IoError("horopter retina: the folder holds no image (png, jpg, jpeg, pgm, ppm, bmp)", dir.string());
+  const std::vector<fs::path> out = horopter::cli::image_files_in(dir, "horopter retina");
+  if (out.empty())
+    throw IoError("horopter retina: the folder holds no image (png, jpg, jpeg, pgm, ppm, bmp, tif)", dir.string());
   return out;
 }
 

@@ -30,6 +30,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "image_files.hpp"
 #include "horopter/detail/atomic_file.hpp"
 #include "horopter/detail/json.hpp"
 #include "horopter/detail/program_main.hpp"
@@ -63,19 +64,12 @@ bool glob_match(const std::string& pattern, const std::string& name) {
   return p == pattern.size();
 }
 
-/// The images (.jpg, .jpeg, .png, any case) of `dir` whose name without the
+/// The images of `dir` (image_files.hpp) whose name without the
 /// extension matches `stem_pattern` ("" or "*": every image), sorted by name.
 std::vector<fs::path> images_matching(const fs::path& dir, const std::string& stem_pattern) {
   std::vector<fs::path> out;
-  if (!fs::is_directory(dir)) throw horopter::IoError("horopter stereo: not a folder", dir.string());
-  for (const auto& e : fs::directory_iterator(dir)) {
-    std::string ext = e.path().extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    if (e.is_regular_file() && (ext == ".jpg" || ext == ".png" || ext == ".jpeg") &&
-        (stem_pattern.empty() || glob_match(stem_pattern, e.path().stem().string())))
-      out.push_back(e.path());
-  }
-  std::sort(out.begin(), out.end());
+  for (const fs::path& p : horopter::cli::image_files_in(dir, "horopter stereo"))
+    if (stem_pattern.empty() || glob_match(stem_pattern, p.stem().string())) out.push_back(p);
   return out;
 }
 
