@@ -175,10 +175,10 @@ def test_threads_give_the_serial_results(frames):
 
 
 def test_sequence_folder_reads_what_the_sim_wrote(corridor, frames, tmp_path):
-    exe = os.environ.get("HOROPTER_SIM_RENDER")
+    exe = os.environ.get("HOROPTER_PROGRAM")
     if not exe:
-        pytest.skip("the sim_render example was not built")
-    subprocess.run([exe, "--scene", CORRIDOR, "--out", str(tmp_path), "--frames", "3", "--depth", "none",
+        pytest.skip("the horopter program was not built")
+    subprocess.run([exe, "sim", "--scene", CORRIDOR, "--out", str(tmp_path), "--frames", "3", "--depth", "none",
                     "--data-cache", CACHE, "--quiet"], check=True)
     seq = slam.SequenceFolder(tmp_path)
     assert len(seq) == 3 and seq.has_rig
