@@ -40,16 +40,21 @@ def calls():
         pass
 
 
-def test_rss_growth_over_1e5_calls_is_below_1_mb():
+def rss_growth(f, what):
+    """RSS after 1e5 more iterations of f minus RSS after 1e3 warm-up iterations (bytes)."""
     for _ in range(1000):
-        calls()
+        f()
     before = rss_bytes()
     for _ in range(100_000):
-        calls()
+        f()
     grown = rss_bytes() - before
-    print(f"RSS growth after 1e5 more iterations (10 calls each): {grown / 1024:.0f} KiB")
-    assert grown <= 1 << 20, grown
+    print(f"RSS growth after 1e5 more iterations ({what}): {grown / 1024:.0f} KiB")
+    return grown
 
+
+def test_rss_growth_over_1e5_calls_is_below_1_mb():
+    grown = rss_growth(calls, "10 calls each")
+    assert grown <= 1 << 20, grown
 
 
 def test_module_bindings_rss_growth_over_1e5_calls_is_below_1_mb():
@@ -78,11 +83,5 @@ def test_module_bindings_rss_growth_over_1e5_calls_is_below_1_mb():
         except ValueError:
             pass
 
-    for _ in range(1000):
-        module_calls()
-    before = rss_bytes()
-    for _ in range(100_000):
-        module_calls()
-    grown = rss_bytes() - before
-    print(f"RSS growth after 1e5 more iterations (module bindings): {grown / 1024:.0f} KiB")
+    grown = rss_growth(module_calls, "module bindings")
     assert grown <= 1 << 20, grown
