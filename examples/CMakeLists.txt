@@ -61,7 +61,7 @@ if(HOROPTER_BUILD_TESTS)
     stereo:calib_mrpt_names_control stereo:calib_too_few_pairs
     sim:sim_frames_zero sim:sim_frames_negative sim:sim_first_past_end
     sim:sim_out_not_empty sim:sim_overwrite_not_sequence sim:sim_overwrite_control
-    sim_pursuit:pursuit_camera foveation_loop:foveation_frames_zero
+    sim_pursuit:pursuit_camera sim_pursuit:pursuit_out_not_empty foveation_loop:foveation_frames_zero
     binocular:binocular_focal_inf binocular:binocular_cx_nan
     slam+sim+recognition:landmark_cascade_missing slam+sim+recognition:landmark_cascade_malformed
     slam:slam_frames_zero slam:slam_max_features_zero

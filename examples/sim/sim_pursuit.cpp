@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <string>
 
@@ -25,7 +26,7 @@ int main(int argc, char** argv) {
   long frames = -1;
   double gain = 4.0;
   app.add_option("--scene", scene, "scene file with a moving object and actuators")->required()->check(CLI::ExistingFile);
-  app.add_option("--out", out, "output folder (created); empty: no files");
+  app.add_option("--out", out, "output folder, new or empty (created); empty: no files");
   app.add_option("--object", object, "name of the object to pursue");
   app.add_option("--camera", camera, "index of the camera that should centre it");
   app.add_option("--gain", gain, "proportional gain (1/s) from the angular offset to the joint velocity");
@@ -36,6 +37,11 @@ int main(int argc, char** argv) {
     horopter::detail::check_frame_count(frames, "sim_pursuit: --frames", "the scene's");
     if (!std::isfinite(gain))
       throw horopter::InvalidArgument("sim_pursuit: --gain must be finite", {}, std::to_string(gain));
+    if (!out.empty()) {  // an earlier run's frames must not stay beside the new ground truth
+      std::error_code ec;
+      if (std::filesystem::exists(out, ec) && !(std::filesystem::is_directory(out, ec) && std::filesystem::is_empty(out, ec)))
+        throw horopter::IoError("sim_pursuit: --out must be a new or empty folder", out);
+    }
     horopter::sim::SceneFileOptions opt;
     opt.data_cache = data_cache;
     horopter::sim::Simulator sim(horopter::sim::load_scene_file(scene, opt));

@@ -201,6 +201,12 @@ case "$case_" in
     scene "$work/s.json" 160 120 1
     expect '^sim_pursuit: error: --camera is not a camera of the scene \(2 cameras\) \(5\) \[file: .*s.json\]$' \
       "$pursuit" --scene "$work/s.json" --camera 5 ;;
+  pursuit_out_not_empty)  # used to write its frames beside whatever the folder held
+    scene "$work/s.json" 160 120 1
+    mkdir -p "$work/p"; echo keep >"$work/p/notes.txt"
+    expect '^sim_pursuit: error: --out must be a new or empty folder \[file: .*p\]$' \
+      "$pursuit" --scene "$work/s.json" --out "$work/p" --frames 2
+    [ "$(ls "$work/p")" = notes.txt ] || fail "the folder was changed" ;;
   foveation_frames_zero)  # used to run the scene's whole length
     expect '^foveation_loop: error: --frames must be >= 1 \(or -1: the scene.s\) \(0\)$' \
       "$fov" --frames 0 --out "$work/out/f" ;;
