@@ -29,7 +29,7 @@ std::string replace(std::string s, const std::string& from, const std::string& t
 }  // namespace
 
 TEST(SlamOptions, DefaultsAreTheSettingsTheResultsWereMeasuredWith) {
-  // What slam_run and the integration test used to set by hand.
+  // What the slam program and the integration test used to set by hand.
   const SlamOptions o;
   EXPECT_EQ(o.filter.variant, Variant::ErrorState);
   EXPECT_EQ(o.filter.image_border, 6.0);

@@ -49,7 +49,7 @@ struct FrontEndRecord {
   double predict_us = 0, search_us = 0, update_us = 0, init_us = 0, total_us = 0;
 };
 
-/// The records of a run, one entry per frame: what slam_run writes.
+/// The records of a run, one entry per frame: what `horopter slam` writes.
 struct RunLog {
   std::vector<FrameRecord> frames;
   std::vector<FrontEndRecord> front_end;

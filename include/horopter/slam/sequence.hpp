@@ -1,7 +1,7 @@
 #pragma once
 /// @file
-/// Reader of a stereo sequence folder, the layout sim_render writes
-/// (docs/sim.md, "Output folder") and slam_run reads:
+/// Reader of a stereo sequence folder, the layout `horopter sim` writes
+/// (docs/sim.md, "Output folder") and `horopter slam` reads:
 ///   left/NNNNNN.png, right/NNNNNN.png   the images (same file names in both)
 ///   calib.yml                           the stereo calibration (stereo::read_calibration)
 ///   head_T_left.txt, head_T_right.txt   optional, both or neither: the per-frame rig (TUM)
