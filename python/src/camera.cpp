@@ -63,8 +63,8 @@ void bind_camera(py::module_& m) {
                                     std::to_string(p.z()));
             Eigen::Matrix<double, 2, 3> J;
             const Eigen::Vector2d uv = c.project(p, jacobian ? &J : nullptr);
-            if (!jacobian) return eigen_array(uv).attr("reshape")(2);
-            return py::make_tuple(eigen_array(uv).attr("reshape")(2), eigen_array(J));
+            if (!jacobian) return vector_array(uv);
+            return py::make_tuple(vector_array(uv), eigen_array(J));
           },
           py::arg("X"), py::arg("jacobian") = false,
           "Pixel (2,) of a camera-frame point (3,) with the distortion; with jacobian=True also d(u,v)/dX (2, 3). "
@@ -98,7 +98,7 @@ void bind_camera(py::module_& m) {
           [](const Camera& c, py::handle uv, double depth) -> py::object {
             const auto p = c.backproject(eigen_of<2, 1>(uv, "PinholeCamera.backproject", "uv"), depth);
             if (!p) return py::none();
-            return eigen_array(*p).attr("reshape")(3);
+            return vector_array(*p);
           },
           py::arg("uv"), py::arg("depth"),
           "The camera-frame point (3,) at the given depth (z) on the pixel's ray; None when the pixel cannot be "
@@ -108,7 +108,7 @@ void bind_camera(py::module_& m) {
           [](const Camera& c, py::handle uv) -> py::object {
             const auto p = c.undistort_pixel(eigen_of<2, 1>(uv, "PinholeCamera.undistort_pixel", "uv"));
             if (!p) return py::none();
-            return eigen_array(*p).attr("reshape")(2);
+            return vector_array(*p);
           },
           py::arg("uv"), "The ideal (undistorted) pixel (2,); None when the iteration does not converge.")
       .def("in_image", [](const Camera& c, py::handle uv, double border) {

@@ -29,4 +29,13 @@ Array eigen_array(const M& m) {
   return r;
 }
 
+/// A (n,) float64 copy of a column vector expression, fixed or dynamic size.
+template <class V>
+Array vector_array(const V& v) {
+  static_assert(V::ColsAtCompileTime == 1, "vector_array: a column vector");
+  Array r(static_cast<py::ssize_t>(v.rows()));
+  for (Eigen::Index i = 0; i < v.rows(); ++i) r.mutable_data()[i] = v(i);
+  return r;
+}
+
 }  // namespace horopter::python

@@ -23,13 +23,6 @@ namespace {
 using namespace horopter::foveation;  // NOLINT(google-build-using-namespace)
 using Xf = WideFromNarrow<double>;
 
-Array vec2_array(const Eigen::Vector2d& v) {
-  Array r(2);
-  r.mutable_data()[0] = v.x();
-  r.mutable_data()[1] = v.y();
-  return r;
-}
-
 WindowOptions window_options(int width, int height, bool mask_outside) {
   WindowOptions o;
   o.width = width;
@@ -60,7 +53,7 @@ void bind_foveation(py::module_& m) {
       .def_static("from_motor", &Xf::from_motor, py::arg("wide_T_narrow"),
                   "From the motor wide_T_narrow (narrow coordinates -> wide coordinates).")
       .def_property_readonly("R", [](const Xf& x) { return eigen_array(x.R); }, "(3, 3) narrow -> wide rotation")
-      .def_property_readonly("t", [](const Xf& x) { return eigen_array(x.t).attr("reshape")(3); }, "(3,) the wide optical centre in narrow coordinates")
+      .def_property_readonly("t", [](const Xf& x) { return vector_array(x.t); }, "(3,) the wide optical centre in narrow coordinates")
       .def("wide_T_narrow", &Xf::wide_T_narrow, "The same map as a cga.Motor (narrow coordinates -> wide coordinates).")
       .def(
           "wide_from_narrow",
@@ -84,7 +77,7 @@ void bind_foveation(py::module_& m) {
   m.def(
       "ideal_wide_position",
       [](const camera::PinholeCamerad& wide, const Xf& xf, double Z) {
-        return vec2_array(ideal_wide_position(wide.intrinsics(), xf, Z));
+        return vector_array(ideal_wide_position(wide.intrinsics(), xf, Z));
       },
       py::arg("wide"), py::arg("xf"), py::arg("Z"),
       "Eqs. 7-8 (with the principal point and skew): the undistorted wide-view pixel (2,) of the point at narrow "
@@ -92,7 +85,7 @@ void bind_foveation(py::module_& m) {
       "cannot see.");
   m.def(
       "wide_position",
-      [](const camera::PinholeCamerad& wide, const Xf& xf, double Z) { return vec2_array(wide_position(wide, xf, Z)); },
+      [](const camera::PinholeCamerad& wide, const Xf& xf, double Z) { return vector_array(wide_position(wide, xf, Z)); },
       py::arg("wide"), py::arg("xf"), py::arg("Z"),
       "The same pixel with the wide camera's distortion: where to put the object in the wide view so that the "
       "narrow view centres it.");
@@ -118,11 +111,11 @@ void bind_foveation(py::module_& m) {
            }),
            py::arg("centre"), py::arg("a"), py::arg("b"), py::arg("angle") = 0.0,
            "InvalidArgument for a degenerate ellipse (a semi-axis below half a pixel, a non-finite number).")
-      .def_property_readonly("centre", [](const Ellipse& e) { return vec2_array(e.centre); }, "(2,) pixels")
+      .def_property_readonly("centre", [](const Ellipse& e) { return vector_array(e.centre); }, "(2,) pixels")
       .def_readonly("a", &Ellipse::a, "semi-axis along angle (pixels; the major one from the tracker)")
       .def_readonly("b", &Ellipse::b, "semi-axis across it (pixels)")
       .def_readonly("angle", &Ellipse::angle, "direction of axis a (radians, from image u towards v)")
-      .def("point", [](const Ellipse& e, double s) { return vec2_array(e.point(s)); }, py::arg("s"),
+      .def("point", [](const Ellipse& e, double s) { return vector_array(e.point(s)); }, py::arg("s"),
            "The boundary point at parameter s.")
       .def_static(
           "from_mask",

@@ -187,8 +187,8 @@ void bind_slam(py::module_ m) {
           py::dict d;
           d["id"] = m.id;
           d["label"] = m.label;
-          d["centre"] = eigen_array(m.centre).attr("reshape")(3);
-          d["normal"] = eigen_array(m.normal()).attr("reshape")(3);
+          d["centre"] = vector_array(m.centre);
+          d["normal"] = vector_array(m.normal());
           d["times_matched"] = m.times_matched;
           d["last_matched"] = m.last_matched;
           l.append(d);
