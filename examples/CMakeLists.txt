@@ -68,6 +68,7 @@ if(HOROPTER_BUILD_TESTS)
     sim:scene_cx_huge sim:scene_fx_tiny sim:scene_depth_range
     binocular:retina_missing_image binocular:retina_not_an_image binocular:retina_size_huge
     binocular:retina_empty_folder binocular:retina_same_stem
+    binocular:retina_fovea_outside binocular:retina_alpha_zero
     recognition:recognize_missing_model recognition:landmarks_scale_factor
     recognition:locate_missing_calib recognition+sim:locate_pose_rows
     cga:horopter_unknown_subcommand cga:horopter_no_subcommand)

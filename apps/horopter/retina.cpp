@@ -2,16 +2,17 @@
 // image of a folder (paper Sec. 3.1; docs/binocular.md, "Retinotopic maps").
 //
 //   horopter retina (--image IMG | --images DIR) --out DIR
-//       [--map wedge-dipole|log-polar] [--width 640] [--height 320]
+//       [--map wedge-dipole|log-polar] [--width 640] [--height 320] [--fovea X,Y]
+//       [--wedge-alphas 0.3,0.35,0.3] [--dipole-k 40] [--dipole-a 2] [--dipole-b-scale 0.6]
 //
 // wedge-dipole: the wedge–dipole model of V1 (Eqs. 5–7) on both hemifields
 // side by side (Hemifields<WedgeDipoleMap>: wedge alphas 0.3, 0.35, 0.3 for
-// area 1, dipole k 40, a 2, b 0.6 x the larger image side), the fovea at the
-// image centre, the cortical window fitted to the image's forward image (it
+// area 1, dipole k 40, a 2, b 0.6 x the larger image side: the defaults of
+// the options), the fovea at the image centre (or --fovea), the cortical window fitted to the image's forward image (it
 // is much wider than tall: V1 compresses the angle, so it is shown stretched
 // vertically). log-polar: Eq. 4 on the modulus (SemiLogPolarMap as
 // cv::warpPolar(WARP_POLAR_LOG) samples it: log radius along the columns up
-// to the half diagonal, the angle along the rows).
+// to the farthest image corner from the fovea, the angle along the rows).
 //
 // Writes DIR/<image stem>_cortical.png (the image's colours; pixels whose
 // source lies outside the image are black) and DIR/retina.json (the map, its
@@ -20,6 +21,7 @@
 // temporary name and renamed.
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <complex>
 #include <filesystem>
 #include <iostream>
@@ -68,17 +70,56 @@ struct Cortical {
   cv::Size source;
 };
 
-/// The cortical image of `img` under `map` ("wedge-dipole" or "log-polar"), `size` pixels.
-Cortical cortical_image(const cv::Mat& img, const std::string& map, cv::Size size) {
-  const cv::Point2d fovea((img.cols - 1) / 2.0, (img.rows - 1) / 2.0);
-  if (map == "log-polar") {
-    const double max_radius = 0.5 * std::hypot(img.cols, img.rows);
+/// The map's parameters (the command line's; the defaults are the ones of
+/// docs/binocular.md's figures).
+struct RetinaParams {
+  std::string map = "wedge-dipole";
+  std::vector<double> fovea;                       ///< (x, y) pixels; empty: the image centre
+  std::vector<double> alphas{0.3, 0.35, 0.3};      ///< the wedge shears of Eq. 7 (area 1 uses alpha1)
+  double dipole_k = 40.0, dipole_a = 2.0;          ///< Eq. 5
+  double dipole_b_scale = 0.6;                     ///< b = this x the larger image side
+};
+
+/// Refuses parameters the maps are not defined for.
+void check_params(const RetinaParams& p) {
+  auto finite_positive = [](double v) { return std::isfinite(v) && v > 0; };
+  for (const double a : p.alphas)
+    if (!finite_positive(a) || a > 1)
+      throw InvalidArgument("horopter retina: --wedge-alphas must be in (0, 1]", {}, std::to_string(a));
+  if (!finite_positive(p.dipole_k)) throw InvalidArgument("horopter retina: --dipole-k must be finite and > 0", {}, std::to_string(p.dipole_k));
+  if (!finite_positive(p.dipole_a)) throw InvalidArgument("horopter retina: --dipole-a must be finite and > 0", {}, std::to_string(p.dipole_a));
+  if (!finite_positive(p.dipole_b_scale))
+    throw InvalidArgument("horopter retina: --dipole-b-scale must be finite and > 0", {}, std::to_string(p.dipole_b_scale));
+  for (const double f : p.fovea)
+    if (!std::isfinite(f)) throw InvalidArgument("horopter retina: --fovea must be finite", {}, std::to_string(f));
+}
+
+/// The fovea of `img`: the given pixel (inside the image) or the image centre.
+cv::Point2d fovea_of(const cv::Mat& img, const RetinaParams& p, const fs::path& file) {
+  if (p.fovea.empty()) return {(img.cols - 1) / 2.0, (img.rows - 1) / 2.0};
+  const cv::Point2d f(p.fovea[0], p.fovea[1]);
+  if (f.x < 0 || f.y < 0 || f.x > img.cols - 1 || f.y > img.rows - 1)
+    throw InvalidArgument("horopter retina: --fovea is outside the image (" + std::to_string(img.cols) + "x" +
+                              std::to_string(img.rows) + ")",
+                          file.string(), std::to_string(f.x) + "," + std::to_string(f.y));
+  return f;
+}
+
+/// The cortical image of `img` under the map of `p`, `size` pixels, the fovea at `fovea`.
+Cortical cortical_image(const cv::Mat& img, const RetinaParams& p, cv::Size size, cv::Point2d fovea) {
+  if (p.map == "log-polar") {
+    // up to the farthest image corner from the fovea (the half diagonal for the centre)
+    double max_radius = 0;
+    for (const cv::Point2d c : {cv::Point2d(-0.5, -0.5), cv::Point2d(img.cols - 0.5, -0.5), cv::Point2d(-0.5, img.rows - 0.5),
+                                cv::Point2d(img.cols - 0.5, img.rows - 0.5)})
+      max_radius = std::max(max_radius, std::hypot(c.x - fovea.x, c.y - fovea.y));
     const auto m = SemiLogPolarMap<>::opencv(size.width, size.height, max_radius);
     const CorticalWindow win{0, static_cast<double>(size.width), 0, static_cast<double>(size.height)};
     return {RetinotopicRemap::of(m, img.size(), fovea, size, win, false).to_cortical(img), win, img.size()};
   }
   // the wedge–dipole model (V1), both hemifields side by side
-  const Hemifields<WedgeDipoleMap<>> m{{{0.3, 0.35, 0.3, 1}, {40.0, 2.0, 0.6 * std::max(img.cols, img.rows)}}};
+  const Hemifields<WedgeDipoleMap<>> m{{{p.alphas[0], p.alphas[1], p.alphas[2], 1},
+                                        {p.dipole_k, p.dipole_a, p.dipole_b_scale * std::max(img.cols, img.rows)}}};
   const auto win = RetinotopicRemap::fit_window([m](std::complex<double> z) { return m.forward(z); }, img.size(), fovea);
   return {RetinotopicRemap::of(m, img.size(), fovea, size, win).to_cortical(img), win, img.size()};
 }
@@ -89,18 +130,26 @@ int horopter::programs::retina(int argc, char** argv) {
   CLI::App app{"Horopter retina: 2D retinotopic (cortical) maps of an image or of every image of a folder"};
   return horopter::detail::guarded_main<CLI::ParseError>(argv[0], app, [&]() -> int {
     fs::path image, images, out;
-    std::string map = "wedge-dipole";
+    RetinaParams p;
     int width = 640, height = 320;
     auto* one = app.add_option("--image", image, "one image");
     auto* many = app.add_option("--images", images, "a folder: every image in it (name order)");
     one->excludes(many);
     app.add_option("--out", out, "output folder (created)");
-    app.add_option("--map", map, "wedge-dipole (V1, both hemifields) or log-polar")
+    app.add_option("--map", p.map, "wedge-dipole (V1, both hemifields) or log-polar")
         ->check(CLI::IsMember({"wedge-dipole", "log-polar"}))
         ->capture_default_str();
     app.add_option("--width", width, "cortical image width (px)")->capture_default_str();
     app.add_option("--height", height, "cortical image height (px)")->capture_default_str();
+    app.add_option("--fovea", p.fovea, "fovea X,Y in pixels (default: the image centre)")->expected(2)->delimiter(',');
+    app.add_option("--wedge-alphas", p.alphas, "wedge-dipole: the shears alpha1,alpha2,alpha3 of Eq. 7 (V1 uses alpha1)")
+        ->expected(3)->delimiter(',')->capture_default_str();
+    app.add_option("--dipole-k", p.dipole_k, "wedge-dipole: k of Eq. 5")->capture_default_str();
+    app.add_option("--dipole-a", p.dipole_a, "wedge-dipole: a of Eq. 5 (pixels)")->capture_default_str();
+    app.add_option("--dipole-b-scale", p.dipole_b_scale, "wedge-dipole: b of Eq. 5 as a multiple of the larger image side")
+        ->capture_default_str();
     app.parse(argc, argv);
+    check_params(p);
     if (width < 1 || width > kMaxSide || height < 1 || height > kMaxSide)
       throw InvalidArgument("horopter retina: --width and --height must be in [1, 8192]", {},
                             std::to_string(width) + "x" + std::to_string(height));
@@ -109,6 +158,7 @@ int horopter::programs::retina(int argc, char** argv) {
     const std::vector<fs::path> files = image.empty() ? images_in(images) : std::vector<fs::path>{image};
     // Every image read and mapped first: a bad one stops the run before anything is written.
     std::vector<Cortical> maps;
+    std::vector<cv::Point2d> foveae;
     std::map<std::string, fs::path> stems;  // two images of one stem would write one file
     for (const fs::path& f : files) {
       const auto [it, fresh] = stems.emplace(f.stem().string(), f);
@@ -116,18 +166,20 @@ int horopter::programs::retina(int argc, char** argv) {
         throw InvalidArgument("horopter retina: two images have the same name without the extension", f.string(),
                               it->second.filename().string());
       const cv::Mat img = horopter::detail::read_image_file(f, cv::IMREAD_ANYCOLOR, "horopter retina");
-      maps.push_back(cortical_image(img, map, cv::Size(width, height)));
+      const cv::Point2d fovea = fovea_of(img, p, f);
+      maps.push_back(cortical_image(img, p, cv::Size(width, height), fovea));
+      foveae.push_back(fovea);
     }
     fs::create_directories(out);
     nlohmann::json j;
-    j["map"] = map;
+    j["map"] = p.map;
     j["cortical_size"] = {width, height};
-    if (map == "wedge-dipole")
-      j["parameters"] = {{"wedge_alphas", {0.3, 0.35, 0.3}}, {"area", 1}, {"dipole_k", 40.0}, {"dipole_a", 2.0},
-                         {"dipole_b", "0.6 x the larger image side"}};
+    if (p.map == "wedge-dipole")
+      j["parameters"] = {{"wedge_alphas", p.alphas}, {"area", 1}, {"dipole_k", p.dipole_k}, {"dipole_a", p.dipole_a},
+                         {"dipole_b_scale", p.dipole_b_scale}, {"dipole_b", "dipole_b_scale x the larger image side"}};
     else
       j["parameters"] = {{"k", "width / ln(max_radius)"}, {"a", 1}, {"m", "height / 2 pi"},
-                         {"max_radius", "half the image diagonal"}};
+                         {"max_radius", "the distance from the fovea to the farthest image corner"}};
     j["images"] = nlohmann::json::array();
     for (std::size_t k = 0; k < files.size(); ++k) {
       const std::string name = files[k].stem().string() + "_cortical.png";
@@ -136,11 +188,12 @@ int horopter::programs::retina(int argc, char** argv) {
       j["images"].push_back({{"file", files[k].string()},
                              {"size", {maps[k].source.width, maps[k].source.height}},
                              {"cortical", name},
+                             {"fovea", {foveae[k].x, foveae[k].y}},
                              {"window", {w.u_min, w.u_max, w.v_min, w.v_max}}});
     }
     horopter::detail::write_stream_atomically(out / "retina.json", [&](std::ostream& o) { o << j.dump(2) << '\n'; }, true);
     std::cout << "horopter retina: " << files.size() << " image" << (files.size() == 1 ? "" : "s") << " mapped ("
-              << map << ", " << width << "x" << height << "); wrote " << out.string() << "/*_cortical.png, retina.json\n";
+              << p.map << ", " << width << "x" << height << "); wrote " << out.string() << "/*_cortical.png, retina.json\n";
     return 0;
   });
 }

@@ -268,6 +268,14 @@ case "$case_" in
     mkdir -p "$work/imgs"; grey "$work/imgs/a.pgm" 64 48; cp "$work/imgs/a.pgm" "$work/imgs/a.bmp"
     expect '^horopter retina: error: two images have the same name without the extension' \
       "$hor" retina --images "$work/imgs" --out "$work/out/r" ;;
+  retina_fovea_outside)  # checked per image, before anything is written
+    grey "$work/l.pgm" 64 48
+    expect '^horopter retina: error: --fovea is outside the image \(64x48\) \(64\.0+,10\.0+\) \[file: .*l\.pgm\]$' \
+      "$hor" retina --image "$work/l.pgm" --fovea 64,10 --out "$work/out/r" ;;
+  retina_alpha_zero)
+    grey "$work/l.pgm" 64 48
+    expect '^horopter retina: error: --wedge-alphas must be in \(0, 1\] \(0\.0+\)$' \
+      "$hor" retina --image "$work/l.pgm" --wedge-alphas 0,0.35,0.3 --out "$work/out/r" ;;
   recognize_missing_model)
     mkdir -p "$work/data/a"; grey "$work/data/a/0.pgm" 64 48
     expect '^horopter recognize: error: .*none\.yml' \

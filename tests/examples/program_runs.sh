@@ -112,7 +112,24 @@ case "$case_" in
     have "$work/many/a_cortical.png"; have "$work/many/b_cortical.png"
     [ "$(png_size "$work/many/b_cortical.png")" = "200 100" ] || fail "b_cortical.png is not 200 x 100"
     /usr/bin/python3 -c 'import json, sys; j = json.load(open(sys.argv[1])); assert j["map"] == "log-polar" and [i["size"] for i in j["images"]] == [[64, 48], [80, 60]], j' \
-      "$work/many/retina.json" || fail "retina.json does not describe the two images" ;;
+      "$work/many/retina.json" || fail "retina.json does not describe the two images"
+    # --fovea: a 64 x 48 image black left of x = 32, white from it; log-polar about (48, 24), inside the
+    # white half, gives white near the fovea (the first columns, radius ~1-2 px, every angle), about the
+    # default centre (31.5, 23.5), on the edge, half black there.
+    /usr/bin/python3 -c 'import sys; open(sys.argv[1], "wb").write(b"P5\n64 48\n255\n" + bytes(0 if x < 32 else 255 for y in range(48) for x in range(64)))' "$work/edge.pgm"
+    run "$hor" retina --image "$work/edge.pgm" --map log-polar --width 200 --height 100 --out "$work/centre"
+    run "$hor" retina --image "$work/edge.pgm" --map log-polar --width 200 --height 100 --fovea 48,24 --out "$work/moved"
+    /usr/bin/python3 -c '
+import json, sys
+from PIL import Image
+def near(path):  # mean of the first 5 columns (the smallest radii)
+    im = Image.open(path); w, h = im.size; px = im.load()
+    return sum(px[u, v] for u in range(5) for v in range(h)) / (5 * h)
+c, m = near(sys.argv[1] + "/centre/edge_cortical.png"), near(sys.argv[1] + "/moved/edge_cortical.png")
+f = json.load(open(sys.argv[1] + "/moved/retina.json"))["images"][0]["fovea"]
+print("retina --fovea: near-fovea mean", c, "(centre)", m, "(48, 24); fovea", f)
+assert 60 <= c <= 200 and m >= 250 and f == [48.0, 24.0], (c, m, f)
+' "$work" || fail "--fovea does not move the fovea" ;;
   foveation_loop)
     run "$ex/foveation/foveation_loop" --laws pd --frames 4 --window-every 0 --out "$work/f"
     have "$work/f/errors.csv"; have "$work/f/commands.csv" ;;
