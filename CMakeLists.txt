@@ -140,6 +140,7 @@ if(HOROPTER_BUILD_EXAMPLES)
   # (apps/horopter: one subcommand per module, and the demo), then the short
   # examples of the library API and the programs' tests.
   add_subdirectory(apps/demo)
+  add_subdirectory(apps/realtime)  # `horopter realtime`: the pipeline at frame rate
   add_subdirectory(apps/horopter)
   add_subdirectory(examples)
 endif()

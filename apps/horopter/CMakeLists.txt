@@ -47,6 +47,10 @@ if(TARGET horopter_demo_lib)  # apps/demo: every module but stereo-only builds
   target_link_libraries(horopter PRIVATE horopter_demo_lib)
   target_compile_definitions(horopter PRIVATE HOROPTER_HAVE_DEMO=1)
 endif()
+if(TARGET horopter_realtime_lib)  # apps/realtime: the pipeline at frame rate
+  target_link_libraries(horopter PRIVATE horopter_realtime_lib)
+  target_compile_definitions(horopter PRIVATE HOROPTER_HAVE_REALTIME=1)
+endif()
 list(REMOVE_DUPLICATES _opencv_components)
 if(NOT _opencv_components STREQUAL "core")
   find_package(OpenCV 4 REQUIRED COMPONENTS ${_opencv_components})

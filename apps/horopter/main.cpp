@@ -41,6 +41,11 @@ constexpr Run kDemo = &p::demo;
 #else
 constexpr Run kDemo = nullptr;
 #endif
+#ifdef HOROPTER_HAVE_REALTIME
+constexpr Run kRealtime = &p::realtime;
+#else
+constexpr Run kRealtime = nullptr;
+#endif
 #ifdef HOROPTER_HAVE_BINOCULAR
 constexpr Run kVisualSpace = &p::visual_space, kRetina = &p::retina;
 #else
@@ -50,6 +55,8 @@ constexpr Run kVisualSpace = nullptr, kRetina = nullptr;
 constexpr horopter::cli::Subcommand kSubcommands[] = {
     {"demo", "sim, slam, recognition, foveation and binocular",
      "The whole system on the embedded scene: SLAM with landmarks, gaze, recognition; a report folder", kDemo},
+    {"realtime", "sim, slam, recognition, foveation and binocular",
+     "The whole system per frame over a sequence rendered into memory: per-stage timings and frames/s", kRealtime},
     {"sim", "sim", "Render a scene file into a stereo sequence folder with ground truth", kSim},
     {"stereo", "stereo", "Stereo calibration from chessboard pairs; match a pair: matches CSV, PLY cloud, disparity PNG",
      kStereo},

@@ -22,5 +22,7 @@ int recognize(int argc, char** argv);
 int visual_space(int argc, char** argv);
 /// 2D retinotopic (cortical) maps of an image or of every image of a folder (retina.cpp).
 int retina(int argc, char** argv);
+/// The whole system per frame over a sequence rendered into memory: per-stage timings, frames/s (apps/realtime).
+int realtime(int argc, char** argv);
 
 }  // namespace horopter::programs

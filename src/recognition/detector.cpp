@@ -216,13 +216,21 @@ void undistort_pair(const cv::Mat& left, const cv::Mat& right, const camera::Rig
 }
 
 cv::Rect CascadeDetector::epipolar_band(const cv::Rect& left_box, const camera::Rigd& rig) const {
+  return epipolar_band(left_box, rig, options_.min_depth, options_.max_depth);
+}
+
+cv::Rect CascadeDetector::epipolar_band(const cv::Rect& left_box, const camera::Rigd& rig, double min_depth,
+                                        double max_depth) const {
+  if (!(min_depth > 0 && max_depth > min_depth))
+    throw InvalidArgument("recognition::CascadeDetector::epipolar_band: need 0 < min_depth < max_depth", {},
+                          std::to_string(min_depth) + ".." + std::to_string(max_depth));
   const PairGeometry g(rig);
   const Eigen::Vector2d c = box_centre(left_box);
   const Eigen::Vector3d ray = g.Kl_inv * Eigen::Vector3d(c.x(), c.y(), 1.0);  // z = 1
   // Right-camera point of depth z along the ray: z (R ray) + t; its depth must be positive.
   const Eigen::Vector3d Rr = g.R * ray;
   constexpr double eps = 1e-6;
-  double z0 = options_.min_depth, z1 = options_.max_depth;
+  double z0 = min_depth, z1 = max_depth;
   // (R ray)_z z + t_z > eps  <=>  z > (eps - t_z) / (R ray)_z when (R ray)_z > 0, z < ... when < 0.
   if (std::abs(Rr.z()) < 1e-12) {
     if (g.t.z() <= eps) return {};
@@ -253,9 +261,38 @@ cv::Rect CascadeDetector::epipolar_band(const cv::Rect& left_box, const camera::
 
 StereoDetections CascadeDetector::detect_stereo(const cv::Mat& left, const cv::Mat& right, const camera::Rigd& rig) {
   check_stereo_images(left, right, rig, "recognition::CascadeDetector::detect_stereo");
+  return pair_stereo(left, right, rig, detect(left));
+}
+
+StereoDetections CascadeDetector::detect_stereo(const cv::Mat& left, const cv::Mat& right, const camera::Rigd& rig,
+                                                const std::vector<DetectionRegion>& regions) {
+  check_stereo_images(left, right, rig, "recognition::CascadeDetector::detect_stereo");
+  const cv::Rect full(0, 0, left.cols, left.rows);
+  std::vector<Detection> boxes;
+  std::vector<std::pair<double, double>> depths;
+  for (const DetectionRegion& reg : regions) {
+    const cv::Rect roi = reg.roi & full;
+    if (roi.width < window_.width || roi.height < window_.height) continue;
+    const double z0 = reg.min_depth > 0 ? reg.min_depth : options_.min_depth;
+    const double z1 = reg.max_depth > 0 ? reg.max_depth : options_.max_depth;
+    for (const Detection& d : detect(left, roi, reg.min_size, reg.max_size)) {
+      // One box per object when regions overlap (IoU > 0.7: the same box).
+      bool seen = false;
+      for (const Detection& k : boxes) seen = seen || iou(k.box, d.box) > 0.7;
+      if (seen) continue;
+      boxes.push_back(d);
+      depths.emplace_back(z0, z1);
+    }
+  }
+  return pair_stereo(left, right, rig, std::move(boxes), depths);
+}
+
+StereoDetections CascadeDetector::pair_stereo(const cv::Mat& left, const cv::Mat& right, const camera::Rigd& rig,
+                                              std::vector<Detection> left_boxes,
+                                              const std::vector<std::pair<double, double>>& depths) {
   const PairGeometry g(rig);
   StereoDetections out;
-  out.left = detect(left);
+  out.left = std::move(left_boxes);
   const cv::Mat grey_l = horopter::detail::to_grey(left, "recognition::CascadeDetector::detect_stereo");
   const cv::Mat grey_r = horopter::detail::to_grey(right, "recognition::CascadeDetector::detect_stereo");
   const double r = options_.max_scale_ratio, log_r = std::log(r);
@@ -267,7 +304,8 @@ StereoDetections CascadeDetector::detect_stereo(const cv::Mat& left, const cv::M
   std::vector<Candidate> cands;
   for (std::size_t i = 0; i < out.left.size(); ++i) {
     const Detection& dl = out.left[i];
-    const cv::Rect band = epipolar_band(dl.box, rig);
+    const cv::Rect band = i < depths.size() ? epipolar_band(dl.box, rig, depths[i].first, depths[i].second)
+                                            : epipolar_band(dl.box, rig);
     out.bands.push_back(band);
     if (band.empty()) continue;
     const cv::Size mn(int(std::floor(dl.box.width / r)), int(std::floor(dl.box.height / r)));

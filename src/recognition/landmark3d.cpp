@@ -207,7 +207,13 @@ LandmarkEstimate estimate_landmark(const cv::Mat& left_in, const cv::Mat& right_
   const int dx = int(std::floor(o.box_inset * box.width)), dy = int(std::floor(o.box_inset * box.height));
   const cv::Rect roi(box.x + dx, box.y + dy, std::max(1, box.width - 2 * dx), std::max(1, box.height - 2 * dy));
 
-  const std::vector<cv::Point2f> pts = stereo::canny_points(left, roi, o.canny);
+  std::vector<cv::Point2f> pts = stereo::canny_points(left, roi, o.canny);
+  if (o.max_canny_points > 0 && pts.size() > o.max_canny_points) {
+    const std::size_t n = (pts.size() + o.max_canny_points - 1) / o.max_canny_points;
+    std::size_t k = 0;
+    for (std::size_t i = 0; i < pts.size(); i += n) pts[k++] = pts[i];
+    pts.resize(k);
+  }
   stereo::ZnccParams zp = o.zncc;
   zp.d_min = d_min;
   zp.d_max = d_max;

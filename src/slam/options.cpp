@@ -72,6 +72,10 @@ void validate(const LandmarkStageOptions& o) {
       if (static_cast<unsigned char>(c) < 0x20)
         reject(t, std::string(s == &o.cascade ? "cascade" : "label") + " must not hold a control character", *s);
   at_least(t, "every", o.every, 1);
+  positive(t, "region_object_size", o.region_object_size);
+  if (!(o.region_size_tolerance > 1) || !std::isfinite(o.region_size_tolerance))
+    reject(t, "region_size_tolerance must be finite and > 1", text(o.region_size_tolerance));
+  at_least(t, "region_margin_px", o.region_margin_px, 0);
   if (!(o.scale_factor > 1) || !std::isfinite(o.scale_factor)) reject(t, "scale_factor must be finite and > 1", text(o.scale_factor));
   at_least(t, "min_neighbors", o.min_neighbors, 0);
   at_least(t, "min_size_px", o.min_size_px, 0);
@@ -85,6 +89,7 @@ void validate(const LandmarkStageOptions& o) {
   at_least(t, "min_points", o.min_points, 3);
   if (!(o.min_planarity >= 1) || !std::isfinite(o.min_planarity)) reject(t, "min_planarity must be finite and >= 1", text(o.min_planarity));
   non_negative(t, "centre_sigma_fraction", o.centre_sigma_fraction);
+  at_least(t, "max_canny_points", o.max_canny_points, 0);
   at_least(t, "confirm_sightings", o.confirm_sightings, 1);
   at_least(t, "confirm_within", o.confirm_within, 1);
   positive(t, "confirm_distance", o.confirm_distance);

@@ -2,6 +2,7 @@
 
 #include "horopter/detail/grey.hpp"
 #include "horopter/detail/timing.hpp"
+#include "horopter/slam/head_model.hpp"
 
 #include "horopter/stereo/features.hpp"
 #include "horopter/stereo/triangulation.hpp"
@@ -14,6 +15,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
+#include <future>
 #include <numbers>
 #include <string>
 #include <utility>
@@ -69,6 +72,7 @@ StereoSlam::StereoSlam(const stereo::StereoCalibration& calibration, const SlamO
         {}, lmk_.cascade);
   D1_ = cal_.D1.reshape(1, 1).clone();
   D2_ = cal_.D2.reshape(1, 1).clone();
+  make_undistort_maps();
 }
 
 StereoSlam::StereoSlam(const stereo::StereoCalibration& calibration, const SlamOptions& options, const HeadState& initial,
@@ -82,6 +86,15 @@ StereoSlam::StereoSlam(const stereo::StereoCalibration& calibration, const SlamO
   if (!sensor_) throw InvalidArgument("StereoSlam: the landmark sensor is null");
   D1_ = cal_.D1.reshape(1, 1).clone();
   D2_ = cal_.D2.reshape(1, 1).clone();
+  make_undistort_maps();
+}
+
+void StereoSlam::make_undistort_maps() {
+  const cv::Size size(cal_.image_size->width, cal_.image_size->height);  // known: filter_rig checked it
+  cv::initUndistortRectifyMap(cal_.M1, D1_, cv::noArray(), cal_.M1, size, CV_16SC2, undistort_map_[0][0],
+                              undistort_map_[0][1]);
+  cv::initUndistortRectifyMap(cal_.M2, D2_, cv::noArray(), cal_.M2, size, CV_16SC2, undistort_map_[1][0],
+                              undistort_map_[1][1]);
 }
 
 camera::Rigd StereoSlam::begin_frame(const cv::Mat& left_in, const cv::Mat& right_in, double dt, cv::Mat& left,
@@ -237,8 +250,22 @@ FrontEndReport StereoSlam::process(const cv::Mat& left_in, const cv::Mat& right_
   cv::Mat left, right;
   const camera::Rigd rig = begin_frame(left_in, right_in, dt, left, right, head_T_left, head_T_right);
   FrontEndReport rep;
-  // 7a. the landmark sensor first: what it throws leaves the filter as it was.
-  if (sensor_ && (frames_ % lmk_.every == 0 || lost_)) sense_landmarks(left, right, rig, rep.landmarks);
+  // 7a. the landmark sensor first: the full pass on every k-th frame (and
+  // while lost), else the predicted regions when asked for. Serial: what it
+  // throws leaves the filter as it was. Concurrent: it runs on a second
+  // thread while the points are searched and updated (it reads only the
+  // images, the rig and the regions, predicted before the filter changes).
+  const bool full = sensor_ && (frames_ % lmk_.every == 0 || lost_);
+  std::vector<LandmarkRegion> regions;
+  if (sensor_ && !full && lmk_.predicted) regions = predicted_regions(rig, dt);
+  const bool sensing = full || !regions.empty();
+  const std::vector<LandmarkRegion>* where = full ? nullptr : &regions;
+  LandmarkStageReport sensed;
+  std::future<void> pending;
+  if (sensing && lmk_.concurrent)
+    pending = std::async(std::launch::async, [&] { sense_landmarks(left, right, rig, sensed, where); });
+  else if (sensing)
+    sense_landmarks(left, right, rig, rep.landmarks, where);
 
   auto t0 = Clock::now();  // 1. predict (Eq. 13)
   if (frames_ > 0 && dt > 0) ekf_.predict(dt);
@@ -254,8 +281,22 @@ FrontEndReport StereoSlam::process(const cv::Mat& left_in, const cv::Mat& right_
   rep.update_us = us_since(t0);
   rep.observations = std::move(s.observations);
 
+  // The concurrent sensor joins here. What it threw is rethrown once the
+  // frame's points are done (the filter then holds this frame without landmarks).
+  std::exception_ptr sensor_error;
+  if (pending.valid()) {
+    t0 = Clock::now();
+    try {
+      pending.get();
+      rep.landmarks = std::move(sensed);
+    } catch (...) {
+      sensor_error = std::current_exception();
+    }
+    rep.landmarks.wait_us = us_since(t0);
+  }
+
   // 7b. landmarks: update, or relocalise a lost head.
-  if (sensor_) use_landmarks(rep);
+  if (sensor_ && !sensor_error) use_landmarks(rep);
 
   t0 = Clock::now();  // 5. manage the map, 6. initialise new features
   if (rep.update.accepted < opt_.target_in_view) {
@@ -270,17 +311,63 @@ FrontEndReport StereoSlam::process(const cv::Mat& left_in, const cv::Mat& right_
   }
   ++frames_;
   rep.total_us = us_since(t_start);
+  if (sensor_error) std::rethrow_exception(sensor_error);
   return rep;
 }
 
+std::vector<LandmarkRegion> StereoSlam::predicted_regions(const camera::Rigd& rig, double dt) const {
+  std::vector<LandmarkRegion> out;
+  if (!std::isfinite(dt) || dt < 0) throw InvalidArgument("StereoSlam::predicted_regions: dt must be finite and >= 0", {}, std::to_string(dt));
+  const Variant var = ekf_.variant();
+  VecX x = ekf_.head_parameters();
+  if (frames_ > 0 && dt > 0) x = head_predict(var, x, dt);  // the mean of predict(dt)
+  Mat3 R;  // world_T_head
+  Vec3 t;
+  head_pose(var, x, R, t);
+  const Mat3 hRl = rotation_of(rig.left().head_T_camera);
+  const Vec3 htl = translation_of(rig.left().head_T_camera);
+  const camera::PinholeCamerad& cam = rig.left().model;
+  const cv::Rect image(0, 0, cam.width(), cam.height());
+  const double tol = lmk_.region_size_tolerance;
+  const auto add = [&](const Vec3& centre_world, const Vec3& normal_world, int id) {
+    const Vec3 c = hRl.transpose() * (R.transpose() * (centre_world - t) - htl);  // left camera frame
+    const Vec3 n = hRl.transpose() * (R.transpose() * normal_world);
+    if (!c.allFinite() || !(c.z() >= lmk_.min_depth) || !(n.dot(c) < 0)) return;  // behind, or seen from its back
+    // Undistorted pixels of the left camera matrix (no skew: filter_rig).
+    const double u = cam.fx() * c.x() / c.z() + cam.cx(), v = cam.fy() * c.y() / c.z() + cam.cy();
+    const double size = cam.fy() * lmk_.region_object_size / c.z();
+    const double half = 0.5 * size * tol + lmk_.region_margin_px;
+    const auto clampd = [](double a) { return std::clamp(a, -1e6, 1e6); };
+    const double x0 = clampd(std::floor(u - half)), y0 = clampd(std::floor(v - half));
+    const double x1 = clampd(std::ceil(u + half)) + 1, y1 = clampd(std::ceil(v + half)) + 1;
+    const cv::Rect box = cv::Rect(cv::Point(int(x0), int(y0)), cv::Point(int(x1), int(y1))) & image;
+    LandmarkRegion r;
+    r.box = box;
+    r.min_size_px = std::max(lmk_.min_size_px, int(std::floor(size / tol)));
+    r.max_size_px = int(std::min(std::ceil(size * tol), 1e6));
+    r.landmark = id;
+    r.min_depth = c.z() / tol;  // box size ~ 1 / depth: the same tolerance
+    r.max_depth = c.z() * tol;
+    if (box.empty() || r.max_size_px < r.min_size_px || std::min(box.width, box.height) < r.min_size_px) return;
+    out.push_back(r);
+  };
+  for (const MapLandmark& l : ekf_.landmarks()) add(l.centre, l.normal(), l.id);
+  for (const Tentative& k : tentative_) add(k.centre, k.normal, -1);
+  return out;
+}
+
 void StereoSlam::sense_landmarks(const cv::Mat& left, const cv::Mat& right, const camera::Rigd& rig,
-                                 LandmarkStageReport& rep) {
+                                 LandmarkStageReport& rep, const std::vector<LandmarkRegion>* regions) {
   const auto t0 = Clock::now();
-  LandmarkSensing found = sensor_->sense(left, right, rig);
+  LandmarkSensing found = regions ? sensor_->sense_regions(left, right, rig, *regions) : sensor_->sense(left, right, rig);
   rep.ran = true;
+  rep.full = regions == nullptr;
+  rep.regions = regions ? static_cast<int>(regions->size()) : 0;
   rep.detections = found.detections;
   rep.pairs = found.pairs;
   rep.failed = found.failed;
+  rep.detect_us = found.detect_us;
+  rep.landmark_us = found.landmark_us;
   for (LandmarkObservation& z : found.observations) {
     try {
       validate_landmark_observation(z, "StereoSlam::process");
@@ -290,6 +377,7 @@ void StereoSlam::sense_landmarks(const cv::Mat& left, const cv::Mat& right, cons
     }
   }
   rep.us = us_since(t0);
+  rep.sense_us = rep.us;
 }
 
 void StereoSlam::confirm_new_landmarks(LandmarkStageReport& lr) {
@@ -405,10 +493,10 @@ int StereoSlam::initialise_features(const cv::Mat& left, const cv::Mat& right, c
   const cga::Motord right_T_left = rig.right_T_left();
   const Mat3 R = rotation_of(right_T_left);
   const Vec3 t = translation_of(right_T_left);
-  cv::Mat K1 = cal_.M1, K2 = cal_.M2;
-  cv::Mat uL, uR;
-  cv::undistort(left, uL, K1, D1_, K1);
-  cv::undistort(right, uR, K2, D2_, K2);
+  cv::Mat K1 = cal_.M1;
+  cv::Mat uL, uR;  // cv::undistort(left, uL, K1, D1_, K1), with the maps made once
+  cv::remap(left, uL, undistort_map_[0][0], undistort_map_[0][1], cv::INTER_LINEAR, cv::BORDER_CONSTANT);
+  cv::remap(right, uR, undistort_map_[1][0], undistort_map_[1][1], cv::INTER_LINEAR, cv::BORDER_CONSTANT);
   const Mat3 K1e = rig.left().model.K(), K2e = rig.right().model.K();
 
   // Corners away from the tracked features (their positions undistorted like the image).

@@ -28,6 +28,7 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -124,6 +125,17 @@ struct StereoDetection {
   double cost = 0;             ///< pairing cost (lower is better), see detect_stereo()
 };
 
+/// A left-image region to search (detect_stereo's predicted-region form):
+/// the region and the box sizes searched in it (0 = the options').
+struct DetectionRegion {
+  cv::Rect roi;
+  cv::Size min_size{0, 0}, max_size{0, 0};
+  /// Depth range (m, left camera) of the right image's band for the boxes
+  /// found here (0 = the options' min_depth / max_depth), e.g. the predicted
+  /// depth of the landmark within a tolerance.
+  double min_depth = 0, max_depth = 0;
+};
+
 struct StereoDetections {
   std::vector<Detection> left;              ///< every left detection
   std::vector<cv::Rect> bands;              ///< per left detection: the right ROI searched (empty when none)
@@ -170,11 +182,28 @@ class CascadeDetector {
   ///         from the rig's primary cameras.
   [[nodiscard]] StereoDetections detect_stereo(const cv::Mat& left, const cv::Mat& right, const camera::Rigd& rig);
 
+  /// The same with the left image searched only inside `regions` (e.g.
+  /// where a mapped landmark is predicted), each with its own box sizes;
+  /// regions are clipped to the image (empty ones skipped), boxes found in
+  /// several overlapping regions (IoU > 0.7) kept once. The right image is
+  /// searched in the epipolar band of each left box, as above.
+  /// @throws horopter::InvalidArgument as above.
+  [[nodiscard]] StereoDetections detect_stereo(const cv::Mat& left, const cv::Mat& right, const camera::Rigd& rig,
+                                               const std::vector<DetectionRegion>& regions);
+
   /// The right-image band searched for a left box (empty rect when the
   /// segment is not in front of the right camera or misses the image).
   [[nodiscard]] cv::Rect epipolar_band(const cv::Rect& left_box, const camera::Rigd& rig) const;
+  /// The same for the depth range [min_depth, max_depth] (m) instead of the options'.
+  [[nodiscard]] cv::Rect epipolar_band(const cv::Rect& left_box, const camera::Rigd& rig, double min_depth,
+                                       double max_depth) const;
 
  private:
+  /// The right-image search and pairing of detect_stereo for the left boxes `left_boxes`.
+  /// `depths`: per left box, the band's depth range (empty: the options').
+  StereoDetections pair_stereo(const cv::Mat& left, const cv::Mat& right, const camera::Rigd& rig,
+                               std::vector<Detection> left_boxes,
+                               const std::vector<std::pair<double, double>>& depths = {});
   cv::CascadeClassifier cascade_;
   std::filesystem::path file_;
   CascadeKind kind_ = CascadeKind::Haar;

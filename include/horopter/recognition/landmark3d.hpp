@@ -46,6 +46,10 @@ struct LandmarkOptions {
   int ransac_iterations = 200;
   std::uint64_t seed = 1;
   std::size_t min_points = 20;  ///< fewer triangulated points (or plane inliers): an error
+  /// At most this many Canny points are matched (every n-th of them in
+  /// image order, n = ceil(points / max)): the ZNCC matching is most of the
+  /// step's time, and the covariances come from the points used. 0 = all.
+  std::size_t max_canny_points = 0;
   /// Smallest ratio λ1/λ0 of the inliers' scatter eigenvalues (λ0 ≤ λ1 ≤ λ2):
   /// below it the normal is not defined by the points (degenerate plane).
   double min_planarity = 4.0;

@@ -13,6 +13,7 @@
 /// the recognition library depends on the other: include it where both are
 /// linked (`horopter slam`, the long-tour tests).
 
+#include "horopter/camera/convert.hpp"
 #include "horopter/recognition/detector.hpp"
 #include "horopter/recognition/landmark.hpp"
 #include "horopter/recognition/landmark3d.hpp"
@@ -20,6 +21,10 @@
 #include "horopter/slam/landmark_sensor.hpp"
 #include "horopter/slam/stereo_slam.hpp"
 
+#include <chrono>
+
+#include <opencv2/calib3d.hpp>
+#include <opencv2/imgproc.hpp>
 #include <cmath>
 #include <memory>
 #include <string>
@@ -48,6 +53,7 @@ namespace horopter::recognition {
   l.plane_threshold = o.plane_threshold;
   l.min_points = static_cast<std::size_t>(o.min_points);
   l.min_planarity = o.min_planarity;
+  l.max_canny_points = static_cast<std::size_t>(o.max_canny_points);
   return l;
 }
 
@@ -68,10 +74,45 @@ class CascadeLandmarkSensor final : public slam::LandmarkSensor {
   /// landmark per pair (the pairs whose 3D step throws InvalidArgument, e.g.
   /// too few points or no plane, are counted as failed).
   slam::LandmarkSensing sense(const cv::Mat& left, const cv::Mat& right, const camera::Rigd& rig) override {
-    slam::LandmarkSensing out;
+    check_stereo_images(left, right, rig, "recognition::CascadeLandmarkSensor::sense");
     cv::Mat ul, ur;
-    undistort_pair(left, right, rig, ul, ur);
+    undistort_[0].apply(left, rig.left().model, ul);
+    undistort_[1].apply(right, rig.right().model, ur);
+    const auto t0 = std::chrono::steady_clock::now();
     const StereoDetections found = detector_.detect_stereo(ul, ur, rig);
+    return landmarks_of(found, ul, ur, rig, t0);
+  }
+
+  /// The same with the left image searched only in `regions` (their box
+  /// sizes; CascadeDetector::detect_stereo with DetectionRegions), the right
+  /// image in the epipolar band of each box found. Nothing to search: no
+  /// detection (the images are not even undistorted).
+  slam::LandmarkSensing sense_regions(const cv::Mat& left, const cv::Mat& right, const camera::Rigd& rig,
+                                      const std::vector<slam::LandmarkRegion>& regions) override {
+    check_stereo_images(left, right, rig, "recognition::CascadeLandmarkSensor::sense_regions");
+    if (regions.empty()) return {};
+    std::vector<DetectionRegion> dr;
+    dr.reserve(regions.size());
+    for (const slam::LandmarkRegion& r : regions)
+      dr.push_back({r.box, cv::Size(r.min_size_px, r.min_size_px), cv::Size(r.max_size_px, r.max_size_px),
+                    r.min_depth, r.max_depth});
+    cv::Mat ul, ur;
+    undistort_[0].apply(left, rig.left().model, ul);
+    undistort_[1].apply(right, rig.right().model, ur);
+    const auto t0 = std::chrono::steady_clock::now();
+    const StereoDetections found = detector_.detect_stereo(ul, ur, rig, dr);
+    return landmarks_of(found, ul, ur, rig, t0);
+  }
+
+  [[nodiscard]] const CascadeDetector& detector() const { return detector_; }
+  [[nodiscard]] const std::string& label() const { return label_; }
+
+ private:
+  slam::LandmarkSensing landmarks_of(const StereoDetections& found, const cv::Mat& ul, const cv::Mat& ur,
+                                     const camera::Rigd& rig, std::chrono::steady_clock::time_point t0) const {
+    slam::LandmarkSensing out;
+    const auto t1 = std::chrono::steady_clock::now();
+    out.detect_us = std::chrono::duration<double, std::micro>(t1 - t0).count();
     out.detections = static_cast<int>(found.left.size());
     out.pairs = static_cast<int>(found.pairs.size());
     for (const StereoDetection& p : found.pairs) {
@@ -88,19 +129,40 @@ class CascadeLandmarkSensor final : public slam::LandmarkSensor {
         z.covariance.topLeftCorner<3, 3>() += s * s * (Eigen::Matrix3d::Identity() - z.normal * z.normal.transpose());
       out.observations.push_back(std::move(z));
     }
+    out.landmark_us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t1).count();
     return out;
   }
-
-  [[nodiscard]] const CascadeDetector& detector() const { return detector_; }
-  [[nodiscard]] const std::string& label() const { return label_; }
-
- private:
   static const slam::LandmarkStageOptions& checked(const slam::LandmarkStageOptions& o) {
     if (o.cascade.empty()) throw InvalidArgument("CascadeLandmarkSensor: no cascade given (front_end.landmarks.cascade)");
     slam::validate(o);
     return o;
   }
+  /// undistort_pair's image for one camera through maps made once per
+  /// camera model (cv::initUndistortRectifyMap, CV_16SC2, then cv::remap
+  /// bilinear: what cv::undistort does, without remaking the map per call).
+  struct Undistorter {
+    cv::Matx33d K;
+    cv::Vec<double, 5> D;
+    cv::Size size;
+    cv::Mat map1, map2;
+    void apply(const cv::Mat& in, const camera::PinholeCamerad& cam, cv::Mat& out) {
+      if (!cam.has_distortion()) {
+        out = in;
+        return;
+      }
+      const cv::Matx33d k = camera::camera_matrix(cam);
+      const cv::Vec<double, 5> d = camera::distortion_coefficients(cam);
+      if (map1.empty() || k != K || d != D || in.size() != size) {
+        K = k;
+        D = d;
+        size = in.size();
+        cv::initUndistortRectifyMap(K, D, cv::noArray(), K, size, CV_16SC2, map1, map2);
+      }
+      cv::remap(in, out, map1, map2, cv::INTER_LINEAR, cv::BORDER_CONSTANT);
+    }
+  };
   CascadeDetector detector_;
+  Undistorter undistort_[2];
   std::string label_;
   LandmarkOptions options_;
   double centre_sigma_fraction_ = 0;

@@ -85,7 +85,24 @@ struct LandmarkStageOptions {
   std::string cascade;
   /// Label of the landmarks it finds; empty = the cascade file's stem.
   std::string label;
-  int every = 1;                  ///< detect on every k-th frame (1 = every frame)
+  int every = 1;                  ///< full pass (discovery) on every k-th frame (1 = every frame)
+  /// Predicted regions (for real-time use): on the frames between the full
+  /// passes, the sensor searches the left image only where a landmark of the
+  /// map, or a first sighting waiting for confirmation, is predicted (the
+  /// head predicted by the motion model to this frame, the frame's rig; box
+  /// height s = f region_object_size / z at the centre's depth z), box sizes
+  /// [s / t, s t] (t = region_size_tolerance) inside the square of side
+  /// s t + 2 region_margin_px around the predicted centre; the right image in
+  /// the epipolar band of each box found. false: nothing between full passes.
+  bool predicted = false;
+  double region_object_size = 1.2;    ///< m, the poster boxes' physical height (0.8 m posters, boxes 1.25-1.7x)
+  double region_size_tolerance = 2.0; ///< > 1
+  int region_margin_px = 24;          ///< >= 0
+  /// Run the sensor on a second thread while the point front end (predict,
+  /// search, update) of the same frame runs; joined before the landmark
+  /// update. The sensor sees only the images, the rig and the regions
+  /// predicted before the frame: the results are those of the serial order.
+  bool concurrent = false;
   // --- detection (recognition::DetectorOptions) ---
   double scale_factor = 1.1;      ///< pyramid step, > 1
   int min_neighbors = 3;          ///< grouping threshold, >= 0
@@ -102,6 +119,9 @@ struct LandmarkStageOptions {
   double plane_threshold = 0.05;  ///< RANSAC inlier distance (m)
   int min_points = 20;            ///< fewer triangulated points or plane inliers: no landmark
   double min_planarity = 4.0;     ///< smallest lambda1/lambda0 of the inliers' scatter
+  /// At most this many Canny points of a box are matched (evenly thinned;
+  /// the ZNCC matching is most of the 3D step's time). 0 = all.
+  int max_canny_points = 0;
   /// The plane centroid of the points inside a detection box moves with the
   /// box (the cascade places it to a few per cent of its size), which the
   /// triangulation covariance does not hold: the sensor adds an in-plane
@@ -241,6 +261,11 @@ void visit_fields(P& p, V&& v) {
   v("cascade", p.cascade);
   v("label", p.label);
   v("every", p.every);
+  v("predicted", p.predicted);
+  v("region_object_size", p.region_object_size);
+  v("region_size_tolerance", p.region_size_tolerance);
+  v("region_margin_px", p.region_margin_px);
+  v("concurrent", p.concurrent);
   v("scale_factor", p.scale_factor);
   v("min_neighbors", p.min_neighbors);
   v("min_size_px", p.min_size_px);
@@ -253,6 +278,7 @@ void visit_fields(P& p, V&& v) {
   v("plane_threshold", p.plane_threshold);
   v("min_points", p.min_points);
   v("min_planarity", p.min_planarity);
+  v("max_canny_points", p.max_canny_points);
   v("centre_sigma_fraction", p.centre_sigma_fraction);
   v("confirm_sightings", p.confirm_sightings);
   v("confirm_within", p.confirm_within);

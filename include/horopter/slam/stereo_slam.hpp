@@ -72,6 +72,11 @@ struct LandmarkStageReport {
   std::optional<Relocalisation> fix;  ///< the relocalise() result tried while lost (used when relocalised)
   int removed_features = 0;  ///< features initialised while lost, removed at the fix
   double us = 0;             ///< sensor + update/relocalisation (wall clock)
+  bool full = false;         ///< the sensor ran its full pass (a discovery frame, or lost)
+  int regions = 0;           ///< predicted regions searched (a predicted-region frame)
+  double sense_us = 0;       ///< the sensor alone (wall clock; on the second thread when concurrent)
+  double detect_us = 0, landmark_us = 0;  ///< its detection and 3D landmark parts (LandmarkSensing)
+  double wait_us = 0;        ///< concurrent: waiting for the sensor after the point update
 };
 
 /// What the front end did on one frame (besides the filter's UpdateReport).
@@ -139,6 +144,13 @@ class StereoSlam {
   [[nodiscard]] bool has_landmark_stage() const { return sensor_ != nullptr; }
   /// Whether the head counts as lost (waiting for a landmark fix).
   [[nodiscard]] bool lost() const { return lost_; }
+  /// Where the landmarks of the map and the first sightings waiting for
+  /// confirmation are predicted in the left image of a frame dt seconds
+  /// after the last one with rig `rig` (LandmarkStageOptions::predicted):
+  /// the head predicted by the motion model (Eq. 13, zero impulses), the
+  /// landmarks in front of the left camera (depth >= min_depth) and facing
+  /// it, regions clipped to the image. Does not change the filter.
+  [[nodiscard]] std::vector<LandmarkRegion> predicted_regions(const camera::Rigd& rig, double dt) const;
 
  private:
   /// The matches of one frame's active search, before the update.
@@ -162,8 +174,10 @@ class StereoSlam {
   void defer_uncertain(Search& s, FrontEndReport& rep) const;
   void manage_map(FrontEndReport& rep);
   int initialise_features(const cv::Mat& left, const cv::Mat& right, const std::vector<Vec2>& tracked);
-  /// The sensor's valid observations of this frame (before the filter changes).
-  void sense_landmarks(const cv::Mat& left, const cv::Mat& right, const camera::Rigd& rig, LandmarkStageReport& rep);
+  /// The sensor's valid observations of this frame (before the filter
+  /// changes): the full pass, or only in `regions` when given.
+  void sense_landmarks(const cv::Mat& left, const cv::Mat& right, const camera::Rigd& rig, LandmarkStageReport& rep,
+                       const std::vector<LandmarkRegion>* regions = nullptr);
   /// After the point update: lost or not, then update or relocalise.
   void use_landmarks(FrontEndReport& rep);
   /// First sightings through confirmation (LandmarkStageOptions::confirm_sightings).
@@ -181,6 +195,10 @@ class StereoSlam {
   FrontEndOptions opt_;
   StereoEkf ekf_;
   cv::Mat D1_, D2_;
+  /// The undistortion maps of the two cameras (cv::initUndistortRectifyMap
+  /// once; cv::remap per frame is what cv::undistort does with a new map).
+  cv::Mat undistort_map_[2][2];
+  void make_undistort_maps();
   long frames_ = 0;
   std::shared_ptr<LandmarkSensor> sensor_;
   LandmarkStageOptions lmk_;
