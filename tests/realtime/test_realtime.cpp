@@ -118,7 +118,7 @@ TEST(RealtimeRegions, PredictedRegionsFindWhatTheFullPassFinds) {
 
 // Regions are where the landmark is: a map with one landmark ahead of the
 // head gives one region around its projection, with box sizes around
-// f h / z; a landmark behind the camera or seen from its back gives none.
+// f h / z; a landmark far outside the view or seen from its back gives none.
 TEST(RealtimeRegions, RegionGeometry) {
   const sim::SimulationSpec tour = realtime::extended_tour(scene_text(), "embedded demo scene", 1.0);
   const stereo::StereoCalibration cal = sim::stereo_calibration(tour, tour.stereo_pair[0], tour.stereo_pair[1]);
@@ -129,8 +129,8 @@ TEST(RealtimeRegions, RegionGeometry) {
   };
   slam::StereoSlam s(cal, so, {}, so.initial.covariance(), std::make_shared<NoSensor>());
   const camera::Rigd rig = slam::filter_rig(cal);
-  // A landmark 3 m ahead of the left camera, facing it (normal toward the head).
-  const Eigen::Vector3d c_left(0.2, -0.1, 3.0);
+  // A landmark 5 m ahead of the left camera, facing it (normal toward the head).
+  const Eigen::Vector3d c_left(0.2, -0.1, 5.0);
   const Eigen::Vector3d c_head = slam::apply(rig.left().head_T_camera, c_left);
   const Eigen::Vector3d n_head = slam::rotation_of(rig.left().head_T_camera) * Eigen::Vector3d(0, 0, -1);
   slam::LandmarkObservation z;
@@ -142,8 +142,8 @@ TEST(RealtimeRegions, RegionGeometry) {
   const auto regions = s.predicted_regions(rig, 0.0);
   ASSERT_EQ(regions.size(), 1u);
   const auto& m = rig.left().model;
-  const double u = m.fx() * 0.2 / 3.0 + m.cx(), v = m.fy() * -0.1 / 3.0 + m.cy();
-  const double size = m.fy() * so.front_end.landmarks.region_object_size / 3.0;  // 200 px
+  const double u = m.fx() * 0.2 / 5.0 + m.cx(), v = m.fy() * -0.1 / 5.0 + m.cy();
+  const double size = m.fy() * so.front_end.landmarks.region_object_size / 5.0;  // 120 px
   const double half = 0.5 * size * so.front_end.landmarks.region_size_tolerance + so.front_end.landmarks.region_margin_px;
   EXPECT_NEAR(regions[0].box.x, std::floor(u - half), 1.0);
   EXPECT_NEAR(regions[0].box.y, std::floor(v - half), 1.0);
@@ -155,9 +155,9 @@ TEST(RealtimeRegions, RegionGeometry) {
   z.normal = -n_head;
   ASSERT_TRUE(back.filter().add_landmark(z).has_value());
   EXPECT_TRUE(back.predicted_regions(rig, 0.0).empty());
-  // Far outside the view (10 m to the side at 3 m depth): none.
+  // Far outside the view (15 m to the side at 5 m depth): none.
   slam::StereoSlam aside(cal, so, {}, so.initial.covariance(), std::make_shared<NoSensor>());
-  z.centre = slam::apply(rig.left().head_T_camera, Eigen::Vector3d(10.0, -0.1, 3.0));
+  z.centre = slam::apply(rig.left().head_T_camera, Eigen::Vector3d(15.0, -0.1, 5.0));
   z.normal = n_head;
   ASSERT_TRUE(aside.filter().add_landmark(z).has_value());
   EXPECT_TRUE(aside.predicted_regions(rig, 0.0).empty());
