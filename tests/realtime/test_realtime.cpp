@@ -57,7 +57,7 @@ bool near_any(const slam::LandmarkObservation& z, const std::vector<slam::Landma
 // full pass missed. Counted as the same poster: centres within 0.2 m (the
 // stage's confirm_distance). Measured (2026-12-25): 106 full-pass landmarks
 // in predicted regions, 71 of them (67 %) found by the region pass.
-TEST(RealtimeRegions, PredictedRegionsFindWhatTheFullPassFinds) {
+TEST(RealtimeRegions, RegionPassAgainstFullPass) {
   const sim::SimulationSpec tour = realtime::extended_tour(scene_text(), "embedded demo scene", 31.5);
   ASSERT_EQ(tour.frames, 631);
   slam::SlamOptions so = realtime::slam_options({});
