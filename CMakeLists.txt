@@ -132,8 +132,12 @@ if(HOROPTER_BUILD_TESTS OR HOROPTER_FUZZ)
   endif()
   add_subdirectory(fuzz)
 endif()
+# The benchmark programs are configured but not part of `all`: no test runs
+# them, and they were about a tenth of a clean build's CPU. Build them with
+#   cmake --build build --target benchmarks
+# (CI's test stage does, so they keep compiling with warnings as errors).
 if(HOROPTER_BUILD_BENCH)
-  add_subdirectory(bench)
+  add_subdirectory(bench EXCLUDE_FROM_ALL)
 endif()
 if(HOROPTER_BUILD_EXAMPLES)
   # `horopter demo` (docs/demo.md: horopter_demo_lib), the horopter program

@@ -1,5 +1,7 @@
 # One Google Benchmark program per module: bench/bench_<module>.cpp.
-# Built by the default build, never run by the tests. Run one with
+# Not built by the default build (the top level adds this folder
+# EXCLUDE_FROM_ALL; no test runs them): the target `benchmarks` builds them all.
+#   cmake --build build --target benchmarks
 #   ./build/bench/bench_cga --benchmark_format=json
 find_package(benchmark REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -50,3 +52,17 @@ if(TARGET bench_foveation)
   target_compile_definitions(bench_foveation PRIVATE
     HOROPTER_FOVEATION_SCENE="${PROJECT_SOURCE_DIR}/examples/foveation/scenes/fixed_scenario.json")
 endif()
+
+# Every benchmark program and the compile-time probe: `cmake --build build --target benchmarks`.
+set(_horopter_bench_targets "")
+set(_candidates bench_recognition_jets cga_all_ops)
+foreach(m IN LISTS HOROPTER_MODULES)
+  list(APPEND _candidates bench_${m})
+endforeach()
+foreach(t IN LISTS _candidates)
+  if(TARGET ${t})
+    list(APPEND _horopter_bench_targets ${t})
+  endif()
+endforeach()
+add_custom_target(benchmarks)
+add_dependencies(benchmarks ${_horopter_bench_targets})

@@ -2,7 +2,8 @@
 # Quick start 2: install what is missing, fetch the test data from Debian
 # packages, build into build/ and run the whole test suite.
 #   scripts/test.sh              every test in build/ (Release, -march=native) but the
-#                                long protocol runs (labels recognition_tables, slam_long)
+#                                long protocol runs (labels recognition_tables, slam_long);
+#                                builds `all` (not the benchmarks: --target benchmarks)
 #   scripts/test.sh --long       those long protocol runs alone, in build/ (tens of minutes)
 #   scripts/test.sh --sanitize   the unit tests and the programs again under ASan + UBSan in build-asan/
 #   scripts/test.sh --valgrind   each program once under valgrind memcheck in build-valgrind/
@@ -38,7 +39,18 @@ elif [ "${1:-}" = "--valgrind" ]; then
 else
   dir="$HOROPTER_ROOT/build"
   horopter_configure "$dir" -DHOROPTER_BUILD_TESTS=ON -DHOROPTER_BUILD_EXAMPLES=ON -DHOROPTER_BUILD_BENCH=ON
-  horopter_build "$dir"
+  # `all`: everything the default suite runs. The benchmark programs (no test
+  # runs them) and test_slam_long (label slam_long, --long only) are left out
+  # of it; --long builds the latter, and CI builds both so that they keep
+  # compiling with warnings as errors.
+  extra=()
+  [ "${1:-}" = "--long" ] && extra=(test_slam_long)
+  [ "${CI:-}" = "true" ] && extra=(benchmarks test_slam_long)
+  if ((${#extra[@]})); then
+    horopter_build "$dir" all "${extra[@]}"
+  else
+    horopter_build "$dir"
+  fi
   # The long protocol runs (the paper's tables, the long tour with and
   # without landmarks) are left to --long: each takes minutes to tens of them.
   if [ "${1:-}" = "--long" ]; then

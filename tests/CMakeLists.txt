@@ -38,8 +38,15 @@ function(horopter_discover_tests target)
     set(HD_COST 0)
   endif()
   gtest_discover_tests(${target} PROPERTIES TIMEOUT ${HD_TIMEOUT} DISCOVERY_TIMEOUT 60)
+  # A target left out of `all` (EXCLUDE_FROM_ALL: test_slam_long) that was not
+  # built shows as one test <target>_NOT_BUILT; it gets the same labels, so a
+  # run that excludes them does not fail on it and a run that selects them does.
   file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/${target}_labels.cmake
-    "set_tests_properties(\${${target}_TESTS} PROPERTIES LABELS \"${HD_LABELS}\" COST ${HD_COST})\n")
+    "if(DEFINED ${target}_TESTS)\n"
+    "  set_tests_properties(\${${target}_TESTS} PROPERTIES LABELS \"${HD_LABELS}\" COST ${HD_COST})\n"
+    "else()\n"
+    "  set_tests_properties(${target}_NOT_BUILT PROPERTIES LABELS \"${HD_LABELS}\")\n"
+    "endif()\n")
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/${target}_labels.cmake)
 endfunction()
 

@@ -18,7 +18,13 @@ if(TARGET horopter_support_foveation)
   # The closed loop on rendered frames: 4 s of the fixed scenario with both
   # laws in the default suite (about 11 s), the full 6 s with PD without
   # feed-forward as well under label foveation_long (about 30 s).
-  foreach(_t IN ITEMS rendered rendered_long)
+  # The sanitizer run leaves label foveation_long out (scripts/test.sh), so
+  # that tree does not build its program.
+  set(_loops rendered)
+  if(NOT HOROPTER_SANITIZE)
+    list(APPEND _loops rendered_long)
+  endif()
+  foreach(_t IN LISTS _loops)
     # ../sim/lsan_suppressions.cpp: OSMesa's framebuffers that it never frees (sanitizer build)
     add_executable(test_foveation_${_t} test_gaze_${_t}.cpp ../sim/lsan_suppressions.cpp)
     target_link_libraries(test_foveation_${_t} PRIVATE GTest::gtest GTest::gtest_main horopter_support_foveation)
@@ -26,5 +32,7 @@ if(TARGET horopter_support_foveation)
     horopter_target_warnings(test_foveation_${_t})
   endforeach()
   horopter_discover_tests(test_foveation_rendered TIMEOUT 300 LABELS foveation COST 20)
-  horopter_discover_tests(test_foveation_rendered_long TIMEOUT 600 LABELS foveation_long COST 40)
+  if(TARGET test_foveation_rendered_long)
+    horopter_discover_tests(test_foveation_rendered_long TIMEOUT 600 LABELS foveation_long COST 40)
+  endif()
 endif()

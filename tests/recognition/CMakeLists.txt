@@ -16,13 +16,17 @@ horopter_target_warnings(test_cascade)
 horopter_discover_tests(test_cascade TIMEOUT 120 LABELS recognition)
 
 # A real-data training run (LFW, 24x24, all 162 336 Haar features per stage):
-# about 40 s on the 2-core machine, so it carries a label of its own.
-add_executable(test_cascade_lfw test_cascade_lfw.cpp)
-target_link_libraries(test_cascade_lfw PRIVATE GTest::gtest GTest::gtest_main horopter::recognition opencv_objdetect)
-target_include_directories(test_cascade_lfw PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-target_compile_definitions(test_cascade_lfw PRIVATE HOROPTER_DATA_CACHE="${HOROPTER_DATA_CACHE}")
-horopter_target_warnings(test_cascade_lfw)
-horopter_discover_tests(test_cascade_lfw TIMEOUT 600 LABELS recognition recognition_long COST 30)
+# about 40 s on the 2-core machine, so it carries a label of its own. The
+# sanitizer run leaves recognition_long out (scripts/test.sh), so that tree
+# does not build it.
+if(NOT HOROPTER_SANITIZE)
+  add_executable(test_cascade_lfw test_cascade_lfw.cpp)
+  target_link_libraries(test_cascade_lfw PRIVATE GTest::gtest GTest::gtest_main horopter::recognition opencv_objdetect)
+  target_include_directories(test_cascade_lfw PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  target_compile_definitions(test_cascade_lfw PRIVATE HOROPTER_DATA_CACHE="${HOROPTER_DATA_CACHE}")
+  horopter_target_warnings(test_cascade_lfw)
+  horopter_discover_tests(test_cascade_lfw TIMEOUT 600 LABELS recognition recognition_long COST 30)
+endif()
 
 # recognition: detection on the Solvay 1927 photograph (fetched from Debian's
 # visp-images-data) and on a synthetic stereo pair of it with a verging rig;
@@ -42,7 +46,8 @@ target_compile_definitions(test_recognition PRIVATE
 # The poster cascade committed in data/cascades (scripts/train-poster-cascade.sh)
 # on 80 held-out frames of the long tour rendered by the sim in the test:
 # recall and false positives per image (docs/results.md). A few minutes.
-if(TARGET horopter::sim)
+# Label recognition_long: not built for the sanitizer run, which leaves it out.
+if(TARGET horopter::sim AND NOT HOROPTER_SANITIZE)
   add_executable(test_poster_cascade test_poster_cascade.cpp ../sim/lsan_suppressions.cpp)
   target_link_libraries(test_poster_cascade PRIVATE GTest::gtest GTest::gtest_main horopter::recognition horopter::sim)
   target_include_directories(test_poster_cascade PRIVATE ${PROJECT_SOURCE_DIR}/tests)

@@ -57,9 +57,12 @@ endif()
 # The long tour with the landmark stage (labels slam;slam_long): the sim's
 # long tour rendered once in memory, the front end with and without the
 # poster cascade's landmarks, the kidnaps relocalised (docs/slam.md, "Tests").
-# Not built for the sanitizer build (too slow there).
+# Not built for the sanitizer build (too slow there). Not part of `all`
+# either: the default suite leaves slam_long out, so `scripts/test.sh --long`
+# builds it (`cmake --build build --target test_slam_long`), and CI's test
+# stage builds it so that it keeps compiling.
 if(TARGET horopter::sim AND TARGET horopter::recognition AND NOT HOROPTER_SANITIZE)
-  add_executable(test_slam_long test_slam_long.cpp)
+  add_executable(test_slam_long EXCLUDE_FROM_ALL test_slam_long.cpp)
   target_link_libraries(test_slam_long PRIVATE GTest::gtest GTest::gtest_main horopter_support_sim_slam horopter::recognition)
   target_compile_definitions(test_slam_long PRIVATE HOROPTER_SIM_SCENES_DIR="${PROJECT_SOURCE_DIR}/examples/sim/scenes"
     HOROPTER_DATA_CACHE="${HOROPTER_DATA_CACHE}")
