@@ -33,19 +33,23 @@ endfunction()
 # fresh clone has no timing history, and a two-minute test started last
 # would run alone at the end of the suite.
 function(horopter_discover_tests target)
-  cmake_parse_arguments(HD "" "TIMEOUT;COST" "LABELS" ${ARGN})
+  cmake_parse_arguments(HD "" "TIMEOUT;COST" "LABELS;UNBUILT_LABELS" ${ARGN})
   if(NOT DEFINED HD_COST)
     set(HD_COST 0)
   endif()
+  if(NOT HD_UNBUILT_LABELS)
+    set(HD_UNBUILT_LABELS ${HD_LABELS})
+  endif()
   gtest_discover_tests(${target} PROPERTIES TIMEOUT ${HD_TIMEOUT} DISCOVERY_TIMEOUT 60)
   # A target left out of `all` (EXCLUDE_FROM_ALL: test_slam_long) that was not
-  # built shows as one test <target>_NOT_BUILT; it gets the same labels, so a
-  # run that excludes them does not fail on it and a run that selects them does.
+  # built shows as one failing test <target>_NOT_BUILT; it gets UNBUILT_LABELS
+  # (default: LABELS), so a run that excludes them does not fail on it and a
+  # run that selects them does (build the target).
   file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/${target}_labels.cmake
     "if(DEFINED ${target}_TESTS)\n"
     "  set_tests_properties(\${${target}_TESTS} PROPERTIES LABELS \"${HD_LABELS}\" COST ${HD_COST})\n"
     "else()\n"
-    "  set_tests_properties(${target}_NOT_BUILT PROPERTIES LABELS \"${HD_LABELS}\")\n"
+    "  set_tests_properties(${target}_NOT_BUILT PROPERTIES LABELS \"${HD_UNBUILT_LABELS}\")\n"
     "endif()\n")
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/${target}_labels.cmake)
 endfunction()

@@ -68,5 +68,5 @@ if(TARGET horopter::sim AND TARGET horopter::recognition AND NOT HOROPTER_SANITI
     HOROPTER_DATA_CACHE="${HOROPTER_DATA_CACHE}")
   horopter_eigen_gcc12_workaround(test_slam_long)
   horopter_target_warnings(test_slam_long)
-  horopter_discover_tests(test_slam_long TIMEOUT 1800 LABELS slam slam_long COST 600)
+  horopter_discover_tests(test_slam_long TIMEOUT 1800 LABELS slam slam_long COST 600 UNBUILT_LABELS slam_long)
 endif()
