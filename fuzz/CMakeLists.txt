@@ -8,6 +8,13 @@
 
 set(HOROPTER_FUZZ_RUNS 20000 CACHE STRING "Mutations per target in the CI run of the libFuzzer targets (label libfuzzer)")
 
+# The replay driver's main, compiled once for every fuzz_<name>_replay.
+if(HOROPTER_BUILD_TESTS AND NOT HOROPTER_FUZZ)
+  add_library(horopter_fuzz_replay_main OBJECT replay_main.cpp)
+  target_compile_features(horopter_fuzz_replay_main PRIVATE cxx_std_20)
+  horopter_target_warnings(horopter_fuzz_replay_main)
+endif()
+
 function(horopter_fuzz_target name)
   cmake_parse_arguments(HF "NOT_IN_CI" "" "MODULES" ${ARGN})
   set(_mods "")
@@ -47,7 +54,7 @@ function(horopter_fuzz_target name)
       ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=0;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
   endif()
   if(HOROPTER_BUILD_TESTS AND NOT HOROPTER_FUZZ)
-    add_executable(fuzz_${name}_replay ${name}.cpp replay_main.cpp)
+    add_executable(fuzz_${name}_replay ${name}.cpp $<TARGET_OBJECTS:horopter_fuzz_replay_main>)
     target_link_libraries(fuzz_${name}_replay PRIVATE ${_mods})
     horopter_target_warnings(fuzz_${name}_replay)
     horopter_eigen_gcc12_workaround(fuzz_${name}_replay)
