@@ -42,14 +42,14 @@ function(horopter_discover_tests target)
   endif()
   gtest_discover_tests(${target} PROPERTIES TIMEOUT ${HD_TIMEOUT} DISCOVERY_TIMEOUT 60)
   # A target left out of `all` (EXCLUDE_FROM_ALL: test_slam_long) that was not
-  # built shows as one failing test <target>_NOT_BUILT; it gets UNBUILT_LABELS
-  # (default: LABELS), so a run that excludes them does not fail on it and a
-  # run that selects them does (build the target).
+  # built shows as one test <target>_NOT_BUILT, disabled (ctest lists it as
+  # "Not Run (Disabled)" instead of failing, also under `ctest -L slam`, whose
+  # regex matches slam_long), with UNBUILT_LABELS (default: LABELS).
   file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/${target}_labels.cmake
     "if(DEFINED ${target}_TESTS)\n"
     "  set_tests_properties(\${${target}_TESTS} PROPERTIES LABELS \"${HD_LABELS}\" COST ${HD_COST})\n"
     "else()\n"
-    "  set_tests_properties(${target}_NOT_BUILT PROPERTIES LABELS \"${HD_UNBUILT_LABELS}\")\n"
+    "  set_tests_properties(${target}_NOT_BUILT PROPERTIES LABELS \"${HD_UNBUILT_LABELS}\" DISABLED TRUE)\n"
     "endif()\n")
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/${target}_labels.cmake)
 endfunction()
