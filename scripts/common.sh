@@ -13,7 +13,8 @@ HOROPTER_PYTHON=/usr/bin/python3
 # benchmarks are configured in every tree the scripts make (the project's
 # default when it is the top-level project), so that demo.sh and test.sh can
 # share build/ in either order: the demo builds only its own target, the test
-# script builds everything and runs every test.
+# script builds `all` (everything but the benchmarks and test_slam_long) and
+# runs every test of the default suite.
 horopter_configure() {
   local dir="$1"; shift
   local werror=OFF
