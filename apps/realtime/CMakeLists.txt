@@ -23,10 +23,14 @@ horopter_target_warnings(horopter_realtime_lib)
 horopter_eigen_gcc12_workaround(horopter_realtime_lib)
 
 # The pipeline's benchmark (bench/bench_pipeline.cpp: the pipeline against
-# its serial, paper-literal form in the same run).
+# its serial, paper-literal form in the same run). Like bench/'s programs not
+# part of `all`: `cmake --build build --target benchmarks` builds it.
 if(HOROPTER_BUILD_BENCH)
   find_package(benchmark REQUIRED)
-  add_executable(bench_pipeline ${PROJECT_SOURCE_DIR}/bench/bench_pipeline.cpp)
+  add_executable(bench_pipeline EXCLUDE_FROM_ALL ${PROJECT_SOURCE_DIR}/bench/bench_pipeline.cpp)
+  if(TARGET benchmarks)
+    add_dependencies(benchmarks bench_pipeline)
+  endif()
   target_link_libraries(bench_pipeline PRIVATE horopter_realtime_lib benchmark::benchmark)
   horopter_target_warnings(bench_pipeline)
   horopter_eigen_gcc12_workaround(bench_pipeline)
