@@ -90,10 +90,13 @@ void validate(const LandmarkStageOptions& o) {
   positive(t, "confirm_distance", o.confirm_distance);
   if (!(o.confirm_angle_deg > 0 && o.confirm_angle_deg <= 180))
     reject(t, "confirm_angle_deg must be in (0, 180]", text(o.confirm_angle_deg));
+  non_negative(t, "min_landmark_separation", o.min_landmark_separation);
   at_least(t, "lost_after", o.lost_after, 1);
   at_least(t, "relocalise_min_landmarks", o.relocalise_min_landmarks, 2);
   positive(t, "relocalise_max_centre_residual", o.relocalise_max_centre_residual);
   positive(t, "relocalise_max_normal_residual", o.relocalise_max_normal_residual);
+  if (!(o.relocalise_max_tilt_deg >= 0 && o.relocalise_max_tilt_deg <= 180))
+    reject(t, "relocalise_max_tilt_deg must be in [0, 180]", text(o.relocalise_max_tilt_deg));
   positive(t, "fix_sigma_rotation", o.fix_sigma_rotation);
   positive(t, "fix_sigma_position", o.fix_sigma_position);
   positive(t, "fix_sigma_velocity", o.fix_sigma_velocity);

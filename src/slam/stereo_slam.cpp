@@ -80,6 +80,7 @@ StereoSlam::StereoSlam(const stereo::StereoCalibration& calibration, const SlamO
       sensor_(std::move(sensor)),
       lmk_(options.front_end.landmarks) {
   if (!sensor_) throw InvalidArgument("StereoSlam: the landmark sensor is null");
+  world_up_ = rotation_of(ekf_.world_T_head()) * RelocalisationOptions{}.head_up;
   D1_ = cal_.D1.reshape(1, 1).clone();
   D2_ = cal_.D2.reshape(1, 1).clone();
 }
@@ -312,9 +313,19 @@ void StereoSlam::confirm_new_landmarks(LandmarkStageReport& lr) {
       tentative_.push_back({z, c, n, 1, now});
       it = tentative_.end() - 1;
     } else {
-      *it = {z, c, n, it->seen + 1, now};
+      *it = {z, it->centre, it->normal, it->seen + 1, now};  // anchored at the first sighting
     }
     if (it->seen < lmk_.confirm_sightings) continue;
+    // Not a second landmark on top of a mapped one (a shifted box on the same poster).
+    const bool on_a_landmark = lmk_.min_landmark_separation > 0 &&
+                               std::any_of(ekf_.landmarks().begin(), ekf_.landmarks().end(), [&](const MapLandmark& l) {
+                                 return l.label == z.label && (l.centre - c).norm() < lmk_.min_landmark_separation &&
+                                        l.normal().dot(n) >= cos_max;
+                               });
+    if (on_a_landmark) {
+      tentative_.erase(it);
+      continue;
+    }
     std::optional<int> id;
     try {
       id = ekf_.add_landmark(z);
@@ -372,6 +383,10 @@ void StereoSlam::use_landmarks(FrontEndReport& rep) {
     ro.min_landmarks = lmk_.relocalise_min_landmarks;
     ro.max_centre_residual = lmk_.relocalise_max_centre_residual;
     ro.max_normal_residual = lmk_.relocalise_max_normal_residual;
+    if (lmk_.relocalise_max_tilt_deg > 0) {
+      ro.world_up = world_up_;
+      ro.max_tilt = lmk_.relocalise_max_tilt_deg * std::numbers::pi / 180.0;
+    }
     lr.fix = relocalise(ekf_.landmarks(), lr.observations, ro);
     if (lr.fix && !lr.fix->ambiguous && lr.fix->matched >= lmk_.relocalise_min_landmarks) {
       // The features initialised since the last good frame were placed from an unknown pose.

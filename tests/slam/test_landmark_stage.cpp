@@ -255,3 +255,128 @@ TEST(SlamLandmarkStage, BlackFramesWithoutAJumpRegainTrackingOnTheMapsFeatures) 
   EXPECT_FALSE(slam.lost());
   EXPECT_NEAR((translation_of(slam.filter().world_T_head()) - Vec3(0.3 * dt * 29, 0, 0)).norm(), 0.0, 0.03);
 }
+
+namespace {
+
+/// `frames` frames of the synthetic sequence (the head translating along x
+/// at 0.3 m/s from x0), the sensor on every frame; returns the landmarks added.
+int run_frames(StereoSlam& slam, TruthSensor& sensor, const cv::Mat& tex, int first, int frames,
+               const std::vector<std::pair<Vec3, Vec3>>& world) {
+  const double dt = 0.05;
+  int added = 0;
+  sensor.world = world;
+  for (int k = first; k < first + frames; ++k) {
+    const double tx = 0.3 * dt * k;
+    sensor.head = Vec3(tx, 0, 0);
+    const FrontEndReport r = slam.process(view(tex, tx - kB / 2), view(tex, tx + kB / 2), dt);
+    added += r.landmarks.update.added;
+  }
+  return added;
+}
+
+}  // namespace
+
+// A poster seen obliquely is boxed on part of it: the observed centre jumps
+// by a quarter of its height between two places (0.34 m apart here, each
+// sighting with a 1 cm covariance), each far beyond the other's gate. The
+// sightings of the second place are confirmed like a new poster's; they must
+// not become a second landmark on top of the first (min_landmark_separation).
+TEST(SlamLandmarkStage, ShiftedBoxesOfOneMappedPosterAddNoSecondLandmark) {
+  const cv::Mat tex = texture();
+  const Vec3 centre(0.1, 0.0, 2.4), n = -Vec3::UnitZ();
+  const Vec3 up(0, -0.17, 0);  // the head frame's y points down: -y is up
+  for (const double separation : {0.5, 0.0}) {
+    auto sensor = std::make_shared<TruthSensor>();
+    SlamOptions o = options();
+    o.front_end.landmarks.min_landmark_separation = separation;
+    HeadState h0;
+    h0.v = Vec3(0.3, 0, 0);
+    StereoSlam slam(parallel_calibration(), o, h0, o.initial.covariance(), sensor);
+    // the upper part boxed on frames 0-5, the lower part on frames 6-11
+    EXPECT_EQ(run_frames(slam, *sensor, tex, 0, 6, {{centre + up, n}}), 1);
+    const int second = run_frames(slam, *sensor, tex, 6, 6, {{centre - up, n}});
+    if (separation > 0) {
+      EXPECT_EQ(second, 0);
+      ASSERT_EQ(slam.filter().landmark_count(), 1);
+      EXPECT_NEAR((slam.filter().landmarks()[0].centre - (centre + up)).norm(), 0.0, 0.01);
+    } else {  // the check off: what the stage did before it (the demo mapped one poster twice)
+      EXPECT_EQ(second, 1);
+      EXPECT_EQ(slam.filter().landmark_count(), 2);
+    }
+  }
+  // Two posters 0.6 m apart on one wall stay two landmarks.
+  auto sensor = std::make_shared<TruthSensor>();
+  const SlamOptions o = options();
+  HeadState h0;
+  h0.v = Vec3(0.3, 0, 0);
+  StereoSlam slam(parallel_calibration(), o, h0, o.initial.covariance(), sensor);
+  EXPECT_EQ(run_frames(slam, *sensor, tex, 0, 6, {{centre, n}, {centre + Vec3(0.6, 0, 0), n}}), 2);
+  EXPECT_EQ(slam.filter().landmark_count(), 2);
+}
+
+// Two posters on one wall (parallel normals) fit both assignments exactly:
+// the second is the head turned 180 degrees about the normal (upside down).
+// With the upright prior (relocalise_max_tilt_deg, the head's up at the start)
+// the kidnapped head is relocalised at its true pose; without it the fix is
+// ambiguous and refused, and the head stays lost.
+TEST(SlamLandmarkStage, TwoPostersOnOneWallRelocaliseAnUprightHead) {
+  const cv::Mat tex = texture();
+  const Vec3 n = -Vec3::UnitZ();
+  const std::vector<std::pair<Vec3, Vec3>> wall = {{Vec3(-0.5, -0.3, 2.4), n}, {Vec3(0.6, 0.1, 2.4), n}};
+  for (const double tilt_deg : {30.0, 0.0}) {
+    auto sensor = std::make_shared<TruthSensor>();
+    SlamOptions o = options();
+    o.front_end.landmarks.relocalise_max_tilt_deg = tilt_deg;
+    HeadState h0;
+    h0.v = Vec3(0.3, 0, 0);
+    StereoSlam slam(parallel_calibration(), o, h0, o.initial.covariance(), sensor);
+    EXPECT_EQ(run_frames(slam, *sensor, tex, 0, 20, wall), 2);
+    const Vec3 jumped(0.3 * 0.05 * 20 + 0.4, -0.1, 0);
+    sensor->head = jumped;
+    const cv::Mat black = cv::Mat::zeros(480, 640, CV_8U);
+    int fixed_at = -1;
+    bool ambiguous = false;
+    for (int k = 0; k < 6 && fixed_at < 0; ++k) {
+      const FrontEndReport r = slam.process(black, black, 0.05);
+      if (r.landmarks.fix) ambiguous = ambiguous || r.landmarks.fix->ambiguous;
+      if (r.landmarks.relocalised) fixed_at = k;
+    }
+    if (tilt_deg > 0) {
+      EXPECT_EQ(fixed_at, o.front_end.landmarks.lost_after - 1);
+      EXPECT_FALSE(ambiguous);
+      EXPECT_FALSE(slam.lost());
+      EXPECT_NEAR((translation_of(slam.filter().world_T_head()) - jumped).norm(), 0.0, 0.01);
+    } else {
+      EXPECT_EQ(fixed_at, -1);
+      EXPECT_TRUE(ambiguous);
+      EXPECT_TRUE(slam.lost());
+    }
+  }
+}
+
+// A false detection on a corner (floor and wall) repeats in place with a
+// normal that wanders from sighting to sighting (8 degrees each here, less
+// than confirm_angle_deg = 15 between neighbours, 16 over three). Every
+// sighting is compared with the tentative landmark's first: no landmark.
+// Comparing each with the one before (the stage before) confirmed it on the third.
+TEST(SlamLandmarkStage, AWanderingFalseDetectionIsNotConfirmed) {
+  const cv::Mat tex = texture();
+  auto sensor = std::make_shared<TruthSensor>();
+  const SlamOptions o = options();
+  HeadState h0;
+  h0.v = Vec3(0.3, 0, 0);
+  StereoSlam slam(parallel_calibration(), o, h0, o.initial.covariance(), sensor);
+  const Vec3 centre(0.1, 0.3, 2.4);
+  constexpr double kStep = 8.0 * 3.14159265358979323846 / 180.0;
+  int added = 0;
+  for (int k = 0; k < 6; ++k) {
+    const Vec3 n(std::sin(k * kStep), 0, -std::cos(k * kStep));
+    added += run_frames(slam, *sensor, tex, k, 1, {{centre, n}});
+  }
+  EXPECT_EQ(added, 0);
+  EXPECT_EQ(slam.filter().landmark_count(), 0);
+  // The same place with a steady normal is confirmed on the third sighting.
+  int steady = 0;
+  for (int k = 6; k < 9; ++k) steady += run_frames(slam, *sensor, tex, k, 1, {{centre + Vec3(1.0, 0, 0), -Vec3::UnitZ()}});
+  EXPECT_EQ(steady, 1);
+}

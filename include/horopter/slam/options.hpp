@@ -113,12 +113,20 @@ struct LandmarkStageOptions {
   /// FilterOptions::landmark_new_probability) becomes a landmark only once it
   /// was seen confirm_sightings times, each within confirm_within frames of
   /// the previous, at world centres within confirm_distance and normals within
-  /// confirm_angle_deg (a cascade's false positives rarely repeat in place).
+  /// confirm_angle_deg of the first sighting's (a cascade's false positives
+  /// rarely repeat in place; those on a corner repeat with a wandering normal).
   /// 1 = every first sighting is added at once.
   int confirm_sightings = 3;
   int confirm_within = 10;          ///< frames
   double confirm_distance = 0.2;    ///< m
   double confirm_angle_deg = 15.0;  ///< deg
+  /// A confirmed first sighting whose world centre lies within this of a map
+  /// landmark of its label whose normal is within confirm_angle_deg of its own
+  /// is not added: it is that landmark seen with a shifted detection box (a
+  /// poster seen obliquely is boxed on part of it, which moves the centre by
+  /// a quarter of its height, far beyond the observation's covariance). Two
+  /// posters of one plane cannot be closer than their size. 0 = off.
+  double min_landmark_separation = 0.5;  ///< m
   // --- tracking lost, relocalisation (relocalisation.hpp) ---
   /// The head counts as lost after this many consecutive frames in which at
   /// least FilterOptions::min_matched features were predicted in view but
@@ -130,6 +138,13 @@ struct LandmarkStageOptions {
   int relocalise_min_landmarks = 2;     ///< RelocalisationOptions::min_landmarks
   double relocalise_max_centre_residual = 0.15;  ///< m
   double relocalise_max_normal_residual = 0.1;   ///< rad
+  /// Upright prior of the fix (RelocalisationOptions::world_up, max_tilt):
+  /// the head frame's up (-y) at the filter's start is taken as the world's
+  /// up, and fits that tilt the head more than this from it are refused. Two
+  /// same-label landmarks that share a normal (posters on one wall) fit both
+  /// assignments exactly, the second upside down: without the prior such a
+  /// fix is ambiguous and refused. 0 = no prior.
+  double relocalise_max_tilt_deg = 30.0;  ///< deg
   /// Standard deviations of the head restarted at a fix (reset_head's
   /// covariance: rotation, position; velocities zero with sigma_velocity /
   /// sigma_angular_velocity).
@@ -258,10 +273,12 @@ void visit_fields(P& p, V&& v) {
   v("confirm_within", p.confirm_within);
   v("confirm_distance", p.confirm_distance);
   v("confirm_angle_deg", p.confirm_angle_deg);
+  v("min_landmark_separation", p.min_landmark_separation);
   v("lost_after", p.lost_after);
   v("relocalise_min_landmarks", p.relocalise_min_landmarks);
   v("relocalise_max_centre_residual", p.relocalise_max_centre_residual);
   v("relocalise_max_normal_residual", p.relocalise_max_normal_residual);
+  v("relocalise_max_tilt_deg", p.relocalise_max_tilt_deg);
   v("fix_sigma_rotation", p.fix_sigma_rotation);
   v("fix_sigma_position", p.fix_sigma_position);
   v("fix_sigma_velocity", p.fix_sigma_velocity);

@@ -171,7 +171,10 @@ class StereoSlam {
   /// A first sighting waiting for confirmation.
   struct Tentative {
     LandmarkObservation last;
-    Vec3 centre = Vec3::Zero(), normal = Vec3::UnitZ();  ///< world, at the last sighting
+    /// World centre and normal of the FIRST sighting: every later one must lie within
+    /// confirm_distance / confirm_angle_deg of it (not only of the one before, which
+    /// let a wandering false detection creep into a landmark).
+    Vec3 centre = Vec3::Zero(), normal = Vec3::UnitZ();
     int seen = 0;
     long last_frame = 0;
   };
@@ -187,6 +190,7 @@ class StereoSlam {
   bool lost_ = false;
   int starved_frames_ = 0;
   int id_watermark_ = 0;
+  Vec3 world_up_ = Vec3::Zero();  ///< the head's up (-y) at the start, world frame: the fix's upright prior
   std::vector<Tentative> tentative_;  ///< features with ids from here on were initialised since the last good frame
 };
 
