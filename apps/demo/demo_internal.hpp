@@ -2,6 +2,7 @@
 // The demo's stages and their results (internal to horopter_demo_lib).
 #include <array>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <functional>
@@ -76,6 +77,38 @@ struct TourFrame {
   Eigen::Matrix<double, 6, 6> cov[2];
   slam::LandmarkStageReport landmarks;  ///< of run [1]
   double render_ms = 0, slam_ms[2] = {0, 0}, landmark_ms = 0;
+  bool black = false;   ///< a kidnap's black frame (the sim's truth)
+  bool jumped = false;  ///< the first frame of a kidnap's jump
+};
+
+/// One kidnap of the tour and what the landmark run did after it.
+struct KidnapResult {
+  sim::Kidnap event;
+  long first_visible = 0;  ///< the first frame after its black frames
+  long lost = -1;          ///< the frame the landmark run was declared lost (-1: never)
+  long fix = -1;           ///< the frame of the first relocalisation after it (-1: none)
+  int fix_landmarks = 0;   ///< landmarks the fix was computed from
+  long fix_hypotheses = 0;
+  double fix_position_error = std::nan("");  ///< m, the fix (relocalise's pose) against the truth
+  double fix_heading_error_deg = std::nan("");  ///< rotation angle of the fix's error
+  /// The landmark run's pose error `after` frames after the fix (m, deg).
+  long after = 30;
+  double position_error_after = std::nan(""), rotation_error_deg_after = std::nan("");
+  /// The largest position error of the landmark run from the fix to the tour's end, and the
+  /// points-only run's mean position error from the first visible frame to the end (m).
+  double landmarks_max_error_after_fix = std::nan(""), points_mean_error_after = std::nan("");
+  /// Position-covariance trace of the landmark run the frame before the fix (lost: grown over the
+  /// black frames) and 10 frames after it (m^2).
+  double trace_before_fix = std::nan(""), trace_after_fix = std::nan("");
+  double jump_m = 0;  ///< how far the head was carried (true position at the jump against the frame before)
+};
+
+/// A landmark poster of the scene and what became of it.
+struct PosterResult {
+  std::string name;
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero(), normal = Eigen::Vector3d::UnitX();  ///< world, the sim's truth
+  int sightings = 0;          ///< landmark observations of run [1] that lie on it (through the true pose)
+  std::vector<int> map_ids;   ///< map landmarks on it (centre within 0.5 m, normal within 30 deg)
 };
 
 /// A landmark of the map seen again after it was out of sight.
@@ -95,6 +128,11 @@ struct TourResult {
   std::unique_ptr<slam::StereoSlam> slam[2];
   std::vector<Resighting> resightings;
   slam::TrajectoryErrors errors[2];
+  /// The same before the first kidnap (the whole tour when there is none).
+  slam::TrajectoryErrors errors_before_kidnap[2];
+  std::vector<KidnapResult> kidnaps;
+  std::vector<PosterResult> posters;
+  int spurious_landmarks = 0;  ///< map landmarks on no poster
   long cached_frames = 0;  ///< frames read from --cache instead of rendered
 };
 

@@ -56,12 +56,21 @@ std::string tick_label(double v) {
   return s.str();
 }
 
+/// A named vertical marker of a plot (a solid line with its name at the top).
+struct Marker {
+  double x = 0;
+  std::string name;
+  cv::Scalar colour;
+};
+
 /// A line plot (white background, axes with ticks, legend); log_y draws
 /// log10 of the values (positive ones) with decade ticks; vlines are
-/// dashed vertical markers (x values), hline a horizontal reference.
+/// dashed vertical markers (x values), hline a horizontal reference, markers
+/// solid named vertical lines (events: a kidnap, a relocalisation).
 cv::Mat line_plot(const std::string& title, const std::string& xlabel, const std::string& ylabel,
                   const std::vector<Series>& series, bool log_y, const std::vector<double>& vlines = {},
-                  std::optional<double> hline = std::nullopt, const std::string& hline_name = "") {
+                  std::optional<double> hline = std::nullopt, const std::string& hline_name = "",
+                  const std::vector<Marker>& markers = {}) {
   const int W = 900, H = 480, L = 90, R = 20, T = 40, B = 60;
   cv::Mat img(H, W, CV_8UC3, cv::Scalar::all(255));
   auto ty = [&](double y) { return log_y ? std::log10(y) : y; };
@@ -109,6 +118,12 @@ cv::Mat line_plot(const std::string& title, const std::string& xlabel, const std
     for (int y = T; y < H - B; y += 8)
       cv::line(img, {static_cast<int>(px(v)), y}, {static_cast<int>(px(v)), std::min(y + 4, H - B)},
                cv::Scalar(0, 140, 0), 1);
+  for (std::size_t k = 0; k < markers.size(); ++k) {
+    const int x = static_cast<int>(px(markers[k].x));
+    cv::line(img, {x, T}, {x, H - B}, markers[k].colour, 2);
+    cv::putText(img, markers[k].name, {x + 4, T + 16 + 16 * static_cast<int>(k % 3)}, cv::FONT_HERSHEY_SIMPLEX, 0.45,
+                markers[k].colour, 1, cv::LINE_AA);
+  }
   if (hline && (!log_y || *hline > 0)) {
     cv::line(img, {L, static_cast<int>(py(*hline))}, {W - R, static_cast<int>(py(*hline))}, cv::Scalar(0, 0, 200), 1,
              cv::LINE_AA);
@@ -172,6 +187,18 @@ cv::Mat confusion_plot(const RecognitionResult& r) {
     << " test windows (rows: true, columns: predicted)";
   cv::putText(img, t.str(), {8, 25}, cv::FONT_HERSHEY_SIMPLEX, 0.5, black, 1, cv::LINE_AA);
   return img;
+}
+
+/// The kidnaps' markers (the first black frame, the first frame after them)
+/// and the relocalisations (time axis: the truth's clock, which jumps at a kidnap).
+std::vector<Marker> event_markers(const TourResult& t) {
+  std::vector<Marker> m;
+  const auto time = [&](long i) { return t.frames[static_cast<std::size_t>(std::clamp<long>(i, 0, static_cast<long>(t.frames.size()) - 1))].time; };
+  for (const KidnapResult& k : t.kidnaps) {
+    m.push_back({time(k.event.frame), "kidnap (black)", cv::Scalar(0, 0, 220)});
+    if (k.fix >= 0) m.push_back({time(k.fix), "relocalised", cv::Scalar(160, 0, 160)});
+  }
+  return m;
 }
 
 // --- data files ---
@@ -238,6 +265,20 @@ OJson scene_data(const Report& rep) {
   }
   d["map_points"] = pts;
   d["landmarks"] = landmark_spheres(ekf);
+  // The kidnap (the true head before and after the jump) and the fix (relocalise's pose).
+  OJson events = OJson::array();
+  const auto xyz = [](const cga::Motord& m) {
+    const Eigen::Vector3d v = slam::translation_of(m);
+    return OJson::array({v.x(), v.y(), v.z()});
+  };
+  for (const KidnapResult& k : t.kidnaps) {
+    const auto frame = [&](long i) -> const TourFrame& { return t.frames[static_cast<std::size_t>(i)]; };
+    events.push_back({{"what", "kidnap: from"}, {"at", xyz(frame(k.event.frame - 1).truth)}, {"colour", 0xff3030}});
+    events.push_back({{"what", "kidnap: to"}, {"at", xyz(frame(k.event.frame).truth)}, {"colour", 0xff3030}});
+    if (k.fix >= 0)
+      events.push_back({{"what", "relocalised"}, {"at", xyz(frame(k.fix).landmarks.fix->world_T_head)}, {"colour", 0xc040ff}});
+  }
+  d["events"] = events;
   const GazeResult& g = *rep.gaze;
   d["horopter"] = {{"centre", {g.horopter_centre_world.x(), g.horopter_centre_world.y(), g.horopter_centre_world.z()}},
                    {"radius", g.horopter_radius},
@@ -281,6 +322,10 @@ const char* kViewScript = R"js(
   for (const l of D.landmarks) scene.add(sphere(l.centre, Math.max(l.radius_3sigma_m, 0.1), 0x3fdf5f));
   if (D.horopter.radius > 0) scene.add(sphere(D.horopter.centre, D.horopter.radius, 0xff4fd8));
   for (const o of D.objects) scene.add(sphere(o.centre, 0.04, 0xffff40));
+  // the kidnap (red: the true head before and after the jump, joined) and the fix (purple)
+  for (const e of D.events) scene.add(sphere(e.at, 0.12, e.colour));
+  const jumps = D.events.filter(function (e) { return e.what.indexOf('kidnap') === 0; });
+  for (let i = 0; i + 1 < jumps.length; i += 2) scene.add(line([jumps[i].at, jumps[i + 1].at], 0xff3030));
   scene.add(new THREE.GridHelper(24, 24, 0x444444, 0x2a2a2a).rotateX(Math.PI / 2));
   // look at the whole tour from above and behind its start
   let lo = [1e9, 1e9, 1e9], hi = [-1e9, -1e9, -1e9];
@@ -347,12 +392,13 @@ std::string html_page(const Report& rep, const OJson& summary) {
   h << "</table>\n";
   h << "<h2>3D view</h2><p>Drag to orbit, wheel to zoom, right-drag to pan. Grey: true path; blue: EKF without "
        "landmarks; orange: with landmarks; white: map points; green: landmark spheres (3&sigma; of the centre, at least "
-       "0.1 m); magenta: the horopter sphere through the gaze's fixation at the table; yellow: the table's objects.</p>\n"
+       "0.1 m); red: the kidnap (the true head before and after the jump); purple: where the landmarks relocalised the head; magenta: the horopter sphere through the gaze's fixation at the table; yellow: the table's objects.</p>\n"
        "<div id=\"view3d\"></div>\n";
   const std::pair<const char*, const char*> images[] = {
       {"trajectory_landmarks.png", "Top view with 3-sigma position ellipses: EKF with the landmark stage (ground truth grey, map points)"},
       {"trajectory_no_landmarks.png", "The same without landmarks"},
-      {"covariance_trace.png", "Position covariance trace over time; dashed green: landmark re-sightings"},
+      {"covariance_trace.png", "Position covariance trace over time; dashed green: landmark re-sightings; red: the kidnap (its black frames start), purple: the landmark run relocalised"},
+      {"position_error.png", "Position error of both runs against the truth over time: after the kidnap the landmark run is relocalised from the posters, the points-only run dead-reckons on from where it was"},
       {"cyclopean.png", "Cyclopean view of the gaze's last frame with the horopter (Vieth-Mueller circle) of the fixation"},
       {"centring_error.png", "Centring error of the table object in the narrow views"},
       {"narrow_view.png", "The left narrow view at the end of the gaze loop"},
@@ -375,7 +421,7 @@ std::string html_page(const Report& rep, const OJson& summary) {
 std::vector<std::string> report_files() {
   return {"summary.json", "index.html", "trajectory.tum", "trajectory_no_landmarks.tum", "ground_truth.tum", "map.ply",
           "landmarks.json", "landmarks.csv", "timings.csv", "trajectory_landmarks.png", "trajectory_no_landmarks.png",
-          "covariance_trace.png", "cyclopean.png", "centring_error.png", "narrow_view.png", "confusion.png",
+          "covariance_trace.png", "position_error.png", "cyclopean.png", "centring_error.png", "narrow_view.png", "confusion.png",
           "recognition_windows.png", "three.min.js", "OrbitControls.js"};
 }
 
@@ -393,16 +439,21 @@ std::vector<Figure> figures_of(const TourResult& tour, const GazeResult& gaze, c
   std::vector<Figure> f;
   const double ate0 = tour.errors[0].ate_rmse, ate1 = tour.errors[1].ate_rmse;
   // The bounds: what the system achieves on the embedded scene with a margin (docs/demo.md).
-  f.push_back({"ate_with_landmarks_m", "m", "ATE RMSE, EKF with the landmark stage (no alignment)", ate1, 0.04, true});
-  f.push_back({"ate_without_landmarks_m", "m", "ATE RMSE, EKF without landmarks (no alignment)", ate0, 0.12, true});
+  // Over the whole tour, the kidnap's black frames (the head blind, dead-reckoning) and what follows included.
+  f.push_back({"ate_with_landmarks_m", "m", "ATE RMSE, EKF with the landmark stage (no alignment; the whole tour)", ate1,
+               0.2, true});
+  f.push_back({"ate_without_landmarks_m", "m", "ATE RMSE, EKF without landmarks (no alignment; the whole tour)", ate0, 1.0,
+               true});
   f.push_back({"ate_ratio_with_over_without", "", "ATE with landmarks / ATE without", ate1 / ate0, 0.6, true});
   double worst = 0;
   for (const auto& r : tour.resightings) worst = std::max(worst, r.ratio);
-  f.push_back({"landmark_resightings", "", "landmarks seen again after >= 2 s out of sight",
-               static_cast<double>(tour.resightings.size()), 2, false});
-  f.push_back({"resighting_trace_ratio_max", "",
-               "largest position-covariance trace 10 frames after a re-sighting / the frame before",
-               tour.resightings.empty() ? std::nan("") : worst, 0.97, true});
+  // Reported, not claimed (bound >= 0): with the kidnap no landmark is re-sighted after 2 s out of sight
+  // (docs/demo.md says why); the ratio figures appear when there are re-sightings.
+  f.push_back({"landmark_resightings", "", "landmarks seen again (accepted) after >= 2 s out of sight",
+               static_cast<double>(tour.resightings.size()), 0, false});
+  if (!tour.resightings.empty())
+    f.push_back({"resighting_trace_ratio_max", "",
+                 "largest position-covariance trace 10 frames after a re-sighting / the frame before", worst, 0.97, true});
   for (const auto& r : tour.resightings)  // each re-sighting with the same bound
     f.push_back({"resighting_landmark" + std::to_string(r.landmark) + "_frame" + std::to_string(r.frame) +
                      "_trace_ratio",
@@ -410,6 +461,57 @@ std::vector<Figure> figures_of(const TourResult& tour, const GazeResult& gaze, c
                  "position-covariance trace 10 frames after this re-sighting / the frame before (last seen at frame " +
                      std::to_string(r.previous) + ")",
                  r.ratio, 0.97, true});
+  // The kidnap: the landmark run relocalised from landmarks alone, the points-only run not.
+  for (const KidnapResult& k : tour.kidnaps) {
+    const std::string at = " (kidnap at frame " + std::to_string(k.event.frame) + ": " +
+                           std::to_string(k.event.black_frames) + " black frames, the head carried " +
+                           std::to_string(k.jump_m).substr(0, 4) + " m)";
+    f.push_back({"kidnap_lost_after_frames", "frames", "frames from the kidnap's first black frame to the landmark run declared lost" + at,
+                 k.lost < 0 ? std::nan("") : static_cast<double>(k.lost - k.event.frame), 3, true});
+    f.push_back({"kidnap_relocalised_after_frames", "frames",
+                 "frames from the first frame after the black ones to the landmark run's relocalisation" + at,
+                 k.fix < 0 ? std::nan("") : static_cast<double>(k.fix - k.first_visible), 10, true});
+    f.push_back({"kidnap_fix_landmarks", "", "landmarks the fix was computed from" + at,
+                 k.fix < 0 ? std::nan("") : static_cast<double>(k.fix_landmarks), 2, false});
+    f.push_back({"kidnap_fix_position_error_m", "m", "position error of the fix (relocalise's pose)" + at,
+                 k.fix_position_error, 0.10, true});
+    f.push_back({"kidnap_fix_heading_error_deg", "deg", "rotation error of the fix" + at, k.fix_heading_error_deg, 3, true});
+    f.push_back({"kidnap_position_error_30_frames_after_fix_m", "m",
+                 "landmark run's position error 30 frames after the fix" + at, k.position_error_after, 0.05, true});
+    f.push_back({"kidnap_rotation_error_30_frames_after_fix_deg", "deg",
+                 "landmark run's rotation error 30 frames after the fix" + at, k.rotation_error_deg_after, 1, true});
+    f.push_back({"kidnap_landmarks_max_error_after_fix_m", "m",
+                 "landmark run's largest position error from the fix to the tour's end" + at,
+                 k.landmarks_max_error_after_fix, 0.35, true});
+    f.push_back({"kidnap_trace_ratio_10_frames_after_fix", "",
+                 "landmark run's position-covariance trace 10 frames after the fix / the frame before it (lost)" + at,
+                 k.trace_after_fix / k.trace_before_fix, 0.5, true});
+    f.push_back({"kidnap_points_only_mean_error_after_m", "m",
+                 "points-only run's mean position error after the kidnap (no relocalisation: it dead-reckons on)" + at,
+                 k.points_mean_error_after, 0.5, false});
+  }
+  f.push_back({"ate_with_landmarks_before_kidnap_m", "m", "ATE RMSE with landmarks, frames before the first kidnap",
+               tour.errors_before_kidnap[1].ate_rmse, 0.04, true});
+  f.push_back({"ate_without_landmarks_before_kidnap_m", "m", "ATE RMSE without landmarks, frames before the first kidnap",
+               tour.errors_before_kidnap[0].ate_rmse, 0.12, true});
+  // The landmark map: every poster seen is in it once, nothing else.
+  int seen = 0, missing = 0, duplicates = 0;
+  for (const PosterResult& p : tour.posters) {
+    if (p.sightings == 0) continue;
+    ++seen;
+    missing += p.map_ids.empty() ? 1 : 0;
+    duplicates += std::max<int>(0, static_cast<int>(p.map_ids.size()) - 1);
+  }
+  const double in_map = static_cast<double>(tour.slam[1]->filter().landmark_count());
+  f.push_back({"landmark_map_posters_seen", "", "posters with at least one landmark observation (through the true pose)",
+               static_cast<double>(seen), 4, false});
+  f.push_back({"landmark_map_minus_posters_seen", "", "landmarks in the map - posters seen", in_map - seen, 0, true});
+  f.push_back({"landmark_map_missing_posters", "", "posters seen with no landmark of the map on them",
+               static_cast<double>(missing), 0, true});
+  f.push_back({"landmark_map_duplicates", "", "map landmarks beyond the first on one poster",
+               static_cast<double>(duplicates), 0, true});
+  f.push_back({"landmark_map_spurious", "", "map landmarks on no poster", static_cast<double>(tour.spurious_landmarks), 0,
+               true});
   double motor = 0;
   for (const auto& r : tour.log[1].frames) motor = std::max(motor, r.motor_error);
   for (const auto& r : tour.log[0].frames) motor = std::max(motor, r.motor_error);
@@ -472,8 +574,22 @@ void write_report(const fs::path& out, const Report& rep, const ThreeJs& three, 
     }
   std::vector<double> marks;
   for (const auto& rs : t.resightings) marks.push_back(t.frames[static_cast<std::size_t>(rs.frame)].time);
+  const std::vector<Marker> events = event_markers(t);
   write_png(out / "covariance_trace.png",
-            line_plot("position covariance trace (m^2), from frame 10", "time (s)", "m^2", cov, true, marks));
+            line_plot("position covariance trace (m^2), from frame 10", "time (s)", "m^2", cov, true, marks, std::nullopt,
+                      "", events));
+  std::vector<Series> err(2);
+  err[0] = {"without landmarks", cv::Scalar(255, 143, 79), {}, {}};
+  err[1] = {"with landmarks", cv::Scalar(47, 159, 255), {}, {}};
+  for (const auto& f : t.frames)
+    for (int k = 0; k < 2; ++k) {
+      err[static_cast<std::size_t>(k)].x.push_back(f.time);
+      err[static_cast<std::size_t>(k)].y.push_back(
+          (slam::translation_of(f.est[k]) - slam::translation_of(f.truth)).norm());
+    }
+  write_png(out / "position_error.png",
+            line_plot("position error against the truth (m), no alignment", "time (s)", "m", err, true, {}, std::nullopt,
+                      "", events));
   write_png(out / "cyclopean.png", g.cyclopean);
   std::vector<Series> ce(2);
   ce[0] = {"left narrow view", cv::Scalar(200, 80, 0), g.t, g.error_left_px};
@@ -519,6 +635,26 @@ void write_report(const fs::path& out, const Report& rep, const ThreeJs& three, 
     rs.push_back({{"landmark", x.landmark}, {"label", x.label}, {"frame", x.frame}, {"previous_sighting", x.previous},
                   {"trace_before_m2", x.trace_before}, {"trace_after_m2", x.trace_after}, {"ratio", x.ratio}});
   s["resightings"] = rs;
+  OJson kj = OJson::array();
+  const auto num = [](double v) { return std::isfinite(v) ? OJson(v) : OJson(nullptr); };
+  for (const KidnapResult& k : t.kidnaps)
+    kj.push_back({{"frame", k.event.frame}, {"black_frames", k.event.black_frames}, {"skip_s", k.event.skip},
+                  {"head_carried_m", k.jump_m}, {"first_visible_frame", k.first_visible}, {"lost_frame", k.lost},
+                  {"fix_frame", k.fix}, {"fix_landmarks", k.fix_landmarks}, {"fix_hypotheses", k.fix_hypotheses},
+                  {"fix_position_error_m", num(k.fix_position_error)}, {"fix_heading_error_deg", num(k.fix_heading_error_deg)},
+                  {"frames_after_fix", k.after}, {"position_error_after_m", num(k.position_error_after)},
+                  {"rotation_error_after_deg", num(k.rotation_error_deg_after)},
+                  {"landmarks_max_error_after_fix_m", num(k.landmarks_max_error_after_fix)},
+                  {"points_only_mean_error_after_m", num(k.points_mean_error_after)}});
+  s["kidnaps"] = kj;
+  OJson pj = OJson::array();
+  for (const PosterResult& p : t.posters)
+    pj.push_back({{"poster", p.name}, {"centre", {p.centre.x(), p.centre.y(), p.centre.z()}}, {"sightings", p.sightings},
+                  {"map_landmarks", p.map_ids}});
+  s["posters"] = pj;
+  s["trajectory_errors_before_kidnap"] = {
+      {"with_landmarks", OJson::parse(slam::to_json(t.errors_before_kidnap[1]))},
+      {"without_landmarks", OJson::parse(slam::to_json(t.errors_before_kidnap[0]))}};
   OJson errs;
   for (int k = 0; k < 2; ++k)
     errs[k == 1 ? "with_landmarks" : "without_landmarks"] = OJson::parse(slam::to_json(t.errors[k]));

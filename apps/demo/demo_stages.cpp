@@ -107,6 +107,7 @@ class FramePipeline {
     cga::Motord world_T_head;
     double render_ms = 0;
     bool cached = false;
+    bool black = false, jumped = false;
   };
   FramePipeline(const sim::SimulationSpec& spec, const std::filesystem::path& cache, long frames, std::size_t depth = 4)
       : depth_(depth) {
@@ -117,7 +118,10 @@ class FramePipeline {
           Item it;
           const Stopwatch sw;
           it.frame = source.frame(i, it.cached);
-          it.world_T_head = sim_slam::pose_of(source.truth(i).world_T_head);
+          const sim::FrameTruth truth = source.truth(i);
+          it.world_T_head = sim_slam::pose_of(truth.world_T_head);
+          it.black = truth.black;
+          it.jumped = truth.jumped;
           it.render_ms = sw.ms();
           std::unique_lock lock(mutex_);
           room_.wait(lock, [&] { return queue_.size() < depth_ || stop_; });
@@ -192,6 +196,96 @@ std::vector<Resighting> find_resightings(const std::vector<TourFrame>& frames, c
   return out;
 }
 
+double position_error(const cga::Motord& est, const cga::Motord& truth) {
+  return (slam::translation_of(est) - slam::translation_of(truth)).norm();
+}
+
+double rotation_error_deg(const cga::Motord& est, const cga::Motord& truth) {
+  const Eigen::Matrix3d d = slam::rotation_of(est).transpose() * slam::rotation_of(truth);
+  return std::acos(std::clamp((d.trace() - 1) / 2, -1.0, 1.0)) / kDeg;
+}
+
+/// Each kidnap: when the landmark run was declared lost, its first fix after
+/// the black frames (before the next kidnap), the fix's error, the error
+/// `after` frames later; the points-only run's error after it.
+std::vector<KidnapResult> kidnap_results(const std::vector<TourFrame>& frames, const std::vector<sim::Kidnap>& events) {
+  std::vector<KidnapResult> out;
+  const long n = static_cast<long>(frames.size());
+  for (std::size_t e = 0; e < events.size(); ++e) {
+    KidnapResult k;
+    k.event = events[e];
+    k.first_visible = k.event.frame + k.event.black_frames;
+    const long end = e + 1 < events.size() ? events[e + 1].frame : n;
+    if (k.event.frame < 1 || k.event.frame >= n) continue;
+    const auto at = [&](long i) -> const TourFrame& { return frames[static_cast<std::size_t>(i)]; };
+    k.jump_m = position_error(at(k.event.frame).truth, at(k.event.frame - 1).truth);
+    for (long i = k.event.frame; i < end && k.lost < 0; ++i)
+      if (at(i).landmarks.lost) k.lost = i;
+    for (long i = k.event.frame; i < end && k.fix < 0; ++i)
+      if (at(i).landmarks.relocalised && at(i).landmarks.fix) k.fix = i;
+    double sum = 0;
+    long count = 0;
+    for (long i = std::min(k.first_visible, n); i < end; ++i, ++count) sum += position_error(at(i).est[0], at(i).truth);
+    if (count > 0) k.points_mean_error_after = sum / static_cast<double>(count);
+    if (k.fix >= 0) {
+      const slam::Relocalisation& z = *at(k.fix).landmarks.fix;
+      k.fix_landmarks = z.matched;
+      k.fix_hypotheses = z.hypotheses;
+      k.fix_position_error = position_error(z.world_T_head, at(k.fix).truth);
+      k.fix_heading_error_deg = rotation_error_deg(z.world_T_head, at(k.fix).truth);
+      const long a = std::min(k.fix + k.after, end - 1);
+      k.after = a - k.fix;
+      k.position_error_after = position_error(at(a).est[1], at(a).truth);
+      k.rotation_error_deg_after = rotation_error_deg(at(a).est[1], at(a).truth);
+      double worst = 0;
+      for (long i = k.fix; i < end; ++i) worst = std::max(worst, position_error(at(i).est[1], at(i).truth));
+      k.landmarks_max_error_after_fix = worst;
+      if (k.fix + 10 < end) {
+        k.trace_before_fix = position_trace(at(k.fix - 1).cov[1]);
+        k.trace_after_fix = position_trace(at(k.fix + 10).cov[1]);
+      }
+    }
+    out.push_back(k);
+  }
+  return out;
+}
+
+/// The scene's posters, the landmark run's sightings of each (an
+/// observation's centre through the TRUE pose within `near` of the poster's
+/// centre, its normal within 30 degrees) and the map landmarks on each (the
+/// estimated centre within `near`, the normal within 30 degrees).
+void poster_results(TourResult& r, const sim::Scene& scene) {
+  constexpr double near = 0.5;
+  const double cos_max = std::cos(30 * kDeg);
+  for (const sim::Landmark& l : scene.landmarks()) {
+    PosterResult p;
+    p.name = l.name;
+    p.centre = 0.25 * (l.corners[0] + l.corners[1] + l.corners[2] + l.corners[3]);
+    // corners c0..c3 go around the quad, the texture's top-left at c0 and top-right at c1: facing (c1 - c0) x (c3 - c0)
+    p.normal = (l.corners[1] - l.corners[0]).cross(l.corners[3] - l.corners[0]).normalized();
+    r.posters.push_back(p);
+  }
+  const auto on = [&](const PosterResult& p, const Eigen::Vector3d& c, const Eigen::Vector3d& n) {
+    return (c - p.centre).norm() < near && std::abs(n.dot(p.normal)) >= cos_max;
+  };
+  for (const TourFrame& f : r.frames) {
+    const Eigen::Matrix3d R = slam::rotation_of(f.truth);
+    const Eigen::Vector3d t = slam::translation_of(f.truth);
+    for (const slam::LandmarkObservation& z : f.landmarks.observations)
+      for (PosterResult& p : r.posters)
+        if (on(p, R * z.centre + t, R * z.normal)) ++p.sightings;
+  }
+  for (const slam::MapLandmark& l : r.slam[1]->filter().landmarks()) {
+    bool placed = false;
+    for (PosterResult& p : r.posters)
+      if (!placed && on(p, l.centre, l.normal())) {
+        p.map_ids.push_back(l.id);
+        placed = true;
+      }
+    r.spurious_landmarks += placed ? 0 : 1;
+  }
+}
+
 }  // namespace
 
 TourResult run_tour(const DemoScene& scene, const slam::SlamOptions& points, const slam::SlamOptions& landmarks,
@@ -207,7 +301,6 @@ TourResult run_tour(const DemoScene& scene, const slam::SlamOptions& points, con
            std::to_string(spec.cameras[0].camera.height()) + ", two EKF front ends (motor variant): points only, and "
            "points + Viola-Jones landmarks every " + std::to_string(landmarks.front_end.landmarks.every) + " frames");
   const Stopwatch all;
-  double prev_t = 0;
   for (long i = 0; i < n; ++i) {
     TourFrame tf;
     const FramePipeline::Item item = source.next();
@@ -217,14 +310,17 @@ TourResult run_tour(const DemoScene& scene, const slam::SlamOptions& points, con
     tf.index = i;
     tf.time = f.time;
     tf.truth = item.world_T_head;
+    tf.black = item.black;
+    tf.jumped = item.jumped;
     if (i == 0) {
       const slam::HeadState start = slam::head_state_at(tf.truth);
       r.slam[0] = std::make_unique<slam::StereoSlam>(cal, points, start);
       r.slam[1] = std::make_unique<slam::StereoSlam>(cal, landmarks, start, landmarks.initial.covariance(), sensor);
     }
     r.truth.push_back({f.time, tf.truth});
-    const double dt = i == 0 ? 0.0 : f.time - prev_t;
-    prev_t = f.time;
+    // The head's own clock: one frame period. At a kidnap's jump the tour's
+    // clock (f.time, the truth's) runs ahead; the filter is not told.
+    const double dt = i == 0 ? 0.0 : 1.0 / spec.fps;
     for (int k = 0; k < 2; ++k) {
       Stopwatch s;
       slam::FrontEndReport rep = r.slam[k]->process(f.left, f.right, dt, f.head_T_left, f.head_T_right);
@@ -246,10 +342,31 @@ TourResult run_tour(const DemoScene& scene, const slam::SlamOptions& points, con
     }
   }
   for (int k = 0; k < 2; ++k) r.errors[k] = slam::evaluate_trajectory(r.log[k].trajectory, r.truth);
+  const std::size_t before = spec.kidnaps.empty() ? r.truth.size()
+                                                   : static_cast<std::size_t>(std::clamp<long>(spec.kidnaps.front().frame, 0, n));
+  for (int k = 0; k < 2; ++k)
+    r.errors_before_kidnap[k] = slam::evaluate_trajectory(
+        {r.log[k].trajectory.begin(), r.log[k].trajectory.begin() + static_cast<std::ptrdiff_t>(before)},
+        {r.truth.begin(), r.truth.begin() + static_cast<std::ptrdiff_t>(before)});
+  r.kidnaps = kidnap_results(r.frames, spec.kidnaps);
+  poster_results(r, spec.scene);
   // a re-sighting: seen again after 2 s out of sight; the trace 10 frames later
   r.resightings = find_resightings(r.frames, r.slam[1]->filter(), static_cast<long>(2 * spec.fps), 10);
   progress(fmt("tour: ATE %.3f m points only, %.3f m with landmarks; %.0f landmark re-sightings",
                r.errors[0].ate_rmse, r.errors[1].ate_rmse, static_cast<double>(r.resightings.size())));
+  for (const KidnapResult& k : r.kidnaps)
+    progress(fmt("tour: kidnap at frame %.0f (head carried %.2f m): ", static_cast<double>(k.event.frame), k.jump_m) +
+             (k.fix < 0 ? std::string("no relocalisation")
+                        : fmt("relocalised at frame %.0f from %.0f landmarks, %.3f m / %.2f deg", static_cast<double>(k.fix),
+                              k.fix_landmarks, k.fix_position_error, k.fix_heading_error_deg)) +
+             fmt("; points only: %.2f m mean error after it", k.points_mean_error_after));
+  int mapped = 0, seen = 0;
+  for (const PosterResult& p : r.posters) {
+    seen += p.sightings > 0 ? 1 : 0;
+    mapped += p.map_ids.empty() ? 0 : 1;
+  }
+  progress(fmt("tour: landmark map: %.0f landmarks, %.0f of %.0f posters seen are mapped, %.0f on no poster",
+               static_cast<double>(r.slam[1]->filter().landmark_count()), mapped, seen, r.spurious_landmarks));
   return r;
 }
 

@@ -21,12 +21,22 @@ import sys
 PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
 EXPECTED = ["summary.json", "index.html", "trajectory.tum", "trajectory_no_landmarks.tum", "ground_truth.tum",
             "map.ply", "landmarks.json", "landmarks.csv", "timings.csv", "trajectory_landmarks.png",
-            "trajectory_no_landmarks.png", "covariance_trace.png", "cyclopean.png", "centring_error.png",
+            "trajectory_no_landmarks.png", "covariance_trace.png", "position_error.png", "cyclopean.png", "centring_error.png",
             "narrow_view.png", "confusion.png", "recognition_windows.png", "three.min.js", "OrbitControls.js"]
 FIGURES = ["ate_with_landmarks_m", "ate_without_landmarks_m", "ate_ratio_with_over_without", "landmark_resightings",
-           "resighting_trace_ratio_max", "motor_error_max", "gaze_settling_s", "gaze_rms_last_second_px",
+           "motor_error_max", "gaze_settling_s", "gaze_rms_last_second_px",
            "recognition_accuracy", "cyclopean_points", "slam_without_landmarks_ms_per_frame",
-           "slam_with_landmarks_ms_per_frame", "wall_time_s"]
+           "slam_with_landmarks_ms_per_frame", "wall_time_s",
+           # the kidnap and the relocalisation from landmarks
+           "kidnap_lost_after_frames", "kidnap_relocalised_after_frames", "kidnap_fix_landmarks",
+           "kidnap_fix_position_error_m", "kidnap_fix_heading_error_deg", "kidnap_position_error_30_frames_after_fix_m",
+           "kidnap_rotation_error_30_frames_after_fix_deg",
+           "kidnap_landmarks_max_error_after_fix_m", "kidnap_trace_ratio_10_frames_after_fix",
+           "kidnap_points_only_mean_error_after_m",
+           "ate_with_landmarks_before_kidnap_m", "ate_without_landmarks_before_kidnap_m",
+           # the landmark map: every poster seen once, nothing else
+           "landmark_map_posters_seen", "landmark_map_minus_posters_seen", "landmark_map_missing_posters",
+           "landmark_map_duplicates", "landmark_map_spurious"]
 
 
 def fail(msg):

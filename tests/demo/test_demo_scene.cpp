@@ -22,8 +22,28 @@ const DemoScene& embedded() {
 
 TEST(DemoScene, EmbeddedSetUpsAreTheDocumented) {
   const DemoScene& s = embedded();
-  EXPECT_EQ(s.tour.frames, 441);  // 22 s at 20 fps
+  EXPECT_EQ(s.tour.frames, 421);  // 22 s less the kidnap's 1 s jump, at 20 fps
   EXPECT_DOUBLE_EQ(s.tour.fps, 20);
+  // the kidnap: 6 black frames from frame 140, the head carried 1 s on along its path
+  ASSERT_EQ(s.tour.kidnaps.size(), 1u);
+  EXPECT_EQ(s.tour.kidnaps[0].frame, 140);
+  EXPECT_EQ(s.tour.kidnaps[0].black_frames, 6);
+  EXPECT_DOUBLE_EQ(s.tour.kidnaps[0].skip, 1.0);
+  // four posters: L1, L3 on the side walls, L5 and T1 side by side on the end wall (x 10.59, facing -x)
+  const auto& posters = s.tour.scene.landmarks();
+  ASSERT_EQ(posters.size(), 4u);
+  for (const auto& p : posters) {
+    const Eigen::Vector3d c = 0.25 * (p.corners[0] + p.corners[1] + p.corners[2] + p.corners[3]);
+    if (p.name == "L5" || p.name == "T1") {
+      EXPECT_NEAR(c.x(), 10.59, 1e-9) << p.name;
+    }
+    if (p.name == "L5") {
+      EXPECT_NEAR((c - Eigen::Vector3d(10.59, 0.45, 1.45)).norm(), 0, 1e-9);
+    }
+    if (p.name == "L1" || p.name == "L3") {
+      EXPECT_NEAR(std::abs(c.y()), 1.09, 1e-9) << p.name;
+    }
+  }
   ASSERT_EQ(s.tour.cameras.size(), 2u);
   EXPECT_EQ(s.tour.cameras[0].camera.width(), 640);
   EXPECT_EQ(s.gaze.frames, 51);  // 2.5 s at 20 fps
