@@ -463,9 +463,10 @@ std::vector<Figure> figures_of(const TourResult& tour, const GazeResult& gaze, c
                  r.ratio, 0.97, true});
   // The kidnap: the landmark run relocalised from landmarks alone, the points-only run not.
   for (const KidnapResult& k : tour.kidnaps) {
+    char carried[32];
+    std::snprintf(carried, sizeof carried, "%.2f", k.jump_m);
     const std::string at = " (kidnap at frame " + std::to_string(k.event.frame) + ": " +
-                           std::to_string(k.event.black_frames) + " black frames, the head carried " +
-                           std::to_string(k.jump_m).substr(0, 4) + " m)";
+                           std::to_string(k.event.black_frames) + " black frames, the head carried " + carried + " m)";
     f.push_back({"kidnap_lost_after_frames", "frames", "frames from the kidnap's first black frame to the landmark run declared lost" + at,
                  k.lost < 0 ? std::nan("") : static_cast<double>(k.lost - k.event.frame), 3, true});
     f.push_back({"kidnap_relocalised_after_frames", "frames",
