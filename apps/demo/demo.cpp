@@ -74,6 +74,11 @@ int demo(int argc, char** argv) {
     slam::SlamOptions landmarks = points;
     landmarks.front_end.landmarks.cascade = "poster_long_tour";
     landmarks.front_end.landmarks.every = c.landmark_every;
+    // Stricter first sightings than the defaults (3, 15 deg): with them two cascade false positives by the table
+    // (the floor-wall corner, the table top) were confirmed on the tour; the posters are seen 10-49 times
+    // with steady normals (docs/demo.md).
+    landmarks.front_end.landmarks.confirm_sightings = 4;
+    landmarks.front_end.landmarks.confirm_angle_deg = 8;
     slam::validate(landmarks);
     const auto sensor = std::make_shared<recognition::CascadeLandmarkSensor>(landmarks.front_end.landmarks);
     const demo::ThreeJs three = demo::find_three_js();

@@ -439,21 +439,22 @@ std::vector<Figure> figures_of(const TourResult& tour, const GazeResult& gaze, c
   std::vector<Figure> f;
   const double ate0 = tour.errors[0].ate_rmse, ate1 = tour.errors[1].ate_rmse;
   // The bounds: what the system achieves on the embedded scene with a margin (docs/demo.md).
-  // Over the whole tour, the kidnap's black frames (the head blind, dead-reckoning) and what follows included.
+  // Over the whole tour, the kidnap's black frames (the head blind, dead-reckoning 2 m behind) and what follows
+  // included: the 6 blind frames alone give about 0.2 m RMSE.
   f.push_back({"ate_with_landmarks_m", "m", "ATE RMSE, EKF with the landmark stage (no alignment; the whole tour)", ate1,
-               0.2, true});
+               0.3, true});
   f.push_back({"ate_without_landmarks_m", "m", "ATE RMSE, EKF without landmarks (no alignment; the whole tour)", ate0, 1.0,
                true});
   f.push_back({"ate_ratio_with_over_without", "", "ATE with landmarks / ATE without", ate1 / ate0, 0.6, true});
   double worst = 0;
   for (const auto& r : tour.resightings) worst = std::max(worst, r.ratio);
-  // Reported, not claimed (bound >= 0): with the kidnap no landmark is re-sighted after 2 s out of sight
-  // (docs/demo.md says why); the ratio figures appear when there are re-sightings.
+  // The drift bound: landmarks seen again after >= 2 s out of sight (on the last leg, before the kidnap) and the
+  // position covariance lower 10 frames later. No re-sighting: the ratio is NaN and fails.
   f.push_back({"landmark_resightings", "", "landmarks seen again (accepted) after >= 2 s out of sight",
-               static_cast<double>(tour.resightings.size()), 0, false});
-  if (!tour.resightings.empty())
-    f.push_back({"resighting_trace_ratio_max", "",
-                 "largest position-covariance trace 10 frames after a re-sighting / the frame before", worst, 0.97, true});
+               static_cast<double>(tour.resightings.size()), 2, false});
+  f.push_back({"resighting_trace_ratio_max", "",
+               "largest position-covariance trace 10 frames after a re-sighting / the frame before",
+               tour.resightings.empty() ? std::nan("") : worst, 0.97, true});
   for (const auto& r : tour.resightings)  // each re-sighting with the same bound
     f.push_back({"resighting_landmark" + std::to_string(r.landmark) + "_frame" + std::to_string(r.frame) +
                      "_trace_ratio",
@@ -495,6 +496,9 @@ std::vector<Figure> figures_of(const TourResult& tour, const GazeResult& gaze, c
                tour.errors_before_kidnap[1].ate_rmse, 0.04, true});
   f.push_back({"ate_without_landmarks_before_kidnap_m", "m", "ATE RMSE without landmarks, frames before the first kidnap",
                tour.errors_before_kidnap[0].ate_rmse, 0.12, true});
+  f.push_back({"ate_ratio_before_kidnap_with_over_without", "",
+               "ATE with landmarks / ATE without, frames before the first kidnap (the drift bound)",
+               tour.errors_before_kidnap[1].ate_rmse / tour.errors_before_kidnap[0].ate_rmse, 0.95, true});
   // The landmark map: every poster seen is in it once, nothing else.
   int seen = 0, missing = 0, duplicates = 0;
   for (const PosterResult& p : tour.posters) {

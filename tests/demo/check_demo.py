@@ -34,6 +34,9 @@ FIGURES = ["ate_with_landmarks_m", "ate_without_landmarks_m", "ate_ratio_with_ov
            "kidnap_landmarks_max_error_after_fix_m", "kidnap_trace_ratio_10_frames_after_fix",
            "kidnap_points_only_mean_error_after_m",
            "ate_with_landmarks_before_kidnap_m", "ate_without_landmarks_before_kidnap_m",
+           "ate_ratio_before_kidnap_with_over_without",
+           # the drift bound: landmarks re-sighted after >= 2 s out of sight
+           "resighting_trace_ratio_max",
            # the landmark map: every poster seen once, nothing else
            "landmark_map_posters_seen", "landmark_map_minus_posters_seen", "landmark_map_missing_posters",
            "landmark_map_duplicates", "landmark_map_spurious"]

@@ -22,13 +22,14 @@ const DemoScene& embedded() {
 
 TEST(DemoScene, EmbeddedSetUpsAreTheDocumented) {
   const DemoScene& s = embedded();
-  EXPECT_EQ(s.tour.frames, 421);  // 22 s less the kidnap's 1 s jump, at 20 fps
+  EXPECT_EQ(s.tour.frames, 561);  // 30 s less the kidnap's 2 s jump, at 20 fps
   EXPECT_DOUBLE_EQ(s.tour.fps, 20);
-  // the kidnap: 6 black frames from frame 140, the head carried 1 s on along its path
+  // the kidnap on the last leg (out, back, out again): 6 black frames from frame 520 (t 26 s), the head carried
+  // 2 s on along its path (to x 5.0 m, the body turned 12 deg)
   ASSERT_EQ(s.tour.kidnaps.size(), 1u);
-  EXPECT_EQ(s.tour.kidnaps[0].frame, 140);
+  EXPECT_EQ(s.tour.kidnaps[0].frame, 520);
   EXPECT_EQ(s.tour.kidnaps[0].black_frames, 6);
-  EXPECT_DOUBLE_EQ(s.tour.kidnaps[0].skip, 1.0);
+  EXPECT_DOUBLE_EQ(s.tour.kidnaps[0].skip, 2.0);
   // four posters: L1, L3 on the side walls, L5 and T1 side by side on the end wall (x 10.59, facing -x)
   const auto& posters = s.tour.scene.landmarks();
   ASSERT_EQ(posters.size(), 4u);
