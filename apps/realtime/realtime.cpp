@@ -108,11 +108,17 @@ int realtime(int argc, char** argv) {
     const realtime::Result r = realtime::run_pipeline(seq, rec, scene, c.o, sensor);
 
     using FT = realtime::FrameTimes;
-    const std::string k = std::to_string(c.o.discovery_every);
-    const std::string landmark_rate = c.o.predicted ? "full pass every " + k + "th frame, predicted regions between"
-                                                    : "full pass every " + k + "th frame";
-    const std::string rec_rate = "every " + std::to_string(c.o.recognition_every) + "th frame";
-    const std::string gaze_rate = "every " + std::to_string(c.o.gaze_every) + "th frame";
+    // "every frame", "every 2nd frame", "every 10th frame"
+    const auto every = [](int n) {
+      if (n == 1) return std::string("every frame");
+      const int t = n % 100, u = n % 10;
+      const char* suffix = (t >= 11 && t <= 13) ? "th" : u == 1 ? "st" : u == 2 ? "nd" : u == 3 ? "rd" : "th";
+      return "every " + std::to_string(n) + suffix + " frame";
+    };
+    const std::string landmark_rate = c.o.predicted ? "full pass " + every(c.o.discovery_every) + ", predicted regions between"
+                                                    : "full pass " + every(c.o.discovery_every);
+    const std::string rec_rate = every(c.o.recognition_every);
+    const std::string gaze_rate = every(c.o.gaze_every);
     const Row rows[] = {
         {"stereo (new features)", &FT::stereo, "when the map needs features"},
         {"EKF (predict, search, update)", &FT::ekf, "every frame"},
