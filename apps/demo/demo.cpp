@@ -79,6 +79,9 @@ int demo(int argc, char** argv) {
     // with steady normals (docs/demo.md).
     landmarks.front_end.landmarks.confirm_sightings = 4;
     landmarks.front_end.landmarks.confirm_angle_deg = 8;
+    // The fix's upright prior (off by default): two posters on the end wall
+    // fit both assignments, the second upside down.
+    landmarks.front_end.landmarks.relocalise_max_tilt_deg = 30;
     slam::validate(landmarks);
     const auto sensor = std::make_shared<recognition::CascadeLandmarkSensor>(landmarks.front_end.landmarks);
     const demo::ThreeJs three = demo::find_three_js();

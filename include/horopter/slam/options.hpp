@@ -163,8 +163,11 @@ struct LandmarkStageOptions {
   /// up, and fits that tilt the head more than this from it are refused. Two
   /// same-label landmarks that share a normal (posters on one wall) fit both
   /// assignments exactly, the second upside down: without the prior such a
-  /// fix is ambiguous and refused. 0 = no prior.
-  double relocalise_max_tilt_deg = 30.0;  ///< deg
+  /// fix is ambiguous and refused. 0 = no prior (the default: on the long
+  /// tour, whose map drifted while the head was lost, the prior let a wrong
+  /// fix through, 24 m / 55 deg off, where without it the ambiguity refused
+  /// every fix; the demo, whose map is good, sets 30).
+  double relocalise_max_tilt_deg = 0.0;  ///< deg
   /// Standard deviations of the head restarted at a fix (reset_head's
   /// covariance: rotation, position; velocities zero with sigma_velocity /
   /// sigma_angular_velocity).
